@@ -525,6 +525,62 @@ static void test_switch_reduction(void)
     lf_wing_free(wg);
 }
 
+/* The split evaluation the flight stage uses (prepare once per instant, finish at the trial
+ * pitch accelerations of the apparent-mass coupling) gives exactly lf_wing_eval's loads and
+ * state derivatives, also when one preparation is finished several times. */
+static void test_split_eval(void)
+{
+    for (int ext = 0; ext < 2; ext++) {
+        for (int twist = 0; twist < 2; twist++) {
+            lf_wing_def w;
+            lf_air_def a;
+            lf_mst_def m;
+            defaults(&w, &a, &m);
+            m.dynamic_stall = ext;
+            w.amplitude_rad = 30 * DEG;
+            w.twist_rad_per_m = twist ? 2.0 : 0.0;
+            lf_wing *wg = make(&w, &a, &m);
+            int ns = lf_wing_nstates(wg);
+            LF_CHECK(ns == (ext ? w.strips : 0));
+            lfa_wing_cache *cache = malloc(sizeof *cache);
+            int same = 0, total = 0;
+            for (int j = 0; j < 25; j++) {
+                lf_aero_input in = {0};
+                in.t_s = j / (25 * w.frequency_hz);
+                in.u_air_m_s = 6 + 0.2 * j;
+                in.w_air_m_s = 0.5 - 0.05 * j;
+                in.q_rad_s = 0.3 * sin(j);
+                lf_wing_flap(wg, in.t_s, 0, &in.beta_rad, &in.betadot_rad_s, &in.betaddot_rad_s2);
+                double x[LF_WING_MAX_STRIPS], xd0[LF_WING_MAX_STRIPS], xd1[LF_WING_MAX_STRIPS];
+                for (int i = 0; i < ns; i++) {
+                    x[i] = (i % 5) * 0.26 - 0.02; /* includes values outside [0, 1] */
+                }
+                LF_CHECK(lfa_wing_prepare(wg, &in, ns ? x : NULL, cache, NULL) == LF_OK);
+                const double qd[3] = {0.0, 150.0 * cos(j), -40.0};
+                for (int r = 0; r < 3; r++) {
+                    lf_aero_loads l0, l1;
+                    memset(xd0, 0, sizeof xd0);
+                    memset(xd1, 0, sizeof xd1);
+                    in.qdot_rad_s2 = qd[r];
+                    LF_CHECK(lf_wing_eval(wg, &in, ns ? x : NULL, xd0, &l0, NULL, NULL) == LF_OK);
+                    lfa_wing_finish(wg, cache, qd[r], xd1, &l1, NULL, NULL);
+                    same += memcmp(&l0, &l1, sizeof l0) == 0 && memcmp(xd0, xd1, sizeof xd0) == 0;
+                    total++;
+                }
+            }
+            LF_CHECK(same == total);
+            /* the input check is the same too */
+            lf_aero_input bad = {0};
+            bad.u_air_m_s = NAN;
+            lf_error e;
+            LF_CHECK(lfa_wing_prepare(wg, &bad, NULL, cache, &e) == LF_EINVAL);
+            LF_CHECK(strstr(e.msg, "u_air_m_s") != NULL);
+            free(cache);
+            lf_wing_free(wg);
+        }
+    }
+}
+
 /* Linear dynamic twist theta_w = -tau y sin(wt) is nose-down on the downstroke (pitfall P3):
  * with tau = Gamma w / U it cancels the plunge angle hdot/U = y Gamma w sin(wt) / U of every
  * strip, so at low reduced frequency the lift oscillation almost vanishes; the opposite twist
@@ -578,5 +634,6 @@ int main(void)
     LF_RUN(test_low_speed);
     LF_RUN(test_stall_continuity);
     LF_RUN(test_switch_reduction);
+    LF_RUN(test_split_eval);
     LF_TEST_MAIN_END();
 }

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "flight/fl_sim.h"
+#include "leapflap/aero.h"
 #include "lf_test.h"
 
 #define PI 3.14159265358979323846
@@ -75,7 +76,7 @@ typedef struct rig {
     fl_wingmodel wm;
     fl_setup s;
     fl_sim sim;
-    double y[FL_NBASE];
+    double y[FL_NBASE + LF_WING_MAX_STRIPS]; /* base states and the wing's, if any */
 } rig;
 
 static void rig_init(rig *k, int aero)
@@ -86,7 +87,13 @@ static void rig_init(rig *k, int aero)
     k->fd.rtol = 1e-10;
     k->fd.atol = 1e-12;
     k->si = (standin){1.225, 0.0121, 4.8, 2 * PI * 4.8 / 6.8, 0.02, 4 * PI / 180, 0.0, 0.03, 0.12};
-    k->wm = (fl_wingmodel){&k->si, 0, si_eval, si_init, si_flap, 0.0121, 4.8};
+    k->wm = (fl_wingmodel){.ctx = &k->si,
+                           .nstates = 0,
+                           .eval = si_eval,
+                           .init_states = si_init,
+                           .flap = si_flap,
+                           .area_m2 = 0.0121,
+                           .aspect_ratio = 4.8};
     k->s.fd = &k->fd;
     k->s.td = &k->td;
     k->s.wing = aero ? &k->wm : NULL;
@@ -331,8 +338,49 @@ static void test_convergence(void)
     printf("convergence: rtol 1e-8 vs 1e-11 final state differs by %.2e (scaled)\n", dmax);
 }
 
+/* The MST wing through its split evaluation (prepared once per right-hand side, finished at
+ * both trial pitch accelerations of the apparent-mass coupling) flies exactly the flight of
+ * two full evaluations per right-hand side: same steps, same final state. */
+static void test_split_wing(void)
+{
+    lf_wing_def wd;
+    lf_air_def ad;
+    lf_mst_def md;
+    lf_wing_default(&wd);
+    lf_air_default(&ad);
+    lf_mst_default(&md);
+    wd.frequency_hz = 9;
+    lf_wing *w = NULL;
+    LF_CHECK(lf_wing_create(&wd, &ad, &md, &w, NULL) == LF_OK);
+    if (!w) {
+        return;
+    }
+    lf_flight_result r[2];
+    for (int pass = 0; pass < 2; pass++) {
+        rig k;
+        rig_init(&k, 1);
+        k.fd.added_mass_coupling = 1;
+        k.fd.rtol = 1e-8;
+        k.fd.atol = 1e-10;
+        fl_wingmodel_from_wing(&k.wm, w);
+        LF_CHECK(k.wm.prepare != NULL && k.wm.finish != NULL && k.wm.nstates == wd.strips);
+        if (pass == 1) {
+            k.wm.prepare = NULL; /* two full evaluations per right-hand side */
+            k.wm.finish = NULL;
+            k.wm.cache_bytes = 0;
+        }
+        k.s.drive = (fl_drive){LF_DRIVE_CONSTANT, 0.0, 9.0, 9.0, 1.0};
+        LF_CHECK(rig_run(&k, 0.0, 50.0, 10.0, 0.0, 0.0, 0.5, FL_MODE_AIR, &r[pass], NULL, 0) ==
+                 LF_OK);
+    }
+    LF_CHECK(r[0].nsteps == r[1].nsteps && r[0].nsteps > 100);
+    LF_CHECK(memcmp(r[0].final, r[1].final, sizeof r[0].final) == 0);
+    lf_wing_free(w);
+}
+
 int main(void)
 {
+    LF_RUN(test_split_wing);
     LF_RUN(test_drive);
     LF_RUN(test_ballistic);
     LF_RUN(test_bounce_slide);

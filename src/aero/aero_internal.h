@@ -17,6 +17,7 @@ typedef struct lfa_consts {
     double ar, arfac; /* whole-wing AR and AR/(2+AR) */
     double c1, c2;    /* Jones/Scherer constants at this AR */
     double eta_s, alpha0, smax, smin, cd_cf, cmac;
+    double cos_alpha0, sin_alpha0;
     double cdf_coef, cdf_exp, re_min, sep_am;
     double tau1, tau2, width;
     int finite_ar;
@@ -49,6 +50,26 @@ typedef struct lfa_strip {
     double alpha_eff;            /* alpha' + alpha0 + theta_bar, rad */
 } lfa_strip;
 
+/* Trigonometry of one strip's pitch: cos and sin of theta and of theta - theta_a. */
+typedef struct lfa_trig {
+    double ct, st, cd, sd;
+} lfa_trig;
+
+/* One strip prepared at one instant up to its pitch acceleration: the
+ * kinematics, and in the extension every term that does not depend on
+ * thetaddot (the relative flow, its angle, the friction and separated-flow
+ * forces, the separation state). lfa_strip_post completes it. */
+typedef struct lfa_pre {
+    double c, dy;
+    lfa_kin kin;
+    lfa_trig tr;
+    double Vt, Vn3, Vtd, Vn3d0, V3s, V3; /* relative flow at 3/4 chord and rates w/o thetaddot */
+    double adyn, Fp, KG;                 /* dynamic flow angle and the C'(k) lag */
+    double dDf, dNc_s;                   /* friction drag, separated normal force */
+    double X, Xraw, rate;                /* separation state (clamped, as given), its rate */
+    int has_state;                       /* 1: X is the integrated state, 0: use X0 */
+} lfa_pre;
+
 /* Fill @p k from the definitions for whole-wing aspect ratio @p ar. */
 void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst, double ar);
 
@@ -57,6 +78,13 @@ void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst
 void lfa_strip_eval(const lfa_consts *k, double c, double dy, const lfa_kin *s, const double *X,
                     lfa_strip *o);
 
+/* The same in two parts: lfa_strip_pre at the instant (trig of s->theta given in @p tr;
+ * s->thetaddot is not used), then lfa_strip_post at pitch acceleration @p thetaddot. The
+ * pair gives exactly what lfa_strip_eval gives (which is built from them). */
+void lfa_strip_pre(const lfa_consts *k, double c, double dy, const lfa_kin *s, const lfa_trig *tr,
+                   const double *X, lfa_pre *p);
+void lfa_strip_post(const lfa_consts *k, const lfa_pre *p, double thetaddot, lfa_strip *o);
+
 /* Derived planform: strip centres and chords. Returns LF_OK or LF_EINVAL with a message. */
 lf_status lfa_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
                        lf_error *err);
@@ -64,6 +92,30 @@ lf_status lfa_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, dou
 /* lf_wing_eval that also returns the attached fraction of each strip (N values, may be NULL). */
 lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
                         lf_aero_loads *out, double *strips, double *attached, lf_error *err);
+
+/* Both wings prepared at one instant up to the body's pitch acceleration (the only
+ * input the apparent-mass coupling changes): lfa_wing_prepare checks the input and does
+ * everything else, lfa_wing_finish completes the loads at a given qdot and may be called
+ * any number of times on one preparation. lf_wing_eval is prepare + finish at
+ * in->qdot_rad_s2 and gives bit-identical results. */
+typedef struct lfa_wing_level {
+    double U, ab, tha, inc, cb, sb, ctha, stha; /* airspeed, angles and their trig */
+    double om, swt, cwt;                        /* 2 pi f and the phase's sin and cos */
+    double cmp, smp;                            /* cos, sin of the mean chord pitch */
+} lfa_wing_level;
+
+typedef struct lfa_wing_cache {
+    int n;
+    int has_x; /* the states were given */
+    lfa_wing_level lv;
+    double thwdd[LF_WING_MAX_STRIPS]; /* twist acceleration of each strip */
+    lfa_pre s[LF_WING_MAX_STRIPS];
+} lfa_wing_cache;
+
+lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
+                           lfa_wing_cache *cache, lf_error *err);
+void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_rad_s2,
+                     double *xdot, lf_aero_loads *out, double *strips, double *attached);
 
 /* x wrapped into (-pi, pi]. */
 double lfa_wrap_pi(double x);

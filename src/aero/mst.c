@@ -72,6 +72,8 @@ void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst
     k->c2 = mst->jones_c2_const + mst->jones_c2_coef / ar;
     k->eta_s = mst->eta_s;
     k->alpha0 = mst->alpha0_rad;
+    k->cos_alpha0 = cos(mst->alpha0_rad);
+    k->sin_alpha0 = sin(mst->alpha0_rad);
     k->smax = mst->stall_max_rad;
     k->smin = mst->stall_min_rad;
     k->cd_cf = mst->cd_cf;
@@ -110,12 +112,11 @@ typedef struct parts {
 } parts;
 
 /* Moments and input power (spec 1.12), then the attached/separated blend with attached
- * fraction X (X is 0 or 1 in DeLaurier's model). */
-static void finish(const lfa_consts *k, double c, double dy, const lfa_kin *s, const parts *p,
-                   double X, lfa_strip *o)
+ * fraction X (X is 0 or 1 in DeLaurier's model). cd, sd: cos and sin of theta - theta_a. */
+static void finish(const lfa_consts *k, double c, double dy, const lfa_kin *s, double cd, double sd,
+                   const parts *p, double X, lfa_strip *o)
 {
     const double thd = s->thetadot, thdd = s->thetaddot, hd = s->hdot, rho = k->rho;
-    const double cd = cos(s->theta - s->theta_a), sd = sin(s->theta - s->theta_a);
     const double dMac = k->cmac * p->q * c;
     const double dMa =
         -(rho * LFA_PI * c * c * c * thd * s->U / 16 + rho * LFA_PI * c * c * c * c * thdd / 128) *
@@ -143,11 +144,11 @@ static void finish(const lfa_consts *k, double c, double dy, const lfa_kin *s, c
 
 /* DeLaurier's MST, spec section 1, term by term. */
 static void strip_delaurier(const lfa_consts *k, double c, double dy, const lfa_kin *s,
-                            lfa_strip *o)
+                            const lfa_trig *tr, lfa_strip *o)
 {
     const double U = s->U, th = s->theta, thd = s->thetadot, thdd = s->thetaddot;
     const double thb = s->theta_bar, hd = s->hdot, hdd = s->hddot, rho = k->rho;
-    const double cd = cos(th - s->theta_a), sd = sin(th - s->theta_a);
+    const double cd = tr->cd, sd = tr->sd;
 
     /* 1.3 relative angle of attack at 3/4 chord (dynamic part) and its rate */
     double alpha = (hd * cd + 0.75 * c * thd + U * (th - thb)) / U;
@@ -161,10 +162,10 @@ static void strip_delaurier(const lfa_consts *k, double c, double dy, const lfa_
     double w0U = 2 * (k->alpha0 + thb) / (2 + k->ar);
     double alphap = k->arfac * (Fp * alpha + (c / (2 * U)) * Gk * alphadot) - w0U;
     /* 1.6 relative velocities */
-    double Vx = U * cos(th) - hd * sd;
+    double Vx = U * tr->ct - hd * sd;
     double Vq = U * (alphap + thb) - 0.5 * c * thd;
     double V = sqrt(Vx * Vx + Vq * Vq);
-    double Vn = hd * cd + 0.5 * c * thd + U * sin(th);
+    double Vn = hd * cd + 0.5 * c * thd + U * tr->st;
     double Vhat = sqrt(Vx * Vx + Vn * Vn);
     /* 1.7 attached normal force */
     double q = 0.5 * rho * U * V * c * dy;
@@ -185,7 +186,7 @@ static void strip_delaurier(const lfa_consts *k, double c, double dy, const lfa_
     parts p = {
         q, dNc, dNa, dTs, dDc, dDf, k->cd_cf * 0.5 * rho * Vhat * Vn * c * dy, k->sep_am * dNa};
     /* 1.12 moments and power, blend */
-    finish(k, c, dy, s, &p, X, o);
+    finish(k, c, dy, s, cd, sd, &p, X, o);
     o->X0 = X;
     o->rate = 0;
     o->alpha_le = ale;
@@ -194,60 +195,87 @@ static void strip_delaurier(const lfa_consts *k, double c, double dy, const lfa_
 
 /* The extension (spec 2.3-2.4): exact relative-flow angle at 3/4 chord with the
  * C'(k) lag on its dynamic part, velocity-referenced forces (finite at U = 0),
- * a per-strip separation state, and a finite-AR post-stall normal force. */
-static void strip_extended(const lfa_consts *k, double c, double dy, const lfa_kin *s,
-                           const double *Xin, lfa_strip *o)
+ * a per-strip separation state, and a finite-AR post-stall normal force.
+ * Split in two: everything that does not depend on the chord's pitch
+ * acceleration (the costly angles, the friction, the separated-flow force),
+ * then the rest at a given pitch acceleration. The flight stage evaluates the
+ * second part twice per right-hand side (apparent-mass coupling), the first
+ * once. */
+static void pre_extended(const lfa_consts *k, double c, double dy, const lfa_kin *s,
+                         const lfa_trig *tr, const double *Xin, lfa_pre *p)
 {
-    const double U = s->U, th = s->theta, thd = s->thetadot, thdd = s->thetaddot;
-    const double thb = s->theta_bar, hd = s->hdot, hdd = s->hddot, rho = k->rho;
-    const double ph = th - s->theta_a, phd = s->phidot;
-    const double cd = cos(ph), sd = sin(ph), ct = cos(th), st = sin(th);
+    const double U = s->U, thd = s->thetadot, hd = s->hdot, hdd = s->hddot;
+    const double rho = k->rho, phd = s->phidot;
+    const double cd = tr->cd, sd = tr->sd, ct = tr->ct, st = tr->st;
 
     /* exact velocity of the air relative to the strip: tangential (toward the LE) and
-     * normal at 3/4 chord, and their rates (U constant) */
+     * normal at 3/4 chord, and their rates (U constant); the pitch-acceleration term of
+     * the normal rate is added in post_extended */
     double Vt = U * ct - hd * sd;
     double Vn3 = U * st + hd * cd + 0.75 * c * thd;
-    double Vtd = -U * st * thd - hdd * sd - hd * cd * phd;
-    double Vn3d = U * ct * thd + hdd * cd - hd * sd * phd + 0.75 * c * thdd;
-    double V3s = Vt * Vt + Vn3 * Vn3;
-    double V3 = sqrt(V3s);
-    double ag = atan2(Vn3, Vt);
-    double agd = V3s > 0 ? (Vt * Vn3d - Vn3 * Vtd) / V3s : 0;
+    p->Vtd = -U * st * thd - hdd * sd - hd * cd * phd;
+    p->Vn3d0 = U * ct * thd + hdd * cd - hd * sd * phd;
+    p->Vt = Vt;
+    p->Vn3 = Vn3;
+    p->V3s = Vt * Vt + Vn3 * Vn3;
+    p->V3 = sqrt(p->V3s);
     /* C'(k) lag of the dynamic part, as F' and G'/omega written without 1/U */
-    double adyn = lfa_wrap_pi(ag - thb);
+    p->adyn = lfa_wrap_pi(atan2(Vn3, Vt) - s->theta_bar);
     double cw = c * s->omega, c2u = 2 * k->c2 * U;
     double den = cw * cw + c2u * c2u;
-    double Fp = den > 0 ? 1 - k->c1 * cw * cw / den : 1;
-    double KG = den > 0 ? -2 * k->c1 * k->c2 * c * U / den : 0; /* G'(k)/omega, s */
-    double alag = Fp * adyn + KG * agd;
-    double ae = k->arfac * (alag + thb + k->alpha0); /* alpha' + alpha0 + theta_bar */
-    double a3 = ae - k->alpha0;                      /* alpha' + theta_bar */
+    p->Fp = den > 0 ? 1 - k->c1 * cw * cw / den : 1;
+    p->KG = den > 0 ? -2 * k->c1 * k->c2 * c * U / den : 0; /* G'(k)/omega, s */
+    double Cdf = friction_cdf(k, p->V3 * c / k->nu);
+    p->dDf = Cdf * 0.5 * rho * Vt * fabs(Vt) * c * dy;
+    /* separated flow: normal force from the flow at 1/2 chord */
+    double Vn2 = U * st + hd * cd + 0.5 * c * thd;
+    double Vhat = sqrt(Vt * Vt + Vn2 * Vn2);
+    if (k->finite_ar) {
+        double sn = Vhat > 0 ? fabs(Vn2) / Vhat : 0;
+        p->dNc_s = k->cd90 * 0.5 * rho * Vhat * Vn2 / (k->ds_a + k->ds_b * sn) * c * dy;
+    } else {
+        p->dNc_s = k->cd_cf * 0.5 * rho * Vhat * Vn2 * c * dy;
+    }
+    p->X = p->Xraw = 1;
+    p->rate = 0;
+    p->has_state = 0;
+    if (k->nstate) {
+        p->rate = p->V3 / (k->tau1 * c);
+        if (Xin) {
+            p->Xraw = *Xin;
+            p->X = *Xin < 0 ? 0 : (*Xin > 1 ? 1 : *Xin);
+            p->has_state = 1;
+        }
+    }
+}
+
+static void post_extended(const lfa_consts *k, const lfa_pre *p, double thdd, lfa_strip *o)
+{
+    const lfa_kin *s = &p->kin;
+    const double c = p->c, dy = p->dy, thd = s->thetadot, rho = k->rho;
+    const double V3 = p->V3;
+    double Vn3d = p->Vn3d0 + 0.75 * c * thdd;
+    double agd = p->V3s > 0 ? (p->Vt * Vn3d - p->Vn3 * p->Vtd) / p->V3s : 0;
+    double alag = p->Fp * p->adyn + p->KG * agd;
+    double ae = k->arfac * (alag + s->theta_bar + k->alpha0); /* alpha' + alpha0 + theta_bar */
+    double a3 = ae - k->alpha0;                               /* alpha' + theta_bar */
+    double sa3 = sin(a3), ca3 = cos(a3);
+    double sae = sa3 * k->cos_alpha0 + ca3 * k->sin_alpha0; /* sin(ae) */
     /* lagged flow at 3/4 chord as a vector; the 1/4-chord speed */
-    double T3 = V3 * cos(a3), W3 = V3 * sin(a3);
+    double T3 = V3 * ca3, W3 = V3 * sa3;
     double Wq = W3 - 0.5 * c * thd;
     double V = sqrt(T3 * T3 + Wq * Wq);
     double q = 0.5 * rho * V3 * V * c * dy;
     /* attached forces */
-    double dNc = 2 * LFA_PI * sin(ae) * q;
-    double v2dot = U * ct * thd + hdd * cd - hd * sd * phd + 0.5 * c * thdd;
+    double dNc = 2 * LFA_PI * sae * q;
+    double v2dot = p->Vn3d0 + 0.5 * c * thdd;
     double dNa = rho * LFA_PI * c * c / 4 * v2dot * dy;
-    double as = atan2(W3 - 0.25 * c * thd, T3);
-    double sas = sin(as);
-    double dTs = k->eta_s * 2 * LFA_PI * sas * sas * q;
-    double dDc = -2 * LFA_PI * k->alpha0 * sin(a3) * q;
-    double Cdf = friction_cdf(k, V3 * c / k->nu);
-    double dDf = Cdf * 0.5 * rho * Vt * fabs(Vt) * c * dy;
+    /* leading-edge suction: sin^2 of the 1/4-chord flow angle atan2(Ws, T3) */
+    double Ws = W3 - 0.25 * c * thd, r2 = Ws * Ws + T3 * T3;
+    double sas2 = r2 > 0 ? Ws * Ws / r2 : 0;
+    double dTs = k->eta_s * 2 * LFA_PI * sas2 * q;
+    double dDc = -2 * LFA_PI * k->alpha0 * sa3 * q;
     double ale = atan2(W3 - 0.75 * c * thd, T3);
-    /* separated flow: normal force from the flow at 1/2 chord */
-    double Vn2 = U * st + hd * cd + 0.5 * c * thd;
-    double Vhat = sqrt(Vt * Vt + Vn2 * Vn2);
-    double dNc_s;
-    if (k->finite_ar) {
-        double sn = Vhat > 0 ? fabs(Vn2) / Vhat : 0;
-        dNc_s = k->cd90 * 0.5 * rho * Vhat * Vn2 / (k->ds_a + k->ds_b * sn) * c * dy;
-    } else {
-        dNc_s = k->cd_cf * 0.5 * rho * Vhat * Vn2 * c * dy;
-    }
     /* separation state: static curve of the rate-lagged LE angle */
     double lagc = 0;
     if (k->tau2 > 0 && V3 > 0) {
@@ -257,27 +285,46 @@ static void strip_extended(const lfa_consts *k, double c, double dy, const lfa_k
         }
     }
     double X0 = lfa_sep_curve(ale - lagc, k->smin, k->smax, k->width);
-    double X = X0, rate = 0;
-    if (k->nstate) {
-        rate = V3 / (k->tau1 * c);
-        if (Xin) {
-            X = *Xin < 0 ? 0 : (*Xin > 1 ? 1 : *Xin);
-        }
-    }
-    parts p = {q, dNc, dNa, dTs, dDc, dDf, dNc_s, k->sep_am * dNa};
-    finish(k, c, dy, s, &p, X, o);
+    double X = p->has_state ? p->X : X0;
+    parts pp = {q, dNc, dNa, dTs, dDc, p->dDf, p->dNc_s, k->sep_am * dNa};
+    lfa_kin sk = *s;
+    sk.thetaddot = thdd;
+    finish(k, c, dy, &sk, p->tr.cd, p->tr.sd, &pp, X, o);
     o->X0 = X0;
-    o->rate = rate;
+    o->rate = p->rate;
     o->alpha_le = ale;
     o->alpha_eff = ae;
+}
+
+void lfa_strip_pre(const lfa_consts *k, double c, double dy, const lfa_kin *s, const lfa_trig *tr,
+                   const double *X, lfa_pre *p)
+{
+    p->c = c;
+    p->dy = dy;
+    p->kin = *s;
+    p->tr = *tr;
+    if (k->ext) {
+        pre_extended(k, c, dy, s, tr, X, p);
+    }
+}
+
+void lfa_strip_post(const lfa_consts *k, const lfa_pre *p, double thetaddot, lfa_strip *o)
+{
+    if (k->ext) {
+        post_extended(k, p, thetaddot, o);
+    } else {
+        lfa_kin s = p->kin;
+        s.thetaddot = thetaddot;
+        strip_delaurier(k, p->c, p->dy, &s, &p->tr, o);
+    }
 }
 
 void lfa_strip_eval(const lfa_consts *k, double c, double dy, const lfa_kin *s, const double *X,
                     lfa_strip *o)
 {
-    if (k->ext) {
-        strip_extended(k, c, dy, s, X, o);
-    } else {
-        strip_delaurier(k, c, dy, s, o);
-    }
+    lfa_trig tr = {cos(s->theta), sin(s->theta), cos(s->theta - s->theta_a),
+                   sin(s->theta - s->theta_a)};
+    lfa_pre p;
+    lfa_strip_pre(k, c, dy, s, &tr, X, &p);
+    lfa_strip_post(k, &p, s->thetaddot, o);
 }

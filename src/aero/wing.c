@@ -139,14 +139,14 @@ void lf_wing_flap(const lf_wing *w, double t_s, double frequency_hz, double *bet
     }
 }
 
-lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
-                       lf_aero_loads *out, double *strips, lf_error *err)
-{
-    return lfa_wing_eval(w, in, x, xdot, out, strips, NULL, err);
-}
+/* Sums over the strips of one wing. */
+typedef struct wing_acc {
+    double FxF, FzF, My, Mr, P, Lsum, Tsum, Xa, Asum;
+} wing_acc;
 
-lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
-                        lf_aero_loads *out, double *strips, double *attached, lf_error *err)
+/* The input check and everything common to the strips. */
+static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfa_wing_level *lv,
+                            lf_error *err)
 {
     const double vals[] = {in->t_s,           in->u_air_m_s,       in->w_air_m_s,
                            in->q_rad_s,       in->qdot_rad_s2,     in->beta_rad,
@@ -160,118 +160,196 @@ lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double 
                                 names[j], vals[j]);
         }
     }
-    const lf_wing_def *d = &w->def;
-    const lfa_consts *k = &w->k;
     const double U = hypot(in->u_air_m_s, in->w_air_m_s);
-    const double ab = U > 0 ? atan2(in->w_air_m_s, in->u_air_m_s) : 0;
-    if (!k->ext && !(U > 0)) {
+    if (!w->k.ext && !(U > 0)) {
         return lf_error_set(err, LF_EINVAL,
                             "airspeed U = %g m/s: with mst.dynamic_stall = off (DeLaurier's "
                             "small-angle MST, which divides by U) U must be > 0; turn "
                             "dynamic_stall on for launch and hover conditions",
                             U);
     }
-    const double f = in->frequency_hz > 0 ? in->frequency_hz : d->frequency_hz;
-    const double om = 2 * LFA_PI * f;
-    const double inc = d->theta_a_rad; /* flapping axis relative to body x */
-    const double tha = inc + ab;       /* flapping axis relative to U */
-    const double thb = tha + d->mean_pitch_rad;
-    const double cb = cos(in->beta_rad), sb = sin(in->beta_rad);
-    const double swt = sin(om * in->t_s), cwt = cos(om * in->t_s);
-    const double tw = d->twist_rad_per_m, af = d->axis_chord_frac;
+    lv->U = U;
+    lv->ab = U > 0 ? atan2(in->w_air_m_s, in->u_air_m_s) : 0;
+    lv->inc = w->def.theta_a_rad; /* flapping axis relative to body x */
+    lv->tha = lv->inc + lv->ab;   /* flapping axis relative to U */
+    lv->cb = cos(in->beta_rad);
+    lv->sb = sin(in->beta_rad);
+    lv->ctha = cos(lv->tha);
+    lv->stha = sin(lv->tha);
+    const double f = in->frequency_hz > 0 ? in->frequency_hz : w->def.frequency_hz;
+    lv->om = 2 * LFA_PI * f;
+    lv->swt = sin(lv->om * in->t_s);
+    lv->cwt = cos(lv->om * in->t_s);
+    lv->cmp = cos(w->def.mean_pitch_rad);
+    lv->smp = sin(w->def.mean_pitch_rad);
+    return LF_OK;
+}
+
+/* Strip i up to the pitch acceleration; *thwdd receives its twist acceleration. */
+static void strip_prepare(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in,
+                          int i, const double *x, lfa_pre *p, double *thwdd)
+{
+    const lf_wing_def *d = &w->def;
+    const double om = lv->om, swt = lv->swt, cwt = lv->cwt;
+    const double tw = d->twist_rad_per_m;
+    const double y = w->y[i], c = w->c[i];
+    lfa_kin kin;
+    kin.U = lv->U;
+    kin.omega = om;
+    kin.theta_a = lv->tha;
+    kin.theta_bar = lv->tha + d->mean_pitch_rad;
+    const double thw = -tw * y * swt, thwd = -tw * y * om * cwt;
+    *thwdd = tw * y * om * om * swt;
+    kin.theta = kin.theta_bar + thw;
+    kin.thetadot = thwd + in->q_rad_s;
+    kin.thetaddot = 0; /* set by lfa_strip_post */
+    kin.phidot = thwd;
+    kin.hdot = -y * in->betadot_rad_s;
+    kin.hddot = -y * in->betaddot_rad_s2;
+    /* chord pitch relative to the flapping axis, phi = theta - theta_a, and theta itself */
+    const double phi = d->mean_pitch_rad + thw;
+    const double cp = thw == 0 ? lv->cmp : cos(phi), sp = thw == 0 ? lv->smp : sin(phi);
+    lfa_trig tr = {lv->ctha * cp - lv->stha * sp, lv->stha * cp + lv->ctha * sp, cp, sp};
+    lfa_strip_pre(&w->k, c, w->dy, &kin, &tr, x ? &x[i] : NULL, p);
+}
+
+/* Strip i at pitch acceleration qdot, added to the sums. */
+static void strip_finish(const lf_wing *w, const lfa_wing_level *lv, int i, const lfa_pre *p,
+                         double thwdd, double qdot, double *xdot, int has_x, wing_acc *a,
+                         double *strips, double *attached)
+{
+    const lfa_consts *k = &w->k;
     const int n = w->n;
-    const double dy = w->dy;
+    const double y = w->y[i], c = w->c[i], cb = lv->cb, sb = lv->sb;
+    lfa_strip o;
+    lfa_strip_post(k, p, thwdd + qdot, &o);
 
-    double FxF = 0, FzF = 0, My = 0, Mr = 0, P = 0, Lsum = 0, Tsum = 0, Xa = 0, Asum = 0;
-    for (int i = 0; i < n; i++) {
-        const double y = w->y[i], c = w->c[i];
-        lfa_kin kin;
-        kin.U = U;
-        kin.omega = om;
-        kin.theta_a = tha;
-        kin.theta_bar = thb;
-        const double thw = -tw * y * swt, thwd = -tw * y * om * cwt;
-        const double thwdd = tw * y * om * om * swt;
-        kin.theta = thb + thw;
-        kin.thetadot = thwd + in->q_rad_s;
-        kin.thetaddot = thwdd + in->qdot_rad_s2;
-        kin.phidot = thwd;
-        kin.hdot = -y * in->betadot_rad_s;
-        kin.hddot = -y * in->betaddot_rad_s2;
-        lfa_strip o;
-        lfa_strip_eval(k, c, dy, &kin, x ? &x[i] : NULL, &o);
-
-        /* strip force in the flapping-axis frame (right wing): n = (-sin phi, -cos phi sin b,
-         * -cos phi cos b), t = (cos phi, -sin phi sin b, -sin phi cos b) */
-        const double phi = d->mean_pitch_rad + thw, cp = cos(phi), sp = sin(phi);
-        const double N = o.comp[LF_STRIP_DN], Fc = o.dfx;
-        const double fxs = -N * sp + Fc * cp, fzs = -cb * (N * cp + Fc * sp);
-        /* pitching moment about the hinge: forces at c/4 (attached circulation), c/2
-         * (apparent mass, separated flow) and the LE (chordwise), plus the couple */
-        const double xle = af * c, zle = -y * sb;
-        const double nx = -sp, nz = -cp * cb, tx = cp, tz = -sp * cb;
-        double m = 0;
-        const double xi[2] = {0.25 * c, 0.5 * c}, nf[2] = {o.n_qc, o.n_hc};
-        for (int j = 0; j < 2; j++) {
-            double rx = xle - xi[j] * tx, rz = zle - xi[j] * tz;
-            m += rz * (nf[j] * nx) - rx * (nf[j] * nz);
-        }
-        m += zle * (Fc * tx) - xle * (Fc * tz);
-        m += o.couple * cb;
-        My += m;
-        Mr += y * (N * cp + Fc * sp);
-        FxF += fxs;
-        FzF += fzs;
-        P += o.power;
-        /* wind-axis contributions */
-        double dL, dT;
-        if (k->ext) {
-            dT = fxs * cos(tha) + fzs * sin(tha);
-            dL = fxs * sin(tha) - fzs * cos(tha);
-        } else { /* spec 1.11: dL, dT relative to U; cos(beta) on lift only */
-            const double th = kin.theta;
-            dT = Fc * cos(th) - N * sin(th);
-            dL = cb * (N * cos(th) + Fc * sin(th));
-        }
-        o.comp[LF_STRIP_DL] = dL;
-        o.comp[LF_STRIP_DT] = dT;
-        Lsum += dL;
-        Tsum += dT;
-        Xa += o.X * c;
-        if (attached) {
-            attached[i] = o.X;
-        }
-        Asum += c;
-        if (strips) {
-            memcpy(&strips[(size_t)i * LF_STRIP_NCOMP], o.comp, sizeof o.comp);
-            memcpy(&strips[(size_t)(n + i) * LF_STRIP_NCOMP], o.comp, sizeof o.comp);
-        }
-        if (xdot && k->nstate) {
-            xdot[i] = x ? (o.X0 - x[i]) * o.rate : 0;
-        }
+    /* strip force in the flapping-axis frame (right wing): n = (-sin phi, -cos phi sin b,
+     * -cos phi cos b), t = (cos phi, -sin phi sin b, -sin phi cos b) */
+    const double cp = p->tr.cd, sp = p->tr.sd;
+    const double N = o.comp[LF_STRIP_DN], Fc = o.dfx;
+    const double fxs = -N * sp + Fc * cp, fzs = -cb * (N * cp + Fc * sp);
+    /* pitching moment about the hinge: forces at c/4 (attached circulation), c/2
+     * (apparent mass, separated flow) and the LE (chordwise), plus the couple */
+    const double xle = w->def.axis_chord_frac * c, zle = -y * sb;
+    const double nx = -sp, nz = -cp * cb, tx = cp, tz = -sp * cb;
+    double m = 0;
+    const double xi[2] = {0.25 * c, 0.5 * c}, nf[2] = {o.n_qc, o.n_hc};
+    for (int j = 0; j < 2; j++) {
+        double rx = xle - xi[j] * tx, rz = zle - xi[j] * tz;
+        m += rz * (nf[j] * nx) - rx * (nf[j] * nz);
     }
-    /* both wings; rotate from the flapping-axis frame (pitched by inc) to body axes */
-    FxF *= 2;
-    FzF *= 2;
+    m += zle * (Fc * tx) - xle * (Fc * tz);
+    m += o.couple * cb;
+    a->My += m;
+    a->Mr += y * (N * cp + Fc * sp);
+    a->FxF += fxs;
+    a->FzF += fzs;
+    a->P += o.power;
+    /* wind-axis contributions */
+    double dL, dT;
+    if (k->ext) {
+        dT = fxs * lv->ctha + fzs * lv->stha;
+        dL = fxs * lv->stha - fzs * lv->ctha;
+    } else { /* spec 1.11: dL, dT relative to U; cos(beta) on lift only */
+        const double ct = p->tr.ct, st = p->tr.st;
+        dT = Fc * ct - N * st;
+        dL = cb * (N * ct + Fc * st);
+    }
+    o.comp[LF_STRIP_DL] = dL;
+    o.comp[LF_STRIP_DT] = dT;
+    a->Lsum += dL;
+    a->Tsum += dT;
+    a->Xa += o.X * c;
+    if (attached) {
+        attached[i] = o.X;
+    }
+    a->Asum += c;
+    if (strips) {
+        memcpy(&strips[(size_t)i * LF_STRIP_NCOMP], o.comp, sizeof o.comp);
+        memcpy(&strips[(size_t)(n + i) * LF_STRIP_NCOMP], o.comp, sizeof o.comp);
+    }
+    if (xdot && k->nstate) {
+        xdot[i] = has_x ? (o.X0 - p->Xraw) * o.rate : 0;
+    }
+}
+
+/* Both wings from the sums; rotate from the flapping-axis frame (pitched by inc) to body
+ * axes. */
+static void wing_sum(const lf_wing *w, const lfa_wing_level *lv, const wing_acc *a,
+                     lf_aero_loads *out)
+{
+    const double inc = lv->inc, ab = lv->ab;
+    const double FxF = 2 * a->FxF, FzF = 2 * a->FzF;
     const double fxb = FxF * cos(inc) + FzF * sin(inc);
     const double fzb = -FxF * sin(inc) + FzF * cos(inc);
     memset(out, 0, sizeof *out);
-    if (k->ext) {
+    if (w->k.ext) {
         out->fx_N = fxb;
         out->fz_N = fzb;
         out->thrust_N = fxb * cos(ab) + fzb * sin(ab);
         out->lift_N = fxb * sin(ab) - fzb * cos(ab);
     } else { /* DeLaurier's lift and thrust, then body axes as spec 5.1 */
-        out->lift_N = 2 * Lsum;
-        out->thrust_N = 2 * Tsum;
+        out->lift_N = 2 * a->Lsum;
+        out->thrust_N = 2 * a->Tsum;
         out->fx_N = out->thrust_N * cos(ab) + out->lift_N * sin(ab);
         out->fz_N = out->thrust_N * sin(ab) - out->lift_N * cos(ab);
     }
-    out->my_Nm = 2 * My;
-    out->power_W = 2 * P;
-    out->airspeed_m_s = U;
-    out->theta_a_rad = tha;
-    out->hinge_moment_Nm = Mr;
-    out->attached_fraction = Asum > 0 ? Xa / Asum : 1;
+    out->my_Nm = 2 * a->My;
+    out->power_W = 2 * a->P;
+    out->airspeed_m_s = lv->U;
+    out->theta_a_rad = lv->tha;
+    out->hinge_moment_Nm = a->Mr;
+    out->attached_fraction = a->Asum > 0 ? a->Xa / a->Asum : 1;
+}
+
+lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
+                       lf_aero_loads *out, double *strips, lf_error *err)
+{
+    return lfa_wing_eval(w, in, x, xdot, out, strips, NULL, err);
+}
+
+lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
+                        lf_aero_loads *out, double *strips, double *attached, lf_error *err)
+{
+    lfa_wing_level lv;
+    lf_status st = wing_level(w, in, &lv, err);
+    if (st != LF_OK) {
+        return st;
+    }
+    wing_acc a = {0};
+    for (int i = 0; i < w->n; i++) {
+        lfa_pre p;
+        double thwdd;
+        strip_prepare(w, &lv, in, i, x, &p, &thwdd);
+        strip_finish(w, &lv, i, &p, thwdd, in->qdot_rad_s2, xdot, x != NULL, &a, strips, attached);
+    }
+    wing_sum(w, &lv, &a, out);
     return LF_OK;
+}
+
+lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
+                           lfa_wing_cache *cache, lf_error *err)
+{
+    lf_status st = wing_level(w, in, &cache->lv, err);
+    if (st != LF_OK) {
+        return st;
+    }
+    cache->n = w->n;
+    cache->has_x = x != NULL;
+    for (int i = 0; i < w->n; i++) {
+        strip_prepare(w, &cache->lv, in, i, x, &cache->s[i], &cache->thwdd[i]);
+    }
+    return LF_OK;
+}
+
+void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_rad_s2,
+                     double *xdot, lf_aero_loads *out, double *strips, double *attached)
+{
+    wing_acc a = {0};
+    for (int i = 0; i < cache->n; i++) {
+        strip_finish(w, &cache->lv, i, &cache->s[i], cache->thwdd[i], qdot_rad_s2, xdot,
+                     cache->has_x, &a, strips, attached);
+    }
+    wing_sum(w, &cache->lv, &a, out);
 }

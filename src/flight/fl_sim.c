@@ -114,6 +114,13 @@ lf_status fl_sim_init(fl_sim *sim, const fl_setup *s, lf_error *err)
             return lf_error_set(err, LF_ENOMEM, "flight: out of memory for %d wing states", nw);
         }
     }
+    if (s->wing && s->wing->prepare && s->wing->finish && s->wing->cache_bytes > 0) {
+        sim->wcache = malloc(s->wing->cache_bytes);
+        if (!sim->wcache) {
+            fl_sim_free(sim);
+            return lf_error_set(err, LF_ENOMEM, "flight: out of memory for the wing's cache");
+        }
+    }
     sim->mode = FL_MODE_AIR;
     sim->slide_dir = 1;
     return LF_OK;
@@ -123,7 +130,9 @@ void fl_sim_free(fl_sim *sim)
 {
     free(sim->xd0);
     free(sim->xd1);
+    free(sim->wcache);
     sim->xd0 = sim->xd1 = NULL;
+    sim->wcache = NULL;
 }
 
 static double body_cda(const fl_sim *sim)
@@ -133,8 +142,10 @@ static double body_cda(const fl_sim *sim)
     return legs ? fd->body_cda_legs_m2 : fd->body_cda_m2;
 }
 
-/* Loads at a given pitch acceleration qd. */
-static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads *L, double *wdot)
+/* Loads at a given pitch acceleration qd. reuse = 1: the wing's split-evaluation cache
+ * already holds this (t, y) (the wing is only finished at qd). */
+static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads *L, double *wdot,
+                    int reuse)
 {
     const fl_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
@@ -171,8 +182,18 @@ static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads 
         in.betadot_rad_s = bd;
         in.betaddot_rad_s2 = bdd;
         fl_aero_out o;
-        lf_status st =
-            wm->eval(wm->ctx, &in, wm->nstates > 0 ? y + FL_NBASE : NULL, wdot, &o, &sim->rhs_err);
+        const double *xw = wm->nstates > 0 ? y + FL_NBASE : NULL;
+        lf_status st = LF_OK;
+        if (sim->wcache) {
+            if (!reuse) {
+                st = wm->prepare(wm->ctx, &in, xw, sim->wcache, &sim->rhs_err);
+            }
+            if (st == LF_OK) {
+                wm->finish(wm->ctx, sim->wcache, qd, wdot, &o);
+            }
+        } else {
+            st = wm->eval(wm->ctx, &in, xw, wdot, &o, &sim->rhs_err);
+        }
         if (st != LF_OK) {
             sim->rhs_failed = 1;
             return -1;
@@ -249,7 +270,7 @@ int fl_sim_loads(fl_sim *sim, double t, const double *y, fl_loads *L, double *wd
     int nw = s->wing ? s->wing->nstates : 0;
     int coupled = sim->mode == FL_MODE_AIR && s->fd->added_mass_coupling && s->wing && s->aero;
     if (!coupled) {
-        if (loads_at(sim, t, y, 0.0, L, wdot)) {
+        if (loads_at(sim, t, y, 0.0, L, wdot, 0)) {
             return -1;
         }
         if (sim->mode == FL_MODE_AIR) {
@@ -260,7 +281,7 @@ int fl_sim_loads(fl_sim *sim, double t, const double *y, fl_loads *L, double *wd
          * Two evaluations, secant solve, loads interpolated at the solution
          * so that I qdot = M holds exactly for the loads used. */
         fl_loads L0, L1;
-        if (loads_at(sim, t, y, 0.0, &L0, nw ? sim->xd0 : NULL)) {
+        if (loads_at(sim, t, y, 0.0, &L0, nw ? sim->xd0 : NULL, 0)) {
             return -1;
         }
         double I = s->inertia_kg_m2;
@@ -271,7 +292,7 @@ int fl_sim_loads(fl_sim *sim, double t, const double *y, fl_loads *L, double *wd
                 memcpy(wdot, sim->xd0, sizeof(double) * (size_t)nw);
             }
         } else {
-            if (loads_at(sim, t, y, qd1, &L1, nw ? sim->xd1 : NULL)) {
+            if (loads_at(sim, t, y, qd1, &L1, nw ? sim->xd1 : NULL, 1)) {
                 return -1;
             }
             double slope = (L1.my_Nm - L0.my_Nm) / qd1;
@@ -389,7 +410,7 @@ int fl_sim_stance_loads(fl_sim *sim, double t, double x, double z, double vx, do
         tmp.nstates = 0; /* quasi-static separation: X = X0 */
         sim->s.wing = &tmp;
     }
-    int rc = loads_at(sim, t, y, 0.0, L, NULL);
+    int rc = loads_at(sim, t, y, 0.0, L, NULL, 0);
     sim->s.wing = wm;
     sim->mode = mode;
     return rc;

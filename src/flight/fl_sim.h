@@ -33,6 +33,14 @@ typedef struct fl_wingmodel {
     int nstates; /* separation states, may be 0 */
     lf_status (*eval)(void *ctx, const fl_aero_in *in, const double *x, double *xdot,
                       fl_aero_out *out, lf_error *err);
+    /* Optional split evaluation (NULL: eval only): prepare at an instant with everything
+     * but in->qdot_rad_s2 into a cache of cache_bytes, then finish at any pitch
+     * acceleration; prepare + finish at qdot gives what eval gives at qdot. */
+    size_t cache_bytes;
+    lf_status (*prepare)(void *ctx, const fl_aero_in *in, const double *x, void *cache,
+                         lf_error *err);
+    void (*finish)(void *ctx, const void *cache, double qdot_rad_s2, double *xdot,
+                   fl_aero_out *out);
     void (*init_states)(void *ctx, double *x);
     /* flapping angle and its derivatives at time t for a drive at f (sinusoidal or the
      * wing's own history); t is the drive's equivalent time (see fl_drive). */
@@ -127,6 +135,7 @@ typedef struct fl_sim {
     int slide_dir;
     double pitch_hold_rad;
     double *xd0, *xd1; /* scratch for the wing-state derivatives */
+    void *wcache;      /* the wing model's split-evaluation cache (NULL: none) */
     lf_error rhs_err;  /* failure inside the right-hand side */
     int rhs_failed;
 } fl_sim;

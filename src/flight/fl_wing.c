@@ -3,13 +3,12 @@
  * simulator's wing model: a thin adapter, no physics of its own. */
 #include <string.h>
 
+#include "aero/aero_internal.h"
 #include "flight/fl_sim.h"
 #include "leapflap/aero.h"
 
-static lf_status rw_eval(void *ctx, const fl_aero_in *in, const double *x, double *xdot,
-                         fl_aero_out *out, lf_error *err)
+static void to_input(const fl_aero_in *in, lf_aero_input *ai_out)
 {
-    const lf_wing *w = ctx;
     lf_aero_input ai = {0};
     ai.t_s = in->t_s;
     ai.u_air_m_s = in->u_air_m_s;
@@ -20,20 +19,48 @@ static lf_status rw_eval(void *ctx, const fl_aero_in *in, const double *x, doubl
     ai.betadot_rad_s = in->betadot_rad_s;
     ai.betaddot_rad_s2 = in->betaddot_rad_s2;
     ai.frequency_hz = in->frequency_hz;
+    *ai_out = ai;
+}
+
+static void to_output(const lf_aero_loads *lo, fl_aero_out *out)
+{
+    out->fx_N = lo->fx_N;
+    out->fz_N = lo->fz_N;
+    out->my_Nm = lo->my_Nm;
+    out->lift_N = lo->lift_N;
+    out->thrust_N = lo->thrust_N;
+    out->power_W = lo->power_W;
+    out->airspeed_m_s = lo->airspeed_m_s;
+    out->theta_a_rad = lo->theta_a_rad;
+}
+
+static lf_status rw_eval(void *ctx, const fl_aero_in *in, const double *x, double *xdot,
+                         fl_aero_out *out, lf_error *err)
+{
+    lf_aero_input ai;
+    to_input(in, &ai);
     lf_aero_loads lo;
-    lf_status s = lf_wing_eval(w, &ai, x, xdot, &lo, NULL, err);
-    if (s != LF_OK) {
-        return s;
+    lf_status s = lf_wing_eval(ctx, &ai, x, xdot, &lo, NULL, err);
+    if (s == LF_OK) {
+        to_output(&lo, out);
     }
-    out->fx_N = lo.fx_N;
-    out->fz_N = lo.fz_N;
-    out->my_Nm = lo.my_Nm;
-    out->lift_N = lo.lift_N;
-    out->thrust_N = lo.thrust_N;
-    out->power_W = lo.power_W;
-    out->airspeed_m_s = lo.airspeed_m_s;
-    out->theta_a_rad = lo.theta_a_rad;
-    return LF_OK;
+    return s;
+}
+
+static lf_status rw_prepare(void *ctx, const fl_aero_in *in, const double *x, void *cache,
+                            lf_error *err)
+{
+    lf_aero_input ai;
+    to_input(in, &ai);
+    return lfa_wing_prepare(ctx, &ai, x, cache, err);
+}
+
+static void rw_finish(void *ctx, const void *cache, double qdot_rad_s2, double *xdot,
+                      fl_aero_out *out)
+{
+    lf_aero_loads lo;
+    lfa_wing_finish(ctx, cache, qdot_rad_s2, xdot, &lo, NULL, NULL);
+    to_output(&lo, out);
 }
 
 static void rw_init(void *ctx, double *x)
@@ -54,6 +81,9 @@ void fl_wingmodel_from_wing(fl_wingmodel *wm, const struct lf_wing *w)
     wm->ctx = (void *)w; /* read-only: lf_wing_eval is thread-safe on a shared wing */
     wm->nstates = lf_wing_nstates(w);
     wm->eval = rw_eval;
+    wm->cache_bytes = sizeof(lfa_wing_cache);
+    wm->prepare = rw_prepare;
+    wm->finish = rw_finish;
     wm->init_states = rw_init;
     wm->flap = rw_flap;
     wm->area_m2 = info.area_m2;
