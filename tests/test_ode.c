@@ -196,6 +196,56 @@ static void test_oscillator(void)
     }
 }
 
+/* The corrector's convergence coefficient: a looser test (1 instead of CVODE's 0.1) stops
+ * the fixed-point iteration sooner, so fewer right-hand sides per step. The iteration error
+ * then adds to the truncation error: on this smooth oscillator the global error grows from
+ * 2.2e-9 to 1.6e-8 (measured) at rtol 1e-10, so the bound for coef 1 is 1e-7, not the
+ * 1e-8 of the default; the trade is measured for the flight in docs/performance.md. A bad
+ * value is refused in words. */
+static void test_conv_coef(void)
+{
+    double per_step[2] = {0, 0};
+    const double coef[2] = {0.1, 1.0};
+    for (int k = 0; k < 2; k++) {
+        double w = 3.0, y0[2] = {1.0, 0.0}, y[2], t = 0;
+        lf_ode_opts o;
+        lf_ode_opts_default(&o);
+        o.rtol = 1e-10;
+        o.atol = 1e-12;
+        o.iteration = LF_ODE_FIXEDPOINT;
+        o.nonlin_conv_coef = coef[k];
+        lf_error err = {0};
+        lf_ode *ode = lf_ode_create(2, rhs_osc, &w, &o, 0.0, y0, &err);
+        LF_CHECK(ode != NULL);
+        if (!ode)
+            return;
+        double maxerr = 0;
+        for (int i = 1; i <= 100; i++) {
+            LF_CHECK(lf_ode_advance(ode, 0.1 * i, &t, y, NULL, NULL, &err) == LF_OK);
+            maxerr = fmax(maxerr, fabs(y[0] - cos(w * t)));
+        }
+        long nst = 0, nfe = 0;
+        lf_ode_stats(ode, &nst, &nfe);
+        per_step[k] = (double)nfe / (double)nst;
+        fprintf(stderr, "conv coef %g: %ld steps, %.2f rhs per step, max error %.3g\n", coef[k],
+                nst, per_step[k], maxerr);
+        LF_CHECK(maxerr < (k == 0 ? 1e-8 : 1e-7));
+        lf_ode_free(ode);
+    }
+    LF_CHECK(per_step[1] < per_step[0]);
+    const double bad[2] = {-1.0, NAN};
+    for (int k = 0; k < 2; k++) {
+        double w = 3.0, y0[2] = {1.0, 0.0};
+        lf_ode_opts o;
+        lf_ode_opts_default(&o);
+        o.nonlin_conv_coef = bad[k];
+        lf_error err = {0};
+        lf_ode *ode = lf_ode_create(2, rhs_osc, &w, &o, 0.0, y0, &err);
+        LF_CHECK(ode == NULL && strstr(err.msg, "nonlin_conv_coef") != NULL);
+        lf_ode_free(ode);
+    }
+}
+
 /* Per-component absolute tolerances: a loose atol on one component costs
  * fewer steps and stays within its own tolerance; a tight one is unchanged;
  * bad input is refused with a message; the setting survives a reinit. */
@@ -588,6 +638,7 @@ int main(void)
 {
     LF_RUN(test_decay);
     LF_RUN(test_oscillator);
+    LF_RUN(test_conv_coef);
     LF_RUN(test_vector_tolerances);
     LF_RUN(test_ball_drop);
     LF_RUN(test_direction_filter);

@@ -82,6 +82,7 @@ typedef struct lf_flight_def {
     double output_dt_s;      /**< spacing of the time-series samples */
     double rtol, atol;       /**< integrator tolerances */
     double separation_atol;  /**< absolute tolerance of the wing's separation states (1) */
+    double nonlin_conv_coef; /**< corrector convergence-test coefficient (CVODE nlscoef) */
     double max_step_s;       /**< largest integrator step (0: a tenth of a flap period) */
     int added_mass_coupling; /**< 1: solve the wing loads' dependence on qdot consistently */
     /* steady state and failure */

@@ -8,6 +8,7 @@
 #include "leapflap/aero.h"
 
 #define LFA_PI 3.14159265358979323846
+#define LFA_LN10 2.30258509299404568402
 
 /* Constants of the strip kernel, prepared once per wing. */
 typedef struct lfa_consts {

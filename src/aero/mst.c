@@ -101,7 +101,8 @@ static double friction_cdf(const lfa_consts *k, double re)
     if (!(re > k->re_min)) {
         re = k->re_min;
     }
-    return k->cdf_coef / pow(log10(re), k->cdf_exp);
+    /* coef / log10(Re)^e, written with exp and log (cheaper than pow and log10) */
+    return k->cdf_coef * exp(-k->cdf_exp * log(log(re) * (1 / LFA_LN10)));
 }
 
 /* The strip's force terms before blending (spec 1.7, 1.8, 1.10). */

@@ -714,6 +714,7 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
     oo.roots = fl_roots;
     oo.method = LF_ODE_ADAMS;
     oo.iteration = LF_ODE_FIXEDPOINT;
+    oo.nonlin_conv_coef = fd->nonlin_conv_coef;
     lf_ode *ode = lf_ode_create(sim->n, fl_sim_rhs, sim, &oo, o->t0_s, y, err);
     if (!ode) {
         return err ? err->code : LF_ESOLVER;

@@ -88,6 +88,10 @@ static const lf_param k_flight_rows[] = {
     LF_P_DOUBLE_F("flight", "separation_atol", "1", 1e-8, 1e-16, 1e-2, F_, separation_atol, 0u,
                   "absolute tolerance of the wing's separation states (attached fractions "
                   "X in [0, 1], dynamic_stall = on); the other states use atol"),
+    LF_P_DOUBLE_F("flight", "nonlin_conv_coef", "1", 0.1, 1e-3, 10, F_, nonlin_conv_coef, 0u,
+                  "safety factor of the corrector's convergence test, relative to the local "
+                  "error test (CVODE's nlscoef; 0.1 is CVODE's default, larger stops the "
+                  "fixed-point iteration sooner: fewer right-hand sides per step)"),
     LF_P_DOUBLE("flight", "max_step_s", "s", 0, 0, 10, F_, max_step_s,
                 "largest integrator step; 0: a twentieth of a flap period"),
     LF_P_BOOL("flight", "added_mass_coupling", 1, F_, added_mass_coupling,

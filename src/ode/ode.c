@@ -154,6 +154,10 @@ static lf_status check_opts(const lf_ode_opts *o, lf_error *err)
         return lf_error_set(err, LF_EINVAL,
                             "ODE method = %d is not LF_ODE_BDF (0) or LF_ODE_ADAMS (1)",
                             (int)o->method);
+    if (!(o->nonlin_conv_coef >= 0.0 && isfinite(o->nonlin_conv_coef)))
+        return lf_error_set(err, LF_EINVAL,
+                            "ODE nonlin_conv_coef = %g is out of range [0, inf) (0: CVODE's 0.1)",
+                            o->nonlin_conv_coef);
     if (o->nroots < 0 || o->nroots > 1000)
         return lf_error_set(err, LF_EINVAL, "ODE nroots = %d is out of range [0, 1000]", o->nroots);
     if (o->nroots > 0 && !o->roots)
@@ -298,6 +302,12 @@ lf_ode *lf_ode_create(int n, lf_ode_rhs_fn rhs, void *user, const lf_ode_opts *o
             goto fail_mem;
         stage = "CVodeSetLinearSolver";
         flag = CVodeSetLinearSolver(ode->mem, ode->LS, ode->A); /* DQ Jacobian: none given */
+        if (flag != CV_SUCCESS)
+            goto fail_flag;
+    }
+    if (opts->nonlin_conv_coef > 0.0) {
+        stage = "CVodeSetNonlinConvCoef";
+        flag = CVodeSetNonlinConvCoef(ode->mem, opts->nonlin_conv_coef);
         if (flag != CV_SUCCESS)
             goto fail_flag;
     }

@@ -34,6 +34,8 @@ typedef struct lf_ode_opts {
     lf_ode_root_fn roots;
     const int *root_dir;        /* per event: +1 rising only, -1 falling only, 0 both; NULL: both */
     lf_ode_iteration iteration; /* nonlinear solver of each step, default LF_ODE_NEWTON */
+    double nonlin_conv_coef;    /* coefficient of the corrector's convergence test relative to
+                                 * the local error test (CVODE nlscoef); 0: CVODE's 0.1 */
 } lf_ode_opts;
 
 typedef struct lf_ode lf_ode;
