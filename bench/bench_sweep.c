@@ -17,9 +17,17 @@
  *     the final states;
  *  5. the full sweep's time on 2 cores, extrapolated from 1 and 2.
  *
+ * With --compare-defaults (and --set options that change the flight's
+ * numerics, e.g. sweep-grade tolerances), section 1 also runs the subset at
+ * the default settings and reports how far each outcome metric moved and how
+ * much CPU the settings saved. Section 4 always flies each flight a third
+ * time at rtol = 1e-11 and reports both codes' errors against it, so the
+ * speed ratio is read at a known accuracy of each.
+ *
  *   bench_sweep [--subset N] [--seed S] [--cli PATH] [--python PY] [--out DIR]
  *               [--np-cases K] [--np-time T] [--np-spc N] [--no-mpi] [--no-numpy]
- *               [--sections paper,cli,cost,numpy] [--repeat R] [--set KEY=VALUE]...
+ *               [--sections paper,cli,cost,numpy] [--repeat R] [--compare-defaults]
+ *               [--set KEY=VALUE]...
  *
  * --set applies further settings to every case (e.g. looser tolerances:
  * --set flight.rtol=1e-6 --set flight.atol=1e-8). Results on stdout and in
@@ -52,6 +60,7 @@ typedef struct opts {
     double np_time;
     const char *sections; /* comma-separated: paper, cli, cost, numpy */
     int repeat;           /* CLI timings: best of this many runs */
+    int compare_defaults; /* section 1: also the subset at the default settings */
 } opts;
 
 static int want(const opts *o, const char *name)
@@ -96,7 +105,7 @@ static const char *const k_sets[] = {"flight.start=given",          "flight.z0_m
  * properties, then the user's --set options (a benchmark program: globals). */
 #define MAX_SETS 64
 static const char *g_sets[MAX_SETS + 1];
-static int g_nsets;
+static int g_nsets, g_nbase; /* g_sets[0 .. g_nbase-1]: the base settings, then the user's */
 static char g_mass_set[64], g_inertia_set[64];
 
 static void add_set(const char *s)
@@ -107,8 +116,9 @@ static void add_set(const char *s)
     }
 }
 
-/* The base model: defaults, the settings above, then @p extra. */
-static int base_model(lf_model *m, const char *const *extra)
+/* The base model: defaults, the settings above (with the user's, or without them when
+ * @p base_only), then @p extra. */
+static int model_with(lf_model *m, int base_only, const char *const *extra)
 {
     lf_config cfg;
     lf_error e;
@@ -118,7 +128,7 @@ static int base_model(lf_model *m, const char *const *extra)
     }
     const char *const *lists[2] = {g_sets, extra};
     for (int k = 0; k < 2; k++) {
-        for (int i = 0; lists[k] && lists[k][i]; i++) {
+        for (int i = 0; lists[k] && lists[k][i] && !(k == 0 && base_only && i >= g_nbase); i++) {
             if (lf_config_set(&cfg, lists[k][i], &e) != LF_OK) {
                 fprintf(stderr, "bench_sweep: %s\n", e.msg);
                 return -1;
@@ -126,6 +136,11 @@ static int base_model(lf_model *m, const char *const *extra)
         }
     }
     return 0;
+}
+
+static int base_model(lf_model *m, const char *const *extra)
+{
+    return model_with(m, 0, extra);
 }
 
 static int vehicle_mass(void)
@@ -184,29 +199,103 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static int paper_subset(const opts *o, rates *out, FILE *js)
+/* The paper's sweep on the base model (with or without the user's settings). */
+static lf_sweep *paper_sweep(int base_only, lf_model **mout)
 {
     lf_model *m = malloc(sizeof *m);
-    if (base_model(m, NULL) != 0) {
-        return -1;
-    }
-    lf_case_eval ev;
     lf_sweep *s = NULL;
     lf_error e;
-    lf_sweep_stage_eval(LF_SWEEP_STAGE_FLIGHT, &ev, &e);
     const char *axes[] = {"wing.frequency_hz=0.2:18:90", "flight.speed0_m_s=0.05:20:100",
                           "wing.theta_a_deg=0:10:11"};
-    if (lf_sweep_create(m, &s, &e) != LF_OK) {
-        fprintf(stderr, "bench_sweep: %s\n", e.msg);
-        return -1;
+    if (!m || model_with(m, base_only, NULL) != 0 || lf_sweep_create(m, &s, &e) != LF_OK) {
+        fprintf(stderr, "bench_sweep: cannot set up the paper's sweep\n");
+        free(m);
+        return NULL;
     }
     for (int a = 0; a < 3; a++) {
         if (lf_sweep_add_vary(s, axes[a], &e) != LF_OK) {
             fprintf(stderr, "bench_sweep: %s\n", e.msg);
-            return -1;
+            lf_sweep_free(s);
+            free(m);
+            return NULL;
         }
     }
     lf_sweep_prepare(s, &e);
+    *mout = m;
+    return s;
+}
+
+/* --compare-defaults: the same cases at the default settings, 1 thread; how far each
+ * metric moved (max and median absolute difference where both are finite) and the CPU. */
+static void compare_defaults(const opts *o, const lf_case_eval *ev, const long *idx, long k,
+                             const double *met, const lf_case_result *res, double mean_cpu,
+                             FILE *js)
+{
+    lf_model *m = NULL;
+    lf_sweep *s = paper_sweep(1, &m);
+    if (!s) {
+        return;
+    }
+    size_t nm = (size_t)ev->nmetrics;
+    double *ref = malloc((size_t)k * nm * sizeof *ref), *d = malloc((size_t)k * sizeof *d);
+    lf_case_result *rr = malloc((size_t)k * sizeof *rr);
+    lf_error e;
+    double sum = 0;
+    for (long i = 0; i < k; i++) {
+        double c0 = cpu_s();
+        lf_sweep_run_cases(s, ev, &idx[i], 1, 1, &rr[i], ref + (size_t)i * nm, &e);
+        sum += cpu_s() - c0;
+    }
+    long status_changes = 0;
+    for (long i = 0; i < k; i++) {
+        status_changes += rr[i].status != res[i].status;
+    }
+    printf("   against the default settings (same %ld cases, 1 thread): CPU per case %.3f s "
+           "there, %.3f s here (%.2f times less); %ld status changes\n",
+           k, sum / (double)k, mean_cpu, sum / (double)k / mean_cpu, status_changes);
+    fprintf(js,
+            "  \"compare_defaults\": {\"default_mean_cpu_s\": %.6g, \"status_changes\": %ld, "
+            "\"metrics\": {",
+            sum / (double)k, status_changes);
+    for (size_t j = 0; j < nm; j++) {
+        long nd = 0, changed = 0;
+        for (long i = 0; i < k; i++) {
+            double a = ref[(size_t)i * nm + j], b = met[(size_t)i * nm + j];
+            if (isfinite(a) && isfinite(b)) {
+                d[nd++] = fabs(a - b);
+            } else if (isfinite(a) != isfinite(b)) {
+                changed++;
+            }
+        }
+        qsort(d, (size_t)nd, sizeof *d, cmp_double);
+        double mx = nd ? d[nd - 1] : 0, med = nd ? d[nd / 2] : 0;
+        printf("     %-24s max |diff| %.3g, median %.3g (%ld cases with both finite, %ld that "
+               "exist in only one)\n",
+               ev->metrics[j], mx, med, nd, changed);
+        fprintf(js,
+                "%s\"%s\": {\"max_abs_diff\": %.6g, \"median_abs_diff\": %.6g, \"n\": %ld, "
+                "\"exist_in_one\": %ld}",
+                j ? ", " : "", ev->metrics[j], mx, med, nd, changed);
+    }
+    fprintf(js, "}},\n");
+    (void)o;
+    free(ref);
+    free(d);
+    free(rr);
+    lf_sweep_free(s);
+    free(m);
+}
+
+static int paper_subset(const opts *o, rates *out, FILE *js)
+{
+    lf_model *m = NULL;
+    lf_sweep *s = paper_sweep(0, &m);
+    if (!s) {
+        return -1;
+    }
+    lf_case_eval ev;
+    lf_error e;
+    lf_sweep_stage_eval(LF_SWEEP_STAGE_FLIGHT, &ev, &e);
     long n = lf_sweep_ncases(s), k = o->subset;
     /* a uniform sample of k distinct cases (partial Fisher-Yates), run in the
      * drawn order (not sorted by cost, which would put the dearest last) */
@@ -273,6 +362,9 @@ static int paper_subset(const opts *o, rates *out, FILE *js)
             "\"efficiency_2threads\": %.4g, \"ok\": %ld, \"identical_1_2_threads\": %s},\n",
             n, k, (unsigned long long)o->seed, out->mean_cpu, out->se_cpu, out->median_cpu,
             out->max_cpu, out->wall1, out->wall2, out->eff, nok, same ? "true" : "false");
+    if (o->compare_defaults) {
+        compare_defaults(o, &ev, idx, k, met, res, out->mean_cpu, js);
+    }
     free(cpu);
     free(idx);
     free(res);
@@ -546,7 +638,7 @@ static void numpy_compare(const opts *o, FILE *js)
         }
         return;
     }
-    double sum_np = 0, sum_c = 0, worst = 0;
+    double sum_np = 0, sum_c = 0, worst = 0, worst_np = 0, worst_c = 0;
     fprintf(js, "  \"numpy\": {\"steps_per_cycle\": %d, \"t_end_s\": %g, \"cases\": [", o->np_spc,
             o->np_time);
     for (int i = 0; i < nc && fgets(line, sizeof line, in); i++) {
@@ -566,37 +658,62 @@ static void numpy_compare(const opts *o, FILE *js)
         const char *extra[] = {tend, fa, ua, ta, NULL};
         lf_pipeline_result r;
         double c = one_case(extra, &r);
-        /* largest difference of x, z, u, w, pitch, q, each scaled by max(|C value|, 1) */
-        double d = 0;
+        /* a reference for both: the same flight at rtol 1e-11 */
+        const char *extra_ref[] = {tend,
+                                   fa,
+                                   ua,
+                                   ta,
+                                   "flight.rtol=1e-11",
+                                   "flight.atol=1e-13",
+                                   "flight.separation_atol=1e-11",
+                                   "flight.nonlin_conv_coef=0.1",
+                                   NULL};
+        lf_pipeline_result rref;
+        one_case(extra_ref, &rref);
+        /* largest difference of x, z, u, w, pitch, q, each scaled by max(|value|, 1) */
+        double d = 0, dn = 0, dc = 0;
         for (int k = 0; k < 6; k++) {
+            const double s = fmax(fabs(rref.flight.final[k]), 1.0);
             d = fmax(d, fabs(v[3 + k] - r.flight.final[k]) / fmax(fabs(r.flight.final[k]), 1.0));
+            dn = fmax(dn, fabs(v[3 + k] - rref.flight.final[k]) / s);
+            dc = fmax(dc, fabs(r.flight.final[k] - rref.flight.final[k]) / s);
         }
         worst = fmax(worst, d);
+        worst_np = fmax(worst_np, dn);
+        worst_c = fmax(worst_c, dc);
         sum_np += npcpu;
         sum_c += c;
         printf("   f %4.1f Hz, U %4.1f m/s, theta_a %4.1f deg: NumPy %.2f s CPU (%ld steps), C "
                "%.4f s CPU (%ld steps): ratio %.0f; outcome %s / %s; final state differs by "
-               "%.2e\n",
+               "%.2e; error against rtol 1e-11: NumPy %.2e, C %.2e\n",
                cases[i][0], cases[i][1], cases[i][2], npcpu, steps, c, r.flight.nsteps, npcpu / c,
-               outcome, lf_flight_outcome_name(r.flight.outcome), d);
+               outcome, lf_flight_outcome_name(r.flight.outcome), d, dn, dc);
         fprintf(js,
                 "%s{\"f_hz\": %g, \"U_m_s\": %g, \"theta_a_deg\": %g, \"numpy_cpu_s\": %.6g, "
                 "\"numpy_wall_s\": %.6g, \"c_cpu_s\": %.6g, \"ratio\": %.6g, "
-                "\"max_rel_diff\": %.3g}",
-                i ? ", " : "", cases[i][0], cases[i][1], cases[i][2], npcpu, wall, c, npcpu / c, d);
+                "\"max_rel_diff\": %.3g, \"numpy_error\": %.3g, \"c_error\": %.3g}",
+                i ? ", " : "", cases[i][0], cases[i][1], cases[i][2], npcpu, wall, c, npcpu / c, d,
+                dn, dc);
     }
     fclose(in);
     printf("   overall: NumPy %.2f s CPU, C %.4f s CPU: C is %.0f times faster per core (target "
            ">= 100); "
-           "largest final-state difference %.2e\n",
-           sum_np, sum_c, sum_np / sum_c, worst);
-    fprintf(js, "], \"ratio\": %.6g, \"max_rel_diff\": %.3g},\n", sum_np / sum_c, worst);
+           "largest final-state difference %.2e; largest error against rtol 1e-11: NumPy %.2e, "
+           "C %.2e (C %s)\n",
+           sum_np, sum_c, sum_np / sum_c, worst, worst_np, worst_c,
+           worst_c <= worst_np ? "as accurate or more"
+                               : "LESS accurate: the ratio is not at equal "
+                                 "accuracy");
+    fprintf(js,
+            "], \"ratio\": %.6g, \"max_rel_diff\": %.3g, \"numpy_error\": %.3g, "
+            "\"c_error\": %.3g},\n",
+            sum_np / sum_c, worst, worst_np, worst_c);
 }
 
 int main(int argc, char **argv)
 {
-    opts o = {96,  2024, NULL, NULL, "bench-sweep-out",      4,
-              256, 1,    1,    2.0,  "paper,cli,cost,numpy", 3};
+    opts o = {96, 2024, NULL, NULL, "bench-sweep-out", 4, 256, 1, 1, 2.0, "paper,cli,cost,numpy",
+              3,  0};
     const char *user_sets[MAX_SETS];
     int nuser = 0;
     for (int i = 1; i < argc; i++) {
@@ -627,12 +744,14 @@ int main(int argc, char **argv)
             o.mpi = 0;
         } else if (strcmp(a, "--no-numpy") == 0) {
             o.numpy = 0;
+        } else if (strcmp(a, "--compare-defaults") == 0) {
+            o.compare_defaults = 1;
         } else {
             fprintf(stderr,
                     "usage: bench_sweep [--subset N] [--seed S] [--cli PATH] [--python "
                     "PY] [--out DIR] [--np-cases K] [--np-time T] [--np-spc N] "
                     "[--no-mpi] [--no-numpy] [--sections paper,cli,cost,numpy] [--repeat R] "
-                    "[--set SECTION.KEY=VALUE]...\n");
+                    "[--compare-defaults] [--set SECTION.KEY=VALUE]...\n");
             return 2;
         }
     }
@@ -668,6 +787,7 @@ int main(int argc, char **argv)
     }
     add_set(g_mass_set);
     add_set(g_inertia_set);
+    g_nbase = g_nsets;
     for (int i = 0; i < nuser; i++) {
         add_set(user_sets[i]);
     }
