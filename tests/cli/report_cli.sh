@@ -119,6 +119,15 @@ sys.exit(1 if fails else 0)
 PY
 then ok "table: paper values, arithmetic, verdicts, agreement with leapflap leap"; else bad "table checks"; fi
 
+# docs/reproduction.md quotes the table of the full run: it must still be what the code says
+"$cli" report --config "$ini" --quiet --no-figures --out "$work/full" > /dev/null 2> "$work/full.err" ||
+  bad "full report failed: $(head -c 300 "$work/full.err")"
+if cmp -s <(grep '^| R' "$work/full/reproduction.md") <(grep '^| R' "$src/docs/reproduction.md"); then
+  ok "docs/reproduction.md holds the current table (regenerate it from the report if not)"
+else
+  bad "docs/reproduction.md is stale: $(diff <(grep '^| R' "$work/full/reproduction.md") <(grep '^| R' "$src/docs/reproduction.md") | head -c 400)"
+fi
+
 if awk -F, 'NR>1 {print $6","$8","$9","$10}' "$work/r/reproduction.csv" | grep -qi nan; then
   bad "reproduction.csv has NaN numbers"; else ok "no NaN in reproduction.csv"; fi
 if grep -Eiq '(src|href)="(https?:)?//|@import|url\((https?:)?//' "$work/r/index.html"; then
