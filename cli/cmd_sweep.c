@@ -372,9 +372,16 @@ static void fmt_duration(double s, char *buf, size_t n)
     }
 }
 
+/* Reports kept for the recent rate: at one report every 2 s or more, the last minute
+ * or longer. */
+#define PROGRESS_RING 32
+
 typedef struct progress {
     double t0, last;
     long total, before, computed; /* cases: all, done by earlier runs, done in this run */
+    double ring_t[PROGRESS_RING]; /* time and cases done at the last reports */
+    long ring_done[PROGRESS_RING];
+    int ring_n, ring_next;
 } progress;
 
 /* Cases in complete chunk files now (all processes), for rank 0's progress. */
@@ -401,8 +408,26 @@ static void report_progress(const sweep_ctx *c, const lf_store *st, progress *p,
     long done = c->par.size > 1 ? cases_on_disk(st) : p->before + p->computed;
     long this_run = done - p->before;
     double rate = t > p->t0 ? (double)this_run / (t - p->t0) : 0;
+    /* The time left at the rate of the last reports (a minute or more), not the run's mean:
+     * cases often cost more along an axis (higher frequencies fly more steps), and the
+     * recent rate follows that. The run's mean until there is a window to measure. */
+    double eta_rate = rate;
+    if (p->ring_n > 0) {
+        int oldest = p->ring_n < PROGRESS_RING ? 0 : p->ring_next;
+        double dt = t - p->ring_t[oldest];
+        long dn = done - p->ring_done[oldest];
+        if (dt >= 10.0 && dn > 0) {
+            eta_rate = (double)dn / dt;
+        }
+    }
+    p->ring_t[p->ring_next] = t;
+    p->ring_done[p->ring_next] = done;
+    p->ring_next = (p->ring_next + 1) % PROGRESS_RING;
+    if (p->ring_n < PROGRESS_RING) {
+        p->ring_n++;
+    }
     char left[32];
-    fmt_duration(rate > 0 ? (double)(p->total - done) / rate : NAN, left, sizeof left);
+    fmt_duration(eta_rate > 0 ? (double)(p->total - done) / eta_rate : NAN, left, sizeof left);
     fprintf(stderr, "leapflap sweep: %ld/%ld cases (%.1f%%), %.1f cases/s, %s left\n", done,
             p->total, 100.0 * (double)done / (double)p->total, rate, left);
 }
@@ -764,7 +789,7 @@ static int run_sweep(sweep_ctx *c)
                     st.nchunks, st.chunk, before, resumed ? " (resumed)" : "", c->threads,
                     c->threads == 1 ? "" : "s", c->par.size, c->par.size == 1 ? "" : "es");
     }
-    progress p = {now_s(), now_s(), st.ncases, before, 0};
+    progress p = {now_s(), now_s(), st.ncases, before, 0, {0}, {0}, 0, 0};
     long computed = 0;
     int rc = run_chunks(c, &st, &p, &computed);
     double mine[2] = {(double)computed, now_s() - p.t0}; /* cases, seconds computing */
