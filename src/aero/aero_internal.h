@@ -107,7 +107,6 @@ typedef struct lfa_wing_level {
 
 typedef struct lfa_wing_cache {
     int n;
-    int has_x; /* the states were given */
     lfa_wing_level lv;
     double thwdd[LF_WING_MAX_STRIPS]; /* twist acceleration of each strip */
     lfa_pre s[LF_WING_MAX_STRIPS];

@@ -215,8 +215,8 @@ static void strip_prepare(const lf_wing *w, const lfa_wing_level *lv, const lf_a
 
 /* Strip i at pitch acceleration qdot, added to the sums. */
 static void strip_finish(const lf_wing *w, const lfa_wing_level *lv, int i, const lfa_pre *p,
-                         double thwdd, double qdot, double *xdot, int has_x, wing_acc *a,
-                         double *strips, double *attached)
+                         double thwdd, double qdot, double *xdot, wing_acc *a, double *strips,
+                         double *attached)
 {
     const lfa_consts *k = &w->k;
     const int n = w->n;
@@ -270,7 +270,7 @@ static void strip_finish(const lf_wing *w, const lfa_wing_level *lv, int i, cons
         memcpy(&strips[(size_t)(n + i) * LF_STRIP_NCOMP], o.comp, sizeof o.comp);
     }
     if (xdot && k->nstate) {
-        xdot[i] = has_x ? (o.X0 - p->Xraw) * o.rate : 0;
+        xdot[i] = p->has_state ? (o.X0 - p->Xraw) * o.rate : 0;
     }
 }
 
@@ -322,7 +322,7 @@ lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double 
         lfa_pre p;
         double thwdd;
         strip_prepare(w, &lv, in, i, x, &p, &thwdd);
-        strip_finish(w, &lv, i, &p, thwdd, in->qdot_rad_s2, xdot, x != NULL, &a, strips, attached);
+        strip_finish(w, &lv, i, &p, thwdd, in->qdot_rad_s2, xdot, &a, strips, attached);
     }
     wing_sum(w, &lv, &a, out);
     return LF_OK;
@@ -336,7 +336,6 @@ lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const doub
         return st;
     }
     cache->n = w->n;
-    cache->has_x = x != NULL;
     for (int i = 0; i < w->n; i++) {
         strip_prepare(w, &cache->lv, in, i, x, &cache->s[i], &cache->thwdd[i]);
     }
@@ -348,8 +347,8 @@ void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_
 {
     wing_acc a = {0};
     for (int i = 0; i < cache->n; i++) {
-        strip_finish(w, &cache->lv, i, &cache->s[i], cache->thwdd[i], qdot_rad_s2, xdot,
-                     cache->has_x, &a, strips, attached);
+        strip_finish(w, &cache->lv, i, &cache->s[i], cache->thwdd[i], qdot_rad_s2, xdot, &a, strips,
+                     attached);
     }
     wing_sum(w, &cache->lv, &a, out);
 }
