@@ -142,8 +142,37 @@ static double body_cda(const fl_sim *sim)
     return legs ? fd->body_cda_legs_m2 : fd->body_cda_m2;
 }
 
-/* Loads at a given pitch acceleration qd. reuse = 1: the wing's split-evaluation cache
- * already holds this (t, y) (the wing is only finished at qd). */
+/* The wings' input at (t, y): the drive, the hinge velocity rotated into the
+ * flapping-axis frame (everything but the pitch acceleration). */
+static void wing_frame(const fl_sim *sim, double t, const double *y, fl_wing_frame *f)
+{
+    const fl_setup *s = &sim->s;
+    const lf_flight_def *fd = s->fd;
+    double u = y[FL_U], w = y[FL_W], q = y[FL_Q];
+    double b, bd, bdd, fr, tph;
+    fl_drive_beta(&s->drive, s->wing, t, &b, &bd, &bdd, &fr, &tph);
+    f->uh = u + q * fd->hinge_z_m;
+    f->wh = w - q * fd->hinge_x_m;
+    double del = s->theta_a_offset_rad;
+    if (s->theta_a_hold && hypot(f->uh, f->wh) > 1e-9) {
+        del -= atan2(f->wh, f->uh);
+    }
+    f->c = cos(del);
+    f->sn = sin(del);
+    fl_aero_in in = {0};
+    in.t_s = tph;
+    in.frequency_hz = fr;
+    in.u_air_m_s = f->uh * f->c - f->wh * f->sn;
+    in.w_air_m_s = f->uh * f->sn + f->wh * f->c;
+    in.q_rad_s = q;
+    in.beta_rad = b;
+    in.betadot_rad_s = bd;
+    in.betaddot_rad_s2 = bdd;
+    f->in = in;
+}
+
+/* Loads at a given pitch acceleration qd. reuse = 1: sim->wframe and the wing's
+ * split-evaluation cache already hold this (t, y) (the wing is only finished at qd). */
 static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads *L, double *wdot,
                     int reuse)
 {
@@ -160,27 +189,16 @@ static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads 
     /* wings: hinge at (xh, zh) from the CG in body axes */
     if (s->wing) {
         const fl_wingmodel *wm = s->wing;
-        double b, bd, bdd, f, tph;
-        fl_drive_beta(&s->drive, wm, t, &b, &bd, &bdd, &f, &tph);
-        L->beta_rad = b;
-        L->f_hz = f > 1e-6 ? f : 0.0;
-        double xh = fd->hinge_x_m, zh = fd->hinge_z_m;
-        double uh = u + q * zh, wh = w - q * xh;
-        double del = s->theta_a_offset_rad;
-        if (s->theta_a_hold && hypot(uh, wh) > 1e-9) {
-            del -= atan2(wh, uh);
+        fl_wing_frame *wf = &sim->wframe;
+        if (!reuse || !sim->wcache) {
+            wing_frame(sim, t, y, wf);
         }
-        double c = cos(del), sn = sin(del);
-        fl_aero_in in = {0};
-        in.t_s = tph;
-        in.frequency_hz = f;
-        in.u_air_m_s = uh * c - wh * sn;
-        in.w_air_m_s = uh * sn + wh * c;
-        in.q_rad_s = q;
-        in.qdot_rad_s2 = qd;
-        in.beta_rad = b;
-        in.betadot_rad_s = bd;
-        in.betaddot_rad_s2 = bdd;
+        wf->in.qdot_rad_s2 = qd;
+        const fl_aero_in in = wf->in;
+        L->beta_rad = in.beta_rad;
+        L->f_hz = in.frequency_hz > 1e-6 ? in.frequency_hz : 0.0;
+        const double xh = fd->hinge_x_m, zh = fd->hinge_z_m;
+        const double uh = wf->uh, wh = wf->wh, c = wf->c, sn = wf->sn;
         fl_aero_out o;
         const double *xw = wm->nstates > 0 ? y + FL_NBASE : NULL;
         lf_status st = LF_OK;

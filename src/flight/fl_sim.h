@@ -127,6 +127,13 @@ typedef struct fl_loads {
     double normal_N, friction_N; /* ground (contact modes) */
 } fl_loads;
 
+/* The wings' input at one (t, y) but for the pitch acceleration, and the frame it is in. */
+typedef struct fl_wing_frame {
+    fl_aero_in in;
+    double uh, wh; /* hinge velocity relative to the air, body axes */
+    double c, sn;  /* cos, sin of the flapping axis' rotation from body axes */
+} fl_wing_frame;
+
 /* The simulator. */
 typedef struct fl_sim {
     fl_setup s;
@@ -134,9 +141,10 @@ typedef struct fl_sim {
     int mode;
     int slide_dir;
     double pitch_hold_rad;
-    double *xd0, *xd1; /* scratch for the wing-state derivatives */
-    void *wcache;      /* the wing model's split-evaluation cache (NULL: none) */
-    lf_error rhs_err;  /* failure inside the right-hand side */
+    double *xd0, *xd1;    /* scratch for the wing-state derivatives */
+    void *wcache;         /* the wing model's split-evaluation cache (NULL: none) */
+    fl_wing_frame wframe; /* the wings' input of the last loads_at without reuse */
+    lf_error rhs_err;     /* failure inside the right-hand side */
     int rhs_failed;
 } fl_sim;
 
