@@ -227,9 +227,8 @@ static lf_sweep *paper_sweep(int base_only, lf_model **mout)
 
 /* --compare-defaults: the same cases at the default settings, 1 thread; how far each
  * metric moved (max and median absolute difference where both are finite) and the CPU. */
-static void compare_defaults(const opts *o, const lf_case_eval *ev, const long *idx, long k,
-                             const double *met, const lf_case_result *res, double mean_cpu,
-                             FILE *js)
+static void compare_defaults(const lf_case_eval *ev, const long *idx, long k, const double *met,
+                             const lf_case_result *res, double mean_cpu, FILE *js)
 {
     lf_model *m = NULL;
     lf_sweep *s = paper_sweep(1, &m);
@@ -278,7 +277,6 @@ static void compare_defaults(const opts *o, const lf_case_eval *ev, const long *
                 j ? ", " : "", ev->metrics[j], mx, med, nd, changed);
     }
     fprintf(js, "}},\n");
-    (void)o;
     free(ref);
     free(d);
     free(rr);
@@ -363,7 +361,7 @@ static int paper_subset(const opts *o, rates *out, FILE *js)
             n, k, (unsigned long long)o->seed, out->mean_cpu, out->se_cpu, out->median_cpu,
             out->max_cpu, out->wall1, out->wall2, out->eff, nok, same ? "true" : "false");
     if (o->compare_defaults) {
-        compare_defaults(o, &ev, idx, k, met, res, out->mean_cpu, js);
+        compare_defaults(&ev, idx, k, met, res, out->mean_cpu, js);
     }
     free(cpu);
     free(idx);
