@@ -15,19 +15,25 @@
  *  4. the same flights in bench/flight_numpy.py (plain NumPy, fixed-step RK4),
  *     run in this benchmark: the speed ratio per core and the agreement of
  *     the final states;
- *  5. the full sweep's time on 2 cores, extrapolated from 1 and 2.
+ *  5. the full sweep's time on 2 cores, extrapolated from 1 and 2;
+ *  6. (section "steps", not in the default list) the four flights of section 4
+ *     flown in C only for --steps-time seconds (default 10): steps, right-hand
+ *     sides, CPU and the climb rate of each, to see what a setting (a model
+ *     key or a tolerance, given with --set) does to the step count.
  *
  * With --compare-defaults (and --set options that change the flight's
  * numerics, e.g. sweep-grade tolerances), section 1 also runs the subset at
  * the default settings and reports how far each outcome metric moved and how
- * much CPU the settings saved. Section 4 always flies each flight a third
+ * much CPU the settings saved; --compare-set KEY=VALUE (repeatable) adds
+ * settings to that comparison run only, e.g. a tight reference tolerance
+ * (--compare-set flight.rtol=1e-10 ...). Section 4 always flies each flight a third
  * time at rtol = 1e-11 and reports both codes' errors against it, so the
  * speed ratio is read at a known accuracy of each.
  *
  *   bench_sweep [--subset N] [--seed S] [--cli PATH] [--python PY] [--out DIR]
  *               [--np-cases K] [--np-time T] [--np-spc N] [--no-mpi] [--no-numpy]
- *               [--sections paper,cli,cost,numpy] [--repeat R] [--compare-defaults]
- *               [--set KEY=VALUE]...
+ *               [--sections paper,cli,cost,numpy,steps] [--repeat R] [--compare-defaults]
+ *               [--compare-set KEY=VALUE]... [--steps-time T] [--set KEY=VALUE]...
  *
  * --set applies further settings to every case (e.g. looser tolerances:
  * --set flight.rtol=1e-6 --set flight.atol=1e-8). Results on stdout and in
@@ -57,8 +63,8 @@ typedef struct opts {
     uint64_t seed;
     const char *cli, *python, *out;
     int np_cases, np_spc, mpi, numpy;
-    double np_time;
-    const char *sections; /* comma-separated: paper, cli, cost, numpy */
+    double np_time, steps_time;
+    const char *sections; /* comma-separated: paper, cli, cost, numpy, steps */
     int repeat;           /* CLI timings: best of this many runs */
     int compare_defaults; /* section 1: also the subset at the default settings */
 } opts;
@@ -107,6 +113,7 @@ static const char *const k_sets[] = {"flight.start=given",          "flight.z0_m
 static const char *g_sets[MAX_SETS + 1];
 static int g_nsets, g_nbase; /* g_sets[0 .. g_nbase-1]: the base settings, then the user's */
 static char g_mass_set[64], g_inertia_set[64];
+static const char *g_compare[MAX_SETS + 1]; /* --compare-set: the comparison run's own settings */
 
 static void add_set(const char *s)
 {
@@ -199,7 +206,8 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* The paper's sweep on the base model (with or without the user's settings). */
+/* The paper's sweep on the base model (with the user's settings, or instead with
+ * the --compare-set ones when @p base_only). */
 static lf_sweep *paper_sweep(int base_only, lf_model **mout)
 {
     lf_model *m = malloc(sizeof *m);
@@ -207,7 +215,8 @@ static lf_sweep *paper_sweep(int base_only, lf_model **mout)
     lf_error e;
     const char *axes[] = {"wing.frequency_hz=0.2:18:90", "flight.speed0_m_s=0.05:20:100",
                           "wing.theta_a_deg=0:10:11"};
-    if (!m || model_with(m, base_only, NULL) != 0 || lf_sweep_create(m, &s, &e) != LF_OK) {
+    if (!m || model_with(m, base_only, base_only ? g_compare : NULL) != 0 ||
+        lf_sweep_create(m, &s, &e) != LF_OK) {
         fprintf(stderr, "bench_sweep: cannot set up the paper's sweep\n");
         free(m);
         return NULL;
@@ -249,8 +258,12 @@ static void compare_defaults(const lf_case_eval *ev, const long *idx, long k, co
     for (long i = 0; i < k; i++) {
         status_changes += rr[i].status != res[i].status;
     }
-    printf("   against the default settings (same %ld cases, 1 thread): CPU per case %.3f s "
-           "there, %.3f s here (%.2f times less); %ld status changes\n",
+    printf("   against the default settings%s", g_compare[0] ? " with" : "");
+    for (int i = 0; g_compare[i]; i++) {
+        printf(" %s", g_compare[i]);
+    }
+    printf(" (same %ld cases, 1 thread): CPU per case %.3f s there, %.3f s here (%.2f times "
+           "less); %ld status changes\n",
            k, sum / (double)k, mean_cpu, sum / (double)k / mean_cpu, status_changes);
     fprintf(js,
             "  \"compare_defaults\": {\"default_mean_cpu_s\": %.6g, \"status_changes\": %ld, "
@@ -532,6 +545,26 @@ static void cost_curves(FILE *js)
 
 /* ---- 4. NumPy ----------------------------------------------------------------------- */
 
+/* the flights of sections 4 and 6: (f Hz, U m/s, theta_a deg) */
+static const double k_np_cases[4][3] = {{9, 10, 4.5}, {5, 8, 0}, {15, 6, 10}, {2, 12, 6}};
+
+/* CPU seconds of flight @p i of k_np_cases with the end time @p tend and the further
+ * settings @p more (NULL-terminated, or NULL). */
+static double np_case(int i, const char *tend, const char *const *more, lf_pipeline_result *r)
+{
+    char fa[64], ua[64], ta[64];
+    snprintf(fa, sizeof fa, "wing.frequency_hz=%.17g", k_np_cases[i][0]);
+    snprintf(ua, sizeof ua, "flight.speed0_m_s=%.17g", k_np_cases[i][1]);
+    snprintf(ta, sizeof ta, "wing.theta_a_deg=%.17g", k_np_cases[i][2]);
+    const char *extra[16] = {tend, fa, ua, ta};
+    int n = 4;
+    for (int k = 0; more && more[k] && n < 15; k++) {
+        extra[n++] = more[k];
+    }
+    extra[n] = NULL;
+    return one_case(extra, r);
+}
+
 static int has_numpy(const char *py)
 {
     char cmd[1024];
@@ -592,8 +625,7 @@ static void numpy_compare(const opts *o, FILE *js)
         printf("\n4. NumPy: %s cannot import numpy; skipped\n", py);
         return;
     }
-    /* reference cases: (f, U, theta_a deg) */
-    static const double cases[][3] = {{9, 10, 4.5}, {5, 8, 0}, {15, 6, 10}, {2, 12, 6}};
+    const double(*cases)[3] = k_np_cases;
     int nc = o->np_cases < 4 ? o->np_cases : 4;
     char tend[64];
     snprintf(tend, sizeof tend, "flight.t_end_s=%.17g", o->np_time);
@@ -649,25 +681,14 @@ static void numpy_compare(const opts *o, FILE *js)
             printf("   unreadable line: %s", line);
             break;
         }
-        char fa[64], ua[64], ta[64];
-        snprintf(fa, sizeof fa, "wing.frequency_hz=%.17g", cases[i][0]);
-        snprintf(ua, sizeof ua, "flight.speed0_m_s=%.17g", cases[i][1]);
-        snprintf(ta, sizeof ta, "wing.theta_a_deg=%.17g", cases[i][2]);
-        const char *extra[] = {tend, fa, ua, ta, NULL};
         lf_pipeline_result r;
-        double c = one_case(extra, &r);
+        double c = np_case(i, tend, NULL, &r);
         /* a reference for both: the same flight at rtol 1e-11 */
-        const char *extra_ref[] = {tend,
-                                   fa,
-                                   ua,
-                                   ta,
-                                   "flight.rtol=1e-11",
-                                   "flight.atol=1e-13",
-                                   "flight.separation_atol=1e-11",
-                                   "flight.nonlin_conv_coef=0.1",
-                                   NULL};
+        static const char *const ref_sets[] = {"flight.rtol=1e-11", "flight.atol=1e-13",
+                                               "flight.separation_atol=1e-11",
+                                               "flight.nonlin_conv_coef=0.1", NULL};
         lf_pipeline_result rref;
-        one_case(extra_ref, &rref);
+        np_case(i, tend, ref_sets, &rref);
         /* largest difference of x, z, u, w, pitch, q, each scaled by max(|value|, 1) */
         double d = 0, dn = 0, dc = 0;
         for (int k = 0; k < 6; k++) {
@@ -708,10 +729,47 @@ static void numpy_compare(const opts *o, FILE *js)
             sum_np / sum_c, worst, worst_np, worst_c);
 }
 
+/* ---- 6. steps of the four flights ------------------------------------------------- */
+
+static void steps_section(const opts *o, FILE *js)
+{
+    printf("\n6. the four flights of section 4 in C, %g s each: steps and CPU; load average "
+           "%.2f\n",
+           o->steps_time, loadavg());
+    char tend[64];
+    snprintf(tend, sizeof tend, "flight.t_end_s=%.17g", o->steps_time);
+    long steps = 0, rhs = 0;
+    double cpu = 0;
+    fprintf(js, "  \"steps\": {\"t_end_s\": %g, \"cases\": [", o->steps_time);
+    for (int i = 0; i < 4; i++) {
+        lf_pipeline_result r;
+        double c = np_case(i, tend, NULL, &r);
+        if (c < 0) {
+            fprintf(js, "%s{\"f_hz\": %g, \"failed\": true}", i ? ", " : "", k_np_cases[i][0]);
+            continue;
+        }
+        steps += r.flight.nsteps;
+        rhs += r.flight.nrhs;
+        cpu += c;
+        printf("   f %4.1f Hz, U %4.1f m/s, theta_a %4.1f deg: %7ld steps, %7ld right-hand sides, "
+               "%.4f s CPU; climb rate over the last cycle %.6f m/s\n",
+               k_np_cases[i][0], k_np_cases[i][1], k_np_cases[i][2], r.flight.nsteps, r.flight.nrhs,
+               c, r.flight.last_climb_m_s);
+        fprintf(js,
+                "%s{\"f_hz\": %g, \"U_m_s\": %g, \"theta_a_deg\": %g, \"steps\": %ld, "
+                "\"rhs\": %ld, \"cpu_s\": %.6g, \"last_climb_m_s\": %.9g}",
+                i ? ", " : "", k_np_cases[i][0], k_np_cases[i][1], k_np_cases[i][2],
+                r.flight.nsteps, r.flight.nrhs, c, r.flight.last_climb_m_s);
+    }
+    printf("   all four: %ld steps, %ld right-hand sides, %.4f s CPU\n", steps, rhs, cpu);
+    fprintf(js, "], \"steps\": %ld, \"rhs\": %ld, \"cpu_s\": %.6g},\n", steps, rhs, cpu);
+}
+
 int main(int argc, char **argv)
 {
-    opts o = {96, 2024, NULL, NULL, "bench-sweep-out", 4, 256, 1, 1, 2.0, "paper,cli,cost,numpy",
-              3,  0};
+    opts o = {96, 2024, NULL, NULL, "bench-sweep-out",      4, 256,
+              1,  1,    2.0,  10.0, "paper,cli,cost,numpy", 3, 0};
+    int ncompare = 0;
     const char *user_sets[MAX_SETS];
     int nuser = 0;
     for (int i = 1; i < argc; i++) {
@@ -744,14 +802,23 @@ int main(int argc, char **argv)
             o.numpy = 0;
         } else if (strcmp(a, "--compare-defaults") == 0) {
             o.compare_defaults = 1;
+        } else if (strcmp(a, "--compare-set") == 0 && v && ncompare < MAX_SETS) {
+            g_compare[ncompare++] = argv[++i];
+        } else if (strcmp(a, "--steps-time") == 0 && v) {
+            o.steps_time = atof(argv[++i]);
         } else {
             fprintf(stderr,
                     "usage: bench_sweep [--subset N] [--seed S] [--cli PATH] [--python "
                     "PY] [--out DIR] [--np-cases K] [--np-time T] [--np-spc N] "
-                    "[--no-mpi] [--no-numpy] [--sections paper,cli,cost,numpy] [--repeat R] "
-                    "[--compare-defaults] [--set SECTION.KEY=VALUE]...\n");
+                    "[--no-mpi] [--no-numpy] [--sections paper,cli,cost,numpy,steps] "
+                    "[--repeat R] [--compare-defaults] [--compare-set SECTION.KEY=VALUE]... "
+                    "[--steps-time T] [--set SECTION.KEY=VALUE]...\n");
             return 2;
         }
+    }
+    if (!(o.steps_time > 0 && o.steps_time <= 1000)) {
+        fprintf(stderr, "bench_sweep: --steps-time must be in (0, 1000] s\n");
+        return 2;
     }
     if (o.subset < 2 || o.subset > FULL_F * FULL_U * FULL_TH) {
         fprintf(stderr, "bench_sweep: --subset must be 2..%d\n", FULL_F * FULL_U * FULL_TH);
@@ -807,6 +874,9 @@ int main(int argc, char **argv)
     }
     if (o.numpy && want(&o, "numpy")) {
         numpy_compare(&o, js);
+    }
+    if (want(&o, "steps")) {
+        steps_section(&o, js);
     }
     if (want(&o, "paper")) {
         summary(&r, js);
