@@ -16,7 +16,7 @@ const char lf_cli_common_help[] =
     "  --json                 print one JSON object with the results on stdout\n"
     "  --out DIR              directory for the files written (default: leapflap-out)\n"
     "  --no-figures           do not write figures\n"
-    "  --quiet                no progress messages on stderr\n"
+    "  --quiet, -q            no progress messages on stderr\n"
     "  -h, --help             this help\n"
     "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error.\n";
 

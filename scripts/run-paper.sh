@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up a fresh Debian machine and run the main job: the paper's vehicle from
 # leg design through the leap to flapping flight, with its report.
-# Output: out/paper/ (summary.json, CSV time series, figures, index.html).
+# Output: out/paper/ (run_summary.json/.csv, CSV time series, figures, reproduction.md, index.html).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
