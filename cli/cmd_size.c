@@ -37,11 +37,17 @@ int cmd_size(int argc, char **argv)
     lf_cli_opts o;
     lf_cli_opts_init(&o, "size");
     double cl = -1, rho = -1, area = -1, speed = -1, weight = -1, mass = -1;
+    /* key: the parameter an option sets, so that it is range-checked like the key */
     struct {
-        const char *name;
+        const char *name, *key;
         double *v;
-    } opts[] = {{"--cl", &cl},       {"--density", &rho},   {"--area", &area},
-                {"--speed", &speed}, {"--weight", &weight}, {"--mass", &mass}};
+        const char *text;
+    } opts[] = {{"--cl", "size.lift_coefficient", &cl, NULL},
+                {"--density", "air.density_kg_m3", &rho, NULL},
+                {"--area", NULL, &area, NULL},
+                {"--speed", "flight.speed_m_s", &speed, NULL},
+                {"--weight", "size.weight_N", &weight, NULL},
+                {"--mass", NULL, &mass, NULL}};
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
@@ -65,10 +71,11 @@ int cmd_size(int argc, char **argv)
                 if (lf_cli_parse_double("size", opts[k].name, v, opts[k].v) != 0) {
                     return LF_EXIT_USAGE;
                 }
-                if (!(*opts[k].v > 0)) {
+                if (!(*opts[k].v > 0) && !(opts[k].v == &speed && *opts[k].v == 0)) {
                     lf_cli_error("size", "%s = %s must be > 0", opts[k].name, v);
                     return LF_EXIT_USAGE;
                 }
+                opts[k].text = v;
                 done = 1;
             }
         }
@@ -79,6 +86,25 @@ int cmd_size(int argc, char **argv)
     }
     if (weight > 0 && mass > 0) {
         lf_cli_error("size", "give --weight or --mass, not both");
+        return LF_EXIT_USAGE;
+    }
+    if (speed >= 0 && (weight > 0 || mass > 0)) {
+        lf_cli_error("size",
+                     "give --speed (the weight carried is computed) or --%s (the speed "
+                     "needed is computed), not both",
+                     weight > 0 ? "weight" : "mass");
+        return LF_EXIT_USAGE;
+    }
+    /* the same limits as the wing area a planform can have and the weight a key can hold */
+    const double area_max = 1000, mass_max = 1e6 / LF_G0;
+    if (area > area_max) {
+        lf_cli_error("size", "--area = %g m^2: out of range (allowed: (0, %g] m^2)", area,
+                     area_max);
+        return LF_EXIT_USAGE;
+    }
+    if (mass > mass_max) {
+        lf_cli_error("size", "--mass = %g kg: out of range (allowed: (0, %.6g] kg)", mass,
+                     mass_max);
         return LF_EXIT_USAGE;
     }
     static lf_model m;
@@ -92,6 +118,23 @@ int cmd_size(int argc, char **argv)
     if (rc != LF_EXIT_OK) {
         return rc;
     }
+    for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
+        char set[256];
+        if (opts[k].key && opts[k].text) {
+            snprintf(set, sizeof set, "%s=%s", opts[k].key, opts[k].text);
+            if (lf_config_set(&cfg, set, &err) != LF_OK) {
+                const char *msg = err.msg;
+                if (strncmp(msg, "--set: ", 7) == 0) {
+                    msg += 7; /* the value came from the option, not from --set */
+                }
+                lf_cli_error("size", "%s: %s", opts[k].name, msg);
+                return LF_EXIT_USAGE;
+            }
+        }
+    }
+    if (speed < 0 && weight < 0 && mass < 0 && m.size.weight_N > 0) {
+        weight = m.size.weight_N; /* the file asks for the speed needed */
+    }
     if (cl < 0) {
         cl = m.size.lift_coefficient;
     }
@@ -104,7 +147,7 @@ int cmd_size(int argc, char **argv)
     if (mass > 0) {
         weight = mass * LF_G0;
     } else if (weight < 0) {
-        weight = m.size.weight_N;
+        weight = 0; /* compute it */
     }
     if (area < 0) {
         lf_wing *w = NULL;

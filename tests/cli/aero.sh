@@ -71,6 +71,19 @@ jq_ok size2.json "abs(j['speed_m_s'] - 9.99844) < 1e-5 and j['solved_for'] == 's
 rc_is 0 "" "$CLI" size --cl 0.873 --density 1.25 --area 0.0121 --speed 10
 grep -q "0.660206 N" out.txt && ok || bad "size text output"
 rc_is 2 "must be > 0" "$CLI" size --area -1
+# options are range-checked like the keys they set, never inf or null
+rc_is 2 "speed_m_s = 1e300: out of range (allowed: \[0, 200\] m/s)" "$CLI" size --speed 1e300
+rc_is 2 "density_kg_m3 = 1e9: out of range" "$CLI" size --density 1e9
+rc_is 2 "lift_coefficient = 50: out of range" "$CLI" size --cl 50
+rc_is 2 "weight_N = 2e6: out of range" "$CLI" size --weight 2e6
+rc_is 2 "--area = 1e+09 m^2: out of range (allowed: (0, 1000\] m^2)" "$CLI" size --area 1e9
+rc_is 2 "--mass = 1e+09 kg: out of range" "$CLI" size --mass 1e9
+rc_is 2 "not both" "$CLI" size --speed 10 --weight 0.66
+# a weight in the file asks for the speed; --speed then asks for the weight instead
+rc_is 0 "" "$CLI" size --set size.weight_N=0.660206 --cl 0.873 --density 1.25 --area 0.0121 --json --quiet
+jq_ok out.txt "abs(j['speed_m_s'] - 10) < 1e-5 and j['solved_for'] == 'speed'"
+rc_is 0 "" "$CLI" size --set size.weight_N=0.66 --cl 0.873 --density 1.25 --area 0.0121 --speed 10 --json --quiet
+jq_ok out.txt "abs(j['weight_N'] - 0.660206) < 1e-6 and j['solved_for'] == 'weight'"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
