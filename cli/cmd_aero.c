@@ -247,6 +247,16 @@ int cmd_aero(int argc, char **argv)
                 m.wing.theta_a_rad * DEG, m.mst.dynamic_stall ? "on" : "off", c->cycles,
                 c->steps_per_cycle);
     const int n = lf_aero_run_samples(c), N = info.strips;
+    /* the series is held in memory: refuse one that would not fit in 1 GiB */
+    const double bytes = (double)n * (7.0 + 2.0 * N * LF_STRIP_NCOMP + N) * sizeof(double);
+    if (!(bytes <= 1073741824.0)) {
+        lf_wing_free(w);
+        lf_cli_error("aero",
+                     "[sim] cycles = %d times steps_per_cycle = %d gives %d samples of %d strips "
+                     "(%.3g GB; the limit is 1 GiB of samples): fewer cycles or steps",
+                     c->cycles, c->steps_per_cycle, n, N, bytes / 1e9);
+        return LF_EXIT_USAGE;
+    }
     series_buf b;
     if (series_alloc(&b, n, N) != 0) {
         lf_wing_free(w);

@@ -84,6 +84,17 @@ int cmd_fly(int argc, char **argv)
     if (rc != LF_EXIT_OK) {
         return rc;
     }
+    /* the time series is held in memory: refuse one that would not fit in 1 GiB */
+    const double dts = dt > 0 ? dt : m.flight.output_dt_s, max_bytes = 1073741824.0;
+    const double nwant = m.flight.t_end_s / dts;
+    if (!(nwant * (double)sizeof(lf_flight_sample) <= max_bytes)) {
+        lf_cli_error("fly",
+                     "%s = %g s over [flight] t_end_s = %g s gives %.3g samples (%.3g GB; the "
+                     "limit is 1 GiB of samples): raise the sample spacing",
+                     dt > 0 ? "--dt" : "[flight] output_dt_s", dts, m.flight.t_end_s, nwant,
+                     nwant * (double)sizeof(lf_flight_sample) / 1e9);
+        return LF_EXIT_USAGE;
+    }
     size_t cap = fo_samples_capacity(&m, dt);
     lf_flight_sample *smp = calloc(cap, sizeof *smp);
     if (!smp) {

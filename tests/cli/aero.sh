@@ -56,6 +56,8 @@ grep -qi "nan" u5/aero.csv && bad "NaN at 0.05 m/s" || ok
 rc_is 2 "dynamic_stall" "$CLI" aero --config "$INI" --set flight.speed_m_s=0 --set mst.dynamic_stall=off --out x
 rc_is 2 "span_m" "$CLI" aero --set wing.span_m=0 --out x
 rc_is 2 "strips" "$CLI" aero --set wing.strips=0 --out x
+rc_is 2 "gives 1000000001 samples of 12 strips .*the limit is 1 GiB" "$CLI" aero --config "$INI" \
+    --set sim.cycles=10000 --set sim.steps_per_cycle=100000 --out x
 rc_is 2 "frequency_hz" "$CLI" aero --set wing.frequency_hz=-1 --out x
 rc_is 2 "contradicts" "$CLI" aero --config "$INI" --set wing.span_m=0.45 --set wing.area_m2=0.0121 --out x
 rc_is 2 "unknown option" "$CLI" aero --bogus

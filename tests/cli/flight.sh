@@ -91,6 +91,11 @@ rc_is 2 "t_end_s" "$CLI" fly --config "$INI" --set flight.t_end_s=-1
 rc_is 2 "unknowns" "$CLI" trim --config "$INI" --set trim.condition=level --set trim.unknowns=frequency
 rc_is 2 "z0_m" "$CLI" fly --config "$INI" --set flight.start=given --set flight.z0_m=0.01
 rc_is 2 "--dt" "$CLI" fly --dt -1
+# a series that would not fit in memory is an input error, before anything is written
+rm -rf huge
+rc_is 2 "gives 1e+10 samples .*the limit is 1 GiB" "$CLI" fly --config "$INI" --dt 1e-9 --out huge
+[ ! -e huge ] && ok || bad "fly --dt 1e-9 created its output directory"
+rc_is 2 "gives 1e+301 samples" "$CLI" fly --config "$INI" --dt 1e-300 --out huge
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
