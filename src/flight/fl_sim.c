@@ -823,6 +823,14 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
             if (sim->rhs_failed) {
                 st = lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
                                   "flight at t = %.6g s: %s", tr, sim->rhs_err.msg);
+            } else if (err && strstr(err->msg, "CV_TOO_MUCH_WORK")) {
+                static const char *const where[] = {"in the air", "sliding on the ground",
+                                                    "resting on the ground"};
+                st = lf_error_set(
+                    err, LF_ESOLVER,
+                    "flight: more than %ld integrator steps between t = %.6g s "
+                    "and %.6g s %s, flapping at %g Hz: the motion is too fast to follow there",
+                    oo.max_steps, t, target, where[sim->mode], f_max);
             }
             break;
         }
@@ -895,13 +903,16 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                 } else {
                     cycle_air = 0;
                 }
-                st = lf_ode_reinit(ode, t, y, err);
-                if (st != LF_OK) {
-                    break;
-                }
-                if (brk_set == brk) {
-                    lf_ode_set_stop_time(ode, brk, NULL);
-                }
+            }
+            /* restart also after a crossing that changes nothing (e.g. the height rising
+             * back through the ground after a lift-off at a force's zero): CVODE refuses to
+             * go on from a root whose function stays at zero, and a restart masks it */
+            st = lf_ode_reinit(ode, t, y, err);
+            if (st != LF_OK) {
+                break;
+            }
+            if (brk_set == brk) {
+                lf_ode_set_stop_time(ode, brk, NULL);
             }
             continue;
         }

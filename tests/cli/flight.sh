@@ -91,6 +91,12 @@ rc_is 2 "t_end_s" "$CLI" fly --config "$INI" --set flight.t_end_s=-1
 rc_is 2 "unknowns" "$CLI" trim --config "$INI" --set trim.condition=level --set trim.unknowns=frequency
 rc_is 2 "z0_m" "$CLI" fly --config "$INI" --set flight.start=given --set flight.z0_m=0.01
 rc_is 2 "--dt" "$CLI" fly --dt -1
+# flapping fast from the ground: the height rises back through the ground right after a
+# lift-off at the normal force's zero; the flight goes on (CVODE once stopped there with
+# "Root found at and very near t")
+rc_is 0 "" "$CLI" fly --config "$INI" --set flight.t_end_s=1 --set flight.start=ground \
+    --set wing.frequency_hz=100 --out f100 --no-figures --json --quiet
+jq_ok out.txt "j['outcome'] == 'no_liftoff' and 'at most 31.5 % of the weight' in j['reason']"
 # a series that would not fit in memory is an input error, before anything is written
 rm -rf huge
 rc_is 2 "gives 1e+10 samples .*the limit is 1 GiB" "$CLI" fly --config "$INI" --dt 1e-9 --out huge
