@@ -151,5 +151,6 @@ int cmd_fly(int argc, char **argv)
         lf_json_print(j, stdout);
         lf_json_free(j);
     }
-    return LF_EXIT_OK;
+    /* the leap never left the ground: nothing flew (as `leapflap leap` exits 1) */
+    return r.leap_run && !r.lifted_off ? LF_EXIT_FAIL : LF_EXIT_OK;
 }

@@ -306,8 +306,12 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         }
         if (!lr.lifted_off) {
             r->flight.outcome = LF_OUT_NO_LIFTOFF;
+            const char *why = lr.reason;
+            if (strncmp(why, "no lift-off: ", 13) == 0) {
+                why += 13; /* said once */
+            }
             snprintf(r->flight.reason, sizeof r->flight.reason, "no lift-off from the leap: %.280s",
-                     lr.reason);
+                     why);
             r->flight.event_time_s = lr.end_time_s;
             r->nsamples = used;
             fl_case_free(&c);

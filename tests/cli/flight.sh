@@ -97,6 +97,10 @@ rc_is 2 "--dt" "$CLI" fly --dt -1
 rc_is 0 "" "$CLI" fly --config "$INI" --set flight.t_end_s=1 --set flight.start=ground \
     --set wing.frequency_hz=100 --out f100 --no-figures --json --quiet
 jq_ok out.txt "j['outcome'] == 'no_liftoff' and 'at most 31.5 % of the weight' in j['reason']"
+# a leap that does not leave the ground: nothing flies, exit 1 as for `leapflap leap`
+rc_is 1 "no lift-off from the leap: at the crouch" "$CLI" fly --config "$INI" --set body.mass_kg=100 \
+    --out heavy --no-figures
+grep -q "no lift-off: no lift-off\|from the leap: no lift-off" err.txt && bad "reason said twice" || ok
 # a series that would not fit in memory is an input error, before anything is written
 rm -rf huge
 rc_is 2 "gives 1e+10 samples .*the limit is 1 GiB" "$CLI" fly --config "$INI" --dt 1e-9 --out huge
