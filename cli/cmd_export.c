@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* leapflap export mjcf: the configured vehicle (leg four-bar, body, spring,
  * stop, foot contacts) as a MuJoCo MJCF model (docs/leap.md). */
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,8 +50,13 @@ int cmd_export(int argc, char **argv)
             if (r < 0) {
                 return LF_EXIT_USAGE;
             }
-            if (!file[0] || strchr(file, '/')) {
-                lf_cli_error(o.cmd, "--file '%s': give a plain file name (the directory is --out)",
+            size_t len = strlen(file);
+            if (!file[0] || strchr(file, '/') || strcmp(file, ".") == 0 ||
+                strcmp(file, "..") == 0 || isspace((unsigned char)file[0]) ||
+                isspace((unsigned char)file[len ? len - 1 : 0])) {
+                lf_cli_error(o.cmd,
+                             "--file '%s': give a plain file name, without a directory (that is "
+                             "--out) and without leading or trailing blanks",
                              file);
                 return LF_EXIT_USAGE;
             }

@@ -104,6 +104,10 @@ EOF
 "$CLI" export mjcf --config "$INI" --stdout >mj2.xml 2>/dev/null && grep -q "<mujoco" mj2.xml && ok || bad "export --stdout"
 rc_is 2 "unknown export format" "$CLI" export urdf --config "$INI"
 rc_is 2 "choose one" "$CLI" export mjcf --stdout --json
+rc_is 2 "give a plain file name" "$CLI" export mjcf --file . --out exp_dot
+rc_is 2 "give a plain file name" "$CLI" export mjcf --file .. --out exp_dot
+rc_is 2 "without leading or trailing blanks" "$CLI" export mjcf --file "leg.xml " --out exp_dot
+rc_is 2 "give a plain file name" "$CLI" export mjcf --file sub/leg.xml --out exp_dot
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
