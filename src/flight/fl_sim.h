@@ -195,4 +195,9 @@ lf_status fl_sim_run(fl_sim *sim, double *y0, const fl_run_opts *o, lf_flight_re
 /* Convert a state into a sample (loads evaluated at it). */
 void fl_sim_sample(fl_sim *sim, double t, const double *y, lf_flight_sample *smp);
 
+struct lf_model;
+/* lf_flight_validate, with (with_start = 1) or without the checks that concern only a
+ * flight's start ([flight] start, speed0_m_s, z0_m; [drive] start): a trim has no start. */
+lf_status fl_validate(const struct lf_model *m, int with_start, lf_error *err);
+
 #endif

@@ -17,6 +17,11 @@
 
 lf_status lf_flight_validate(const lf_model *m, lf_error *err)
 {
+    return fl_validate(m, 1, err);
+}
+
+lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
+{
     const lf_flight_def *fd = &m->flight;
     const lf_tail_def *td = &m->tail;
     const lf_drive_def *dd = &m->drive;
@@ -27,7 +32,7 @@ lf_status lf_flight_validate(const lf_model *m, lf_error *err)
         if (s != LF_OK) {
             return s;
         }
-        if (!m->mst.dynamic_stall && fd->start != LF_START_GIVEN) {
+        if (with_start && !m->mst.dynamic_stall && fd->start != LF_START_GIVEN) {
             return lf_error_set(err, LF_EINVAL,
                                 "[flight] start = %s needs [mst] dynamic_stall = on: the vehicle "
                                 "starts at rest (airspeed 0) and DeLaurier's small-angle MST "
@@ -35,20 +40,21 @@ lf_status lf_flight_validate(const lf_model *m, lf_error *err)
                                 "with speed0_m_s > 0 for dynamic_stall = off",
                                 fd->start == LF_START_LEAP ? "leap" : "ground");
         }
-        if (fd->start == LF_START_GIVEN && !m->mst.dynamic_stall && fd->speed0_m_s <= 0) {
+        if (with_start && fd->start == LF_START_GIVEN && !m->mst.dynamic_stall &&
+            fd->speed0_m_s <= 0) {
             return lf_error_set(err, LF_EINVAL,
                                 "[flight] speed0_m_s = %g with [mst] dynamic_stall = off: "
                                 "DeLaurier's MST needs an airspeed > 0 (allowed: > 0)",
                                 fd->speed0_m_s);
         }
     }
-    if (fd->start == LF_START_GIVEN && fd->z0_m < fd->ground_z_m) {
+    if (with_start && fd->start == LF_START_GIVEN && fd->z0_m < fd->ground_z_m) {
         return lf_error_set(err, LF_EINVAL,
                             "[flight] z0_m = %g m is below the resting height ground_z_m = %g m "
                             "(allowed: z0_m >= ground_z_m)",
                             fd->z0_m, fd->ground_z_m);
     }
-    if (fd->start == LF_START_GROUND && dd->start == LF_DRIVE_AT_STANCE) {
+    if (with_start && fd->start == LF_START_GROUND && dd->start == LF_DRIVE_AT_STANCE) {
         return lf_error_set(err, LF_EINVAL,
                             "[drive] start = stance needs [flight] start = leap (there is no "
                             "stance when the flight starts on the ground); use start = liftoff");

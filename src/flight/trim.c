@@ -396,7 +396,7 @@ static lf_status newton(shoot *sh, double *z, double *F, int max_iter, int *iter
 lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
 {
     memset(r, 0, sizeof *r);
-    lf_status s = lf_flight_validate(m, err);
+    lf_status s = fl_validate(m, 0, err); /* a trim has no start: [flight] start is not used */
     if (s != LF_OK) {
         return s;
     }
@@ -413,6 +413,15 @@ lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
         return lf_error_set(err, LF_EINVAL,
                             "[trim] unknowns include the frequency but [drive] schedule = off "
                             "(wings held still): solve for theta_a or tail_incidence");
+    }
+    int wants_tail = td->unknowns == LF_TRIM_TAIL || td->unknowns == LF_TRIM_FREQ_TAIL ||
+                     td->unknowns == LF_TRIM_THETA_A_TAIL;
+    if (wants_tail && !(m->tail.enabled && m->tail.area_m2 > 0)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "[trim] unknowns include the tail incidence but there is no tail "
+                            "([tail] enabled = %s, area_m2 = %g m^2): solve for frequency or "
+                            "theta_a",
+                            m->tail.enabled ? "on" : "off", m->tail.area_m2);
     }
     double mass, inertia;
     s = fl_vehicle_mass(m, &mass, &inertia, err);
@@ -522,10 +531,19 @@ lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
         memcpy(sh.xw, xws, sizeof(double) * (size_t)nw);
         dlam *= 0.5;
         if (++halvings > 5 || total_it >= td->max_iter) {
+            char wanted[96]; /* only what the condition asks for */
+            if (td->condition == LF_TRIM_CLIMB) {
+                snprintf(wanted, sizeof wanted, "climb %.3f m/s", want_V);
+            } else if (td->condition == LF_TRIM_SPEED) {
+                snprintf(wanted, sizeof wanted, "mean airspeed %.3f m/s", want_U);
+            } else {
+                snprintf(wanted, sizeof wanted, "mean airspeed %.3f m/s and climb %.3f m/s", want_U,
+                         want_V);
+            }
             trim_fail(r, err,
                       "%s; continuation from the guess (mean airspeed %.3f m/s, climb %.3f m/s) "
-                      "stopped at %.0f %% of the way to the requested %.3f m/s, %.3f m/s",
-                      why, U0, V0, 100.0 * lam, want_U, want_V);
+                      "stopped at %.0f %% of the way to the requested %s",
+                      why, U0, V0, 100.0 * lam, wanted);
             r->iterations = total_it;
             s = LF_EMODEL;
             goto done;

@@ -101,6 +101,19 @@ jq_ok out.txt "j['outcome'] == 'no_liftoff' and 'at most 31.5 % of the weight' i
 rc_is 1 "no lift-off from the leap: at the crouch" "$CLI" fly --config "$INI" --set body.mass_kg=100 \
     --out heavy --no-figures
 grep -q "no lift-off: no lift-off\|from the leap: no lift-off" err.txt && bad "reason said twice" || ok
+# trim has no start: DeLaurier's model (dynamic_stall = off) is allowed although
+# [flight] start = leap would refuse it for a flight from rest
+rc_is 0 "" "$CLI" trim --config "$INI" --set mst.dynamic_stall=off --set trim.condition=speed_climb \
+    --set trim.unknowns=frequency_theta_a --set trim.speed_m_s=10.5 --set trim.climb_rate_m_s=-1.3 \
+    --no-figures --out trim_ds --json --quiet
+jq_ok out.txt "j['trim']['found'] is True and abs(j['trim']['mean_speed_m_s'] - 10.5) < 1e-6" \
+    "len(j['trim']['floquet_multipliers']) == 4"
+rc_is 2 "unknowns include the tail incidence but there is no tail" "$CLI" trim --config "$INI" \
+    --set tail.enabled=off --set trim.condition=speed --set trim.unknowns=tail_incidence --out trim_nt
+# a failed continuation names only what the condition asks for
+rc_is 1 "of the way to the requested climb 0.000 m/s" "$CLI" trim --config "$INI" \
+    --set trim.condition=climb --set trim.unknowns=frequency --set trim.max_iter=3 --out trim_cl \
+    --no-figures
 # a series that would not fit in memory is an input error, before anything is written
 rm -rf huge
 rc_is 2 "gives 1e+10 samples .*the limit is 1 GiB" "$CLI" fly --config "$INI" --dt 1e-9 --out huge
