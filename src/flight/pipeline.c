@@ -48,6 +48,14 @@ lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
                                 fd->speed0_m_s);
         }
     }
+    if (with_start && fd->start == LF_START_GIVEN && fd->aero &&
+        !(fabs(fd->pitch0_rad) < fd->pitch_limit_rad)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "[flight] pitch0_rad = %g rad (%.1f deg) starts beyond the tumbling "
+                            "limit pitch_limit_rad = %g rad (allowed: |pitch0_rad| < "
+                            "pitch_limit_rad)",
+                            fd->pitch0_rad, fd->pitch0_rad * RAD2DEG, fd->pitch_limit_rad);
+    }
     if (with_start && fd->start == LF_START_GIVEN && fd->z0_m < fd->ground_z_m) {
         return lf_error_set(err, LF_EINVAL,
                             "[flight] z0_m = %g m is below the resting height ground_z_m = %g m "

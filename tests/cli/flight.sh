@@ -114,6 +114,8 @@ rc_is 2 "unknowns include the tail incidence but there is no tail" "$CLI" trim -
 rc_is 1 "of the way to the requested climb 0.000 m/s" "$CLI" trim --config "$INI" \
     --set trim.condition=climb --set trim.unknowns=frequency --set trim.max_iter=3 --out trim_cl \
     --no-figures
+rc_is 2 "starts beyond the tumbling limit" "$CLI" fly --config "$INI" --set flight.start=given \
+    --set flight.pitch0_deg=180 --set flight.speed0_m_s=8 --out p180
 # a series that would not fit in memory is an input error, before anything is written
 rm -rf huge
 rc_is 2 "gives 1e+10 samples .*the limit is 1 GiB" "$CLI" fly --config "$INI" --dt 1e-9 --out huge
