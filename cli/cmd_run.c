@@ -14,6 +14,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "flight/fl_case.h"
 #include "flight_out.h"
 #include "json.h"
 #include "leapflap/aero.h"
@@ -61,8 +62,13 @@ static void usage(FILE *out)
             "quantity, unit, paper, ours, verdict, note), run_<case>.csv (time series as\n"
             "fly.csv), run_<case>_displacement.svg / _speed.svg / _handover.svg (paper\n"
             "Figs. 13, 14), run_no_leap.csv and run_no_leap.svg.\n"
-            "JSON keys: vehicle {...}, cases [{id, title, ran, outcome, reason, ...}],\n"
-            "comparison [{case, quantity, unit, paper, ours, ours_text, verdict, note}], files.\n"
+            "JSON keys: vehicle {...}, cases [{id, title, ran, outcome, reason, paper_inputs,\n"
+            "inputs_are_papers, ...}], comparison [{case, quantity, unit, paper, ours, ours_text,\n"
+            "verdict, note}], files. paper is always the paper's published value; verdict is\n"
+            "agrees, differs, inputs differ (the case was not flown with the paper's lift-off\n"
+            "speed, frequency and theta_a, so no agreement is claimed) or not computed; a\n"
+            "result not obtained (no lift-off, a flight shorter than a flap cycle) is null in\n"
+            "the JSON, \"n/a: <why>\" in the CSV's ours column and said in the note.\n"
             "Exit status 0 when every case ran (whatever its outcome), 1 if one could not.\n\n%s",
             lf_cli_common_help);
 }
@@ -73,7 +79,7 @@ typedef struct cmp_row {
     char case_id[16], quantity[128], unit[16];
     double paper, ours; /* NAN: none */
     char ours_text[200];
-    char verdict[16]; /* agrees | differs | qualitative */
+    char verdict[16]; /* agrees | differs | inputs differ | not computed */
     char note[1400];
 } cmp_row;
 
@@ -120,6 +126,20 @@ static void row_note(cmp_row *r, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(r->note + len, sizeof r->note - len, fmt, ap);
     va_end(ap);
+}
+
+/* A row whose result was not obtained because the leap did not lift off. */
+static void no_liftoff_row(cmp_row *r, const char *reason)
+{
+    if (!r) {
+        return;
+    }
+    snprintf(r->ours_text, sizeof r->ours_text, "n/a: no lift-off");
+    if (strncmp(reason, "no lift-off", 11) == 0) {
+        row_note(r, "Not obtained, %s.", reason);
+    } else {
+        row_note(r, "Not obtained, no lift-off: %s.", reason);
+    }
 }
 
 static void csv_field(FILE *fp, const char *s)
@@ -179,6 +199,34 @@ static const char *rotation_name(int r)
     return r == LF_ROTATION_NONE ? "none (zero pitch rate at lift-off)" : "the leap's";
 }
 
+/* A leap case's row: words where its value was not obtained (@p ours not
+ * finite: @p miss), "not computed" when the flight was shorter than a flap
+ * cycle, and "inputs differ" when the case was not flown with the paper's
+ * inputs (@p ndiff of them, @p differ in words): the paper's value stays the
+ * paper's, and no agreement is claimed for another case. */
+static void case_row_status(cmp_row *w, double ours, const char *miss, int no_cycle, int ndiff,
+                            const char *differ, const char *source)
+{
+    if (!w) {
+        return;
+    }
+    if (!isfinite(ours)) {
+        snprintf(w->ours_text, sizeof w->ours_text, "%s", miss);
+        if (no_cycle) {
+            snprintf(w->verdict, sizeof w->verdict, "not computed");
+            row_note(w, "Not obtained: the flight ended before one complete flap cycle, so it "
+                        "has no cycle-mean airspeed or climb rate; lengthen [run] t_end_s.");
+        }
+    }
+    if (ndiff) {
+        snprintf(w->verdict, sizeof w->verdict, "inputs differ");
+        row_note(w,
+                 "Inputs differ from the paper's: %s. The paper column is the paper's value "
+                 "for its own case (%s), so no agreement is claimed.",
+                 differ, source);
+    }
+}
+
 /* Why a flying case differs, in the model's own numbers. */
 static void why_flight(cmp_row *w, const lf_report_case *rc, const lf_model *base)
 {
@@ -188,10 +236,17 @@ static void why_flight(cmp_row *w, const lf_report_case *rc, const lf_model *bas
         return;
     }
     const lf_flight_result *f = &c->res.flight;
-    row_note(w, "Lift-off %.2f m/s at %.1f deg (spring sized to k = %.4g N*m/rad); outcome: %s.",
-             c->res.liftoff_speed_m_s, c->res.liftoff_angle_rad * RAD2DEG, c->sizing.value,
-             f->reason);
-    if (c->res.lifted_off && f->carry_time_s < 0) {
+    if (c->res.lifted_off) {
+        row_note(w,
+                 "Lift-off %.2f m/s at %.1f deg (spring sized to k = %.4g N*m/rad); outcome: %s.",
+                 c->res.liftoff_speed_m_s, c->res.liftoff_angle_rad * RAD2DEG, c->sizing.value,
+                 f->reason);
+    } else {
+        row_note(w, "No lift-off (spring sized to k = %.4g N*m/rad): %s.", c->sizing.value,
+                 f->reason);
+    }
+    /* max_carry_fraction is NAN when no cycle mean was taken (lf_paper_case_run) */
+    if (c->res.lifted_off && f->carry_time_s < 0 && isfinite(f->max_carry_fraction)) {
         row_note(w,
                  "The wings never carry the weight: the cycle-mean vertical aerodynamic force "
                  "reaches at most %.0f %% of it.",
@@ -322,8 +377,12 @@ static int noleap_outputs(const lf_cli_opts *o, const noleap *nl, char *err, siz
     FILE *fp = lf_out_fp(f);
     fprintf(fp, "frequency_hz,lifted_off,max_carry_fraction,max_height_m,outcome\n");
     for (int i = 0; i < nl->n; i++) {
-        fprintf(fp, "%.6g,%d,%.6g,%.6g,%s\n", nl->f[i], nl->outcome[i] != LF_OUT_NO_LIFTOFF,
-                nl->carry[i], nl->height[i], lf_flight_outcome_name(nl->outcome[i]));
+        char carry[32] = ""; /* empty: no complete flap cycle in no_leap_time_s */
+        if (isfinite(nl->carry[i])) {
+            snprintf(carry, sizeof carry, "%.6g", nl->carry[i]);
+        }
+        fprintf(fp, "%.6g,%d,%s,%.6g,%s\n", nl->f[i], nl->outcome[i] != LF_OUT_NO_LIFTOFF, carry,
+                nl->height[i], lf_flight_outcome_name(nl->outcome[i]));
     }
     if (lf_out_commit(f) != 0) {
         return -1;
@@ -475,39 +534,70 @@ int cmd_run(int argc, char **argv)
             lf_cli_error("run", "ballistic case: %s", bal.why);
         } else {
             const lf_leap_result *l = &bal.leap;
+            /* without a lift-off there is no launch, leap angle, apex or stance time to
+             * report: null and words, never the zeros of an unfilled result */
+            int up = l->lifted_off;
+            int apex = up && l->apex_reached;
             lf_json_str(c, "reason", l->reason);
-            lf_json_num(c, "liftoff_speed_m_s", l->liftoff_speed_m_s);
-            lf_json_num(c, "liftoff_angle_deg", l->liftoff_angle_rad * RAD2DEG);
-            lf_json_num(c, "peak_speed_m_s", l->peak_speed_m_s);
-            lf_json_num(c, "stance_time_s", l->stance_time_s);
-            lf_json_num(c, "apex_height_m", l->apex_height_m);
-            lf_json_num(c, "peak_kinetic_J", l->peak_kinetic_J);
-            lf_json_num(c, "range_m", l->range_m);
+            lf_json_bool(c, "lifted_off", up);
+            json_num_or_null(c, "liftoff_speed_m_s", up ? l->liftoff_speed_m_s : NAN);
+            json_num_or_null(c, "liftoff_angle_deg", up ? l->liftoff_angle_rad * RAD2DEG : NAN);
+            json_num_or_null(c, "peak_speed_m_s", up ? l->peak_speed_m_s : NAN);
+            json_num_or_null(c, "stance_time_s", up ? l->stance_time_s : NAN);
+            json_num_or_null(c, "apex_height_m", apex ? l->apex_height_m : NAN);
+            json_num_or_null(c, "peak_kinetic_J", up ? l->peak_kinetic_J : NAN);
+            json_num_or_null(c, "range_m", up ? l->range_m : NAN);
             lf_json_str(c, "flight_reason", bal.res.flight.reason);
             cmp_row *w = row_add(&tab, "ballistic", "peak launch velocity", "m/s", P_PEAK_SPEED,
-                                 l->peak_speed_m_s);
-            row_note(w,
-                     "Lift-off at %.2f m/s (%s). ERRATA #6: 5.832 J into 66 g give at most "
-                     "13.3 m/s; the leg releases %.2f J of the spring's %.2f J (the foot "
-                     "unloads before the spring is spent, docs/leap.md).",
-                     l->liftoff_speed_m_s, l->reason, l->spring_energy_J, l->spring_initial_J);
+                                 up ? l->peak_speed_m_s : NAN);
+            if (up) {
+                row_note(w,
+                         "Lift-off at %.2f m/s (%s). ERRATA #6: 5.832 J into 66 g give at most "
+                         "13.3 m/s; the leg releases %.2f J of the spring's %.2f J (the foot "
+                         "unloads before the spring is spent, docs/leap.md).",
+                         l->liftoff_speed_m_s, l->reason, l->spring_energy_J, l->spring_initial_J);
+            } else {
+                no_liftoff_row(w, l->reason);
+            }
             w = row_add(&tab, "ballistic", "leap angle", "deg", P_ANGLE,
-                        l->liftoff_angle_rad * RAD2DEG);
-            w = row_add(&tab, "ballistic", "apex height", "m", P_APEX, l->apex_height_m);
-            row_note(w,
-                     "ERRATA #8: 12.2 m/s at 45 deg rise (12.2 sin 45)^2/(2g) = 3.79 m; 0.86 m "
-                     "needs 5.8 m/s. Ours follows from its own lift-off speed: %.2f m/s at "
-                     "%.1f deg from %.3f m give %.2f m.",
-                     l->liftoff_speed_m_s, l->liftoff_angle_rad * RAD2DEG, l->z_m,
-                     l->z_m + pow(l->vz_m_s, 2) / (2 * LF_G0));
+                        up ? l->liftoff_angle_rad * RAD2DEG : NAN);
+            if (!up) {
+                no_liftoff_row(w, l->reason);
+            }
+            w = row_add(&tab, "ballistic", "apex height", "m", P_APEX,
+                        apex ? l->apex_height_m : NAN);
+            if (apex) {
+                row_note(w,
+                         "ERRATA #8: 12.2 m/s at 45 deg rise (12.2 sin 45)^2/(2g) = 3.79 m; 0.86 m "
+                         "needs 5.8 m/s. Ours follows from its own lift-off speed: %.2f m/s at "
+                         "%.1f deg from %.3f m give %.2f m.",
+                         l->liftoff_speed_m_s, l->liftoff_angle_rad * RAD2DEG, l->z_m,
+                         l->z_m + pow(l->vz_m_s, 2) / (2 * LF_G0));
+            } else if (up) {
+                if (w) {
+                    snprintf(w->ours_text, sizeof w->ours_text, "n/a: no apex");
+                }
+                row_note(w, "No apex: the leap's flight did not reach its highest point (%s).",
+                         l->reason);
+            } else {
+                no_liftoff_row(w, l->reason);
+            }
             w = row_add(&tab, "ballistic", "peak kinetic energy", "J", P_PEAK_KE,
-                        l->peak_kinetic_J);
-            row_note(w, "ERRATA #7: 1/2 0.066 12.2^2 = 4.91 J; 0.8186 J is 4.98 m/s for 66 g: the "
-                        "paper's kinetic energy and speed cannot both hold.");
+                        up ? l->peak_kinetic_J : NAN);
+            if (up) {
+                row_note(w, "ERRATA #7: 1/2 0.066 12.2^2 = 4.91 J; 0.8186 J is 4.98 m/s for 66 g: "
+                            "the paper's kinetic energy and speed cannot both hold.");
+            } else {
+                no_liftoff_row(w, l->reason);
+            }
             w = row_add(&tab, "ballistic", "leaping (stance) time", "s", P_STANCE,
-                        l->stance_time_s);
-            row_note(w, "ERRATA #9: the paper also says 12.2 m/s in 0.25 s; 5 ms is the "
-                        "consistent reading.");
+                        up ? l->stance_time_s : NAN);
+            if (up) {
+                row_note(w, "ERRATA #9: the paper also says 12.2 m/s in 0.25 s; 5 ms is the "
+                            "consistent reading.");
+            } else {
+                no_liftoff_row(w, l->reason);
+            }
             if (fo_write_csv(&o, "run_ballistic.csv", bal.s, bal.n) == 0) {
                 lf_json_push_str(files, "run_ballistic.csv");
             } else {
@@ -601,16 +691,30 @@ int cmd_run(int argc, char **argv)
         if (!c->wanted) {
             continue;
         }
-        lf_cli_info(&o, "case %s: %s", pc->id, pc->title);
+        /* the values flown, and whether they are still the paper's case */
+        fl_paper_inputs pin;
+        fl_paper_case_inputs(k, &pin);
+        char label[256], differ[256];
+        fl_paper_case_label(k, pc, label, sizeof label);
+        int ndiff = fl_paper_case_differs(k, pc, differ, sizeof differ);
+        lf_cli_info(&o, "case %s: %s", pc->id, label);
         lf_report_case_fly(&base, 1, c);
         const lf_paper_case_result *cr = &c->r;
         lf_json *cj = lf_json_push_object(cases);
         lf_json_str(cj, "id", pc->id);
-        lf_json_str(cj, "title", pc->title);
+        lf_json_str(cj, "title", label);
         lf_json_bool(cj, "ran", cr->ran);
         lf_json_num(cj, "requested_liftoff_m_s", pc->liftoff_m_s);
         lf_json_num(cj, "frequency_hz", pc->frequency_hz);
         lf_json_num(cj, "theta_a_deg", pc->theta_a_rad * RAD2DEG);
+        lf_json_bool(cj, "inputs_are_papers", ndiff == 0);
+        {
+            lf_json *pj = lf_json_child(cj, "paper_inputs");
+            lf_json_num(pj, "liftoff_m_s", pin.liftoff_m_s);
+            lf_json_num(pj, "frequency_hz", pin.frequency_hz);
+            lf_json_num(pj, "theta_a_deg", pin.theta_a_rad * RAD2DEG);
+            lf_json_str(pj, "source", pin.source);
+        }
         if (!cr->ran) {
             failures++;
             lf_json_str(cj, "reason", cr->why);
@@ -637,29 +741,48 @@ int cmd_run(int argc, char **argv)
         double sp, cl;
         lf_paper_case_outcome(cr, &sp, &cl);
         const lf_flight_result *f = &cr->res.flight;
+        /* still airborne at the end but no cycle means: the flight was shorter than a
+         * flap cycle (lf_paper_case_run leaves them NAN) */
+        int no_cycle =
+            cr->res.lifted_off && f->outcome == LF_OUT_TIME_LIMIT && isnan(f->last_speed_m_s);
+        char miss[200] = "";
+        if (!cr->res.lifted_off) {
+            snprintf(miss, sizeof miss, "n/a: no lift-off");
+        } else if (no_cycle) {
+            snprintf(miss, sizeof miss, "n/a: no complete flap cycle in %.3g s", rd->t_end_s);
+        } else {
+            snprintf(miss, sizeof miss, "no sustained flight: %s at t = %.2f s",
+                     lf_flight_outcome_name(f->outcome), f->event_time_s);
+        }
         char q[128];
         snprintf(q, sizeof q, "flight speed after a %.3g m/s leap, %.3g Hz", pc->liftoff_m_s,
                  pc->frequency_hz);
         cmp_row *w = row_add(&tab, pc->id, q, "m/s", pc->paper_speed_m_s, sp);
-        if (w && !isfinite(sp)) {
-            snprintf(w->ours_text, sizeof w->ours_text, "no sustained flight: %s at t = %.2f s",
-                     lf_flight_outcome_name(f->outcome), f->event_time_s);
-        }
+        case_row_status(w, sp, miss, no_cycle, ndiff, differ, pin.source);
         why_flight(w, c, &base);
         snprintf(q, sizeof q, "climb rate after a %.3g m/s leap, %.3g Hz", pc->liftoff_m_s,
                  pc->frequency_hz);
         w = row_add(&tab, pc->id, q, "m/s", pc->paper_climb_m_s, cl);
-        if (w && !isfinite(cl)) {
-            snprintf(w->ours_text, sizeof w->ours_text, "no sustained flight: %s at t = %.2f s",
-                     lf_flight_outcome_name(f->outcome), f->event_time_s);
-        }
+        case_row_status(w, cl, miss, no_cycle, ndiff, differ, pin.source);
         row_note(w, "Outcome: %s.", f->reason);
         snprintf(q, sizeof q, "lift-off speed, %.3g Hz case", pc->frequency_hz);
-        w = row_add(&tab, pc->id, q, "m/s", pc->liftoff_m_s, cr->res.liftoff_speed_m_s);
-        row_note(w,
-                 "The spring is sized for the requested lift-off (stiffness %.4g N*m/rad); "
-                 "the wings act on the stance through the leap's force hook.",
-                 cr->sizing.value);
+        /* the paper column: the paper's lift-off speed, not the configured one */
+        w = row_add(&tab, pc->id, q, "m/s", pin.liftoff_m_s,
+                    cr->res.lifted_off ? cr->res.liftoff_speed_m_s : NAN);
+        case_row_status(w, cr->res.lifted_off ? 0.0 : NAN, "n/a: no lift-off", 0, ndiff, differ,
+                        pin.source);
+        if (ndiff && cr->res.lifted_off) {
+            row_note(w, "Requested %.4g m/s ([run] %s_liftoff_m_s), got %.4g m/s.", pc->liftoff_m_s,
+                     pc->id, cr->res.liftoff_speed_m_s);
+        }
+        if (cr->res.lifted_off) {
+            row_note(w,
+                     "The spring is sized for the requested lift-off (stiffness %.4g N*m/rad); "
+                     "the wings act on the stance through the leap's force hook.",
+                     cr->sizing.value);
+        } else {
+            row_note(w, "Not obtained: %s.", f->reason);
+        }
         char name[64];
         snprintf(name, sizeof name, "run_%s.csv", pc->id);
         if (fo_write_csv(&o, name, c->s, c->n) == 0) {

@@ -269,9 +269,10 @@ typedef struct lf_flight_result {
     double max_z_m;                /**< highest CG height */
     double range_m;                /**< horizontal distance flown (x at the end - x at start) */
     double final[6];               /**< x, z, u, w, pitch, q at the end */
-    double last_speed_m_s;         /**< mean airspeed over the last cycle */
-    double last_climb_m_s;         /**< mean climb rate over the last cycle */
-    double max_carry_fraction;     /**< largest cycle-mean vertical aero force / weight */
+    double last_speed_m_s;         /**< mean airspeed over the last cycle (NAN: none complete) */
+    double last_climb_m_s;         /**< mean climb rate over the last cycle (NAN: none complete) */
+    double max_carry_fraction;     /**< largest cycle-mean vertical aero force / weight (NAN: no
+                                        complete cycle) */
     double carry_time_s;           /**< first instant the cycle-mean vertical aero force reaches the
                                         weight (NaN-free: -1 if never) */
     double mass_kg, inertia_kg_m2; /**< the vehicle flown */

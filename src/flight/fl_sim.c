@@ -704,6 +704,8 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
     double f_max = active ? fmax(d->f_hz, d->f_a_hz) : 0.0;
 
     memset(r, 0, sizeof *r);
+    /* cycle means exist only once a flap cycle has been completed */
+    r->last_speed_m_s = r->last_climb_m_s = r->max_carry_fraction = NAN;
     r->t0_s = o->t0_s;
     r->mass_kg = s->mass_kg;
     r->inertia_kg_m2 = s->inertia_kg_m2;

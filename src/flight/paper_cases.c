@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "flight/fl_case.h"
 #include "leapflap/model.h"
 
 /* What the paper reports for its flights (/work/shared/paper, §6.2). */
@@ -17,6 +18,14 @@
 #define PAPER_C1_CLIMB_M_S 4.8 /* "climbs at a pace of 4.8 m/s" */
 #define PAPER_C2_SPEED_M_S 8.2 /* "a steady flying speed of 8.2 m/s" (5 Hz, 9.2 m/s leap) */
 #define PAPER_C2_CLIMB_M_S 4.5 /* "with an ascension speed of 4.5 m/s" */
+/* ... and the inputs it flew them with (§6.2; ERRATA #13) */
+#define PAPER_C1_LIFTOFF_M_S 8.8   /* "the leaping velocity to 8.8 m/s" */
+#define PAPER_C1_HZ 1.0            /* "the flapping frequency has been reduced to 1 hertz" */
+#define PAPER_C1B_LIFTOFF_M_S 10.0 /* Fig. 13's caption: "1 Hz and 10 m/s lift-off" */
+#define PAPER_C2_LIFTOFF_M_S 9.2   /* "an initial leaping speed of 9.2 m/s" */
+#define PAPER_C2_HZ 5.0            /* "a flapping rate of 5 hertz" */
+/* "theta_a of 4.5 degrees" (case 1); case 2: "considering the constant frequency and theta_a" */
+#define PAPER_THETA_A_RAD (4.5 * 3.14159265358979323846 / 180.0)
 
 int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
 {
@@ -51,6 +60,101 @@ int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
         wanted += cs[k].liftoff_m_s > 0;
     }
     return wanted;
+}
+
+void fl_paper_case_inputs(int k, fl_paper_inputs *in)
+{
+    static const fl_paper_inputs tab[LF_PAPER_NCASES] = {
+        [LF_PAPER_CASE1] = {PAPER_C1_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
+                            "paper 6.2, Fig. 13 text"},
+        [LF_PAPER_CASE1B] = {PAPER_C1B_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
+                             "Fig. 13 caption, ERRATA #13"},
+        [LF_PAPER_CASE2] = {PAPER_C2_LIFTOFF_M_S, PAPER_C2_HZ, PAPER_THETA_A_RAD,
+                            "paper 6.2, Fig. 14"},
+    };
+    *in = tab[k >= 0 && k < LF_PAPER_NCASES ? k : LF_PAPER_CASE1];
+}
+
+/* a configured input equals the paper's (theta_a is given in degrees and converted) */
+static int same_input(double v, double paper)
+{
+    return fabs(v - paper) <= 1e-9 * fmax(1.0, fabs(paper));
+}
+
+int fl_paper_case_differs(int k, const lf_paper_case *pc, char *buf, size_t len)
+{
+    fl_paper_inputs in;
+    fl_paper_case_inputs(k, &in);
+    int n = 0;
+    size_t used = 0;
+    if (buf && len) {
+        buf[0] = '\0';
+    }
+    const double deg = 180.0 / 3.14159265358979323846;
+    const struct {
+        const char *what, *unit;
+        double v, paper, scale;
+    } q[3] = {{"lift-off", "m/s", pc->liftoff_m_s, in.liftoff_m_s, 1.0},
+              {"frequency", "Hz", pc->frequency_hz, in.frequency_hz, 1.0},
+              {"theta_a", "deg", pc->theta_a_rad, in.theta_a_rad, deg}};
+    for (int i = 0; i < 3; i++) {
+        if (same_input(q[i].v, q[i].paper)) {
+            continue;
+        }
+        if (buf && used < len) {
+            int w = snprintf(buf + used, len - used, "%s%s %.4g %s (the paper's %.4g %s)",
+                             n ? ", " : "", q[i].what, q[i].v * q[i].scale, q[i].unit,
+                             q[i].paper * q[i].scale, q[i].unit);
+            used += w > 0 ? (size_t)w : 0;
+        }
+        n++;
+    }
+    return n;
+}
+
+void fl_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len)
+{
+    fl_paper_inputs in;
+    fl_paper_case_inputs(k, &in);
+    const double deg = 180.0 / 3.14159265358979323846;
+    int w = snprintf(buf, len, "%.4g m/s leap, %.4g Hz, theta_a %.4g deg", pc->liftoff_m_s,
+                     pc->frequency_hz, pc->theta_a_rad * deg);
+    size_t used = w > 0 && (size_t)w < len ? (size_t)w : len;
+    if (used >= len) {
+        return;
+    }
+    if (fl_paper_case_differs(k, pc, NULL, 0) == 0) {
+        snprintf(buf + used, len - used, " (%s)", in.source);
+    } else {
+        snprintf(buf + used, len - used,
+                 " (inputs differ from the paper's %.4g m/s leap, %.4g Hz, theta_a %.4g deg of %s)",
+                 in.liftoff_m_s, in.frequency_hz, in.theta_a_rad * deg, in.source);
+    }
+}
+
+/* A flight that ended before its first cycle boundary (shorter than a flap
+ * cycle) has no cycle means: the simulator leaves them NAN (written as null).
+ * Say so in the outcome sentence. */
+static int unset(double v)
+{
+    return isnan(v);
+}
+
+static void no_cycle_mean(lf_pipeline_result *res, const lf_paper_case *pc, double t_end_s)
+{
+    lf_flight_result *f = &res->flight;
+    if (!res->lifted_off || !unset(f->last_speed_m_s) || !unset(f->last_climb_m_s) ||
+        !unset(f->max_carry_fraction)) {
+        return;
+    }
+    f->last_speed_m_s = f->last_climb_m_s = f->max_carry_fraction = NAN;
+    if (f->outcome == LF_OUT_TIME_LIMIT) {
+        snprintf(f->reason, sizeof f->reason,
+                 "no steady state by t = %.3f s: still airborne, but no complete flap cycle in "
+                 "%.3g s ([run] t_end_s; one cycle at %.3g Hz takes %.3g s), so no cycle-mean "
+                 "airspeed or climb rate was obtained",
+                 f->event_time_s, t_end_s, pc->frequency_hz, 1.0 / pc->frequency_hz);
+    }
 }
 
 lf_status lf_paper_case_model(const lf_model *base, const lf_paper_case *pc, lf_model *m,
@@ -104,11 +208,15 @@ lf_status lf_paper_case_run(const lf_model *base, const lf_paper_case *pc,
         return lf_error_set(err, st, "%s", e.msg);
     }
     r->ran = 1;
+    no_cycle_mean(&r->res, pc, base->run.t_end_s);
     r->weight_N = r->res.mass_kg * LF_G0;
     if (o && o->other_rotation) {
         int mine = m->flight.liftoff_rotation;
         m->flight.liftoff_rotation = mine == LF_ROTATION_NONE ? LF_ROTATION_LEAP : LF_ROTATION_NONE;
         r->alt_ran = lf_pipeline_run(m, NULL, &r->alt, NULL) == LF_OK;
+        if (r->alt_ran) {
+            no_cycle_mean(&r->alt, pc, base->run.t_end_s);
+        }
         m->flight.liftoff_rotation = mine;
     }
     /* the wing alone at the paper's reported speed, frequency and theta_a */

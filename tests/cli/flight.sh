@@ -116,6 +116,10 @@ rc_is 1 "of the way to the requested climb 0.000 m/s" "$CLI" trim --config "$INI
     --no-figures
 rc_is 2 "starts beyond the tumbling limit" "$CLI" fly --config "$INI" --set flight.start=given \
     --set flight.pitch0_deg=180 --set flight.speed0_m_s=8 --out p180
+# shorter than one flap cycle: the cycle means were not obtained, null rather than 0
+rc_is 0 "" "$CLI" fly --config "$INI" --set flight.t_end_s=0.1 --out short --no-figures --json --quiet
+jq_ok out.txt "j['last_cycle_speed_m_s'] is None and j['last_cycle_climb_m_s'] is None" \
+    "j['handover']['max_carry_fraction'] is None"
 # a series that would not fit in memory is an input error, before anything is written
 rm -rf huge
 rc_is 2 "gives 1e+10 samples .*the limit is 1 GiB" "$CLI" fly --config "$INI" --dt 1e-9 --out huge
