@@ -10,7 +10,8 @@
 
 const char lf_cli_common_help[] =
     "Common options:\n"
-    "  --config FILE          read parameters from an INI file (see `leapflap config dump`)\n"
+    "  --config FILE          read parameters from an INI file (see `leapflap config dump`);\n"
+    "                         repeatable: files are applied in order, later ones override\n"
     "  --set SECTION.KEY=VAL  override one parameter (repeatable; applied after --config);\n"
     "                         keys in SI units, or with _deg/_mm/_g spellings\n"
     "  --json                 print one JSON object with the results on stdout\n"
@@ -91,6 +92,11 @@ int lf_cli_common_opt(int argc, char **argv, int *i, lf_cli_opts *o)
     }
     if ((r = lf_cli_opt_value(argc, argv, i, "--config", &v)) != 0) {
         if (r > 0) {
+            if (o->nconfigs >= LF_CLI_MAX_CONFIGS) {
+                lf_cli_error(o->cmd, "too many --config options (at most %d)", LF_CLI_MAX_CONFIGS);
+                return -1;
+            }
+            o->configs[o->nconfigs++] = v;
             o->config_path = v;
         }
         return r;
@@ -178,9 +184,11 @@ int lf_cli_load_config(lf_config *cfg, const lf_cli_opts *o)
 {
     lf_error err;
     lf_error_clear(&err);
-    if (o->config_path && lf_config_load_file(cfg, o->config_path, &err) != LF_OK) {
-        lf_cli_error(o->cmd, "%s", err.msg);
-        return LF_EXIT_USAGE;
+    for (int k = 0; k < o->nconfigs; k++) {
+        if (lf_config_load_file(cfg, o->configs[k], &err) != LF_OK) {
+            lf_cli_error(o->cmd, "%s", err.msg);
+            return LF_EXIT_USAGE;
+        }
     }
     for (int k = 0; k < o->nsets; k++) {
         if (lf_config_set(cfg, o->sets[k], &err) != LF_OK) {

@@ -14,11 +14,14 @@
 enum { LF_EXIT_OK = 0, LF_EXIT_FAIL = 1, LF_EXIT_USAGE = 2 };
 
 #define LF_CLI_MAX_SETS 128
+#define LF_CLI_MAX_CONFIGS 16
 
 /* Options every simulation command takes. */
 typedef struct lf_cli_opts {
-    const char *cmd;                   /* subcommand name, for messages */
-    const char *config_path;           /* --config FILE, or NULL for defaults */
+    const char *cmd;                         /* subcommand name, for messages */
+    const char *config_path;                 /* the last --config FILE, or NULL for defaults */
+    const char *configs[LF_CLI_MAX_CONFIGS]; /* every --config FILE, in order */
+    int nconfigs;
     const char *sets[LF_CLI_MAX_SETS]; /* --set section.key=value, in order */
     int nsets;
     int json;           /* --json: one JSON object on stdout */
@@ -46,8 +49,9 @@ int lf_cli_parse_int(const char *cmd, const char *opt, const char *s, int *out);
 /* Parse "a,b,c" into at most @p cap doubles; returns the count or -1. */
 int lf_cli_parse_list(const char *cmd, const char *opt, const char *s, double *out, int cap);
 
-/* Apply --config FILE then each --set to @p cfg. Prints the error and
- * returns LF_EXIT_USAGE on failure, LF_EXIT_OK on success. */
+/* Apply each --config FILE in order (later files override earlier ones),
+ * then each --set, to @p cfg. Prints the error and returns LF_EXIT_USAGE on
+ * failure, LF_EXIT_OK on success. */
 int lf_cli_load_config(lf_config *cfg, const lf_cli_opts *o);
 
 /* Create the output directory (and parents). Returns 0 or prints and returns -1. */

@@ -108,7 +108,6 @@ static void test_errors(void)
     expect_error("[wing]\nspan_m = -1\n", LF_EINVAL, "bad.ini:2", "span_m = -1", "(0, 10]");
     expect_error("[wing]\n\nspan_m = nan\n", LF_EINVAL, "bad.ini:3", "not a finite number", NULL);
     expect_error("[wing]\nspan_m = inf\n", LF_EINVAL, "bad.ini:2", "not a finite number", NULL);
-    expect_error("[wing]\nspan_m = 1e999\n", LF_EINVAL, "bad.ini:2", "not a number", NULL);
     expect_error("[wing]\nspan_m = 0.3m\n", LF_EINVAL, "bad.ini:2", "not a number", NULL);
     expect_error("[wing]\nspam_m = 1\n", LF_ENOTFOUND, "bad.ini:2", "unknown key 'spam_m'",
                  "[wing]");
@@ -145,6 +144,194 @@ static void test_errors(void)
     char longline[600];
     snprintf(longline, sizeof longline, "[wing]\nspan_m = 0.%0500d\n", 1);
     expect_error(longline, LF_EINVAL, "bad.ini:2", "line too long", NULL);
+}
+
+/* Numbers are decimal; overflow and underflow are out of range; a key in
+ * another unit shows its range in that unit and in SI. */
+static void test_numbers(void)
+{
+    expect_error("[wing]\nspan_m = 1e999\n", LF_EINVAL, "bad.ini:2: [wing] span_m = 1e999",
+                 "out of range: too large to represent", "(allowed: (0, 10] m)");
+    expect_error("[wing]\nspan_m = -1e999\n", LF_EINVAL, "span_m = -1e999",
+                 "too large to represent", "(0, 10] m");
+    expect_error("[wing]\nspan_m = 1e-400\n", LF_EINVAL, "bad.ini:2: [wing] span_m = 1e-400",
+                 "out of range: nonzero but too small to represent", "(allowed: (0, 10] m)");
+    expect_error("[wing]\nstrips = 1e999\n", LF_EINVAL, "strips = 1e999", "too large",
+                 "(allowed: [1, 200])");
+    expect_error("[wing]\nstrips = 0x10\n", LF_EINVAL, "bad.ini:2: [wing] strips = 0x10",
+                 "not a decimal number", "[1, 200]");
+    expect_error("[wing]\nspan_m = 0x1p-2\n", LF_EINVAL, "span_m = 0x1p-2", "not a decimal number",
+                 NULL);
+    expect_error("[wing]\nspan_m = -0X.8\n", LF_EINVAL, "not a decimal number", NULL, NULL);
+    expect_error("[wing]\nchords_m = 0.1, 0x10\n", LF_EINVAL, "value 2 '0x10'",
+                 "not a decimal number", "each in [0, 1] m");
+    expect_error("[wing]\nchords_m = 0.1, 1e999\n", LF_EINVAL, "value 2", "too large", NULL);
+    expect_error("[wing]\nspan_m = infinity\n", LF_EINVAL, "not a finite number", NULL, NULL);
+    expect_error("[wing]\nspan_m = 1e\n", LF_EINVAL, "span_m = 1e: not a number", NULL, NULL);
+    expect_error("[wing]\nspan_m = .\n", LF_EINVAL, "span_m = .: not a number", NULL, NULL);
+    /* the range of a key written in another unit is given in that unit and in SI */
+    expect_error("[wing]\namplitude_deg = 100\n", LF_EINVAL, "out of range",
+                 "(allowed: [0, 85.94366926962348] deg = [0, 1.5] rad)", NULL);
+    expect_error("[wing]\namplitude_deg = 20=3\n", LF_EINVAL, "amplitude_deg = 20=3: not a number",
+                 "[0, 85.94366926962348] deg = [0, 1.5] rad", NULL);
+    expect_error("[wing]\nspan_mm = 2e4\n", LF_EINVAL, "(allowed: (0, 10000] mm = (0, 10] m)", NULL,
+                 NULL);
+    expect_error("[wing]\ntwist_deg_per_m =\n", LF_EINVAL, "empty value", "deg/m = [-10, 10] rad/m",
+                 NULL);
+    expect_error("[wing]\nchords_mm = 1, 2000\n", LF_EINVAL, "value 2 = 2000 out of range",
+                 "each in [0, 1000] mm = [0, 1] m", NULL);
+    expect_error("[wing]\nspan_m = 20\n", LF_EINVAL, "(allowed: (0, 10] m)", NULL, NULL);
+    lf_config cfg;
+    lf_error err;
+    setup(&cfg);
+    LF_CHECK(lf_config_set(&cfg, "wing.amplitude_deg=20=3", &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "--set: [wing] amplitude_deg = 20=3: not a number (allowed: [0, "
+                             "85.94366926962348] deg = [0, 1.5] rad)") != NULL);
+    /* decimal spellings that are fine */
+    LF_CHECK(lf_config_load_string(&cfg, "[wing]\nspan_m = +.5e-0\nstrips = 1E2\n", "ok.ini",
+                                   &err) == LF_OK);
+    LF_CHECK(g_def.span_m == 0.5 && g_def.strips == 100);
+    LF_CHECK(lf_config_load_string(&cfg, "[wing]\nspan_m = 7.\namplitude_rad = 0e-999\n", "ok.ini",
+                                   &err) == LF_OK);
+    LF_CHECK(g_def.span_m == 7.0 && g_def.amp_rad == 0.0);
+}
+
+/* Inline comments start with ';' or '#' after white space. */
+static void test_inline_comments(void)
+{
+    lf_config cfg;
+    lf_error err;
+    setup(&cfg);
+    LF_CHECK(lf_config_load_string(&cfg,
+                                   "[wing] # the wing\nspan_m = 0.3 # metres\n"
+                                   "strips = 24\t# strips\nplanform = tapered # a choice\n"
+                                   "chords_m = 0.1, 0.2, # more below\n  0.3 ; and the last\n"
+                                   "# a comment line\n[mst]\ndynamic_stall = off # on/off\n",
+                                   "c.ini", &err) == LF_OK);
+    LF_CHECK_NEAR(g_def.span_m, 0.3, 0);
+    LF_CHECK(g_def.strips == 24 && g_def.planform == 2 && g_def.stall == 0);
+    LF_CHECK(g_def.nchords == 3 && g_def.chords_m[2] == 0.3);
+    /* '#' not after white space is part of the value */
+    expect_error("[wing]\nspan_m = 0.3#metres\n", LF_EINVAL, "bad.ini:2",
+                 "span_m = 0.3#metres: not a number", NULL);
+    /* a value that is all comment is empty */
+    expect_error("[wing]\nspan_m = # metres\n", LF_EINVAL, "bad.ini:2", "span_m has an empty value",
+                 NULL);
+}
+
+/* A parameter given twice in one input, under any spelling, is an error
+ * naming both lines; later inputs may override earlier ones. */
+static void test_duplicates(void)
+{
+    expect_error("[wing]\nspan_m = 0.3\nstrips = 3\nspan_m = 0.4\n", LF_EINVAL,
+                 "bad.ini:4: [wing] span_m is given twice (first on line 2)", NULL, NULL);
+    expect_error("[wing]\namplitude_deg = 10\n[body]\nmass_g = 5\n[wing]\namplitude_rad = 0.1\n",
+                 LF_EINVAL, "bad.ini:6: [wing] amplitude_rad",
+                 "same parameter as amplitude_deg on line 2", NULL);
+    expect_error("[wing]\nspan_mm = 300\nspan_cm = 30\n", LF_EINVAL, "bad.ini:3", "span_cm",
+                 "span_mm on line 2");
+    expect_error("[wing]\nchords_m = 0.1,\n  0.2\nchords_m = 0.3\n", LF_EINVAL,
+                 "bad.ini:4: [wing] chords_m is given twice (first on line 2)", NULL, NULL);
+    lf_config cfg;
+    lf_error err;
+    setup(&cfg);
+    /* the same key in different sections, and a list over several lines, are not repeats */
+    LF_CHECK(lf_config_load_string(&cfg,
+                                   "[wing]\nchords_m = 0.1, 0.2,\n  0.3,\n  0.4\n"
+                                   "[body]\nmass_kg = 0.1\n[wing]\nspan_m = 0.2\n",
+                                   "a.ini", &err) == LF_OK);
+    LF_CHECK(g_def.nchords == 4);
+    /* a second input overrides the first */
+    LF_CHECK(lf_config_load_string(&cfg, "[wing]\nspan_mm = 250\n", "b.ini", &err) == LF_OK);
+    LF_CHECK_NEAR(g_def.span_m, 0.25, 1e-15);
+    LF_CHECK(lf_config_set(&cfg, "wing.span_m=0.5", &err) == LF_OK);
+    LF_CHECK(lf_config_set(&cfg, "wing.span_m=0.6", &err) == LF_OK);
+    LF_CHECK_NEAR(g_def.span_m, 0.6, 0);
+}
+
+/* Write @p n bytes to a fresh temporary file; its path goes to @p path. */
+static int write_temp(char *path, size_t pathlen, const char *bytes, size_t n)
+{
+    snprintf(path, pathlen, "/tmp/lf_test_config_XXXXXX");
+    int fd = mkstemp(path);
+    if (fd < 0) {
+        return -1;
+    }
+    FILE *fp = fdopen(fd, "wb");
+    if (!fp) {
+        return -1;
+    }
+    size_t w = fwrite(bytes, 1, n, fp);
+    return (fclose(fp) == 0 && w == n) ? 0 : -1;
+}
+
+static void expect_file_error(const char *bytes, size_t n, const char *line_suffix,
+                              const char *frag)
+{
+    char path[64], where[128];
+    LF_CHECK(write_temp(path, sizeof path, bytes, n) == 0);
+    snprintf(where, sizeof where, "%s%s", path, line_suffix);
+    lf_config cfg;
+    lf_error err;
+    setup(&cfg);
+    lf_error_clear(&err);
+    LF_CHECK(lf_config_load_file(&cfg, path, &err) != LF_OK);
+    if (!strstr(err.msg, where) || !strstr(err.msg, frag)) {
+        fprintf(stderr, "message '%s' lacks '%s' or '%s'\n", err.msg, where, frag);
+        LF_CHECK(0);
+    }
+    remove(path);
+}
+
+/* Files: not a directory, no NUL bytes, at most 1 MiB, devices end. */
+static void test_files(void)
+{
+    lf_config cfg;
+    lf_error err;
+    setup(&cfg);
+    LF_CHECK(lf_config_load_file(&cfg, "/tmp", &err) == LF_EIO);
+    LF_CHECK(strstr(err.msg, "/tmp: is a directory") != NULL);
+
+    static const char nul_value[] = "[wing]\nspan_m = 0.3\0garbage\n";
+    expect_file_error(nul_value, sizeof nul_value - 1, ":2:", "contains a NUL byte");
+    static const char nul_late[] = "[wing]\nspan_m = 0.3\nstrips = 4\n\n\0";
+    expect_file_error(nul_late, sizeof nul_late - 1, ":5:", "contains a NUL byte");
+    char *zeros = calloc(100000, 1);
+    LF_CHECK(zeros != NULL);
+    if (zeros) {
+        expect_file_error(zeros, 100000, ":1:", "contains a NUL byte");
+        free(zeros);
+    }
+    /* an error before the NUL is reported first */
+    static const char bad_then_nul[] = "[wing]\nspan_m = -1\n\0";
+    expect_file_error(bad_then_nul, sizeof bad_then_nul - 1, ":2:", "out of range");
+
+    /* over 1 MiB: refused before reading */
+    size_t big = (1u << 20) + 10;
+    char *text = malloc(big);
+    LF_CHECK(text != NULL);
+    if (text) {
+        for (size_t i = 0; i < big; i++) {
+            text[i] = (i % 64 == 63) ? '\n' : (i % 64 == 0 ? ';' : 'x');
+        }
+        expect_file_error(text, big, ": 1048586 bytes", "too large for a configuration file");
+        free(text);
+    }
+    /* a device never ends: the first NUL stops the reading */
+    FILE *z = fopen("/dev/zero", "r");
+    if (z) {
+        fclose(z);
+        setup(&cfg);
+        LF_CHECK(lf_config_load_file(&cfg, "/dev/zero", &err) == LF_EINVAL);
+        LF_CHECK(strstr(err.msg, "/dev/zero:1: contains a NUL byte") != NULL);
+    }
+    /* an empty file is an empty configuration */
+    char path[64];
+    LF_CHECK(write_temp(path, sizeof path, "", 0) == 0);
+    setup(&cfg);
+    LF_CHECK(lf_config_load_file(&cfg, path, &err) == LF_OK);
+    LF_CHECK(g_def.span_m == 0.45);
+    remove(path);
 }
 
 static void test_set(void)
@@ -255,6 +442,10 @@ int main(void)
     LF_RUN(test_defaults);
     LF_RUN(test_parse_and_units);
     LF_RUN(test_errors);
+    LF_RUN(test_numbers);
+    LF_RUN(test_inline_comments);
+    LF_RUN(test_duplicates);
+    LF_RUN(test_files);
     LF_RUN(test_set);
     LF_RUN(test_dump_roundtrip);
     LF_RUN(test_bad_corpus);

@@ -89,11 +89,16 @@ LF_API lf_status lf_config_bind_only(lf_config *cfg, const lf_param_table *table
 LF_API void lf_param_defaults(const lf_param_table *table, void *base);
 
 /**
- * Load an INI file. Unknown sections or keys, malformed values, NaN or inf,
- * and out-of-range values are errors naming "file:line", the key, the value
- * and the allowed range. Nothing is applied partially on error only in the
- * sense that the struct may hold the values read before the bad line: callers
- * treat any error as fatal for the run.
+ * Load an INI file. Unknown sections or keys, malformed values (numbers are
+ * decimal only), NaN or inf, out-of-range values (including numbers too large
+ * or too small to represent) and a parameter set twice in the file (under any
+ * unit spelling) are errors naming "file:line", the key, the value and the
+ * allowed range. Inline comments start with ';' or '#' after white space. A
+ * directory, a file with a NUL byte, or more than 1 MiB (a stream is read up
+ * to that, then refused) is an error too. Nothing is applied partially on
+ * error only in the sense that the struct may hold the values read before the
+ * bad line: callers treat any error as fatal for the run. Loading several
+ * files one after the other overrides earlier values with later ones.
  */
 LF_API lf_status lf_config_load_file(lf_config *cfg, const char *path, lf_error *err);
 

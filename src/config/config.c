@@ -13,28 +13,36 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
+
+/* A configuration file is a few kilobytes of text: anything larger is
+ * refused, so that a stream such as a device or an endless pipe ends. */
+#define LF_CONFIG_MAX_FILE_BYTES (1L << 20)
 
 /* Accepted spellings in other units: a key ending in `user` is read as the
  * key ending in `si`, its value multiplied by `scale`, but only where the
  * row's unit is one of `units` ("|"-separated), so that a per-radian key such
- * as a stiffness in N*m/rad is never "converted" from degrees. Longest
+ * as a stiffness in N*m/rad is never "converted" from degrees. In messages
+ * the key's unit is the row's with `si_unit` replaced by `user_unit`. Longest
  * suffixes first. */
 typedef struct unit_alias {
     const char *user;
     const char *si;
     double scale;
     const char *units;
+    const char *si_unit;
+    const char *user_unit;
 } unit_alias;
 
 static const unit_alias k_aliases[] = {
-    {"_deg_per_m", "_rad_per_m", 0.017453292519943295, "|rad/m|"},
-    {"_deg_s2", "_rad_s2", 0.017453292519943295, "|rad/s^2|"},
-    {"_deg_s", "_rad_s", 0.017453292519943295, "|rad/s|"},
-    {"_mm2", "_m2", 1e-6, "|m^2|kg*m^2|"},
-    {"_deg", "_rad", 0.017453292519943295, "|rad|"},
-    {"_mm", "_m", 1e-3, "|m|"},
-    {"_cm", "_m", 1e-2, "|m|"},
-    {"_g", "_kg", 1e-3, "|kg|"},
+    {"_deg_per_m", "_rad_per_m", 0.017453292519943295, "|rad/m|", "rad", "deg"},
+    {"_deg_s2", "_rad_s2", 0.017453292519943295, "|rad/s^2|", "rad", "deg"},
+    {"_deg_s", "_rad_s", 0.017453292519943295, "|rad/s|", "rad", "deg"},
+    {"_mm2", "_m2", 1e-6, "|m^2|kg*m^2|", "m^2", "mm^2"},
+    {"_deg", "_rad", 0.017453292519943295, "|rad|", "rad", "deg"},
+    {"_mm", "_m", 1e-3, "|m|", "m", "mm"},
+    {"_cm", "_m", 1e-2, "|m|", "m", "cm"},
+    {"_g", "_kg", 1e-3, "|kg|", "kg", "g"},
 };
 
 static int unit_allowed(const unit_alias *al, const char *unit)
@@ -110,11 +118,15 @@ static int ends_with(const char *s, const char *suffix)
     return n > m && strcmp(s + n - m, suffix) == 0;
 }
 
-const lf_param *lf_config_find(const lf_config *cfg, const char *section, const char *key,
-                               void **base, double *scale)
+/* lf_config_find, also giving the unit alias the key is written in (NULL: SI). */
+static const lf_param *find_impl(const lf_config *cfg, const char *section, const char *key,
+                                 void **base, double *scale, const unit_alias **alias)
 {
     if (scale) {
         *scale = 1.0;
+    }
+    if (alias) {
+        *alias = NULL;
     }
     const lf_param *p = find_exact(cfg, section, key, base);
     if (p) {
@@ -138,10 +150,19 @@ const lf_param *lf_config_find(const lf_config *cfg, const char *section, const 
             if (scale) {
                 *scale = al->scale;
             }
+            if (alias) {
+                *alias = al;
+            }
             return p;
         }
     }
     return NULL;
+}
+
+const lf_param *lf_config_find(const lf_config *cfg, const char *section, const char *key,
+                               void **base, double *scale)
+{
+    return find_impl(cfg, section, key, base, scale, NULL);
 }
 
 static int section_known(const lf_config *cfg, const char *section)
@@ -188,6 +209,33 @@ static void range_text(const lf_param *p, double scale, char *buf, size_t n)
              (p->flags & LF_PF_MAX_EXCL) ? ")" : "]");
 }
 
+/* The allowed range as a message shows it: "[lo, hi] unit" (integers: no
+ * unit); for a key written in another unit, in that unit and then in SI,
+ * e.g. "[0, 90] deg = [0, 1.5708] rad". */
+static void allowed_text(const lf_param *p, const unit_alias *al, char *buf, size_t n)
+{
+    char si[96];
+    range_text(p, 1.0, si, sizeof si);
+    if (p->type == LF_PT_INT) {
+        snprintf(buf, n, "%s", si);
+        return;
+    }
+    if (!al) {
+        snprintf(buf, n, "%s %s", si, p->unit);
+        return;
+    }
+    char user[96], unit[64];
+    range_text(p, al->scale, user, sizeof user);
+    const char *at = strstr(p->unit, al->si_unit);
+    if (at) {
+        snprintf(unit, sizeof unit, "%.*s%s%s", (int)(at - p->unit), p->unit, al->user_unit,
+                 at + strlen(al->si_unit));
+    } else {
+        snprintf(unit, sizeof unit, "%s", al->user_unit);
+    }
+    snprintf(buf, n, "%s %s = %s %s", user, unit, si, p->unit);
+}
+
 static int in_range(const lf_param *p, double v)
 {
     if ((p->flags & LF_PF_MIN_EXCL) ? !(v > p->min) : !(v >= p->min)) {
@@ -207,34 +255,98 @@ static const char *skip_space(const char *s)
     return s;
 }
 
-/* Parse one finite double occupying all of [s, end) but for spaces. */
+/* Outcomes of parse_number. */
+enum {
+    NUM_OK = 0,
+    NUM_BAD = -1,       /* not a number */
+    NUM_NONFINITE = -2, /* nan, inf */
+    NUM_HUGE = -3,      /* decimal, but beyond the largest double */
+    NUM_TINY = -4,      /* decimal, nonzero, but below the smallest normal double (2.2e-308) */
+    NUM_HEX = -5        /* hexadecimal (strtod reads it; we do not) */
+};
+
+static const char *num_problem(int rc)
+{
+    switch (rc) {
+    case NUM_NONFINITE: return "not a finite number";
+    case NUM_HUGE: return "out of range: too large to represent";
+    case NUM_TINY: return "out of range: nonzero but too small to represent";
+    case NUM_HEX: return "not a decimal number (hexadecimal is not accepted)";
+    default: return "not a number";
+    }
+}
+
+/* End of the decimal number [+-]digits[.digits][(e|E)[+-]digits] at @p s
+ * (at least one digit before the exponent), or NULL if there is none. */
+static const char *decimal_end(const char *s)
+{
+    int digits = 0;
+    if (*s == '+' || *s == '-') {
+        s++;
+    }
+    for (; isdigit((unsigned char)*s); s++) {
+        digits++;
+    }
+    if (*s == '.') {
+        for (s++; isdigit((unsigned char)*s); s++) {
+            digits++;
+        }
+    }
+    if (!digits) {
+        return NULL;
+    }
+    if (*s == 'e' || *s == 'E') {
+        const char *t = s + 1;
+        if (*t == '+' || *t == '-') {
+            t++;
+        }
+        if (!isdigit((unsigned char)*t)) {
+            return NULL;
+        }
+        while (isdigit((unsigned char)*t)) {
+            t++;
+        }
+        s = t;
+    }
+    return s;
+}
+
+/* Parse one finite decimal number occupying all of [s, end) but for spaces;
+ * NUM_OK or why not. */
 static int parse_number(const char *s, const char *end, double *out)
 {
     char buf[128];
     size_t n = (size_t)(end - s);
     if (n >= sizeof buf) {
-        return -1;
+        return NUM_BAD;
     }
     memcpy(buf, s, n);
     buf[n] = '\0';
     const char *b = skip_space(buf);
     if (*b == '\0') {
-        return -1;
+        return NUM_BAD;
     }
-    char *e = NULL;
+    const char *d = decimal_end(b);
+    if (!d || *skip_space(d) != '\0') {
+        /* say why strtod's other spellings are refused */
+        const char *u = b + (*b == '+' || *b == '-');
+        if (u[0] == '0' && (u[1] == 'x' || u[1] == 'X')) {
+            return NUM_HEX;
+        }
+        char *e = NULL;
+        double v = strtod(b, &e);
+        return (e != b && *skip_space(e) == '\0' && !isfinite(v)) ? NUM_NONFINITE : NUM_BAD;
+    }
     errno = 0;
-    double v = strtod(b, &e);
-    if (e == b || errno == ERANGE) {
-        return -1;
-    }
-    if (*skip_space(e) != '\0') {
-        return -1;
+    double v = strtod(b, NULL);
+    if (errno == ERANGE) {
+        return fabs(v) > 1.0 ? NUM_HUGE : NUM_TINY;
     }
     if (!isfinite(v)) {
-        return -2;
+        return NUM_NONFINITE;
     }
     *out = v;
-    return 0;
+    return NUM_OK;
 }
 
 static void choices_text(const lf_param *p, char *buf, size_t n)
@@ -257,8 +369,9 @@ static lf_status apply_impl(lf_config *cfg, const char *section, const char *key
 {
     void *basev = NULL;
     double scale = 1.0;
+    const unit_alias *al = NULL;
     const char *w = where ? where : "config";
-    const lf_param *p = lf_config_find(cfg, section, key, &basev, &scale);
+    const lf_param *p = find_impl(cfg, section, key, &basev, &scale, &al);
     if (!p) {
         if (!section_known(cfg, section)) {
             return lf_error_set(err, LF_ENOTFOUND,
@@ -277,29 +390,24 @@ static lf_status apply_impl(lf_config *cfg, const char *section, const char *key
     while (vlen > 0 && isspace((unsigned char)v[vlen - 1])) {
         vlen--;
     }
-    char range[96];
-    range_text(p, scale, range, sizeof range);
+    char range[400];
+    allowed_text(p, al, range, sizeof range);
     if (vlen == 0 && p->type == LF_PT_DLIST) {
         *(int *)(base + p->count_offset) = 0; /* an empty list (as the dump writes it) */
         return LF_OK;
     }
     if (vlen == 0) {
-        return lf_error_set(err, LF_EINVAL, "%s: [%s] %s has an empty value (allowed: %s %s)", w,
-                            section, key, range, p->unit);
+        return lf_error_set(err, LF_EINVAL, "%s: [%s] %s has an empty value (allowed: %s)", w,
+                            section, key, range);
     }
     switch (p->type) {
     case LF_PT_DOUBLE:
     case LF_PT_INT: {
         double x = 0;
         int rc = parse_number(v, v + vlen, &x);
-        if (rc == -2) {
-            return lf_error_set(err, LF_EINVAL,
-                                "%s: [%s] %s = %.*s: not a finite number (allowed: %s %s)", w,
-                                section, key, (int)vlen, v, range, p->unit);
-        }
-        if (rc != 0) {
-            return lf_error_set(err, LF_EINVAL, "%s: [%s] %s = %.*s: not a number (allowed: %s %s)",
-                                w, section, key, (int)vlen, v, range, p->unit);
+        if (rc != NUM_OK) {
+            return lf_error_set(err, LF_EINVAL, "%s: [%s] %s = %.*s: %s (allowed: %s)", w, section,
+                                key, (int)vlen, v, num_problem(rc), range);
         }
         if (p->type == LF_PT_INT) {
             if (x != floor(x) || fabs(x) > 2e9) {
@@ -317,9 +425,8 @@ static lf_status apply_impl(lf_config *cfg, const char *section, const char *key
         }
         double si = x * scale;
         if (!in_range(p, si)) {
-            return lf_error_set(err, LF_EINVAL, "%s: [%s] %s = %.*s: out of range (allowed: %s %s)",
-                                w, section, key, (int)vlen, v, range,
-                                scale != 1.0 ? "in the key's unit" : p->unit);
+            return lf_error_set(err, LF_EINVAL, "%s: [%s] %s = %.*s: out of range (allowed: %s)", w,
+                                section, key, (int)vlen, v, range);
         }
         *(double *)(base + p->offset) = si;
         return LF_OK;
@@ -371,17 +478,25 @@ static lf_status apply_impl(lf_config *cfg, const char *section, const char *key
                                     section, key, p->cap);
             }
             int rc = parse_number(s, e, &x);
-            if (rc != 0) {
+            const char *ts = s, *te = e; /* the value without spaces, for messages */
+            while (ts < te && isspace((unsigned char)*ts)) {
+                ts++;
+            }
+            while (te > ts && isspace((unsigned char)te[-1])) {
+                te--;
+            }
+            if (rc != NUM_OK) {
                 return lf_error_set(err, LF_EINVAL,
-                                    "%s: [%s] %s: value %d '%.*s' is not a finite number "
-                                    "(expected a comma-separated list, each in %s %s)",
-                                    w, section, key, count + 1, (int)(e - s), s, range, p->unit);
+                                    "%s: [%s] %s: value %d '%.*s': %s (expected a comma-separated "
+                                    "list of numbers, each in %s)",
+                                    w, section, key, count + 1, (int)(te - ts), ts, num_problem(rc),
+                                    range);
             }
             if (!in_range(p, x * scale)) {
                 return lf_error_set(err, LF_EINVAL,
                                     "%s: [%s] %s: value %d = %.*s out of range (allowed: each "
                                     "in %s)",
-                                    w, section, key, count + 1, (int)(e - s), s, range);
+                                    w, section, key, count + 1, (int)(te - ts), ts, range);
             }
             arr[count++] = x * scale;
             if (!c) {
@@ -404,14 +519,28 @@ lf_status lf_config_apply(lf_config *cfg, const char *section, const char *key, 
 
 /* ---- INI reading --------------------------------------------------------- */
 
+/* Why the line reader stopped before the end of the input. */
+enum { READ_OK, READ_TOO_LONG, READ_NUL, READ_TOO_BIG, READ_ERROR };
+
+/* A parameter the input has set, to find one given twice. */
+typedef struct seen_key {
+    const lf_param *p;
+    int line;
+    char key[64]; /* as spelled on that line */
+} seen_key;
+
 typedef struct ini_ctx {
     lf_config *cfg;
     const char *name;   /* file name for messages */
     int line;           /* current line, counted by the reader */
-    int too_long;       /* the reader met a line longer than inih's buffer */
+    int stop;           /* READ_*: why the reader stopped early */
+    int read_errno;     /* READ_ERROR: errno of the failed read */
+    long bytes;         /* bytes read so far */
     int err_line;       /* line of the first error found by the handler */
     int continued;      /* the current line starts with white space (a continuation) */
     char last_key[160]; /* "section\nkey" of the previous key = value line */
+    seen_key *seen;     /* the parameters set so far, each once */
+    size_t nseen, capseen;
     lf_status status;
     lf_error *err;
     /* string reader state */
@@ -419,6 +548,55 @@ typedef struct ini_ctx {
     /* file reader state */
     FILE *fp;
 } ini_ctx;
+
+/* Length of @p v without an inline comment: ';' or '#' opening the value or
+ * after white space. (inih cuts ';' comments on key lines only, never '#'.) */
+static size_t value_length(const char *v)
+{
+    for (size_t i = 0; v[i]; i++) {
+        if ((v[i] == '#' || v[i] == ';') && (i == 0 || isspace((unsigned char)v[i - 1]))) {
+            return i;
+        }
+    }
+    return strlen(v);
+}
+
+/* Record that the current line sets @p p, or fail if an earlier line of the
+ * same input set it already, under this or another unit spelling. */
+static lf_status note_key(ini_ctx *c, const lf_param *p, const char *section, const char *name,
+                          const char *where)
+{
+    for (size_t k = 0; k < c->nseen; k++) {
+        const seen_key *s = &c->seen[k];
+        if (s->p != p) {
+            continue;
+        }
+        if (strcmp(s->key, name) == 0) {
+            return lf_error_set(c->err, LF_EINVAL,
+                                "%s: [%s] %s is given twice (first on line %d); give each "
+                                "key once per file",
+                                where, section, name, s->line);
+        }
+        return lf_error_set(c->err, LF_EINVAL,
+                            "%s: [%s] %s sets the same parameter as %s on line %d; give each "
+                            "key once per file, in one unit",
+                            where, section, name, s->key, s->line);
+    }
+    if (c->nseen == c->capseen) {
+        size_t cap = c->capseen ? 2 * c->capseen : 32;
+        seen_key *grown = realloc(c->seen, cap * sizeof *grown);
+        if (!grown) {
+            return lf_error_set(c->err, LF_ENOMEM, "%s: out of memory", where);
+        }
+        c->seen = grown;
+        c->capseen = cap;
+    }
+    seen_key *s = &c->seen[c->nseen++];
+    s->p = p;
+    s->line = c->line;
+    snprintf(s->key, sizeof s->key, "%s", name);
+    return LF_OK;
+}
 
 static int cfg_ini_handler(void *user, const char *section, const char *name, const char *value)
 {
@@ -437,8 +615,8 @@ static int cfg_ini_handler(void *user, const char *section, const char *name, co
     char id[160];
     snprintf(id, sizeof id, "%s\n%s", section, name);
     int append = c->continued && strcmp(id, c->last_key) == 0;
+    const lf_param *p = lf_config_find(c->cfg, section, name, NULL, NULL);
     if (append) {
-        const lf_param *p = lf_config_find(c->cfg, section, name, NULL, NULL);
         if (!p || p->type != LF_PT_DLIST) {
             c->status = lf_error_set(c->err, LF_EINVAL,
                                      "%s: indented line continues [%s] %s, which is not a list "
@@ -447,9 +625,24 @@ static int cfg_ini_handler(void *user, const char *section, const char *name, co
             c->err_line = c->line;
             return 0;
         }
+    } else if (p) {
+        lf_status s = note_key(c, p, section, name, where);
+        if (s != LF_OK) {
+            c->status = s;
+            c->err_line = c->line;
+            return 0;
+        }
     }
     memcpy(c->last_key, id, sizeof id);
-    lf_status s = apply_impl(c->cfg, section, name, value ? value : "", where, append, c->err);
+    char val[512];
+    const char *v = value ? value : "";
+    size_t vn = value_length(v);
+    if (vn >= sizeof val) {
+        vn = sizeof val - 1; /* cannot happen: inih's lines are shorter */
+    }
+    memcpy(val, v, vn);
+    val[vn] = '\0';
+    lf_status s = apply_impl(c->cfg, section, name, val, where, append, c->err);
     if (s != LF_OK) {
         c->status = s;
         c->err_line = c->line;
@@ -467,22 +660,53 @@ static char *check_line(ini_ctx *c, char *str, int num)
     c->continued = str[0] == ' ' || str[0] == '\t';
     size_t n = strlen(str);
     if (n + 1 >= (size_t)num && str[n - 1] != '\n') {
-        c->too_long = 1;
+        c->stop = READ_TOO_LONG;
         return NULL;
     }
     return str;
 }
 
+/* fgets, but a NUL byte, a read error or more than LF_CONFIG_MAX_FILE_BYTES
+ * in all stop the reading (so that devices and endless pipes end). */
 static char *file_reader(char *str, int num, void *stream)
 {
     ini_ctx *c = stream;
-    return check_line(c, fgets(str, num, c->fp), num);
+    if (c->status != LF_OK || c->stop != READ_OK) {
+        return NULL;
+    }
+    int n = 0;
+    while (n < num - 1) {
+        int ch = getc(c->fp);
+        if (ch == EOF) {
+            if (ferror(c->fp)) {
+                c->read_errno = errno;
+                c->stop = READ_ERROR;
+                c->line++;
+                return NULL;
+            }
+            break;
+        }
+        if (ch == '\0' || ++c->bytes > LF_CONFIG_MAX_FILE_BYTES) {
+            c->stop = ch == '\0' ? READ_NUL : READ_TOO_BIG;
+            c->line++;
+            return NULL;
+        }
+        str[n++] = (char)ch;
+        if (ch == '\n') {
+            break;
+        }
+    }
+    if (n == 0) {
+        return NULL;
+    }
+    str[n] = '\0';
+    return check_line(c, str, num);
 }
 
 static char *string_reader(char *str, int num, void *stream)
 {
     ini_ctx *c = stream;
-    if (*c->text == '\0') {
+    if (*c->text == '\0' || c->status != LF_OK || c->stop != READ_OK) {
         return NULL;
     }
     const char *nl = strchr(c->text, '\n');
@@ -500,11 +724,10 @@ static lf_status run_parse(ini_ctx *c, ini_reader reader)
 {
     c->status = LF_OK;
     int rc = ini_parse_stream(reader, c, cfg_ini_handler, c);
-    if (c->too_long) {
-        return lf_error_set(c->err, LF_EINVAL, "%s:%d: line too long (at most %d characters)",
-                            c->name, c->line, 199);
-    }
-    /* inih goes on after a syntax error: report whichever error came first */
+    free(c->seen);
+    c->seen = NULL;
+    /* inih goes on after a syntax error, and the reader stops last: report
+     * whichever error came first */
     if (c->status != LF_OK && !(rc > 0 && rc < c->err_line)) {
         return c->status;
     }
@@ -513,6 +736,25 @@ static lf_status run_parse(ini_ctx *c, ini_reader reader)
                             "%s:%d: syntax error (expected '[section]', 'key = value' or a "
                             "comment starting with ';' or '#')",
                             c->name, rc);
+    }
+    switch (c->stop) {
+    case READ_TOO_LONG:
+        return lf_error_set(c->err, LF_EINVAL, "%s:%d: line too long (at most %d characters)",
+                            c->name, c->line, 199);
+    case READ_NUL:
+        return lf_error_set(c->err, LF_EINVAL,
+                            "%s:%d: contains a NUL byte: not a text file (a configuration file "
+                            "is INI text)",
+                            c->name, c->line);
+    case READ_TOO_BIG:
+        return lf_error_set(c->err, LF_EINVAL,
+                            "%s:%d: more than %ld bytes: too large for a configuration file "
+                            "(at most 1 MiB)",
+                            c->name, c->line, LF_CONFIG_MAX_FILE_BYTES);
+    case READ_ERROR:
+        return lf_error_set(c->err, LF_EIO, "%s:%d: read error: %s", c->name, c->line,
+                            strerror(c->read_errno));
+    default: break;
     }
     if (rc < 0) {
         return lf_error_set(c->err, LF_EIO, "%s: could not be parsed (inih error %d)", c->name, rc);
@@ -526,6 +768,26 @@ lf_status lf_config_load_file(lf_config *cfg, const char *path, lf_error *err)
     if (!fp) {
         return lf_error_set(err, LF_EIO, "%s: cannot open configuration file: %s", path,
                             strerror(errno));
+    }
+    struct stat st;
+    if (fstat(fileno(fp), &st) != 0) {
+        int e = errno;
+        fclose(fp);
+        return lf_error_set(err, LF_EIO, "%s: cannot read configuration file: %s", path,
+                            strerror(e));
+    }
+    if (S_ISDIR(st.st_mode)) {
+        fclose(fp);
+        return lf_error_set(err, LF_EIO,
+                            "%s: is a directory, not a configuration file (expected an INI file)",
+                            path);
+    }
+    if (S_ISREG(st.st_mode) && st.st_size > LF_CONFIG_MAX_FILE_BYTES) {
+        fclose(fp);
+        return lf_error_set(err, LF_EINVAL,
+                            "%s: %lld bytes: too large for a configuration file (at most %ld "
+                            "bytes, 1 MiB)",
+                            path, (long long)st.st_size, LF_CONFIG_MAX_FILE_BYTES);
     }
     ini_ctx c = {.cfg = cfg, .name = path, .err = err, .fp = fp};
     lf_status s = run_parse(&c, file_reader);
