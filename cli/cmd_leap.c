@@ -184,7 +184,7 @@ static int plot_lines(const lf_cli_opts *o, const char *name, const lf_axes *ax,
     char path[4096], e[256];
     lf_cli_path(o, name, path, sizeof path);
     if (lf_plot_lines(path, ax, s, ns, e, sizeof e) != 0) {
-        lf_cli_error(o->cmd, "figure %s: %s", path, e);
+        lf_cli_error(o->cmd, "%s", e); /* e names the file */
         return -1;
     }
     return 0;
@@ -249,7 +249,7 @@ static int figures(const lf_cli_opts *o, const lf_leap_chain *c, const lf_leap_s
         lf_cli_path(o, "leap_fig10.svg", path, sizeof path);
         if (lf_plot_panels(path, "Leap without aerodynamics (cf. paper Fig. 10 a-c)", "time t [s]",
                            3, yl, ser, first, count, e, sizeof e) != 0) {
-            lf_cli_error(o->cmd, "figure %s: %s", path, e);
+            lf_cli_error(o->cmd, "%s", e); /* e names the file */
             rc = -1;
         }
     }

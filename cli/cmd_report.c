@@ -28,8 +28,9 @@ static void usage(FILE *out)
             "  reproduction.md    the same as a Markdown table\n\n"
             "Options:\n"
             "  --sweep PATH       add maps of a sweep: its CSV file, or the --out directory of\n"
-            "                     `leapflap sweep` (axes and metrics in the units of their column\n"
-            "                     names)\n\n"
+            "                     a finished `leapflap sweep` (axes and metrics in the units of\n"
+            "                     their column names); read and checked before anything is\n"
+            "                     computed: a bad one exits 2 and writes nothing\n\n"
             "--json prints {\"command\": \"report\", \"report\": {index_html, figures, "
             "reproduction: [...],\nverdicts: {...}}} on stdout. --no-figures is accepted and "
             "ignored (the page is its figures).\n\n%s",

@@ -55,22 +55,26 @@ const char *lf_out_path(const lf_outfile *f)
 
 int lf_out_commit(lf_outfile *f)
 {
-    int rc = 0;
-    if (fflush(f->fp) != 0 || ferror(f->fp)) {
-        rc = -1;
+    /* the first failure's errno: a later successful call may change errno */
+    int e = 0;
+    errno = 0;
+    if (fflush(f->fp) != 0) {
+        e = errno ? errno : EIO;
+    } else if (ferror(f->fp)) {
+        e = EIO; /* an earlier write failed */
     }
-    if (fclose(f->fp) != 0) {
-        rc = -1;
+    if (fclose(f->fp) != 0 && !e) {
+        e = errno ? errno : EIO;
     }
-    if (rc == 0 && rename(f->tmp, f->path) != 0) {
-        rc = -1;
+    if (!e && rename(f->tmp, f->path) != 0) {
+        e = errno;
     }
-    if (rc != 0) {
-        fprintf(stderr, "leapflap: error: writing %s failed: %s\n", f->path, strerror(errno));
+    if (e) {
+        fprintf(stderr, "leapflap: error: writing %s failed: %s\n", f->path, strerror(e));
         remove(f->tmp);
     }
     free(f);
-    return rc;
+    return e ? -1 : 0;
 }
 
 void lf_out_abort(lf_outfile *f)

@@ -8,10 +8,17 @@
  * (no segment is drawn through them); NaN cells of a map are left blank.
  *
  * PLplot keeps global state and may call exit() on a fatal error, so every
- * figure: checks its output first (a temporary file beside the target),
- * captures PLplot's recoverable errors with plsError, turns a fatal one into a
- * return through a jump from the exit handler, always ends the stream with
- * plend(), and renames the temporary file over the target only on success. */
+ * figure: checks its output first (creates a temporary file beside the
+ * target), captures PLplot's recoverable errors with plsError, turns a fatal
+ * one into a return through a jump from the exit handler, and always ends the
+ * stream with plend().
+ *
+ * PLplot's drivers do not check their writes (a full disk leaves a file cut
+ * off anywhere), so PLplot draws into memory (open_memstream, handed over
+ * with plsfile; the drivers close it in plend). Only a complete figure is
+ * then written to the temporary file, every write, the flush and the close
+ * checked (lf_plot_save), and renamed over the target; on any failure the
+ * temporary file is removed and the target is left as it was. */
 #define _POSIX_C_SOURCE 200809L
 #include "plot.h"
 
@@ -92,9 +99,32 @@ typedef struct figure {
     char tmp[4096];
     const char *driver;
     int width, height;
+    FILE *out;  /* the temporary file, open from fig_open to fig_end */
+    FILE *mem;  /* PLplot's output stream (memory), closed by plend() */
+    char *data; /* its bytes once closed */
+    size_t len;
     PLINT plerr;
     char plmsg[1024];
 } figure;
+
+int lf_plot_save(FILE *fp, const void *data, size_t n)
+{
+    int e = 0;
+    errno = 0;
+    if (n > 0 && fwrite(data, 1, n, fp) != n)
+        e = errno ? errno : EIO;
+    if (fflush(fp) != 0 && !e)
+        e = errno ? errno : EIO;
+    if (ferror(fp) && !e)
+        e = EIO;
+    if (fclose(fp) != 0 && !e)
+        e = errno ? errno : EIO;
+    if (e) {
+        errno = e;
+        return -1;
+    }
+    return 0;
+}
 
 /* Decide the driver, create the temporary file beside the target. */
 static int fig_open(figure *f, const char *path, int w, int h, char *err, size_t errlen)
@@ -121,8 +151,8 @@ static int fig_open(figure *f, const char *path, int w, int h, char *err, size_t
     f->path = path;
     f->width = w ? w : 800;
     f->height = h ? h : 560;
-    /* DIR/.NAME.tmp.PID.EXT: PLplot's drivers need nothing from the name but
-     * the cairo PNG writer is happier with the right extension. */
+    /* DIR/.NAME.tmp.PID.EXT, in the target's directory so that the rename
+     * stays on one file system */
     const char *slash = strrchr(path, '/');
     int dirlen = slash ? (int)(slash - path + 1) : 0;
     int n = snprintf(f->tmp, sizeof f->tmp, "%.*s.%s.tmp.%ld%s", dirlen, path,
@@ -131,16 +161,15 @@ static int fig_open(figure *f, const char *path, int w, int h, char *err, size_t
         set_err(err, errlen, "figure %s: path too long", path);
         return -1;
     }
-    FILE *fp = fopen(f->tmp, "wb");
-    if (!fp) {
+    f->out = fopen(f->tmp, "wb");
+    if (!f->out) {
         set_err(err, errlen, "figure %s: cannot write (%s)", path, strerror(errno));
         return -1;
     }
-    fclose(fp);
     return 0;
 }
 
-/* Start the PLplot stream on the temporary file with our palette. */
+/* Start the PLplot stream on the memory stream with our palette. */
 static void fig_begin(figure *f)
 {
     char geom[64];
@@ -149,7 +178,7 @@ static void fig_begin(figure *f)
     plsError(&f->plerr, f->plmsg);
     plsexit(on_plexit);
     plsdev(f->driver);
-    plsfnam(f->tmp);
+    plsfile(f->mem);
     snprintf(geom, sizeof geom, "%dx%d", f->width, f->height);
     plsetopt("geometry", geom);
     plscmap0(cmap0_r, cmap0_g, cmap0_b, (PLINT)(sizeof cmap0_r / sizeof cmap0_r[0]));
@@ -161,10 +190,16 @@ static void fig_begin(figure *f)
     plwidth(1.0);
 }
 
-/* End the stream; rename into place on success, delete the temporary file otherwise. */
+/* End the stream; write the figure to the temporary file and rename it into
+ * place on success, delete the temporary file otherwise. */
 static int fig_end(figure *f, int ok, char *err, size_t errlen)
 {
+    PLINT level = 0;
+    plglevel(&level);
     plend();
+    if (f->mem && level == 0) /* the stream never started: PLplot did not take the file */
+        fclose(f->mem);
+    f->mem = NULL; /* closed by the driver (plCloseFile) otherwise; f->data is now valid */
     if (ok && f->plerr) {
         char *nl;
         while ((nl = strchr(f->plmsg, '\n')))
@@ -172,18 +207,19 @@ static int fig_end(figure *f, int ok, char *err, size_t errlen)
         set_err(err, errlen, "figure %s: PLplot error: %s", f->path, f->plmsg);
         ok = 0;
     }
+    if (ok && (!f->data || f->len == 0)) {
+        set_err(err, errlen, "figure %s: PLplot wrote nothing", f->path);
+        ok = 0;
+    }
     if (ok) {
-        FILE *fp = fopen(f->tmp, "rb");
-        long size = -1;
-        if (fp && fseek(fp, 0, SEEK_END) == 0)
-            size = ftell(fp);
-        if (fp)
-            fclose(fp);
-        if (size <= 0) {
-            set_err(err, errlen, "figure %s: PLplot wrote nothing", f->path);
+        if (lf_plot_save(f->out, f->data, f->len) != 0) {
+            set_err(err, errlen, "figure %s: cannot write (%s)", f->path, strerror(errno));
             ok = 0;
         }
+    } else {
+        fclose(f->out);
     }
+    f->out = NULL;
     if (ok && rename(f->tmp, f->path) != 0) {
         set_err(err, errlen, "figure %s: cannot rename the temporary file into place (%s)", f->path,
                 strerror(errno));
@@ -191,6 +227,9 @@ static int fig_end(figure *f, int ok, char *err, size_t errlen)
     }
     if (!ok)
         remove(f->tmp);
+    free(f->data);
+    f->data = NULL;
+    f->len = 0;
     return ok ? 0 : -1;
 }
 
@@ -209,6 +248,13 @@ static void draw_title(const char *title)
 /* Draw with a guard against PLplot's exit(): the whole life of one stream. */
 static int fig_run(figure *f, draw_fn draw, void *ctx, char *err, size_t errlen)
 {
+    f->mem = open_memstream(&f->data, &f->len);
+    if (!f->mem) {
+        set_err(err, errlen, "figure %s: cannot draw (%s)", f->path, strerror(errno));
+        fclose(f->out);
+        remove(f->tmp);
+        return -1;
+    }
     if (setjmp(fatal_jmp)) {
         set_err(err, errlen, "figure %s: PLplot fatal error: %s", f->path, fatal_msg);
         fig_end(f, 0, NULL, 0);

@@ -3,11 +3,19 @@
  * file that includes plplot.h). Output format from the file extension: ".svg"
  * (PLplot's svg driver) or ".png" (pngcairo). PLplot keeps global state, so
  * figures are made from the CLI's main thread only, never inside the library.
- * Every function returns 0 on success, or -1 and writes a sentence to err. */
+ * Every function returns 0 on success, or -1 and writes a sentence to err that
+ * names the figure's path ("figure PATH: why"; print it as it is, without
+ * another prefix naming the file).
+ *
+ * A figure is drawn in memory and written to a temporary file beside PATH,
+ * every write, the flush and the close checked, then renamed over PATH; on
+ * any failure (bad input, PLplot error, full disk, ...) nothing is left under
+ * PATH or the temporary name, and an earlier file at PATH is untouched. */
 #ifndef LF_PLOT_H
 #define LF_PLOT_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 /* One line (or marker set) of a line plot. */
 typedef struct lf_series {
@@ -43,5 +51,11 @@ int lf_plot_panels(const char *path, const char *title, const char *xlabel, int 
  * z is row-major z[iy*nx + ix]; NaN cells are left blank. */
 int lf_plot_map(const char *path, const lf_axes *ax, const char *zlabel, const double *x, int nx,
                 const double *y, int ny, const double *z, char *err, size_t errlen);
+
+/* The last step of every figure, public for the tests: write @p n bytes of
+ * @p data to @p fp, flush and close it (@p fp is closed in every case).
+ * 0 on success; -1 with errno set by the first step that failed (e.g. ENOSPC
+ * on a full disk, EFBIG over the file size limit, EIO for a stream error). */
+int lf_plot_save(FILE *fp, const void *data, size_t n);
 
 #endif

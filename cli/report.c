@@ -214,6 +214,10 @@ int lf_report_write_cases(const lf_cli_opts *o, const lf_model *m, const char *s
     r.m = m;
     r.cases = cases;
     r.nsection = 1; /* section 1 is the reproduction table, placed first */
+    /* bad input is found before anything is computed or written */
+    if (sweep_path && rep_section_sweep(NULL, sweep_path) != 0) {
+        return LF_EXIT_USAGE;
+    }
     if (lf_cli_make_outdir(o) != 0 || make_tmpdir(&r) != 0) {
         return LF_EXIT_FAIL;
     }
@@ -231,7 +235,7 @@ int lf_report_write_cases(const lf_cli_opts *o, const lf_model *m, const char *s
     if (sweep_path) {
         lf_cli_info(o, "report section: sweep maps from %s", sweep_path);
         if (rep_section_sweep(&r, sweep_path) != 0) {
-            rc = LF_EXIT_USAGE;
+            rc = LF_EXIT_USAGE; /* it changed since it was checked: write nothing */
         }
     }
     rep_section_begin(&r, "configuration", "Configuration",
@@ -243,7 +247,9 @@ int lf_report_write_cases(const lf_cli_opts *o, const lf_model *m, const char *s
 
     rep_buf html = {0};
     page(&r, &html);
-    if (html.failed || r.body.failed || r.toc.failed) {
+    if (rc != LF_EXIT_OK) {
+        /* nothing written */
+    } else if (html.failed || r.body.failed || r.toc.failed) {
         lf_cli_error(o->cmd, "out of memory while composing the report");
         rc = LF_EXIT_FAIL;
     } else {
@@ -251,21 +257,27 @@ int lf_report_write_cases(const lf_cli_opts *o, const lf_model *m, const char *s
         if (!of) {
             rc = LF_EXIT_FAIL;
         } else {
-            fwrite(html.s, 1, html.len, lf_out_fp(of));
-            if (lf_out_commit(of) != 0) {
+            errno = 0;
+            if (fwrite(html.s, 1, html.len, lf_out_fp(of)) != html.len) {
+                lf_cli_error(o->cmd, "writing %s failed: %s", lf_out_path(of),
+                             strerror(errno ? errno : EIO));
+                lf_out_abort(of);
+                rc = LF_EXIT_FAIL;
+            } else if (lf_out_commit(of) != 0) {
                 rc = LF_EXIT_FAIL;
             }
         }
     }
-    if (rep_repro_write_csv(&r, o->outdir) != 0 || rep_repro_write_md(&r, o->outdir) != 0) {
+    if (rc != LF_EXIT_USAGE &&
+        (rep_repro_write_csv(&r, o->outdir) != 0 || rep_repro_write_md(&r, o->outdir) != 0)) {
         rc = LF_EXIT_FAIL;
     }
     remove_tmpdir(&r);
-    if (rc != LF_EXIT_FAIL) {
+    if (rc == LF_EXIT_OK) {
         lf_cli_info(o, "wrote %s/index.html (%d figures, %d rows in the reproduction table)",
                     o->outdir, r.nfig_ok, r.nrows);
     }
-    if (parent) {
+    if (parent && rc != LF_EXIT_USAGE) {
         lf_json *j = lf_json_child(parent, "report");
         char path[4200];
         lf_json_str(j, "index_html", lf_cli_path(o, "index.html", path, sizeof path));

@@ -78,6 +78,9 @@ static int split(const char *line, char *buf, size_t n, char **f, int maxf)
     return k;
 }
 
+/* Read the sweep CSV at @p path: the header must be case, <axes>, status,
+ * <metrics>, message; every row must have as many fields as the header, on
+ * one line; at least one row. -1 with the reason (naming the path) in err. */
 static int csv_read(const char *path, sweep_csv *c, char *err, size_t errlen)
 {
     memset(c, 0, sizeof *c);
@@ -88,20 +91,42 @@ static int csv_read(const char *path, sweep_csv *c, char *err, size_t errlen)
     }
     size_t lcap = 1 << 16;
     char *line = malloc(lcap), *buf = malloc(lcap);
-    char *f[MAX_COLS];
+    char *f[MAX_COLS + 1];
     int rc = -1;
+    long lineno = 1;
     if (!line || !buf) {
         snprintf(err, errlen, "out of memory reading %.300s", path);
         goto done;
     }
+    errno = 0;
     if (!fgets(line, (int)lcap, fp)) {
-        snprintf(err, errlen, "the sweep %.300s is empty (no header line)", path);
+        if (ferror(fp)) {
+            snprintf(err, errlen, "cannot read the sweep %.300s: %s", path,
+                     strerror(errno ? errno : EIO));
+        } else {
+            snprintf(err, errlen, "the sweep %.300s is empty (no header line)", path);
+        }
         goto done;
     }
-    c->ncol = split(line, buf, lcap, f, MAX_COLS);
+    if (!strchr(line, '\n') && !feof(fp)) {
+        snprintf(err, errlen,
+                 "%.300s is not a leapflap sweep CSV (its first line is longer than %zu bytes)",
+                 path, lcap - 2);
+        goto done;
+    }
+    c->ncol = split(line, buf, lcap, f, MAX_COLS + 1);
+    if (c->ncol > MAX_COLS) {
+        snprintf(err, errlen, "the sweep %.300s has more than %d columns", path, MAX_COLS);
+        c->ncol = 0;
+        goto done;
+    }
     c->status_col = -1;
     for (int i = 0; i < c->ncol; i++) {
         c->name[i] = strdup(f[i]);
+        if (!c->name[i]) {
+            snprintf(err, errlen, "out of memory reading %.300s", path);
+            goto done;
+        }
         if (strcmp(f[i], "status") == 0 && c->status_col < 0) {
             c->status_col = i;
         }
@@ -116,8 +141,14 @@ static int csv_read(const char *path, sweep_csv *c, char *err, size_t errlen)
     }
     c->naxes = c->status_col - 1;
     c->nmetrics = c->ncol - c->status_col - 2;
-    while (fgets(line, (int)lcap, fp)) {
-        if (line[0] == '\n' || line[0] == '\0') {
+    while (errno = 0, fgets(line, (int)lcap, fp)) {
+        lineno++;
+        if (!strchr(line, '\n') && !feof(fp)) {
+            snprintf(err, errlen, "line %ld of the sweep %.300s is longer than %zu bytes", lineno,
+                     path, lcap - 2);
+            goto done;
+        }
+        if (line[0] == '\n' || line[0] == '\0' || strcmp(line, "\r\n") == 0) {
             continue;
         }
         if (c->nrows >= MAX_ROWS) {
@@ -138,11 +169,18 @@ static int csv_read(const char *path, sweep_csv *c, char *err, size_t errlen)
             c->ok = ok;
             c->cap = cap;
         }
-        int nf = split(line, buf, lcap, f, MAX_COLS);
+        int nf = split(line, buf, lcap, f, MAX_COLS + 1);
+        if (nf != c->ncol) {
+            snprintf(err, errlen,
+                     "line %ld of the sweep %.300s has %d fields, its header %d (a cut-off or "
+                     "edited file?)",
+                     lineno, path, nf, c->ncol);
+            goto done;
+        }
         double *row = c->v + (size_t)c->nrows * (size_t)c->ncol;
         for (int i = 0; i < c->ncol; i++) {
             row[i] = NAN;
-            if (i < nf && f[i][0]) {
+            if (f[i][0]) {
                 char *e = NULL;
                 double x = strtod(f[i], &e);
                 if (e && *e == '\0' && isfinite(x)) {
@@ -150,16 +188,25 @@ static int csv_read(const char *path, sweep_csv *c, char *err, size_t errlen)
                 }
             }
         }
-        int ok = nf > c->status_col && strcmp(f[c->status_col], "ok") == 0;
+        int ok = strcmp(f[c->status_col], "ok") == 0;
         c->ok[c->nrows] = ok;
         if (!ok) {
-            if (c->nfail == 0 && nf == c->ncol) {
+            if (c->nfail == 0) {
                 snprintf(c->first_fail, sizeof c->first_fail, "case %s: %.400s", f[0],
                          f[c->ncol - 1]);
             }
             c->nfail++;
         }
         c->nrows++;
+    }
+    if (ferror(fp)) {
+        snprintf(err, errlen, "cannot read the sweep %.300s: %s", path,
+                 strerror(errno ? errno : EIO));
+        goto done;
+    }
+    if (c->nrows == 0) {
+        snprintf(err, errlen, "the sweep %.300s has a header but no cases", path);
+        goto done;
     }
     rc = 0;
 done:
@@ -170,6 +217,46 @@ done:
         csv_free(c);
     }
     return rc;
+}
+
+/* The CSV of --sweep PATH: PATH itself, or PATH/sweep.csv for the --out
+ * directory of `leapflap sweep` (which is there only once the sweep has
+ * finished). -1 with the reason in err. */
+static int sweep_csv_path(const char *sweep_path, char *path, size_t n, char *err, size_t errlen)
+{
+    struct stat st;
+    if (stat(sweep_path, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        snprintf(path, n, "%s", sweep_path); /* csv_read says what is wrong with it */
+        return 0;
+    }
+    snprintf(path, n, "%s/sweep.csv", sweep_path);
+    if (stat(path, &st) == 0) {
+        return 0;
+    }
+    char manifest[4200];
+    snprintf(manifest, sizeof manifest, "%s/sweep.manifest", sweep_path);
+    if (stat(manifest, &st) == 0) {
+        snprintf(err, errlen,
+                 "the sweep in %.300s has not finished: it has no sweep.csv yet (run the same "
+                 "`leapflap sweep ... --out %.300s` again to finish it)",
+                 sweep_path, sweep_path);
+    } else {
+        snprintf(err, errlen,
+                 "the sweep directory %.300s has no sweep.csv (give a sweep CSV, or the --out "
+                 "directory of a finished `leapflap sweep`)",
+                 sweep_path);
+    }
+    return -1;
+}
+
+static int sweep_load(const char *sweep_path, char *path, size_t n, sweep_csv *c, char *err,
+                      size_t errlen)
+{
+    if (sweep_csv_path(sweep_path, path, n, err, errlen) != 0) {
+        memset(c, 0, sizeof *c);
+        return -1;
+    }
+    return csv_read(path, c, err, errlen);
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -342,25 +429,23 @@ static void scatter(lf_report *r, const sweep_csv *c, int lines)
     free(x);
 }
 
+/* With r == NULL: only read and check the sweep (the report calls this
+ * before it computes or writes anything), printing what is wrong. */
 int rep_section_sweep(lf_report *r, const char *sweep_path)
 {
-    char path[4200], err[600];
-    struct stat st;
-    if (stat(sweep_path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        snprintf(path, sizeof path, "%s/sweep.csv", sweep_path);
-    } else {
-        snprintf(path, sizeof path, "%s", sweep_path);
+    char path[4200], err[900];
+    sweep_csv c;
+    if (sweep_load(sweep_path, path, sizeof path, &c, err, sizeof err) != 0) {
+        lf_cli_error(r ? r->o->cmd : "report", "%s", err);
+        return -1;
+    }
+    if (!r) {
+        csv_free(&c);
+        return 0;
     }
     rep_section_begin(r, "sweep", "Sweep maps",
                       "Outcomes of a design-space sweep (<code>leapflap sweep</code>), one cell "
                       "or marker per case.");
-    sweep_csv c;
-    if (csv_read(path, &c, err, sizeof err) != 0) {
-        rep_notice(r, "fail", "%s", err);
-        rep_section_end(r);
-        lf_cli_error(r->o->cmd, "%s", err);
-        return -1;
-    }
     rep_kv_begin(r);
     rep_kv(r, "cases", "%ld", c.nrows);
     rep_kv(r, "failed cases", "%ld", c.nfail);

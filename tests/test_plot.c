@@ -2,7 +2,10 @@
 /* The figure wrapper (cli/plot.c): every function writes a well-formed SVG
  * (with its title and axis labels as text) and a PNG (PNG signature, IHDR of
  * the requested size); NaN points and cells are handled; bad input and
- * unwritable paths give -1 and a message and leave no file behind. */
+ * unwritable paths give -1 and a message and leave no file behind; a write
+ * that fails part-way (full disk: /dev/full; the file size limit) gives -1,
+ * leaves neither a cut-off figure nor a temporary file, and keeps an earlier
+ * file of that name as it was. */
 #define _POSIX_C_SOURCE 200809L
 #include "lf_test.h"
 #include "plot.h"
@@ -10,9 +13,11 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -343,6 +348,109 @@ static void test_errors(void)
     LF_CHECK(exists(path));
 }
 
+/* lf_plot_save: every write, the flush and the close are checked. */
+static void test_save(void)
+{
+    char path[512];
+    long len = 0;
+    out_path(path, sizeof path, "save.txt");
+    FILE *fp = fopen(path, "wb");
+    LF_CHECK(fp != NULL);
+    if (fp)
+        LF_CHECK(lf_plot_save(fp, "figure\n", 7) == 0);
+    char *back = slurp(path, &len);
+    LF_CHECK(back && len == 7 && memcmp(back, "figure\n", 7) == 0);
+    free(back);
+    remove(path);
+
+    /* a full disk: the data sit in the stdio buffer and fail at the flush */
+    fp = fopen("/dev/full", "wb");
+    LF_CHECK(fp != NULL);
+    if (fp) {
+        errno = 0;
+        LF_CHECK(lf_plot_save(fp, "x", 1) == -1);
+        LF_CHECK(errno == ENOSPC);
+    }
+    /* more than a buffer's worth: the failure comes from fwrite itself */
+    enum { BIG = 1 << 20 };
+    char *big = calloc(BIG, 1);
+    fp = fopen("/dev/full", "wb");
+    LF_CHECK(big && fp);
+    if (big && fp) {
+        errno = 0;
+        LF_CHECK(lf_plot_save(fp, big, BIG) == -1);
+        LF_CHECK(errno == ENOSPC);
+    } else if (fp) {
+        fclose(fp);
+    }
+    free(big);
+    /* a stream that already failed is reported even if the flush succeeds */
+    fp = fopen("/dev/full", "wb");
+    LF_CHECK(fp != NULL);
+    if (fp) {
+        setvbuf(fp, NULL, _IONBF, 0);
+        LF_CHECK(fputc('x', fp) == EOF && ferror(fp));
+        LF_CHECK(lf_plot_save(fp, NULL, 0) == -1);
+    }
+}
+
+/* The message names the figure once ("figure PATH: ..."). */
+static int names_once(const char *err, const char *path)
+{
+    const char *p = strstr(err, path);
+    return p && !strstr(p + strlen(path), path);
+}
+
+/* A write that fails part-way through (here: over the file size limit, as a
+ * full disk would) must not leave a cut-off figure under the final name, nor
+ * a temporary file, nor touch an earlier complete file. */
+static void test_write_failure(void)
+{
+    lf_series s[3] = {{tt, ys, N, "sine", 0}, {tt, yc, N, "cosine", 1}, {tt, yg, N, "gauss", 4}};
+    lf_axes ax = {0};
+    ax.title = "Too big for the file size limit";
+    char path[512], png[512], err[512] = "";
+    out_path(path, sizeof path, "limit.svg");
+    out_path(png, sizeof png, "limit.png");
+    FILE *old = fopen(path, "wb");
+    LF_CHECK(old != NULL);
+    if (old) {
+        fputs("<svg>earlier</svg>\n", old);
+        fclose(old);
+    }
+
+    struct rlimit saved, lim;
+    LF_CHECK(getrlimit(RLIMIT_FSIZE, &saved) == 0);
+    lim = saved;
+    lim.rlim_cur = 16384; /* the figures are > 50 kB */
+    void (*prev)(int) = signal(SIGXFSZ, SIG_IGN);
+    LF_CHECK(setrlimit(RLIMIT_FSIZE, &lim) == 0);
+    int rc_svg = lf_plot_lines(path, &ax, s, 3, err, sizeof err);
+    char err_png[512] = "";
+    int rc_png = lf_plot_lines(png, &ax, s, 3, err_png, sizeof err_png);
+    LF_CHECK(setrlimit(RLIMIT_FSIZE, &saved) == 0);
+    signal(SIGXFSZ, prev);
+
+    fprintf(stderr, "write failure messages: %s | %s\n", err, err_png);
+    LF_CHECK(rc_svg == -1);
+    LF_CHECK(names_once(err, path));
+    LF_CHECK(strstr(err, strerror(EFBIG)) != NULL);
+    long len = 0;
+    char *back = slurp(path, &len);
+    LF_CHECK(back && strcmp(back, "<svg>earlier</svg>\n") == 0); /* the earlier file stands */
+    free(back);
+    LF_CHECK(rc_png == -1);
+    LF_CHECK(names_once(err_png, png));
+    LF_CHECK(!exists(png));
+    LF_CHECK(no_temporaries());
+
+    /* within the limit again, the same figure is written whole */
+    LF_CHECK(lf_plot_lines(path, &ax, s, 3, err, sizeof err) == 0);
+    const char *want[] = {"Too big for the file size limit", NULL};
+    check_svg(path, want);
+    LF_CHECK(no_temporaries());
+}
+
 int main(void)
 {
     mkdir(LF_TEST_OUT_DIR, 0755);
@@ -351,5 +459,7 @@ int main(void)
     LF_RUN(test_panels);
     LF_RUN(test_map);
     LF_RUN(test_errors);
+    LF_RUN(test_save);
+    LF_RUN(test_write_failure);
     LF_TEST_MAIN_END();
 }

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The report command without a browser (runs under ASan too):
-#  - options, help with units, exit codes (2 for bad input, unknown options, a bad --sweep);
+#  - options, help with units, exit codes (2 for bad input, unknown options, a bad --sweep:
+#    found before anything is computed, nothing written);
+#  - a write that fails part-way (file size limit) leaves no cut-off file or temporary;
 #  - --json is one JSON object on stdout and holds the same table as reproduction.csv/.md;
 #  - the "paper" column holds the numbers printed in the paper (listed here from its text);
 #  - every difference is ours - paper, every verdict follows from its stated criterion;
@@ -27,10 +29,34 @@ if grep -q '\[m/s\]' "$work/out.txt" && grep -q '\[deg\]' "$work/out.txt" && gre
   ok "help names the units and --sweep"; else bad "help lacks units or --sweep"; fi
 expect_rc 2 "unknown option" "$cli" report --bogus --out "$work/x"
 expect_rc 2 "unknown configuration key" "$cli" report --config "$ini" --set wing.no_such_key=1 --out "$work/x"
-expect_rc 2 "--sweep that does not exist" "$cli" report --config "$ini" "${short[@]}" --quiet --sweep "$work/none.csv" --out "$work/x"
-if grep -q "none.csv" "$work/err.txt"; then ok "the message names the missing sweep"; else bad "message: $(cat "$work/err.txt")"; fi
+# a bad --sweep is found before anything is computed or written: exit 2, a message naming
+# the path and what is wrong, no output directory, and an earlier report left as it was
 printf 'a,b\n1,2\n' > "$work/notasweep.csv"
-expect_rc 2 "--sweep that is not a sweep CSV" "$cli" report --config "$ini" "${short[@]}" --quiet --sweep "$work/notasweep.csv" --out "$work/x"
+printf 'case,wing.frequency_hz,status,mean_lift_N,message\n' > "$work/header_only.csv"
+printf 'case,wing.frequency_hz,status,mean_lift_N,message\n0,5,ok,0.1,""\n1,10,ok\n' > "$work/cut.csv"
+mkdir -p "$work/unfinished" "$work/plain_dir" "$work/dir_csv/sweep.csv"
+: > "$work/unfinished/sweep.manifest"
+mkdir -p "$work/old"; echo "earlier page" > "$work/old/index.html"
+for s in "$work/none.csv:No such file" "$src/examples/paper.ini:not a leapflap sweep CSV" \
+  "$work/notasweep.csv:not a leapflap sweep CSV" "/dev/null:is empty" "$work/header_only.csv:no cases" \
+  "$work/cut.csv:line 3 .* has 3 fields" "$work/plain_dir:has no sweep.csv" \
+  "$work/unfinished:has not finished" "$work/dir_csv:Is a directory"; do
+  path=${s%%:*}; why=${s#*:}
+  rm -rf "$work/x"
+  expect_rc 2 "--sweep $path" "$cli" report --config "$ini" --sweep "$path" --out "$work/x"
+  if grep -q -- "$path" "$work/err.txt" && grep -q -- "$why" "$work/err.txt" && [ "$(grep -c error "$work/err.txt")" -eq 1 ]; then
+    ok "--sweep $path: one message naming it ($why)"; else bad "--sweep $path message: $(cat "$work/err.txt")"; fi
+  if [ -e "$work/x" ]; then bad "--sweep $path: $work/x written: $(ls -a "$work/x" | tr '\n' ' ')"; else ok "--sweep $path: nothing written"; fi
+  # without --quiet, each section announces itself before it is computed
+  if grep -q "report section\|wrote" "$work/err.txt"; then
+    bad "--sweep $path: the report was computed: $(head -c 300 "$work/err.txt")"; else ok "--sweep $path: nothing computed"; fi
+done
+expect_rc 2 "a bad --sweep into an earlier report's directory" "$cli" report --config "$ini" --quiet --json \
+  --sweep "$work/cut.csv" --out "$work/old"
+if [ "$(ls -A "$work/old")" = "index.html" ] && [ "$(cat "$work/old/index.html")" = "earlier page" ]; then
+  ok "the earlier report is untouched"; else bad "the earlier report changed: $(ls -A "$work/old")"; fi
+if python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j["exit_code"] == 2 and "report" not in j else 1)' "$work/out.txt"; then
+  ok "--json of a bad --sweep: exit_code 2, no report object"; else bad "--json of a bad --sweep: $(head -c 300 "$work/out.txt")"; fi
 
 expect_rc 0 "report of examples/paper.ini" "$cli" report --config "$ini" "${short[@]}" --out "$work/r" --json
 cp "$work/out.txt" "$work/report.json"
@@ -156,6 +182,37 @@ for s in grid:sweep-map-1 lhs:sweep-plot-1 one.csv:sweep-plot-1; do
   fi
 done
 if grep -q "stalled, at 2 s" "$work/s_one/index.html"; then ok "a failed case's message is shown whole"; else bad "failed case message"; fi
+# a real sweep directory whose sweep.csv is not merged yet (manifest and chunks only)
+cp -r "$work/grid" "$work/grid_unfinished" && rm -f "$work/grid_unfinished/sweep.csv"
+rm -rf "$work/x"
+expect_rc 2 "--sweep of an unfinished sweep directory" "$cli" report --config "$ini" --quiet \
+  --sweep "$work/grid_unfinished" --out "$work/x"
+if grep -q "grid_unfinished.*has not finished" "$work/err.txt" && [ ! -e "$work/x" ]; then
+  ok "unfinished sweep: named, nothing written"; else bad "unfinished sweep: $(cat "$work/err.txt"; ls -a "$work/x" 2>&1)"; fi
+
+# a write that fails part-way (file size limit, as a full disk): exit 1, the file named,
+# no cut-off index.html, no temporary file; every file that is there is complete
+rm -rf "$work/lim"; mkdir -p "$work/lim"
+( trap '' XFSZ; ulimit -f 100; "$cli" report --config "$ini" "${short[@]}" --quiet --out "$work/lim" ) \
+  > /dev/null 2> "$work/lim.err"
+rc=$?
+if [ $rc -eq 1 ] && grep -q "index.html.*File too large" "$work/lim.err"; then
+  ok "report over the file size limit: exit 1, index.html named"; else bad "report over the limit: exit $rc: $(head -c 400 "$work/lim.err")"; fi
+if [ -e "$work/lim/index.html" ]; then bad "a cut-off index.html was left"; else ok "no index.html left"; fi
+if ls -A "$work/lim" | grep -q '^\.'; then bad "temporary files left: $(ls -A "$work/lim" | tr '\n' ' ')"; else ok "no temporary files left over the limit"; fi
+for f in "$work/lim"/reproduction.csv "$work/lim"/reproduction.md; do
+  if [ ! -e "$f" ] || cmp -s "$f" "$work/r/${f##*/}"; then ok "${f##*/} absent or complete"; else bad "${f##*/} differs from the full run"; fi
+done
+# figures (the sweep's map, ~50 kB, beside a 1 kB sweep.csv): over the limit the map is
+# reported and absent, never left cut off, and no temporary file stays behind
+rm -rf "$work/maplim"
+( trap '' XFSZ; ulimit -f 20; "$cli" sweep --config "$ini" --stage aero --vary wing.frequency_hz=5:15:2 \
+  --vary wing.theta_a_deg=0:10:2 --out "$work/maplim" ) > /dev/null 2> "$work/maplim.err"
+if grep -q "maplim/map_mean_lift_N.svg: cannot write (File too large)" "$work/maplim.err"; then
+  ok "a map over the limit is reported"; else bad "map over the limit: $(head -c 400 "$work/maplim.err")"; fi
+if [ -e "$work/maplim/map_mean_lift_N.svg" ]; then bad "a cut-off map was left ($(wc -c < "$work/maplim/map_mean_lift_N.svg") bytes)"; else ok "no cut-off map left"; fi
+if cmp -s "$work/maplim/sweep.csv" "$work/grid/sweep.csv"; then ok "the sweep's CSV is whole"; else bad "sweep.csv under the limit differs"; fi
+if ls -A "$work/maplim" | grep -q '^\.'; then bad "temporary files left: $(ls -A "$work/maplim" | tr '\n' ' ')"; else ok "no temporary figure left"; fi
 
 "$cli" report --config "$ini" "${short[@]}" --out "$work/r2" --quiet > /dev/null 2>&1
 if cmp -s "$work/r/index.html" "$work/r2/index.html" && cmp -s "$work/r/reproduction.csv" "$work/r2/reproduction.csv"; then
