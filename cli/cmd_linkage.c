@@ -15,6 +15,7 @@
 #include "json.h"
 #include "leapflap/linkage.h"
 #include "leapflap/model.h"
+#include "linkage/linkage_internal.h"
 #include "linkage_cli.h"
 #include "outfile.h"
 #include "plot.h"
@@ -61,6 +62,34 @@ int lfl_parse_fixed(const char *cmd, const char *opt, const char *v, double *out
         lf_cli_error(cmd, "%s '%s': expected %s", opt, v, what);
     }
     return -1;
+}
+
+int lfl_check_length(const char *cmd, const char *opt, const char *what, double v)
+{
+    if (!isfinite(v) || !(v > 0.0)) {
+        lf_cli_error(cmd, "%s: %s length = %g: must be finite and > 0", opt, what, v);
+        return -1;
+    }
+    if (!(v >= LF_LENGTH_MIN && v <= LF_LENGTH_MAX)) {
+        lf_cli_error(cmd,
+                     "%s: %s length = %g: must lie in [%g, %g] (lengths are in any one unit: "
+                     "choose one that brings them into this range)",
+                     opt, what, v, LF_LENGTH_MIN, LF_LENGTH_MAX);
+        return -1;
+    }
+    return 0;
+}
+
+int lfl_check_coord(const char *cmd, const char *opt, double v)
+{
+    if (!isfinite(v) || !(fabs(v) <= LF_LENGTH_MAX)) {
+        lf_cli_error(cmd,
+                     "%s: coordinate %g: must be finite with magnitude at most %g (lengths are "
+                     "in any one unit: choose one that brings them into this range)",
+                     opt, v, LF_LENGTH_MAX);
+        return -1;
+    }
+    return 0;
 }
 
 /* Lengths, Grashof and Barker into @p j; prints and returns an exit code on failure. */
@@ -254,7 +283,8 @@ static void usage(FILE *out)
             "positions.\n\n"
             "  --ground G, --crank A, --coupler B, --rocker C\n"
             "                         link lengths, any one length unit (mm, m, ...), all four\n"
-            "                         or none (then [leg] ground_m.. of the configuration, m)\n"
+            "                         or none (then [leg] ground_m.. of the configuration, m);\n"
+            "                         each in [1e-100, 1e100], longest <= 1e12 x shortest\n"
             "  --input-deg T          crank angle [deg]: the pose on both branches (theta3,\n"
             "                         theta4 [rad and deg], transmission angle [deg], h3, h4\n"
             "                         [1] and h3', h4' [1/rad]); without it a CSV over the\n"
@@ -339,7 +369,70 @@ static int write_csv(const lf_cli_opts *o, const lf_fourbar *fb, int steps, doub
             }
         }
     }
+    if (*nrows == 0) {
+        /* every row was a toggle (a chain that barely moves): no file with a header only */
+        lf_out_abort(f);
+        lf_cli_error(o->cmd,
+                     "linkage.csv not written: all %d crank angles of the range are toggles, "
+                     "where the rates are unbounded (the chain is flat or nearly so and cannot "
+                     "move); give --input-deg for a pose",
+                     *nskip);
+        return LF_EXIT_USAGE;
+    }
     return lf_out_commit(f) == 0 ? LF_EXIT_OK : LF_EXIT_FAIL;
+}
+
+/* The longest link of @p fb (1..4) and the sum of the other three. */
+static int longest_link(const lf_fourbar *fb, double *others)
+{
+    int il = LF_GROUND;
+    double sum = 0.0;
+    for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
+        sum += lf_fourbar_length(fb, k);
+        if (lf_fourbar_length(fb, k) > lf_fourbar_length(fb, il)) {
+            il = k;
+        }
+    }
+    *others = sum - lf_fourbar_length(fb, il);
+    return il;
+}
+
+/* A chain that cannot be assembled at any crank angle is an input error (exit 2), before
+ * anything is printed or written; so is, without --input-deg, a flat chain (longest link =
+ * the sum of the others) that assembles at a single crank angle only, locked at a toggle:
+ * there is no range to tabulate. */
+static int check_movable(const lf_cli_opts *o, const lf_fourbar *fb, const lf_fourbar_range *r,
+                         int have_input)
+{
+    double others;
+    int il = longest_link(fb, &others);
+    if (r->nintervals == 0) {
+        lf_cli_error(o->cmd,
+                     "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) cannot "
+                     "be assembled at any crank angle: its longest link, the %s (%.6g), is "
+                     "longer than the other three together (%.6g); nothing written%s",
+                     fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
+                     lf_fourbar_length(fb, il), others,
+                     have_input ? "" : " (no linkage.csv, no linkage.svg)");
+        return LF_EXIT_USAGE;
+    }
+    int moves = 0;
+    for (int q = 0; q < r->nintervals; q++) {
+        moves |= r->full_rotation || r->hi_rad[q] > r->lo_rad[q];
+    }
+    if (!moves && !have_input) {
+        double at = r->lo_rad[0] / DEG + 0.0; /* + 0.0: 0, not -0 */
+        lf_cli_error(o->cmd,
+                     "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) is flat: "
+                     "its longest link, the %s (%.6g), equals the other three together, so it "
+                     "assembles only at crank angle %.6g deg, locked at a toggle, and cannot "
+                     "move; no linkage.csv or linkage.svg written (--input-deg %.6g gives that "
+                     "pose)",
+                     fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
+                     lf_fourbar_length(fb, il), at, at);
+        return LF_EXIT_USAGE;
+    }
+    return LF_EXIT_OK;
 }
 
 int cmd_linkage(int argc, char **argv)
@@ -418,6 +511,11 @@ int cmd_linkage(int argc, char **argv)
             }
         }
     }
+    for (int k = 0; k < 4 && nlen == 4; k++) {
+        if (lfl_check_length(o.cmd, len_opt[k], k_link_names[k + 1], len[k]) != 0) {
+            return LF_EXIT_USAGE;
+        }
+    }
     static lf_model model;
     lf_config cfg;
     lf_error err;
@@ -481,17 +579,22 @@ int cmd_linkage(int argc, char **argv)
         lf_json_free(j);
         return lf_cli_fail(o.cmd, &err);
     }
+    rc = check_movable(&o, &fb, &r, have_input);
+    if (rc != LF_EXIT_OK) {
+        lf_json_free(j);
+        return rc;
+    }
     lf_json *jr = lf_json_child(j, "range");
     lf_json_bool(jr, "full_rotation", r.full_rotation);
     lf_json *iv = lf_json_array(jr, "intervals_deg");
     for (int q = 0; q < r.nintervals; q++) {
         lf_json *a = lf_json_push_array(iv);
-        lf_json_push_num(a, r.lo_rad[q] / DEG);
-        lf_json_push_num(a, r.hi_rad[q] / DEG);
+        lf_json_push_num(a, r.lo_rad[q] / DEG + 0.0); /* + 0.0: 0, not -0 */
+        lf_json_push_num(a, r.hi_rad[q] / DEG + 0.0);
     }
     double tog[4];
     for (int q = 0; q < r.ntoggles; q++) {
-        tog[q] = r.toggle_rad[q] / DEG;
+        tog[q] = r.toggle_rad[q] / DEG + 0.0;
     }
     lf_json_num_array(jr, "toggles_deg", tog, r.ntoggles);
     lf_json *jl = lf_json_array(j, "limits");
@@ -513,9 +616,7 @@ int cmd_linkage(int argc, char **argv)
         if (nlen == 0) {
             printf("leg mass %.4g g (the paper's Table 1: 11 g)\n", 1e3 * lm.total_kg);
         }
-        if (r.nintervals == 0) {
-            printf("range: the chain cannot be assembled at any crank angle\n");
-        } else if (r.full_rotation) {
+        if (r.full_rotation) {
             printf("range: the crank turns fully\n");
         }
         for (int q = 0; q < r.nintervals && !r.full_rotation; q++) {

@@ -37,7 +37,8 @@ static void usage(FILE *out)
             "          K3 = (a^2 - b^2 + c^2 + d^2)/(2ac)): crank angles A,B,C [deg] to\n"
             "          rocker angles D,E,F [deg], both counter-clockwise from the ground line\n"
             "          O2->O4; exact for three pairs, least squares for more (up to %d).\n"
-            "  --ground G            ground length d (any length unit; default 1)\n"
+            "  --ground G            ground length d (any length unit, in [1e-100, 1e100];\n"
+            "                        default 1)\n"
             "  --form F              output angles measured O4->B (norton, default) or\n"
             "                        B->O4 (uicker, = norton + 180 deg)\n"
             "          A negative crank or rocker (K1 or K2 < 0) is a real link whose angle\n"
@@ -242,6 +243,9 @@ static int synth_function(int argc, char **argv)
         lf_cli_error(o.cmd, "%d precision pairs: at least 3 are needed", nin);
         return LF_EXIT_USAGE;
     }
+    if (lfl_check_length(o.cmd, "--ground", "ground", ground) != 0) {
+        return LF_EXIT_USAGE;
+    }
     double rtol = 0;
     int rc = load_rtol(&o, &rtol);
     if (rc != LF_EXIT_OK) {
@@ -396,6 +400,18 @@ static int synth_motion(int argc, char **argv)
     if (have_mov + have_fix + have_free != 1) {
         lf_cli_error(o.cmd, "give exactly one of --moving-pivots, --fixed-pivots, --free-deg");
         return LF_EXIT_USAGE;
+    }
+    for (int i = 0; i < 3 * 3; i++) {
+        /* x, y of each pose (its angle is checked for being finite by the parser) */
+        if (i % 3 != 2 && lfl_check_coord(o.cmd, "--poses", poses[i]) != 0) {
+            return LF_EXIT_USAGE;
+        }
+    }
+    const char *pivopt = have_mov ? "--moving-pivots" : "--fixed-pivots";
+    for (int i = 0; i < 4 && !have_free; i++) {
+        if (lfl_check_coord(o.cmd, pivopt, piv[i]) != 0) {
+            return LF_EXIT_USAGE;
+        }
     }
     double rtol = 0;
     int rc = load_rtol(&o, &rtol);

@@ -21,5 +21,11 @@ int lfl_other_opt(int argc, char **argv, int *i, lf_cli_opts *o, void (*usage)(F
                   const char *help);
 int lfl_parse_fixed(const char *cmd, const char *opt, const char *v, double *out, int n,
                     const char *what);
+/* A link length given as option @p opt (naming link @p what): finite, > 0 and within
+ * [LF_LENGTH_MIN, LF_LENGTH_MAX] of linkage_internal.h. 0, or -1 with a message. */
+int lfl_check_length(const char *cmd, const char *opt, const char *what, double v);
+/* A coordinate given as option @p opt: finite and |v| <= LF_LENGTH_MAX. 0, or -1 with a
+ * message. */
+int lfl_check_coord(const char *cmd, const char *opt, double v);
 
 #endif

@@ -621,6 +621,120 @@ static void test_bad_input(void)
              LF_ESINGULAR);
 }
 
+/* The analysis is scale-free over the whole allowed length range [1e-100, 1e100]: the
+ * rhombus, E1 and the analytical leg scaled by s give the class, range, angles, rates and
+ * coefficients of s = 1, the margin and the points times s (before, 1e90 overflowed the
+ * closure triangle's area and 1e-200 underflowed it: a rhombus "at a toggle"). */
+static void test_scale_invariance(void)
+{
+    const lf_fourbar base[3] = {{1, 1, 1, 1}, {6, 2, 7, 9}, {35, 30.08, 53.06, 48.15}};
+    /* powers of two for all (exact scaling), decimal scales for the chains away from a change
+     * point (the rhombus' limit positions at its change point hang on the last bit) */
+    const double scales[] = {0x1p-330, 0x1p-200, 0x1p-70, 0x1p70, 0x1p200, 0x1p320,
+                             1e-100,   1e-60,    1e-19,   1e20,   1e90,    1.1e99 / 48.15};
+    for (int bi = 0; bi < 3; bi++) {
+        const lf_fourbar *f1 = &base[bi];
+        lf_fourbar_class c1;
+        lf_fourbar_range r1;
+        lf_fourbar_kin k1[2], v1[2];
+        lf_freudenstein_k K1;
+        LF_CHECK(lf_fourbar_classify(f1, 1e-9, &c1, NULL) == LF_OK);
+        LF_CHECK(lf_fourbar_range_of(f1, &r1, NULL) == LF_OK);
+        lf_fourbar_k(f1, &K1);
+        for (int b = 0; b < 2; b++) {
+            LF_CHECK(lf_fourbar_position(f1, (lf_branch)b, 30 * DEG, &k1[b], NULL) == LF_OK);
+            LF_CHECK(lf_fourbar_kinematics(f1, (lf_branch)b, 30 * DEG, 10, 3, &v1[b], NULL) ==
+                     LF_OK);
+        }
+        for (size_t si = 0; si < sizeof scales / sizeof scales[0]; si++) {
+            double sc = scales[si];
+            if (bi == 0 && si >= 6) {
+                continue;
+            }
+            lf_fourbar fs = {f1->ground_m * sc, f1->crank_m * sc, f1->coupler_m * sc,
+                             f1->rocker_m * sc};
+            lf_fourbar_class cs;
+            lf_fourbar_range rs;
+            lf_error err;
+            LF_CHECK(lf_fourbar_classify(&fs, 1e-9, &cs, &err) == LF_OK);
+            LF_CHECK(cs.barker_type == c1.barker_type && cs.grashof == c1.grashof);
+            LF_CHECK(cs.rotates[LF_CRANK] == c1.rotates[LF_CRANK] &&
+                     cs.rotates[LF_COUPLER] == c1.rotates[LF_COUPLER] &&
+                     cs.rotates[LF_ROCKER] == c1.rotates[LF_ROCKER]);
+            LF_CHECK(isfinite(cs.grashof_margin_m));
+            LF_CHECK_NEAR(cs.grashof_margin_m / sc, c1.grashof_margin_m, 1e-12 * f1->coupler_m);
+            lf_freudenstein_k Ks;
+            lf_fourbar_k(&fs, &Ks);
+            LF_CHECK_REL(Ks.K3, K1.K3, 1e-12);
+            LF_CHECK_REL(Ks.K5, K1.K5, 1e-12);
+            LF_CHECK(lf_fourbar_range_of(&fs, &rs, &err) == LF_OK);
+            LF_CHECK(rs.full_rotation == r1.full_rotation && rs.nintervals == r1.nintervals &&
+                     rs.ntoggles == r1.ntoggles && rs.nlimits == r1.nlimits);
+            for (int q = 0; q < rs.nintervals && q < r1.nintervals; q++) {
+                LF_CHECK_NEAR(rs.lo_rad[q], r1.lo_rad[q], 1e-12);
+                LF_CHECK_NEAR(rs.hi_rad[q], r1.hi_rad[q], 1e-12);
+            }
+            for (int q = 0; q < rs.nlimits && q < r1.nlimits; q++) {
+                LF_CHECK_NEAR(rs.limit_theta4_rad[q], r1.limit_theta4_rad[q], 1e-12);
+            }
+            for (int b = 0; b < 2; b++) {
+                lf_fourbar_kin k, v;
+                LF_CHECK(lf_fourbar_position(&fs, (lf_branch)b, 30 * DEG, &k, &err) == LF_OK);
+                for (int L = LF_COUPLER; L <= LF_ROCKER; L++) {
+                    LF_CHECK_NEAR(k.theta_rad[L], k1[b].theta_rad[L], 1e-12);
+                    LF_CHECK_NEAR(k.h[L], k1[b].h[L], 1e-12);
+                    LF_CHECK_NEAR(k.dh_per_rad[L], k1[b].dh_per_rad[L], 1e-11);
+                }
+                LF_CHECK_NEAR(k.mu_rad, k1[b].mu_rad, 1e-12);
+                LF_CHECK_NEAR(k.toggle_margin, k1[b].toggle_margin, 1e-12);
+                LF_CHECK(k.toggle_margin > 0.1); /* 30 deg from the rhombus' change point */
+                double len = f1->coupler_m;
+                LF_CHECK_NEAR(k.bx_m / sc, k1[b].bx_m, 1e-12 * len);
+                LF_CHECK_NEAR(k.by_m / sc, k1[b].by_m, 1e-12 * len);
+                LF_CHECK(lf_fourbar_kinematics(&fs, (lf_branch)b, 30 * DEG, 10, 3, &v, &err) ==
+                         LF_OK);
+                LF_CHECK_NEAR(v.omega_rad_s[LF_ROCKER], v1[b].omega_rad_s[LF_ROCKER], 1e-11);
+                LF_CHECK_NEAR(v.alpha_rad_s2[LF_ROCKER], v1[b].alpha_rad_s2[LF_ROCKER], 1e-9);
+                lf_point_kin p, p1;
+                LF_CHECK(lf_fourbar_link_point(&fs, &v, LF_COUPLER, 0.5 * fs.coupler_m, 0.3, &p,
+                                               &err) == LF_OK);
+                LF_CHECK(lf_fourbar_link_point(f1, &v1[b], LF_COUPLER, 0.5 * f1->coupler_m, 0.3,
+                                               &p1, &err) == LF_OK);
+                LF_CHECK_NEAR(p.ax_m_s2 / sc, p1.ax_m_s2, 1e-9 * len);
+                LF_CHECK_NEAR(p.ky_m / sc, p1.ky_m, 1e-12 * len);
+            }
+        }
+    }
+}
+
+/* Lengths outside [1e-100, 1e100] or spanning more than 1e12 are rejected, naming the
+ * link, the value and the allowed range; chains that cannot close have an empty range. */
+static void test_length_limits(void)
+{
+    lf_error err;
+    lf_fourbar_kin k;
+    lf_fourbar fb = {1e101, 1e101, 1e101, 1e101};
+    LF_CHECK(lf_fourbar_check(&fb, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "ground length = 1e+101: must lie in [1e-100, 1e+100]") != NULL);
+    fb = (lf_fourbar){1e-90, 1e-90, 1e-101, 1e-90};
+    LF_CHECK(lf_fourbar_position(&fb, LF_BRANCH_OPEN, 0.5, &k, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "coupler length = 1e-101: must lie in") != NULL);
+    fb = (lf_fourbar){1, 1e-13, 1, 1};
+    LF_CHECK(lf_fourbar_check(&fb, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "longest link (ground 1) is 1e+13 times the shortest (crank") != NULL);
+    fb = (lf_fourbar){1, 1e-12, 1, 1}; /* the largest ratio allowed */
+    LF_CHECK(lf_fourbar_check(&fb, &err) == LF_OK);
+    LF_CHECK(lf_fourbar_position(&fb, LF_BRANCH_OPEN, 0.5, &k, &err) == LF_OK);
+    LF_CHECK(isfinite(k.theta_rad[LF_ROCKER]) && isfinite(k.h[LF_ROCKER]));
+    fb = (lf_fourbar){1e100, 1e100, 1e100, 1e100};
+    LF_CHECK(lf_fourbar_check(&fb, &err) == LF_OK);
+    /* the longest link longer than the other three together: no crank angle assembles */
+    const lf_fourbar open_chain = {1, 1, 1, 10};
+    lf_fourbar_range r;
+    LF_CHECK(lf_fourbar_range_of(&open_chain, &r, &err) == LF_OK && r.nintervals == 0);
+    LF_CHECK(lf_fourbar_position(&open_chain, LF_BRANCH_OPEN, 0.5, &k, &err) == LF_EASSEMBLY);
+}
+
 int main(void)
 {
     LF_RUN(test_e1_position);
@@ -637,5 +751,7 @@ int main(void)
     LF_RUN(test_inversion);
     LF_RUN(test_masses);
     LF_RUN(test_bad_input);
+    LF_RUN(test_scale_invariance);
+    LF_RUN(test_length_limits);
     LF_TEST_MAIN_END();
 }

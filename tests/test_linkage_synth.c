@@ -570,6 +570,62 @@ static void test_bad_input(void)
     LF_CHECK(strstr(err.msg, "singular") != NULL);
 }
 
+/* Output = input + constant: cos(th2 - th4) is constant, K1 = K2 = 0 exactly, and the solve
+ * returns rounding noise (~1e-15). That is reported as no finite four-bar (before: success
+ * with links of 1e15), for three pairs and for least squares; a real but long design just
+ * off it is still found. The ground is range-checked, and the result is scale-free. */
+static void test_degenerate(void)
+{
+    lf_error err;
+    lf_fgen g;
+    double t2[5] = {10 * DEG, 20 * DEG, 30 * DEG, 40 * DEG, 55 * DEG}, t4[5];
+    for (int j = 0; j < 5; j++) {
+        t4[j] = t2[j] + 30 * DEG;
+    }
+    LF_CHECK(lf_fgen_synth(t2, t4, 3, 1.0, LF_FGEN_NORTON, &g, &err) == LF_EASSEMBLY);
+    LF_CHECK(strstr(err.msg, "both are zero to within rounding") != NULL);
+    LF_CHECK(strstr(err.msg, "no four-bar with finite links generates these pairs") != NULL);
+    LF_CHECK(strstr(err.msg, "input plus a constant 30 deg") != NULL);
+    LF_CHECK(lf_fgen_synth(t2, t4, 5, 1.0, LF_FGEN_NORTON, &g, &err) == LF_EASSEMBLY);
+    LF_CHECK(strstr(err.msg, "zero to within rounding") != NULL);
+    LF_CHECK(lf_fgen_synth(t2, t4, 3, 1e-50, LF_FGEN_NORTON, &g, &err) == LF_EASSEMBLY);
+    LF_CHECK(lf_fgen_synth(t2, t4, 3, 1e50, LF_FGEN_NORTON, &g, &err) == LF_EASSEMBLY);
+    /* K1 = 0 alone (an infinitely long crank): cos(th2 - th4) = 0.2 - 0.5 cos th2 */
+    double u2[3] = {40 * DEG, 70 * DEG, 100 * DEG}, u4[3];
+    for (int j = 0; j < 3; j++) {
+        u4[j] = u2[j] - acos(0.2 - 0.5 * cos(u2[j]));
+    }
+    LF_CHECK(lf_fgen_synth(u2, u4, 3, 1.0, LF_FGEN_NORTON, &g, &err) == LF_EASSEMBLY);
+    LF_CHECK(strstr(err.msg, "K1 is zero to within rounding") != NULL);
+    LF_CHECK(strstr(err.msg, "so the crank would be infinitely long") != NULL);
+    LF_CHECK(strstr(err.msg, "constant") == NULL);
+    /* off the degenerate case by 1e-3 deg: long (about 6700 d) but finite links */
+    t4[2] += 1e-3 * DEG;
+    LF_CHECK(lf_fgen_synth(t2, t4, 3, 1.0, LF_FGEN_NORTON, &g, &err) == LF_OK);
+    LF_CHECK(g.fb.crank_m > 1e3 && g.fb.crank_m < 1e5 && g.branch >= 0);
+    LF_CHECK(g.max_error_rad < 1e-9);
+
+    /* the ground length: range-checked, and the lengths scale with it */
+    const double e2i[3] = {20 * DEG, 45 * DEG, 70 * DEG};
+    const double e2o[3] = {121.6967 * DEG, 112.4337 * DEG, 109.4723 * DEG};
+    LF_CHECK(lf_fgen_synth(e2i, e2o, 3, 1e150, LF_FGEN_NORTON, &g, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "ground length = 1e+150: must lie in [1e-100, 1e+100]") != NULL);
+    LF_CHECK(lf_fgen_synth(e2i, e2o, 3, 1e-101, LF_FGEN_NORTON, &g, &err) == LF_EINVAL);
+    lf_fgen g6;
+    LF_CHECK(lf_fgen_synth(e2i, e2o, 3, 6.0, LF_FGEN_NORTON, &g6, &err) == LF_OK);
+    const double grounds[] = {6e-95, 6e-30, 6e30, 6e90};
+    for (int i = 0; i < 4; i++) {
+        double sc = grounds[i] / 6.0;
+        LF_CHECK(lf_fgen_synth(e2i, e2o, 3, grounds[i], LF_FGEN_NORTON, &g, &err) == LF_OK);
+        LF_CHECK_REL(g.fb.crank_m / sc, g6.fb.crank_m, 1e-12);
+        LF_CHECK_REL(g.fb.coupler_m / sc, g6.fb.coupler_m, 1e-12);
+        LF_CHECK_REL(g.fb.rocker_m / sc, g6.fb.rocker_m, 1e-12);
+        LF_CHECK(isfinite(g.coupler_sq_m2) && g.coupler_sq_m2 > 0);
+        LF_CHECK(g.branch == g6.branch);
+        LF_CHECK_NEAR(g.max_error_rad, g6.max_error_rad, 1e-12);
+    }
+}
+
 int main(void)
 {
     LF_RUN(test_e2_round_trip);
@@ -582,5 +638,6 @@ int main(void)
     LF_RUN(test_mgen_property);
     LF_RUN(test_defects);
     LF_RUN(test_bad_input);
+    LF_RUN(test_degenerate);
     LF_TEST_MAIN_END();
 }

@@ -56,7 +56,8 @@ typedef struct lf_fourbar {
 /** Length of link @p link (LF_GROUND..LF_ROCKER); 0 for another number. */
 LF_API double lf_fourbar_length(const lf_fourbar *fb, int link);
 
-/** Check that all four lengths are finite and > 0 (LF_EINVAL otherwise). */
+/** Check that all four lengths are finite, within [1e-100, 1e100] and that the longest is at
+ *  most 1e12 times the shortest (LF_EINVAL otherwise, the message naming the link). */
 LF_API lf_status lf_fourbar_check(const lf_fourbar *fb, lf_error *err);
 
 /** Constants of Freudenstein's equation (Norton form), spec §1.1:

@@ -39,18 +39,62 @@ lf_status lf_fourbar_check(const lf_fourbar *fb, lf_error *err)
     if (!fb) {
         return lf_error_set(err, LF_EINVAL, "four-bar: no link lengths given (NULL)");
     }
+    int is = LF_GROUND, il = LF_GROUND;
     for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
         double L = lf_fourbar_length(fb, k);
         if (!isfinite(L) || !(L > 0.0)) {
             return lf_error_set(err, LF_EINVAL, "four-bar: %s length = %g: must be finite and > 0",
                                 lf_link_name(k), L);
         }
+        if (!(L >= LF_LENGTH_MIN && L <= LF_LENGTH_MAX)) {
+            return lf_error_set(err, LF_EINVAL,
+                                "four-bar: %s length = %g: must lie in [%g, %g] (any one length "
+                                "unit; choose a unit that brings the lengths into this range)",
+                                lf_link_name(k), L, LF_LENGTH_MIN, LF_LENGTH_MAX);
+        }
+        if (L < lf_fourbar_length(fb, is)) {
+            is = k;
+        }
+        if (L > lf_fourbar_length(fb, il)) {
+            il = k;
+        }
+    }
+    double ratio = lf_fourbar_length(fb, il) / lf_fourbar_length(fb, is);
+    if (!(ratio <= LF_LENGTH_RATIO_MAX)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "four-bar: the longest link (%s %g) is %.3g times the shortest (%s "
+                            "%g): the ratio must be at most %g (a degenerate chain)",
+                            lf_link_name(il), lf_fourbar_length(fb, il), ratio, lf_link_name(is),
+                            lf_fourbar_length(fb, is), LF_LENGTH_RATIO_MAX);
     }
     return LF_OK;
 }
 
-void lf_fourbar_k(const lf_fourbar *fb, lf_freudenstein_k *k)
+/* Lengths in [2^-64, 2^64] are used as given; others are scaled by a power of two (exact) so
+ * that the longest link lies in [0.5, 1): the analysis is homogeneous of degree 0 in the
+ * lengths (angles, h, h') or 1 (points), and the scaling keeps squares and the products in
+ * tri_angle() finite and normal for any valid chain. Returns the factor s, fb = s * out. */
+static double fb_normalise(const lf_fourbar *fb, lf_fourbar *out)
 {
+    double l = fmax(fmax(fb->ground_m, fb->crank_m), fmax(fb->coupler_m, fb->rocker_m));
+    *out = *fb;
+    if (l >= 0x1p-64 && l <= 0x1p64) {
+        return 1.0;
+    }
+    int e;
+    frexp(l, &e);
+    double s = ldexp(1.0, e);
+    out->ground_m = fb->ground_m / s;
+    out->crank_m = fb->crank_m / s;
+    out->coupler_m = fb->coupler_m / s;
+    out->rocker_m = fb->rocker_m / s;
+    return s;
+}
+
+void lf_fourbar_k(const lf_fourbar *fb_in, lf_freudenstein_k *k)
+{
+    lf_fourbar fbn, *fb = &fbn;
+    fb_normalise(fb_in, &fbn); /* the constants are ratios of lengths */
     double a = fb->crank_m, b = fb->coupler_m, c = fb->rocker_m, d = fb->ground_m;
     k->K1 = d / a;
     k->K2 = d / c;
@@ -94,10 +138,10 @@ static int joint_full(const lf_fourbar *fb, int fixed, int input, double tol)
     return (f + g <= u + v + tol) && (fabs(f - g) >= fabs(u - v) - tol);
 }
 
-lf_status lf_fourbar_classify(const lf_fourbar *fb, double rtol, lf_fourbar_class *cls,
+lf_status lf_fourbar_classify(const lf_fourbar *fb_in, double rtol, lf_fourbar_class *cls,
                               lf_error *err)
 {
-    lf_status s = lf_fourbar_check(fb, err);
+    lf_status s = lf_fourbar_check(fb_in, err);
     if (s != LF_OK) {
         return s;
     }
@@ -106,6 +150,8 @@ lf_status lf_fourbar_classify(const lf_fourbar *fb, double rtol, lf_fourbar_clas
                             "four-bar classification: relative tolerance = %g: must be in [0, 0.1]",
                             rtol);
     }
+    lf_fourbar fbn, *fb = &fbn;
+    double scale = fb_normalise(fb_in, &fbn);
     memset(cls, 0, sizeof *cls);
     double L[5];
     int is = LF_GROUND, il = LF_GROUND;
@@ -123,7 +169,7 @@ lf_status lf_fourbar_classify(const lf_fourbar *fb, double rtol, lf_fourbar_clas
     double sl = L[is] + L[il];
     double margin = sl - (sum - sl);
     double tol = rtol * L[il];
-    cls->grashof_margin_m = margin;
+    cls->grashof_margin_m = margin * scale;
     cls->shortest = is;
     cls->longest = il;
     int type;
@@ -255,10 +301,10 @@ static int coefficients(const lf_fourbar *fb, lf_fourbar_kin *k, double w2, doub
     return 0;
 }
 
-lf_status lf_fourbar_position(const lf_fourbar *fb, lf_branch br, double theta2_rad,
+lf_status lf_fourbar_position(const lf_fourbar *fb_in, lf_branch br, double theta2_rad,
                               lf_fourbar_kin *kin, lf_error *err)
 {
-    lf_status s = lf_fourbar_check(fb, err);
+    lf_status s = lf_fourbar_check(fb_in, err);
     if (s != LF_OK) {
         return s;
     }
@@ -272,6 +318,8 @@ lf_status lf_fourbar_position(const lf_fourbar *fb, lf_branch br, double theta2_
                             "(crossed)",
                             (int)br);
     }
+    lf_fourbar fbn, *fb = &fbn;
+    double sc = fb_normalise(fb_in, &fbn);
     double a = fb->crank_m, b = fb->coupler_m, c = fb->rocker_m, d = fb->ground_m;
     double ax = a * cos(theta2_rad), ay = a * sin(theta2_rad);
     double ex = d - ax, ey = -ay;
@@ -289,7 +337,8 @@ lf_status lf_fourbar_position(const lf_fourbar *fb, lf_branch br, double theta2_
                             "four-bar %g/%g/%g/%g cannot be assembled at input angle %.6g deg: "
                             "distance A-O4 = %.6g must lie in [|coupler - rocker|, coupler + "
                             "rocker] = [%.6g, %.6g]",
-                            d, a, b, c, theta2_rad * RAD2DEG, e, fabs(b - c), b + c);
+                            fb_in->ground_m, fb_in->crank_m, fb_in->coupler_m, fb_in->rocker_m,
+                            theta2_rad * RAD2DEG, e * sc, fabs(b - c) * sc, (b + c) * sc);
     }
     double psi = atan2(ey, ex);
     double t3 = lf_wrap_pi(br == LF_BRANCH_OPEN ? psi + gam : psi - gam);
@@ -300,10 +349,10 @@ lf_status lf_fourbar_position(const lf_fourbar *fb, lf_branch br, double theta2_
     kin->theta_rad[LF_CRANK] = theta2_rad;
     kin->theta_rad[LF_COUPLER] = t3;
     kin->theta_rad[LF_ROCKER] = t4;
-    kin->ax_m = ax;
-    kin->ay_m = ay;
-    kin->bx_m = bx;
-    kin->by_m = by;
+    kin->ax_m = ax * sc;
+    kin->ay_m = ay * sc;
+    kin->bx_m = bx * sc;
+    kin->by_m = by * sc;
     kin->mu_rad = fabs(remainder(t3 - t4, LF_PI));
     double m = sin(t4 - t3);
     kin->toggle_margin = br == LF_BRANCH_OPEN ? m : -m;
@@ -335,7 +384,9 @@ lf_status lf_fourbar_kinematics(const lf_fourbar *fb, lf_branch br, double theta
     if (s != LF_OK) {
         return s;
     }
-    if (coefficients(fb, kin, omega2_rad_s, alpha2_rad_s2) != 0) {
+    lf_fourbar fbn;
+    fb_normalise(fb, &fbn); /* the rates depend on ratios of lengths only */
+    if (coefficients(&fbn, kin, omega2_rad_s, alpha2_rad_s2) != 0) {
         return lf_error_set(err, LF_ESINGULAR,
                             "four-bar kinematics at input angle %.6g deg: coupler and rocker are "
                             "collinear (toggle, |sin(theta3 - theta4)| = %.3g), rates unbounded",
@@ -400,8 +451,10 @@ lf_status lf_fourbar_link_point(const lf_fourbar *fb, const lf_fourbar_kin *kin,
 /* Range, toggles, limits                                                                         */
 
 /* Bounds on cos(theta2) for closure: lo <= cos th2 <= hi. */
-static void cos_bounds(const lf_fourbar *fb, double *lo, double *hi)
+static void cos_bounds(const lf_fourbar *fb_in, double *lo, double *hi)
 {
+    lf_fourbar fbn, *fb = &fbn;
+    fb_normalise(fb_in, &fbn);
     double a = fb->crank_m, b = fb->coupler_m, c = fb->rocker_m, d = fb->ground_m;
     double den = 2.0 * a * d;
     *lo = (a * a + d * d - (b + c) * (b + c)) / den;
@@ -420,12 +473,15 @@ int lf_fourbar_assemblable(const lf_fourbar *fb, double theta2_rad)
     return cs >= lo - LF_RANGE_SLACK && cs <= hi + LF_RANGE_SLACK;
 }
 
-lf_status lf_fourbar_range_of(const lf_fourbar *fb, lf_fourbar_range *r, lf_error *err)
+lf_status lf_fourbar_range_of(const lf_fourbar *fb_in, lf_fourbar_range *r, lf_error *err)
 {
-    lf_status s = lf_fourbar_check(fb, err);
+    lf_status s = lf_fourbar_check(fb_in, err);
     if (s != LF_OK) {
         return s;
     }
+    /* every result is an angle: work on the normalised chain */
+    lf_fourbar fbn, *fb = &fbn;
+    fb_normalise(fb_in, &fbn);
     memset(r, 0, sizeof *r);
     double lo, hi;
     cos_bounds(fb, &lo, &hi);

@@ -2,7 +2,9 @@
 /* Freudenstein function generation (spec §1): exact for three precision
  * pairs, linear least squares (SVD, src/numeric/linalg.h) for more; signed links kept until b^2
  * is formed, datum flips reported; Uicker-form conversion; Chebyshev spacing. */
+#include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,6 +14,8 @@
 
 #define RAD2DEG (180.0 / LF_PI)
 #define LF_FGEN_MAX_POINTS 100000
+/* K1 or K2 below this many units of cond * eps (relative to the solution's scale) is zero */
+#define LF_FGEN_NOISE 1e3
 
 lf_status lf_chebyshev_points(double xs, double xf, int n, double *x, lf_error *err)
 {
@@ -61,6 +65,12 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
         return lf_error_set(err, LF_EINVAL,
                             "function generation: ground length = %g: must be finite and > 0",
                             ground_m);
+    }
+    if (!(ground_m >= LF_LENGTH_MIN && ground_m <= LF_LENGTH_MAX)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "function generation: ground length = %g: must lie in [%g, %g] (any "
+                            "one length unit; choose a unit that brings it into this range)",
+                            ground_m, LF_LENGTH_MIN, LF_LENGTH_MAX);
     }
     if (form != LF_FGEN_NORTON && form != LF_FGEN_UICKER) {
         return lf_error_set(err, LF_EINVAL,
@@ -135,12 +145,41 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     res->residual_rms = sqrt(ss / n);
     res->branch = -1;
     double d = ground_m;
-    if (fabs(Kb[0]) < 1e-300 || fabs(Kb[1]) < 1e-300) {
+    /* K1 = d/a and K2 = d/c are zero for an infinitely long crank or rocker. The solve
+     * determines K only to about cond * eps relative to its scale (the right-hand side and
+     * the solution, both O(1) for a real linkage), so a constant below that is rounding
+     * noise, not a long link: e.g. output = input + const makes cos(th2 - th4) constant and
+     * K1 = K2 = 0 exactly, which the solve returns as ~1e-15. */
+    double kscale = fmax(1.0, fmax(fabs(Kb[2]), fmax(fabs(Kb[0]), fabs(Kb[1]))));
+    double knoise = LF_FGEN_NOISE * DBL_EPSILON * fmax(1.0, cond) * kscale;
+    int k1zero = !(fabs(Kb[0]) > knoise), k2zero = !(fabs(Kb[1]) > knoise);
+    if (k1zero || k2zero) {
+        int shifted = 1; /* th4 - th2 the same for every pair */
+        for (int q = 1; q < n; q++) {
+            shifted &= fabs(lf_wrap_pi((t4[q] - theta2_rad[q]) - (t4[0] - theta2_rad[0]))) < 1e-9;
+        }
+        char hint[96] = "";
+        if (shifted) {
+            snprintf(hint, sizeof hint,
+                     " (the Norton output is the input plus a constant %.6g deg: cos(th2 - th4) "
+                     "is constant)",
+                     lf_wrap_pi(t4[0] - theta2_rad[0]) * RAD2DEG);
+        }
         free(buf);
-        return lf_error_set(err, LF_EASSEMBLY,
-                            "function generation: K1 = %g, K2 = %g: a zero constant means an "
-                            "infinitely long crank or rocker",
-                            Kb[0], Kb[1]);
+        return lf_error_set(
+            err, LF_EASSEMBLY,
+            "function generation: K1 = %.3g, K2 = %.3g: %s zero to within rounding (|K| <= "
+            "%.3g for these pairs, condition number %.3g), so the %s would be infinitely long "
+            "(a = d/K1, c = d/K2): no four-bar with finite links generates these pairs%s",
+            Kb[0], Kb[1],
+            k1zero && k2zero ? "both are"
+            : k1zero         ? "K1 is"
+                             : "K2 is",
+            knoise, cond,
+            k1zero && k2zero ? "crank and the rocker"
+            : k1zero         ? "crank"
+                             : "rocker",
+            hint);
     }
     double a = d / Kb[0], c = d / Kb[1];
     double bsq = a * a + c * c + d * d - 2.0 * a * c * Kb[2]; /* signed a, c */
@@ -158,6 +197,16 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     res->fb.crank_m = fabs(a);
     res->fb.coupler_m = sqrt(bsq);
     res->fb.rocker_m = fabs(c);
+    lf_error ferr;
+    if (lf_fourbar_check(&res->fb, &ferr) != LF_OK) {
+        /* e.g. a nearly constant output offset: finite K, but absurdly long links */
+        free(buf);
+        return lf_error_set(err, LF_EASSEMBLY,
+                            "function generation: the four-bar found (ground %g, crank %g, "
+                            "coupler %g, rocker %g) is degenerate: %s; no usable four-bar "
+                            "generates these pairs",
+                            d, fabs(a), sqrt(bsq), fabs(c), ferr.msg);
+    }
     res->crank_flipped = a < 0.0;
     res->rocker_flipped = c < 0.0;
 

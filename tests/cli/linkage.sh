@@ -83,6 +83,60 @@ rc_is 2 "rocker is missing" "$CLI" linkage --ground 6 --crank 2 --coupler 7 --no
 rc_is 2 "" "$CLI" linkage --ground 6 --crank x --coupler 7 --rocker 9 --no-figures
 rc_is 2 "unknown option" "$CLI" linkage --bogus
 rc_is 2 "" "$CLI" linkage --set leg.crank_m=-1 --no-figures
+# A chain that cannot be assembled at any crank angle (rocker longer than the other three
+# together) is an input error, with or without --input-deg, and nothing is written.
+rc_is 2 "cannot be assembled at any crank angle: its longest link, the rocker (10), is longer than the other three together (3); nothing written (no linkage.csv, no linkage.svg)" \
+    "$CLI" linkage --ground 1 --crank 1 --coupler 1 --rocker 10 --out noasm
+check "unassemblable: no files" test ! -e noasm
+rc_is 2 "cannot be assembled at any crank angle" "$CLI" linkage --ground 1 --crank 1 --coupler 1 \
+    --rocker 10 --input-deg 30 --json --out noasm
+check "unassemblable: no JSON on stdout" test ! -s out.txt
+# A flat chain (ground = the other three together) assembles at crank 0 deg only, locked:
+# no range to tabulate (exit 2, nothing written), but its pose there is an answer.
+rc_is 2 "is flat: its longest link, the ground (3), equals the other three together, so it assembles only at crank angle 0 deg" \
+    "$CLI" linkage --ground 3 --crank 1 --coupler 1 --rocker 1 --out flat
+check "flat: no files" test ! -e flat
+rc_is 0 "" "$CLI" linkage --ground 3 --crank 1 --coupler 1 --rocker 1 --input-deg 0 --json \
+    --no-figures --quiet
+cp out.txt flat.json
+jq_ok flat.json 'j["open"]["at_toggle"] is True and j["range"]["intervals_deg"] == [[0, 0]]'
+
+# Lengths outside [1e-100, 1e100] are an input error naming the option and the range
+# (before: 1e200 gave null angles, 1e308 a NaN margin and an empty CSV, exit 0); so is a
+# chain whose longest link is more than 1e12 times its shortest.
+rc_is 2 "^leapflap linkage: error: --ground: ground length = 1e+200: must lie in \[1e-100, 1e+100\]" \
+    "$CLI" linkage --ground 1e200 --crank 1e200 --coupler 1e200 --rocker 1e200 --input-deg 30 --json
+rc_is 2 "--rocker: rocker length = 1e+308: must lie in" "$CLI" linkage --ground 1e99 --crank 1e99 \
+    --coupler 1e99 --rocker 1e308 --out big
+check "out of range: no files" test ! -e big
+rc_is 2 "--crank: crank length = 1e-200: must lie in \[1e-100, 1e+100\]" "$CLI" linkage \
+    --ground 1 --crank 1e-200 --coupler 1 --rocker 1 --no-figures
+rc_is 2 "1e+13 times the shortest" "$CLI" linkage --ground 1 --crank 1e-13 --coupler 1 --rocker 1 \
+    --no-figures
+# Inside the range the answer does not depend on the unit: the rhombus at 1e-90, 1 and 1e90
+# turns fully (change points at 0 and 180 deg) and at crank 30 deg is far from a toggle;
+# E1 at 1e90 gives the E1 angles and a full CSV without NaN.
+for L in 1e-90 1 1e90; do
+    rc_is 0 "" "$CLI" linkage --ground $L --crank $L --coupler $L --rocker $L --input-deg 30 \
+        --json --no-figures --quiet
+    cp out.txt rh$L.json
+    check "rhombus $L: no null" bash -c "! grep -q null rh$L.json"
+    jq_ok rh$L.json \
+        'j["barker_code"] == "S3X" and j["range"]["full_rotation"] is True and j["range"]["toggles_deg"] == [0, 180]' \
+        'j["open"]["at_toggle"] is False and abs(j["open"]["mu_deg"] - 30) < 1e-9 and abs(j["open"]["theta4_deg"] - 30) < 1e-9' \
+        "abs(j['open']['B'][0] / $L - (math.cos(math.radians(30)) + 1)) < 1e-12"
+done
+rc_is 0 "" "$CLI" linkage --ground 6e90 --crank 2e90 --coupler 7e90 --rocker 9e90 --input-deg 30 \
+    --json --out e1big --quiet
+cp out.txt e1big.json
+jq_ok e1big.json \
+    'abs(j["open"]["theta3_deg"] - 88.84) < 0.01 and abs(j["open"]["theta4_deg"] - 117.29) < 0.01 and abs(j["open"]["h4"] + 0.399173) < 1e-6' \
+    'abs(j["grashof_margin"] / 1e90 + 2) < 1e-9'
+rc_is 0 "" "$CLI" linkage --ground 6e90 --crank 2e90 --coupler 7e90 --rocker 9e90 --out e1big \
+    --no-figures --quiet
+check "E1 at 1e90: full CSV (header + 2 x 361 rows), no NaN" bash -c \
+    "[ \$(wc -l < e1big/linkage.csv) -eq 723 ] && ! grep -qi 'nan\|inf' e1big/linkage.csv"
+
 rc_is 0 "" "$CLI" linkage --help
 check "help lists units" grep -q 'deg' out.txt
 

@@ -72,6 +72,32 @@ rc_is 2 "exactly one of" "$CLI" synth motion --poses "$POSES" --free-deg 30,60,-
 rc_is 2 "expected 3" "$CLI" synth motion --poses "0,0;1,1,3;2,2,4" --free-deg 30,60,-10,25
 rc_is 2 "exactly three" "$CLI" synth motion --poses "0,0,1;1,1,3" --free-deg 30,60,-10,25
 rc_is 2 "four angles" "$CLI" synth motion --poses "$POSES" --free-deg 30,60,-10
+# Output = input + 30 deg: cos(th2 - th4) is constant, K1 = K2 = 0 exactly (the solve gives
+# ~1e-15 noise); before: exit 0 with links of 1e15. No finite four-bar: exit 2, nothing written.
+rc_is 2 "both are zero to within rounding" "$CLI" synth function \
+    --input-deg 10,20,30 --output-deg 40,50,60 --out degen
+check "degenerate: says why" grep -q "no four-bar with finite links generates these pairs (the Norton output is the input plus a constant 30 deg" err.txt
+check "degenerate: no files" test ! -e degen
+rc_is 2 "zero to within rounding" "$CLI" synth function --input-deg 10,20,30,45,60 \
+    --output-deg 40,50,60,75,90 --no-figures
+# --ground is range-checked (before: 1e150 gave "b^2 = -nan <= 0"); inside the range the
+# design scales with it: E2 at ground 6e90 is E2 times 1e90.
+rc_is 2 "^leapflap synth function: error: --ground: ground length = 1e+150: must lie in \[1e-100, 1e+100\]" \
+    "$CLI" synth function --input-deg 10,20,30 --output-deg 40,50,60 --ground 1e150 --no-figures
+rc_is 2 "--ground: ground length = 1e-150: must lie in" "$CLI" synth function --input-deg 20,45,70 \
+    --output-deg 121.6967,112.4337,109.4723 --ground 1e-150 --no-figures
+rc_is 0 "" "$CLI" synth function --input-deg 20,45,70 --output-deg 121.6967,112.4337,109.4723 \
+    --ground 6e90 --json --no-figures --quiet
+cp out.txt e2big.json
+check "E2 at 6e90: no null" bash -c '! grep -q null e2big.json'
+jq_ok e2big.json \
+    'abs(j["crank"] / 1e90 - 2) < 1e-4 and abs(j["coupler"] / 1e90 - 7) < 1e-3 and abs(j["rocker"] / 1e90 - 9) < 1e-3' \
+    'j["branch"] == "open" and j["max_error_deg"] < 1e-9 and j["barker_code"] == "GCRR"'
+# motion: pose and pivot coordinates are range-checked too
+rc_is 2 "--poses: coordinate 1e+200: must be finite with magnitude at most 1e+100" "$CLI" synth \
+    motion --poses "1e200,0,210;-1.236,2.138,147.5;-2.5,2.931,110.2" --free-deg 30,60,-10,25
+rc_is 2 "--fixed-pivots: coordinate -1e+101" "$CLI" synth motion --poses "$POSES" \
+    --fixed-pivots "0,0;-1e101,0" --no-figures
 rc_is 2 "unknown subcommand" "$CLI" synth path
 rc_is 0 "" "$CLI" synth --help
 
