@@ -279,8 +279,11 @@ int cmd_aero(int argc, char **argv)
         lf_cli_info(&o, "U = 0: the coefficients C_L, C_T are undefined and written as 0; see "
                         "the forces in newtons");
     }
-    if (lf_cli_make_outdir(&o) != 0 || write_main_csv(&o, &b) != 0 ||
-        write_strip_csv(&o, &b, y, ch) != 0) {
+    if (lf_cli_make_outdir(&o) != 0) {
+        free(b.mem);
+        return LF_EXIT_USAGE;
+    }
+    if (write_main_csv(&o, &b) != 0 || write_strip_csv(&o, &b, y, ch) != 0) {
         free(b.mem);
         return LF_EXIT_FAIL;
     }

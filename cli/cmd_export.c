@@ -112,16 +112,20 @@ int cmd_export(int argc, char **argv)
         return LF_EXIT_OK;
     }
     lf_outfile *f = NULL;
-    if (lf_cli_make_outdir(&o) != 0 || !(f = lf_out_open(o.outdir, file))) {
+    if (lf_cli_make_outdir(&o) != 0) {
         free(xml);
         return LF_EXIT_USAGE;
+    }
+    if (!(f = lf_out_open(o.outdir, file))) {
+        free(xml);
+        return LF_EXIT_FAIL;
     }
     fputs(xml, lf_out_fp(f));
     free(xml);
     char path[4096];
     snprintf(path, sizeof path, "%s", lf_out_path(f));
     if (lf_out_commit(f) != 0) {
-        return LF_EXIT_USAGE;
+        return LF_EXIT_FAIL;
     }
     if (o.json) {
         lf_json *j = lf_json_object();

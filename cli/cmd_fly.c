@@ -117,7 +117,11 @@ int cmd_fly(int argc, char **argv)
         return lf_cli_fail("fly", &err);
     }
     lf_cli_info(&o, "%s", r.flight.reason);
-    if (lf_cli_make_outdir(&o) != 0 || fo_write_csv(&o, "fly.csv", smp, r.nsamples) != 0) {
+    if (lf_cli_make_outdir(&o) != 0) {
+        free(smp);
+        return LF_EXIT_USAGE;
+    }
+    if (fo_write_csv(&o, "fly.csv", smp, r.nsamples) != 0) {
         free(smp);
         return LF_EXIT_FAIL;
     }

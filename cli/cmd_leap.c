@@ -491,8 +491,10 @@ int cmd_leap(int argc, char **argv)
         return lf_cli_fail(o.cmd, &err);
     }
     rc = LF_EXIT_OK;
-    if (lf_cli_make_outdir(&o) != 0 || write_csv(&o, samples, res.nsamples) != 0) {
+    if (lf_cli_make_outdir(&o) != 0) {
         rc = LF_EXIT_USAGE;
+    } else if (write_csv(&o, samples, res.nsamples) != 0) {
+        rc = LF_EXIT_FAIL;
     }
     if (rc == LF_EXIT_OK && !o.no_figures) {
         lf_leap_chain chain;

@@ -467,7 +467,7 @@ int cmd_run(int argc, char **argv)
         return lf_cli_fail("run", &err);
     }
     if (lf_cli_make_outdir(&o) != 0) {
-        return LF_EXIT_FAIL;
+        return LF_EXIT_USAGE;
     }
     const lf_run_def *rd = &base.run;
     static table tab;

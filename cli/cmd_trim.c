@@ -108,7 +108,7 @@ int cmd_trim(int argc, char **argv)
     lf_cli_info(&o, "%s", t.reason);
     int figs = 0;
     if (lf_cli_make_outdir(&o) != 0) {
-        return LF_EXIT_FAIL;
+        return LF_EXIT_USAGE;
     }
     if (t.found) {
         size_t cap = 2 * 100 + 16, n = 0;

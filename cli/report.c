@@ -218,7 +218,10 @@ int lf_report_write_cases(const lf_cli_opts *o, const lf_model *m, const char *s
     if (sweep_path && rep_section_sweep(NULL, sweep_path) != 0) {
         return LF_EXIT_USAGE;
     }
-    if (lf_cli_make_outdir(o) != 0 || make_tmpdir(&r) != 0) {
+    if (lf_cli_make_outdir(o) != 0) {
+        return LF_EXIT_USAGE;
+    }
+    if (make_tmpdir(&r) != 0) {
         return LF_EXIT_FAIL;
     }
     int rc = LF_EXIT_OK;
