@@ -67,7 +67,10 @@ int cmd_fly(int argc, char **argv)
             return LF_EXIT_USAGE;
         }
         if (r > 0) {
-            if (lf_cli_parse_double("fly", "--dt", v, &dt) != 0 || !(dt > 0)) {
+            if (lf_cli_parse_double("fly", "--dt", v, &dt) != 0) {
+                return LF_EXIT_USAGE;
+            }
+            if (!(dt > 0)) {
                 lf_cli_error("fly", "--dt %s: the sample spacing must be > 0 s", v);
                 return LF_EXIT_USAGE;
             }

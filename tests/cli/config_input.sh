@@ -84,5 +84,12 @@ rc_is 2 "strips = 0x10: not a decimal number" "$CLI" config dump --set wing.stri
 printf '[wing]\nspan_m = 0x1p-2\n' >hex.ini
 rc_is 2 "hex.ini:2: \[wing\] span_m = 0x1p-2: not a decimal number" "$CLI" config dump --config hex.ini
 
+# numeric options are read like numeric keys: decimal only, overflow named as such, one message
+rc_is 2 "is not a decimal number (hexadecimal" "$CLI" size --speed 0x10
+rc_is 2 "out of range: too large to represent" "$CLI" size --speed 1e999
+rc_is 2 "out of range: nonzero but too small" "$CLI" size --speed 1e-400
+rc_is 2 "'nan' is not a finite number" "$CLI" fly --dt nan
+[ "$(wc -l <err.txt)" -eq 1 ] && ok || bad "fly --dt nan: more than one message: $(cat err.txt)"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
