@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flight/fl_case.h"
 #include "leapflap/aero.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
@@ -43,6 +44,8 @@ typedef struct fcase {
     double paper_speed_m_s, paper_climb_m_s; /* what the paper reports for the case */
     int wing_ok;                             /* the wing alone at that speed was computed */
     lf_aero_summary wing;                    /* its cycle means */
+    int ndiff;                               /* inputs that differ from the paper's case */
+    char differ[256];                        /* ... in words */
 } fcase;
 
 int lf_report_case_fly(const lf_model *base, int other_rotation, lf_report_case *c)
@@ -76,6 +79,19 @@ void lf_report_case_free(lf_report_case *c)
 static void case_outcome(const fcase *c, double *speed, double *climb, int *steady)
 {
     *steady = lf_paper_case_outcome(c->r, speed, climb);
+}
+
+/* A case flown with other inputs than the paper's (a [run] key moved) is not the paper's
+ * case: no agreement or disagreement is claimed, whatever the numbers. */
+static void inputs_note(rep_row *w, const fcase *c)
+{
+    if (c->ndiff) {
+        w->verdict = REP_NOT_RUN;
+        rep_row_note(w,
+                     "Not the paper's case: the inputs differ (%s), so the paper's value is "
+                     "not compared.",
+                     c->differ);
+    }
 }
 
 static void outcome_note(rep_row *w, const fcase *c)
@@ -148,6 +164,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             flight_compare(w, c1, c1->paper_speed_m_s, sp);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
             outcome_note(w, c1);
+            inputs_note(w, c1);
             paper_arithmetic_note(w, c1->paper_speed_m_s, c1->paper_climb_m_s);
             rep_row_note(w, "%s", why_model);
         }
@@ -157,6 +174,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             flight_compare(w, c1, c1->paper_climb_m_s, cl);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
             outcome_note(w, c1);
+            inputs_note(w, c1);
         }
         w = rep_row_add(r, "§6.2, Fig. 13(a)",
                         "\"a constant increase in height and distance\" (1 Hz, 8.8 m/s leap)", "");
@@ -181,6 +199,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             snprintf(w->criterion, sizeof w->criterion, "airborne and climbing at the end");
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
             outcome_note(w, c1);
+            inputs_note(w, c1);
         }
         {
             char fig[40];
@@ -200,6 +219,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             rep_row_note(w, "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
                             "8.8 m/s; we run both, the paper's outcome is stated for the text's.");
             outcome_note(w, c1b);
+            inputs_note(w, c1b);
         }
         w = rep_row_add(r, "Fig. 13 caption", "climb rate after a 10 m/s leap, 1 Hz (caption)",
                         "m/s");
@@ -207,6 +227,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             flight_compare(w, c1b, c1b->paper_climb_m_s, cl);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1b->id);
             outcome_note(w, c1b);
+            inputs_note(w, c1b);
         }
     }
     if (c2->wanted) {
@@ -217,6 +238,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             flight_compare(w, c2, c2->paper_speed_m_s, sp);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c2->id);
             outcome_note(w, c2);
+            inputs_note(w, c2);
             paper_arithmetic_note(w, c2->paper_speed_m_s, c2->paper_climb_m_s);
             rep_row_note(w, "%s", why_model);
         }
@@ -226,6 +248,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             flight_compare(w, c2, c2->paper_climb_m_s, cl);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c2->id);
             outcome_note(w, c2);
+            inputs_note(w, c2);
         }
         w = rep_row_add(r, "§6.2, Fig. 14(a)", "a steady state is reached (5 Hz, 9.2 m/s leap)",
                         "");
@@ -241,6 +264,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             }
             snprintf(w->criterion, sizeof w->criterion, "steady-state criterion of docs/flight.md");
             outcome_note(w, c2);
+            inputs_note(w, c2);
         }
         {
             char fig[40];
@@ -779,6 +803,7 @@ void rep_section_flight(lf_report *r)
         f->n = q->n;
         f->wing_ok = q->r.wing_ok;
         f->wing = q->r.wing;
+        f->ndiff = fl_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
     }
     noleap nl;
     memset(&nl, 0, sizeof nl);

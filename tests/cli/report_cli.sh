@@ -218,5 +218,11 @@ if ls -A "$work/maplim" | grep -q '^\.'; then bad "temporary files left: $(ls -A
 if cmp -s "$work/r/index.html" "$work/r2/index.html" && cmp -s "$work/r/reproduction.csv" "$work/r2/reproduction.csv"; then
   ok "the same input gives the same bytes"; else bad "two runs of the same report differ"; fi
 
+# a leap case moved off the paper's inputs is not compared with the paper's value
+"$cli" report --config "$ini" "${short[@]}" --set run.case1_liftoff_m_s=9 --out "$work/moved" --quiet > /dev/null 2>&1
+moved_rows=$(grep -c "Not the paper's case: the inputs differ (lift-off 9 m/s (the paper's 8.8 m/s))" "$work/moved/reproduction.md")
+if [ "$moved_rows" -eq 3 ] && grep "R29 " "$work/moved/reproduction.md" | grep -q "not computed"; then
+  ok "moved case: 3 rows not compared"; else bad "moved case: $moved_rows rows with the note"; fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
