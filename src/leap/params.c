@@ -138,7 +138,7 @@ static const lf_param leap_rows[] = {
     LEAPX("stance_dt_s", "s", 2.0e-5, 0.0, 1.0, stance_dt_s, "sample spacing in the stance"),
     LEAPX("flight_dt_s", "s", 2.0e-3, 0.0, 10.0, flight_dt_s, "sample spacing in the flight"),
     LEAP("rtol", "1", 1.0e-10, 1.0e-14, 1.0e-3, rtol, "integrator relative tolerance"),
-    LEAPX("atol", "1", 1.0e-12, 0.0, 1.0, atol, "integrator absolute tolerance (all states)"),
+    LEAP("atol", "1", 1.0e-12, 1.0e-16, 1.0, atol, "integrator absolute tolerance (all states)"),
     LF_P_ENUM("leap", "size_param", 0, size_names, lf_leap_def, size_param,
               "what spring sizing solves for: stiffness (windup kept) or windup (stiffness kept)"),
     LEAP("target_speed_m_s", "m/s", 0.0, 0.0, 1000.0, target_speed_m_s,

@@ -104,6 +104,9 @@ EOF
 "$CLI" export mjcf --config "$INI" --stdout >mj2.xml 2>/dev/null && grep -q "<mujoco" mj2.xml && ok || bad "export --stdout"
 rc_is 2 "unknown export format" "$CLI" export urdf --config "$INI"
 rc_is 2 "choose one" "$CLI" export mjcf --stdout --json
+# a tolerance too small to mean anything is refused, not met as 'input angle = inf'
+rc_is 2 "\[leap\] atol = 1e-300: out of range (allowed: \[1e-16, 1\]" "$CLI" leap --config "$INI" \
+    --set leap.atol=1e-300 --out tiny_atol
 rc_is 2 "give a plain file name" "$CLI" export mjcf --file . --out exp_dot
 rc_is 2 "give a plain file name" "$CLI" export mjcf --file .. --out exp_dot
 rc_is 2 "without leading or trailing blanks" "$CLI" export mjcf --file "leg.xml " --out exp_dot
