@@ -75,6 +75,10 @@ int main(int argc, char **argv)
         return LF_EXIT_OK;
     }
     if (strcmp(a, "--version") == 0 || strcmp(a, "version") == 0) {
+        if (argc > 2) {
+            fprintf(stderr, "leapflap: error: %s takes no arguments (got '%s')\n", a, argv[2]);
+            return LF_EXIT_USAGE;
+        }
         printf("leapflap %s\n", lf_version());
         return LF_EXIT_OK;
     }

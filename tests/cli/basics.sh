@@ -13,6 +13,7 @@ check() { if eval "$2"; then ok; else bad "$1"; fi; }
 "$cli" --help > help.txt; check "--help exits 0" "[ $? = 0 ]"
 check "--help lists commands" "grep -q 'Commands:' help.txt"
 "$cli" --version > ver.txt; check "--version" "[ $? = 0 ] && grep -Eq '^leapflap [0-9]+\.[0-9]+\.[0-9]+' ver.txt"
+"$cli" --version extra > /dev/null 2> err.txt; check "--version with an argument exits 2" "[ $? = 2 ] && grep -q 'takes no arguments' err.txt"
 "$cli" > /dev/null 2>&1; check "no command exits 2" "[ $? = 2 ]"
 "$cli" frobnicate > /dev/null 2> err.txt; check "unknown command exits 2" "[ $? = 2 ] && grep -q \"unknown command 'frobnicate'\" err.txt"
 
