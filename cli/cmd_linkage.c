@@ -444,6 +444,7 @@ int cmd_linkage(int argc, char **argv)
     int have_len[4] = {0};
     int have_input = 0, steps = 361, have_rtol = 0, branch = -1, have_cp = 0;
     double input_deg = 0, rtol = 0, cp[2] = {0, 0};
+    const char *rtol_text = "";
     for (int i = 1; i < argc; i++) {
         const char *v;
         int r;
@@ -478,6 +479,7 @@ int cmd_linkage(int argc, char **argv)
                 return LF_EXIT_USAGE;
             }
             have_rtol = 1;
+            rtol_text = v;
         } else if ((r = lf_cli_opt_value(argc, argv, &i, "--branch", &v)) != 0) {
             if (r < 0) {
                 return LF_EXIT_USAGE;
@@ -526,6 +528,18 @@ int cmd_linkage(int argc, char **argv)
     int rc = lf_cli_load_config(&cfg, &o);
     if (rc != LF_EXIT_OK) {
         return rc;
+    }
+    if (have_rtol) { /* --rtol stands for [leg] grashof_rtol: the key's range and message */
+        char set[96];
+        snprintf(set, sizeof set, "leg.grashof_rtol=%.60s", rtol_text);
+        if (lf_config_set(&cfg, set, &err) != LF_OK) {
+            const char *msg = err.msg;
+            if (strncmp(msg, "--set: ", 7) == 0) {
+                msg += 7;
+            }
+            lf_cli_error(o.cmd, "--rtol: %s", msg);
+            return LF_EXIT_USAGE;
+        }
     }
     lf_fourbar fb;
     if (nlen == 4) {

@@ -78,6 +78,9 @@ jq_ok mass.json \
 
 # Bad input: exit code 2 with a message naming the problem.
 rc_is 2 "crank length = 0" "$CLI" linkage --ground 6 --crank 0 --coupler 7 --rocker 9 --no-figures
+# --rtol is [leg] grashof_rtol and has its range
+rc_is 2 "\-\-rtol: \[leg\] grashof_rtol = 0.05: out of range (allowed: \[0, 0.01\]" "$CLI" linkage \
+    --ground 35 --crank 30.08 --coupler 53.06 --rocker 48.15 --rtol 0.05 --no-figures
 rc_is 2 "crank length = -2" "$CLI" linkage --ground 6 --crank -2 --coupler 7 --rocker 9 --no-figures
 rc_is 2 "rocker is missing" "$CLI" linkage --ground 6 --crank 2 --coupler 7 --no-figures
 rc_is 2 "" "$CLI" linkage --ground 6 --crank x --coupler 7 --rocker 9 --no-figures
