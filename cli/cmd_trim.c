@@ -101,6 +101,12 @@ int cmd_trim(int argc, char **argv)
         return rc;
     }
     static lf_trim_result t;
+    static const char *const cn[] = {"level", "climb", "speed", "speed_climb"};
+    lf_cli_info(&o,
+                "trim (%s): %d flap periods from the guess, Newton (at most %d iterations), then "
+                "%d periods to verify",
+                cn[m.trim.condition], m.trim.settle_periods, m.trim.max_iter,
+                m.trim.verify_periods);
     lf_status st = lf_trim_run(&m, &t, &err);
     if (st != LF_OK && st != LF_EMODEL) {
         return lf_cli_fail("trim", &err);
