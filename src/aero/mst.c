@@ -271,7 +271,8 @@ static void post_extended(const lfa_consts *k, const lfa_pre *p, double thdd, lf
     double dNc = 2 * LFA_PI * sae * q;
     double v2dot = p->Vn3d0 + 0.5 * c * thdd;
     double dNa = rho * LFA_PI * c * c / 4 * v2dot * dy;
-    /* leading-edge suction: sin^2 of the 1/4-chord flow angle atan2(Ws, T3) */
+    /* leading-edge suction: sin^2 of the 1/2-chord flow angle atan2(Ws, T3) (the 3/4-chord
+     * flow shifted by c/4 * thetadot) */
     double Ws = W3 - 0.25 * c * thd, r2 = Ws * Ws + T3 * T3;
     double sas2 = r2 > 0 ? Ws * Ws / r2 : 0;
     double dTs = k->eta_s * 2 * LFA_PI * sas2 * q;

@@ -181,7 +181,8 @@ static const lf_param k_trim_rows[] = {
     LF_P_INT("trim", "max_iter", 40, 1, 1000, R_, max_iter,
              "Newton iterations at most, all continuation steps together"),
     LF_P_DOUBLE_F("trim", "tol", "1", 1e-9, 0, 1e-2, R_, tol, LF_PF_MIN_EXCL,
-                  "convergence: max-norm of the scaled residual (periodicity and conditions)"),
+                  "convergence: max-norm of the residual (periodicity of u, w, q, pitch in SI "
+                  "units; mean climb and speed errors in m/s)"),
     LF_P_DOUBLE_F("trim", "fd_step", "1", 1e-6, 0, 1e-1, R_, fd_step, LF_PF_MIN_EXCL,
                   "relative finite-difference step of the shooting Jacobian"),
     LF_P_DOUBLE_F("trim", "rtol", "1", 1e-11, 1e-14, 1e-4, R_, rtol, 0u,
