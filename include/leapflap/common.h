@@ -8,6 +8,16 @@
  * ::lf_error, fills it with a sentence that says what went wrong, naming the
  * quantity, its value and the allowed range. The library never prints and
  * never exits.
+ *
+ * What is checked: every number and every field of a definition struct
+ * (ranges, finiteness, enum values, array counts against their capacity);
+ * a bad one gives LF_EINVAL, never a crash or a NaN result. What is not:
+ * pointer arguments. Unless a function's comment says that a pointer may be
+ * NULL (the ::lf_error record always may), passing NULL, or a pointer to too
+ * little storage, is a programming error, as in the C library. GSL's error
+ * handler is the embedding program's: call gsl_set_error_handler_off() once
+ * for the two unpredictable GSL failures to come back as LF_ESOLVER
+ * (docs/numerics.md).
  */
 #ifndef LEAPFLAP_COMMON_H
 #define LEAPFLAP_COMMON_H
