@@ -4,6 +4,7 @@
  * slope and elliptic induced drag), Garrick's plunging-plate thrust and
  * efficiency, symmetry and conservation identities, low-speed behaviour of
  * the extension, and continuity across the stall boundary. */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -78,6 +79,77 @@ static void test_ck_table(void)
     lf_jones_ck(NULL, 4.8, 1e8, &f, &g, NULL);
     LF_CHECK_NEAR(f, 1 - 0.33708, 1e-5);
     LF_CHECK_NEAR(g, 0, 1e-8);
+}
+
+/* The ends of the domain: finite limits, never NaN from inf / inf, and NaN
+ * only outside the domain. */
+static void test_ck_limits(void)
+{
+    double f = -1, g = -1, gk = -1;
+    lf_jones_ck(NULL, 0.0, 0.0, &f, &g, &gk);
+    LF_CHECK(f == 1.0 && g == 0.0 && gk == 0.0);
+    lf_jones_ck(NULL, 0.0, 0.7, &f, &g, &gk);
+    LF_CHECK(f == 1.0 && g == 0.0 && gk == 0.0);
+    /* continuous with a tiny aspect ratio, and finite for a subnormal one */
+    double f1, g1, gk1;
+    lf_jones_ck(NULL, 1e-12, 0.7, &f1, &g1, &gk1);
+    LF_CHECK_NEAR(f1, 1.0, 1e-12);
+    LF_CHECK_NEAR(g1, 0.0, 1e-11);
+    lf_jones_ck(NULL, 1e-320, 0.7, &f1, &g1, &gk1);
+    LF_CHECK(isfinite(f1) && isfinite(g1) && isfinite(gk1));
+    /* AR = inf: the two-dimensional constants, matching a huge AR */
+    lf_jones_ck(NULL, INFINITY, 0.3, &f, &g, &gk);
+    lf_jones_ck(NULL, 1e300, 0.3, &f1, &g1, &gk1);
+    LF_CHECK(isfinite(f) && isfinite(g) && isfinite(gk));
+    LF_CHECK_NEAR(f, f1, 1e-15);
+    LF_CHECK_NEAR(g, g1, 1e-15);
+    /* k^2 beyond the double range: F' = 1 - C1 */
+    lf_jones_ck(NULL, 4.8, 1e200, &f, &g, &gk);
+    LF_CHECK_NEAR(f, 1 - 0.33708, 1e-5);
+    LF_CHECK(g == 0.0 && gk == 0.0);
+    lf_jones_ck(NULL, 4.8, INFINITY, &f, &g, &gk);
+    LF_CHECK_NEAR(f, 1 - 0.33708, 1e-5);
+    /* outside the domain: NaN */
+    lf_jones_ck(NULL, -1.0, 0.5, &f, &g, &gk);
+    LF_CHECK(isnan(f) && isnan(g) && isnan(gk));
+    lf_jones_ck(NULL, NAN, 0.5, &f, &g, &gk);
+    LF_CHECK(isnan(f) && isnan(g) && isnan(gk));
+    /* a regular point is unchanged */
+    lf_jones_ck(NULL, 4.8, 0.5, &f, &g, &gk);
+    LF_CHECK_NEAR(f, 0.7703, 6e-5);
+}
+
+/* The sample count in a wider type: no int overflow, capped; size results
+ * that leave the double range are errors naming the inputs. */
+static void test_counts_and_size_overflow(void)
+{
+    lf_aero_case_def c;
+    lf_aero_case_default(&c);
+    c.cycles = 3;
+    c.steps_per_cycle = 40;
+    LF_CHECK(lf_aero_run_samples(&c) == 121);
+    c.cycles = 10000;
+    c.steps_per_cycle = 100000;
+    LF_CHECK(lf_aero_run_samples(&c) == 1000000001);
+    c.cycles = INT_MAX;
+    c.steps_per_cycle = INT_MAX;
+    LF_CHECK(lf_aero_run_samples(&c) == INT_MAX);
+    c.cycles = -3;
+    c.steps_per_cycle = 40;
+    LF_CHECK(lf_aero_run_samples(&c) == 0);
+    LF_CHECK(lf_aero_run_samples(NULL) == 0);
+    lf_error e;
+    double W = -1, V = -1;
+    LF_CHECK(lf_size_weight(1e200, 1e200, 1e200, 1, &W, &e) == LF_EINVAL);
+    LF_CHECK(W == -1 && strstr(e.msg, "size.lift_coefficient = 1e+200") != NULL);
+    LF_CHECK(strstr(e.msg, "flight.speed_m_s = 1e+200") != NULL);
+    LF_CHECK(lf_size_speed(1e-200, 1e-200, 1e200, 1e-200, &V, &e) == LF_EINVAL);
+    LF_CHECK(V == -1 && strstr(e.msg, "size.weight_N = 1e+200") != NULL);
+    LF_CHECK(lf_size_speed(1e200, 1e200, 1e-200, 1e200, &V, &e) == LF_EINVAL); /* V = 0 */
+    LF_CHECK(lf_size_weight(0.873, 1.25, 10, 0.0121, &W, &e) == LF_OK);
+    LF_CHECK(W == 0.5 * 0.873 * 1.25 * 10 * 10 * 0.0121);
+    LF_CHECK(lf_size_speed(0.873, 1.25, W, 0.0121, &V, &e) == LF_OK);
+    LF_CHECK_NEAR(V, 10, 1e-12);
 }
 
 /* ---- steady glide, spec 3.1 item 1 ---- */
@@ -626,6 +698,8 @@ int main(void)
 {
     LF_RUN(test_twist_feathering);
     LF_RUN(test_ck_table);
+    LF_RUN(test_ck_limits);
+    LF_RUN(test_counts_and_size_overflow);
     LF_RUN(test_glide);
     LF_RUN(test_garrick);
     LF_RUN(test_symmetry);

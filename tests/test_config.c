@@ -382,6 +382,52 @@ static void test_dump_roundtrip(void)
     free(buf);
 }
 
+/* A list count beyond the array's capacity (or negative) is never trusted:
+ * the dump writes at most cap numbers and reports LF_EINVAL; formatting
+ * into a NULL or zero-length buffer writes nothing. */
+static void test_dump_bad_count(void)
+{
+    lf_config cfg;
+    setup(&cfg);
+    for (int i = 0; i < 8; i++) {
+        g_def.chords_m[i] = 0.125 * (i + 1);
+    }
+    g_def.nchords = 9; /* one past chords_m[8]: would read nchords itself */
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&buf, &len);
+    LF_CHECK(lf_config_dump(&cfg, mem) == LF_EINVAL);
+    fclose(mem);
+    LF_CHECK(buf &&
+             strstr(buf, "chords_m = 0.125, 0.25, 0.375, 0.5,\n    0.625, 0.75, 0.875, 1\n"));
+    free(buf);
+    const lf_param *p = lf_config_find(&cfg, "wing", "chords_m", NULL, NULL);
+    LF_CHECK(p != NULL);
+    char val[256];
+    lf_param_format(p, &g_def, val, sizeof val);
+    LF_CHECK(strcmp(val, "0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1") == 0);
+    g_def.nchords = -5;
+    lf_param_format(p, &g_def, val, sizeof val);
+    LF_CHECK(val[0] == '\0');
+    buf = NULL;
+    mem = open_memstream(&buf, &len);
+    LF_CHECK(lf_config_dump(&cfg, mem) == LF_EINVAL);
+    fclose(mem);
+    LF_CHECK(buf && strstr(buf, "chords_m =\n"));
+    free(buf);
+    /* n == 0 and NULL: nothing written, no crash */
+    char one = 'x';
+    lf_param_format(p, &g_def, &one, 0);
+    LF_CHECK(one == 'x');
+    lf_param_format(p, &g_def, NULL, 0);
+    const lf_param *span = lf_config_find(&cfg, "wing", "span_m", NULL, NULL);
+    lf_param_format(span, &g_def, &one, 0);
+    LF_CHECK(one == 'x');
+    lf_param_format(span, &g_def, NULL, 0);
+    lf_param_format(span, &g_def, &one, 1);
+    LF_CHECK(one == '\0');
+}
+
 /* Each file in tests/data/config_bad/ starts with "; expect: <fragment>" and
  * must fail to load against the full model with that fragment in the message. */
 static void test_bad_corpus(void)
@@ -448,6 +494,7 @@ int main(void)
     LF_RUN(test_files);
     LF_RUN(test_set);
     LF_RUN(test_dump_roundtrip);
+    LF_RUN(test_dump_bad_count);
     LF_RUN(test_bad_corpus);
     LF_TEST_MAIN_END();
 }

@@ -565,6 +565,33 @@ static void test_bad_input(void)
     free(x.s);
 }
 
+/* The samples bound of definitions the run rejects: the fixed margin, never a
+ * cast of NaN or of a negative number to size_t. */
+static void test_samples_bound(void)
+{
+    vehicle v;
+    paper(&v);
+    size_t ok = lf_leap_samples_bound(&v.leap);
+    double expect = ceil(v.leap.max_stance_time_s / v.leap.stance_dt_s) +
+                    ceil(v.leap.max_flight_time_s / v.leap.flight_dt_s) + 256.0;
+    LF_CHECK(ok == (size_t)expect);
+    v.leap.stance_dt_s = NAN;
+    LF_CHECK(lf_leap_samples_bound(&v.leap) == 256);
+    paper(&v);
+    v.leap.flight_dt_s = -1e-3;
+    LF_CHECK(lf_leap_samples_bound(&v.leap) == 256);
+    paper(&v);
+    v.leap.max_stance_time_s = -5.0;
+    LF_CHECK(lf_leap_samples_bound(&v.leap) == 256);
+    paper(&v);
+    v.leap.max_flight_time_s = INFINITY;
+    LF_CHECK(lf_leap_samples_bound(&v.leap) == 256);
+    paper(&v);
+    v.leap.stance_dt_s = 1e-300; /* huge but valid: capped */
+    LF_CHECK(lf_leap_samples_bound(&v.leap) == (size_t)1e8);
+    LF_CHECK(lf_leap_samples_bound(NULL) == 256);
+}
+
 /* No shared state: leaps run in parallel threads give the bytes of serial runs. */
 static void test_threads(void)
 {
@@ -610,6 +637,7 @@ int main(void)
     LF_RUN(test_friction);
     LF_RUN(test_no_liftoff);
     LF_RUN(test_bad_input);
+    LF_RUN(test_samples_bound);
     LF_RUN(test_threads);
     LF_TEST_MAIN_END();
 }

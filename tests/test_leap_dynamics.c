@@ -166,11 +166,61 @@ static void test_consistency(void)
     }
 }
 
+/* A chain whose spring table length lies outside its arrays, and non-finite
+ * rates, loads and foot angles: LF_EINVAL (or NaN from the void spring law),
+ * never an out-of-bounds read or a non-finite result with LF_OK. */
+static void test_bad_chain_input(void)
+{
+    lf_leg_def leg;
+    lf_body_def body;
+    lf_spring_def spring;
+    lf_leap_def leap;
+    paper_defaults(&leg, &body, &spring, &leap);
+    lf_leap_chain c;
+    lf_error err;
+    LF_CHECK(lf_leap_chain_build(&leg, &body, &spring, &leap, &c, &err) == LF_OK);
+    double T = 0, V = 0;
+    lf_leap_spring_law(&c, 0.5, &T, &V);
+    LF_CHECK(isfinite(T) && isfinite(V));
+    lf_leap_chain bad = c;
+    const int nbad[] = {1000, -5, 1, LF_SPRING_TABLE_MAX + 1};
+    lf_leap_eom e;
+    lf_leap_joint_forces jf;
+    lf_leap_pose p;
+    for (int i = 0; i < 4; i++) {
+        bad.ntable = nbad[i];
+        lf_leap_spring_law(&bad, 0.5, &T, &V);
+        LF_CHECK(isnan(T) && isnan(V));
+        lf_leap_spring_law(&bad, -0.5, &T, &V);
+        LF_CHECK(isnan(T) && isnan(V));
+        LF_CHECK(lf_leap_chain_eom(&bad, 150 * DEG, -10.0, NULL, &e, &err) == LF_EINVAL);
+        LF_CHECK(strstr(err.msg, "ntable") != NULL);
+        LF_CHECK(lf_leap_chain_joint_forces(&bad, 150 * DEG, -10.0, 0.0, NULL, &jf, &err) ==
+                 LF_EINVAL);
+        LF_CHECK(lf_leap_chain_pose(&bad, 150 * DEG, 0.0, &p, &err) == LF_EINVAL);
+    }
+    /* non-finite rate, load and foot angle */
+    LF_CHECK(lf_leap_chain_eom(&c, 150 * DEG, -10.0, NULL, &e, &err) == LF_OK);
+    LF_CHECK(lf_leap_chain_eom(&c, 150 * DEG, INFINITY, NULL, &e, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "omega2 = inf") != NULL);
+    LF_CHECK(lf_leap_chain_eom(&c, 150 * DEG, NAN, NULL, &e, &err) == LF_EINVAL);
+    const double ext_nan[3] = {NAN, 0, 0};
+    LF_CHECK(lf_leap_chain_eom(&c, 150 * DEG, -10.0, ext_nan, &e, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "ext = (nan") != NULL);
+    LF_CHECK(lf_leap_chain_joint_forces(&c, 150 * DEG, -10.0, 0.0, ext_nan, &jf, &err) ==
+             LF_EINVAL);
+    LF_CHECK(lf_leap_chain_eom(&c, 150 * DEG, 1e200, NULL, &e, &err) == LF_EINVAL);
+    LF_CHECK(lf_leap_chain_pose(&c, 150 * DEG, 0.1, &p, &err) == LF_OK);
+    LF_CHECK(lf_leap_chain_pose(&c, 150 * DEG, NAN, &p, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "psi = nan") != NULL);
+}
+
 int main(void)
 {
     LF_RUN(test_d1_lagrange);
     LF_RUN(test_d1_newton_euler);
     LF_RUN(test_paper_lagrange_vs_newton_euler);
     LF_RUN(test_consistency);
+    LF_RUN(test_bad_chain_input);
     LF_TEST_MAIN_END();
 }

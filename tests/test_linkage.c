@@ -4,6 +4,7 @@
  * linkages (spec §3.1), Barker classes, inversion, masses. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "leapflap/linkage.h"
 #include "lf_test.h"
@@ -735,6 +736,66 @@ static void test_length_limits(void)
     LF_CHECK(lf_fourbar_position(&open_chain, LF_BRANCH_OPEN, 0.5, &k, &err) == LF_EASSEMBLY);
 }
 
+/* Corrupted inversions and kinematic states, overflowing rates and tube
+ * dimensions beyond the [leg] table: LF_EINVAL naming the argument, never
+ * an out-of-bounds read or a non-finite result returned with LF_OK. */
+static void test_robustness(void)
+{
+    lf_error err;
+    lf_fourbar_inv inv;
+    LF_CHECK(lf_fourbar_invert(&E1, 3, 4, &inv, &err) == LF_OK);
+    lf_fourbar_kin k;
+    LF_CHECK(lf_fourbar_kinematics(&inv.chain, LF_BRANCH_OPEN, 0.7, 1.0, 0.0, &k, &err) == LF_OK);
+    double th = 0, h = 0, dh = 0;
+    LF_CHECK(lf_fourbar_inv_link(&inv, &k, 2, &th, &h, &dh, &err) == LF_OK);
+    lf_fourbar_inv bad = inv;
+    bad.role[2] = 77;
+    LF_CHECK(lf_fourbar_inv_link(&bad, &k, 2, &th, &h, &dh, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "role[2]") != NULL && strstr(err.msg, "77") != NULL);
+    lf_point_kin pt;
+    LF_CHECK(lf_fourbar_inv_point(&bad, &k, 2, 0.5, 0.0, &pt, &err) == LF_EINVAL);
+    bad = inv;
+    bad.role[1] = -3;
+    LF_CHECK(lf_fourbar_inv_link(&bad, &k, 1, &th, &h, &dh, &err) == LF_EINVAL);
+    bad = inv;
+    bad.fixed = 9;
+    lf_fourbar_kin ko;
+    LF_CHECK(lf_fourbar_position(&E1, LF_BRANCH_OPEN, 0.4, &ko, &err) == LF_OK);
+    lf_branch br;
+    LF_CHECK(lf_fourbar_inv_from_original(&bad, &ko, &th, &br, &err) == LF_EINVAL);
+    LF_CHECK(lf_fourbar_inv_from_original(&inv, &ko, &th, &br, &err) == LF_OK);
+    ko.theta_rad[3] = NAN;
+    LF_CHECK(lf_fourbar_inv_from_original(&inv, &ko, &th, &br, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "theta_rad[3]") != NULL);
+    /* a non-finite state entry: LF_EINVAL, not a NaN point */
+    LF_CHECK(lf_fourbar_kinematics(&E1, LF_BRANCH_OPEN, 0.3, 1.0, 0.0, &k, &err) == LF_OK);
+    LF_CHECK(lf_fourbar_link_point(&E1, &k, LF_COUPLER, 1.0, 0.2, &pt, &err) == LF_OK);
+    k.theta_rad[3] = NAN;
+    LF_CHECK(lf_fourbar_link_point(&E1, &k, LF_COUPLER, 1.0, 0.2, &pt, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "theta_rad[3]") != NULL);
+    /* rates beyond the double range */
+    LF_CHECK(lf_fourbar_kinematics(&E1, LF_BRANCH_OPEN, 0.3, 1e160, 0.0, &k, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "1e+160") != NULL);
+    LF_CHECK(lf_fourbar_kinematics(&E1, LF_BRANCH_OPEN, 0.3, 1e100, 0.0, &k, &err) == LF_OK);
+    /* tube dimensions against the [leg] table */
+    lf_leg_def def;
+    lf_leg_default(&def);
+    lf_leg_mass lm;
+    LF_CHECK(lf_leg_validate(&def, &err) == LF_OK);
+    def.od_m[2] = 1e200;
+    LF_CHECK(lf_leg_validate(&def, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "crank_od_m") != NULL && strstr(err.msg, "1e+200") != NULL);
+    LF_CHECK(lf_leg_masses(&def, &lm, &err) == LF_EINVAL);
+    lf_leg_default(&def);
+    def.point_mass_kg[LF_ROCKER] = 1e300;
+    LF_CHECK(lf_leg_masses(&def, &lm, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "rocker_point_mass_kg") != NULL);
+    lf_leg_default(&def);
+    def.density_kg_m3 = 1e308;
+    LF_CHECK(lf_leg_masses(&def, &lm, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "density_kg_m3") != NULL);
+}
+
 int main(void)
 {
     LF_RUN(test_e1_position);
@@ -753,5 +814,6 @@ int main(void)
     LF_RUN(test_bad_input);
     LF_RUN(test_scale_invariance);
     LF_RUN(test_length_limits);
+    LF_RUN(test_robustness);
     LF_TEST_MAIN_END();
 }

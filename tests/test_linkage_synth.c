@@ -535,6 +535,36 @@ static void test_bad_input(void)
     double r2, r3, r4;
     LF_CHECK(lf_fgen_uicker_lengths(1, 1, -10, 1, &r2, &r3, &r4, &err) == LF_EASSEMBLY);
     LF_CHECK(strstr(err.msg, "<= 0") != NULL);
+    /* lengths beyond the double range: not inf with LF_OK */
+    LF_CHECK(lf_fgen_uicker_lengths(1e-320, 1e-320, 1, 1, &r2, &r3, &r4, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "K1U = ") && strstr(err.msg, "beyond the double range"));
+    LF_CHECK(lf_fgen_uicker_lengths(1e-160, 1e-160, 1, 1, &r2, &r3, &r4, &err) == LF_EINVAL);
+    LF_CHECK(lf_fgen_uicker_lengths(0.5, 0.25, 1, 1, &r2, &r3, &r4, &err) == LF_OK);
+    LF_CHECK(r2 == 4.0 && r4 == 2.0 && r3 == sqrt(37.0));
+    /* Chebyshev spacing whose midpoint or half width overflows */
+    double xc[3];
+    LF_CHECK(lf_chebyshev_points(-1.7e308, 1.7e308, 3, xc, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "-1.7e+308") != NULL);
+    LF_CHECK(lf_chebyshev_points(1.7e308, 1.7e308, 3, xc, &err) == LF_EINVAL);
+    LF_CHECK(lf_chebyshev_points(-1e307, 1e307, 3, xc, &err) == LF_OK);
+    LF_CHECK(isfinite(xc[0]) && isfinite(xc[1]) && isfinite(xc[2]) && xc[0] < xc[2]);
+    /* defects: no positions, a non-finite angle, an unknown branch label */
+    lf_defects d;
+    double t3[3] = {30 * DEG, 60 * DEG, 90 * DEG};
+    lf_branch b3[3] = {LF_BRANCH_OPEN, LF_BRANCH_OPEN, LF_BRANCH_OPEN};
+    LF_CHECK(lf_fourbar_defects(&E1, t3, b3, 0, &d, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "n = 0") != NULL);
+    LF_CHECK(lf_fourbar_defects(&E1, t3, b3, -1, &d, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "n = -1") != NULL);
+    t3[1] = NAN;
+    LF_CHECK(lf_fourbar_defects(&E1, t3, b3, 3, &d, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "theta2[1]") != NULL);
+    t3[1] = 60 * DEG;
+    b3[2] = (lf_branch)5;
+    LF_CHECK(lf_fourbar_defects(&E1, t3, b3, 3, &d, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "branch[2] = 5") != NULL);
+    b3[2] = LF_BRANCH_OPEN;
+    LF_CHECK(lf_fourbar_defects(&E1, t3, b3, 3, &d, &err) == LF_OK);
 
     /* circumcentre: collinear and coinciding points */
     const double col[3][2] = {{0, 0}, {1, 1}, {2, 2}}, same[3][2] = {{0, 0}, {1, 1}, {0, 0}};

@@ -5,6 +5,7 @@
  * and order, unit spellings, Latin-hypercube stratification, every bad-input
  * error, failing cases recorded without stopping the sweep, 1 vs 2 threads
  * byte-identical, and the definition hash. */
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -164,6 +165,15 @@ static void test_format_double(void)
         exact &= strtod(buf, NULL) == v;
     }
     LF_CHECK(exact);
+    /* no room: nothing written, no read past the buffer, NULL accepted with n = 0 */
+    char one = 'x';
+    lf_format_double(1.5, &one, 0);
+    LF_CHECK(one == 'x');
+    lf_format_double(1.5, NULL, 0);
+    lf_format_double(1.5, &one, 1);
+    LF_CHECK(one == '\0');
+    lf_format_double(60.0, buf, 3);
+    LF_CHECK(strcmp(buf, "60") == 0);
 }
 
 /* ---- grids -------------------------------------------------------------------- */
@@ -481,6 +491,32 @@ static void test_success_note(void)
     lf_sweep_free(s);
 }
 
+/* Ranges of cases at the ends of long: the message never overflows and
+ * names first and count; a NULL list never runs past the sweep. */
+static void test_run_extreme_ranges(void)
+{
+    lf_error err;
+    lf_status st;
+    const char *specs[] = {"fx.length_m=0,5,10", NULL};
+    lf_sweep *s = fx_sweep(specs, 0, 0, &st, &err);
+    LF_CHECK(st == LF_OK && lf_sweep_ncases(s) == 3);
+    lf_case_result r[8];
+    double m[32];
+    LF_CHECK(lf_sweep_run(s, &fx_ev, LONG_MIN, 0, 1, r, m, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "-9223372036854775808") != NULL && strstr(err.msg, "0..2"));
+    LF_CHECK(lf_sweep_run(s, &fx_ev, LONG_MIN, 1, 1, r, m, &err) == LF_EINVAL);
+    LF_CHECK(lf_sweep_run(s, &fx_ev, 5, LONG_MAX, 1, r, m, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "9223372036854775807") != NULL && strstr(err.msg, "0..2"));
+    LF_CHECK(lf_sweep_run(s, &fx_ev, LONG_MAX, LONG_MAX, 1, r, m, &err) == LF_EINVAL);
+    LF_CHECK(lf_sweep_run(s, &fx_ev, 1, 5, 1, r, m, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "cases 1..5 outside 0..2") != NULL);
+    LF_CHECK(lf_sweep_run_cases(s, &fx_ev, NULL, 8, 1, r, m, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "8 cases") != NULL && strstr(err.msg, "0..2"));
+    LF_CHECK(lf_sweep_run_cases(s, &fx_ev, NULL, 3, 1, r, m, &err) == LF_OK);
+    LF_CHECK(r[2].status == LF_OK);
+    lf_sweep_free(s);
+}
+
 static void test_hash(void)
 {
     lf_error err;
@@ -543,6 +579,7 @@ int main(void)
     LF_RUN(test_lhs);
     LF_RUN(test_run_threads_and_failures);
     LF_RUN(test_success_note);
+    LF_RUN(test_run_extreme_ranges);
     LF_RUN(test_hash);
     LF_RUN(test_stage_names);
     LF_TEST_MAIN_END();

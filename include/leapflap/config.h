@@ -124,10 +124,18 @@ LF_API const lf_param *lf_config_find(const lf_config *cfg, const char *section,
 LF_API lf_status lf_config_get(const lf_config *cfg, const char *section, const char *key,
                                double *value, lf_error *err);
 
-/** Print the effective configuration as INI, SI units, unit and range beside each key. */
+/**
+ * Print the effective configuration as INI, SI units, unit and range beside each key.
+ * A list whose stored count lies outside [0, cap] is written clamped to that range and
+ * the call returns LF_EINVAL (LF_EIO if writing failed); otherwise LF_OK.
+ */
 LF_API lf_status lf_config_dump(const lf_config *cfg, FILE *out);
 
-/** Format the value of one row into @p buf (as it would appear in INI). */
+/**
+ * Format the value of one row into @p buf (as it would appear in INI), truncated to
+ * @p n - 1 characters and NUL-terminated. With @p buf NULL or @p n 0 nothing is written.
+ * A list's count is clamped to [0, cap].
+ */
 LF_API void lf_param_format(const lf_param *p, const void *base, char *buf, size_t n);
 
 /* Helpers for writing tables. */

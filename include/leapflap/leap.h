@@ -197,7 +197,9 @@ LF_API lf_status lf_leap_chain_build(const lf_leg_def *leg, const lf_body_def *b
 LF_API void lf_leap_spring_angle(const lf_leap_chain *c, const lf_fourbar_kin *kin, double *phi_rad,
                                  double *dphi);
 
-/** Spring law of the chain: torque (>= 0 unwinding) and stored energy at twist @p w. */
+/** Spring law of the chain: torque (>= 0 unwinding) and stored energy at twist @p w.
+ *  Both are NaN when c->ntable is not 0 or 2..LF_SPRING_TABLE_MAX (a chain not built by
+ *  lf_leap_chain_build); the chain functions below return LF_EINVAL for such a chain. */
 LF_API void lf_leap_spring_law(const lf_leap_chain *c, double w_rad, double *torque_Nm,
                                double *energy_J);
 
@@ -220,7 +222,8 @@ typedef struct lf_leap_eom {
 } lf_leap_eom;
 
 /** Evaluate the stance terms; @p ext (fx_N, fz_N, my_Nm at the body CoM, world axes)
- *  may be NULL. */
+ *  may be NULL. LF_EINVAL for a non-finite omega2 or ext, or a rate or load so large
+ *  that the acceleration or ground reaction is not finite. */
 LF_API lf_status lf_leap_chain_eom(const lf_leap_chain *c, double theta2_rad, double omega2_rad_s,
                                    const double ext[3], lf_leap_eom *e, lf_error *err);
 
@@ -248,6 +251,7 @@ typedef struct lf_leap_pose {
     double pitch_rad;                /**< body pitch */
 } lf_leap_pose;
 
+/** LF_EINVAL for a non-finite theta2 or psi. */
 LF_API lf_status lf_leap_chain_pose(const lf_leap_chain *c, double theta2_rad, double psi_rad,
                                     lf_leap_pose *p, lf_error *err);
 
@@ -384,7 +388,9 @@ LF_API lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body,
                              const lf_spring_def *spring, const lf_leap_def *leap,
                              const lf_leap_opts *o, lf_leap_result *r, lf_error *err);
 
-/** Number of samples a run of these definitions may produce at most. */
+/** Number of samples a run of these definitions may produce at most (capped at 1e8).
+ *  For definitions lf_leap_run rejects (a sample spacing not finite and > 0, a time
+ *  limit not finite and >= 0, NULL) it returns the fixed margin of 256. */
 LF_API size_t lf_leap_samples_bound(const lf_leap_def *leap);
 
 /** Result of spring sizing. */

@@ -350,7 +350,8 @@ typedef struct lf_defects {
     int direction; /**< +1 CCW or -1 CW crank motion that visits them in order; 0 if none */
 } lf_defects;
 
-/** Defects of the positions @p theta2_rad[0..n-1] (ground frame) with branch labels @p br. */
+/** Defects of the positions @p theta2_rad[0..n-1] (ground frame) with branch labels @p br;
+ *  LF_EINVAL for n < 1, a non-finite angle or a label other than open/crossed. */
 LF_API lf_status lf_fourbar_defects(const lf_fourbar *fb, const double *theta2_rad,
                                     const lf_branch *br, int n, lf_defects *def, lf_error *err);
 

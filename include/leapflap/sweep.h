@@ -168,7 +168,8 @@ typedef struct lf_case_result {
 LF_API lf_status lf_sweep_run(const lf_sweep *s, const lf_case_eval *ev, long first, long count,
                               int nthreads, lf_case_result *res, double *metrics, lf_error *err);
 
-/** Like ::lf_sweep_run for the cases cases[0..count-1], in any order (results in that order). */
+/** Like ::lf_sweep_run for the cases cases[0..count-1], in any order (results in that order).
+ *  With @p cases NULL the cases 0..count-1, LF_EINVAL if count exceeds the sweep. */
 LF_API lf_status lf_sweep_run_cases(const lf_sweep *s, const lf_case_eval *ev, const long *cases,
                                     long count, int nthreads, lf_case_result *res, double *metrics,
                                     lf_error *err);
@@ -188,7 +189,8 @@ LF_API lf_status lf_sweep_write_header(const lf_sweep *s, const lf_case_eval *ev
 LF_API lf_status lf_sweep_write_row(const lf_sweep *s, const lf_case_eval *ev, long i,
                                     const lf_case_result *res, const double *metrics, FILE *out);
 
-/** Shortest "%.Ng" text of @p v that reads back to the same double. */
+/** Shortest "%.Ng" text of @p v that reads back to the same double, truncated to @p n - 1
+ *  characters and NUL-terminated; with @p buf NULL or @p n 0 nothing is written. */
 LF_API void lf_format_double(double v, char *buf, size_t n);
 
 #ifdef __cplusplus

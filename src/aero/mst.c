@@ -46,8 +46,41 @@ void lf_jones_ck(const lf_mst_def *mst, double aspect_ratio, double k, double *F
         lf_mst_default(&d);
         mst = &d;
     }
-    double c1 = mst->jones_c1_num * aspect_ratio / (mst->jones_c1_den + aspect_ratio);
-    double c2 = mst->jones_c2_const + mst->jones_c2_coef / aspect_ratio;
+    if (isnan(aspect_ratio) || aspect_ratio < 0 || isnan(k)) {
+        /* outside the function's domain: flagged as NaN */
+        if (F) {
+            *F = NAN;
+        }
+        if (G) {
+            *G = NAN;
+        }
+        if (G_over_k) {
+            *G_over_k = NAN;
+        }
+        return;
+    }
+    /* AR = inf: the two-dimensional constants; AR = 0: c1 = 0, c2 = inf */
+    double c1 = isinf(aspect_ratio) ? mst->jones_c1_num
+                : aspect_ratio == 0
+                    ? 0.0
+                    : mst->jones_c1_num * aspect_ratio / (mst->jones_c1_den + aspect_ratio);
+    double c2 = isinf(aspect_ratio) ? mst->jones_c2_const
+                : aspect_ratio == 0 ? INFINITY
+                                    : mst->jones_c2_const + mst->jones_c2_coef / aspect_ratio;
+    if (!isfinite(c2) || isinf(k * k)) {
+        /* the limits, where the formula would give inf / inf: AR -> 0 (c1 -> 0, c2 -> inf,
+         * c1 c2 finite) F = 1; |k| -> inf F = 1 - c1; both G = G/k = 0 */
+        if (F) {
+            *F = isfinite(c2) ? 1 - c1 : 1.0;
+        }
+        if (G) {
+            *G = 0.0;
+        }
+        if (G_over_k) {
+            *G_over_k = 0.0;
+        }
+        return;
+    }
     double den = k * k + c2 * c2;
     if (F) {
         *F = 1 - c1 * k * k / den;

@@ -3,6 +3,7 @@
  * at constant speed U, the drive flaps the wings, the separation states are
  * integrated in time (CVODE through src/ode) from attached flow, and the
  * cycle means are taken over the last cycle without its end point. */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,7 +36,13 @@ static int rhs(double t, const double *y, double *ydot, void *user)
 
 int lf_aero_run_samples(const lf_aero_case_def *c)
 {
-    return c->cycles * c->steps_per_cycle + 1;
+    /* in a wider type: cycles * steps_per_cycle may overflow int for cases lf_aero_run rejects
+     * (it accepts at most 10000 x 100000) */
+    if (!c || c->cycles < 0 || c->steps_per_cycle < 0) {
+        return 0;
+    }
+    long long n = (long long)c->cycles * (long long)c->steps_per_cycle + 1;
+    return n > INT_MAX ? INT_MAX : (int)n;
 }
 
 lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summary *sum,

@@ -851,9 +851,24 @@ lf_status lf_config_get(const lf_config *cfg, const char *section, const char *k
     return lf_error_set(err, LF_EINVAL, "parameter %s.%s is a list, not a number", section, key);
 }
 
+/* The number of list elements that may be read: the stored count clamped
+ * to [0, cap], so that a count the caller set beyond the array is never
+ * trusted. */
+static int list_count(const lf_param *p, const char *base)
+{
+    int count = *(const int *)(base + p->count_offset);
+    if (count < 0) {
+        return 0;
+    }
+    return count > p->cap ? p->cap : count;
+}
+
 void lf_param_format(const lf_param *p, const void *basev, char *buf, size_t n)
 {
     const char *base = basev;
+    if (!buf || n == 0) {
+        return; /* nowhere to write, not even the terminating NUL */
+    }
     switch (p->type) {
     case LF_PT_DOUBLE: format_double(*(const double *)(base + p->offset), buf, n); return;
     case LF_PT_INT: snprintf(buf, n, "%d", *(const int *)(base + p->offset)); return;
@@ -871,7 +886,7 @@ void lf_param_format(const lf_param *p, const void *basev, char *buf, size_t n)
     }
     case LF_PT_DLIST: {
         const double *arr = (const double *)(base + p->offset);
-        int count = *(const int *)(base + p->count_offset);
+        int count = list_count(p, base);
         size_t used = 0;
         buf[0] = '\0';
         for (int i = 0; i < count && used + 1 < n; i++) {
@@ -922,7 +937,7 @@ static void write_list(FILE *out, const lf_param *p, const void *basev)
 {
     const char *base = basev;
     const double *arr = (const double *)(base + p->offset);
-    int count = *(const int *)(base + p->count_offset);
+    int count = list_count(p, base);
     fprintf(out, "%s =", p->key);
     for (int i = 0; i < count; i++) {
         char num[40];
@@ -952,6 +967,7 @@ lf_status lf_config_dump(const lf_config *cfg, FILE *out)
             }
         }
     }
+    int bad_count = 0; /* a list count outside [0, cap]: written clamped, reported */
     fprintf(out,
             "; leapflap %s effective configuration (SI units; unit and allowed range after "
             "each key)\n",
@@ -977,6 +993,8 @@ lf_status lf_config_dump(const lf_config *cfg, FILE *out)
                 } else if (p->type == LF_PT_BOOL) {
                     fprintf(out, "%s = %s ; on/off\n", p->key, val);
                 } else if (p->type == LF_PT_DLIST) {
+                    int stored = *(const int *)((const char *)cfg->base[t] + p->count_offset);
+                    bad_count |= stored != list_count(p, cfg->base[t]);
                     range_text(p, 1.0, extra, sizeof extra);
                     fprintf(out, "; [%s] each in %s\n", p->unit, extra);
                     write_list(out, p, cfg->base[t]);
@@ -987,5 +1005,8 @@ lf_status lf_config_dump(const lf_config *cfg, FILE *out)
             }
         }
     }
-    return ferror(out) ? LF_EIO : LF_OK;
+    if (ferror(out)) {
+        return LF_EIO;
+    }
+    return bad_count ? LF_EINVAL : LF_OK;
 }

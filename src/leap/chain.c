@@ -190,10 +190,33 @@ lf_status lf_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lf_l
 
 /* ---- spring law ------------------------------------------------------------------------------ */
 
+/* A table length the law can use: 0 (linear) or 2..LF_SPRING_TABLE_MAX points. */
+static int ntable_ok(int n)
+{
+    return n == 0 || (n >= 2 && n <= LF_SPRING_TABLE_MAX);
+}
+
+static lf_status check_chain(const lf_leap_chain *c, lf_error *err)
+{
+    if (!c) {
+        return lf_error_set(err, LF_EINVAL, "leap: no chain given (NULL)");
+    }
+    if (!ntable_ok(c->ntable)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "leap: chain spring table ntable = %d points: must be 0 (linear law) "
+                            "or 2 to %d (build the chain with lf_leap_chain_build)",
+                            c->ntable, LF_SPRING_TABLE_MAX);
+    }
+    return LF_OK;
+}
+
 void lf_leap_spring_law(const lf_leap_chain *c, double w, double *torque, double *energy)
 {
     double T, V;
-    if (c->ntable == 0) {
+    if (!ntable_ok(c->ntable)) {
+        /* the table arrays hold LF_SPRING_TABLE_MAX points: no law to evaluate */
+        T = V = NAN;
+    } else if (c->ntable == 0) {
         T = c->spring_k_Nm_per_radian * w;
         V = 0.5 * c->spring_k_Nm_per_radian * w * w;
     } else if (w <= 0.0) {
@@ -430,7 +453,11 @@ int lf_leap_heel_lift_dir(const lf_leap_chain *c)
 lf_status lf_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2, double wpsi,
                        lf_leap_ev *e, lf_error *err)
 {
-    lf_status s = lf_fourbar_position(&c->fb, c->branch, th2, &e->kin, err);
+    lf_status s = check_chain(c, err);
+    if (s != LF_OK) {
+        return s;
+    }
+    s = lf_fourbar_position(&c->fb, c->branch, th2, &e->kin, err);
     if (s != LF_OK) {
         return s;
     }
@@ -577,6 +604,15 @@ double lf_leap_ev_heel(const lf_leap_ev *e, double a2)
 lf_status lf_leap_chain_eom(const lf_leap_chain *c, double th2, double w2, const double ext[3],
                             lf_leap_eom *out, lf_error *err)
 {
+    if (!isfinite(w2)) {
+        return lf_error_set(err, LF_EINVAL, "leap: crank rate omega2 = %g rad/s: must be finite",
+                            w2);
+    }
+    if (ext && (!isfinite(ext[0]) || !isfinite(ext[1]) || !isfinite(ext[2]))) {
+        return lf_error_set(err, LF_EINVAL,
+                            "leap: external load ext = (%g N, %g N, %g N*m): must be finite",
+                            ext[0], ext[1], ext[2]);
+    }
     lf_leap_ev e;
     lf_status s = lf_leap_eval(c, th2, 0.0, w2, 0.0, &e, err);
     if (s != LF_OK) {
@@ -591,6 +627,14 @@ lf_status lf_leap_chain_eom(const lf_leap_chain *c, double th2, double w2, const
         return s;
     }
     double complex F = lf_leap_ev_grf(&e, c, a2, 0.0);
+    if (!isfinite(a2) || !isfinite(creal(F)) || !isfinite(cimag(F)) || !isfinite(e.T) ||
+        !isfinite(e.Qs) || !isfinite(e.Qd) || !isfinite(e.Qe[0])) {
+        return lf_error_set(err, LF_EINVAL,
+                            "leap: at crank angle %.4f deg, omega2 = %g rad/s and ext gives a "
+                            "non-finite acceleration %g rad/s^2 or ground reaction (%g, %g) N: "
+                            "reduce the rate or the load",
+                            th2 / DEG, w2, a2, creal(F), cimag(F));
+    }
     out->kin = e.kin;
     out->J_kg_m2 = e.J;
     out->dJ_kg_m2 = e.dJ;
@@ -613,6 +657,10 @@ lf_status lf_leap_chain_eom(const lf_leap_chain *c, double th2, double w2, const
 lf_status lf_leap_chain_pose(const lf_leap_chain *c, double th2, double psi, lf_leap_pose *p,
                              lf_error *err)
 {
+    if (!isfinite(psi)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "leap: foot rotation psi = %g rad about the toe: must be finite", psi);
+    }
     lf_leap_ev e;
     lf_status s = lf_leap_eval(c, th2, psi, 0.0, 0.0, &e, err);
     if (s != LF_OK) {
@@ -658,8 +706,12 @@ static double cross(double complex r, double complex f)
 lf_status lf_leap_chain_joint_forces(const lf_leap_chain *c, double th2, double w2, double a2,
                                      const double ext[3], lf_leap_joint_forces *jf, lf_error *err)
 {
+    lf_status s = check_chain(c, err);
+    if (s != LF_OK) {
+        return s;
+    }
     lf_fourbar_kin k;
-    lf_status s = lf_fourbar_kinematics(&c->fb, c->branch, th2, w2, a2, &k, err);
+    s = lf_fourbar_kinematics(&c->fb, c->branch, th2, w2, a2, &k, err);
     if (s != LF_OK) {
         return s;
     }

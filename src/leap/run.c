@@ -50,9 +50,18 @@ void lf_leap_opts_default(lf_leap_opts *o)
 
 size_t lf_leap_samples_bound(const lf_leap_def *leap)
 {
+    /* definitions lf_leap_run rejects (a spacing that is not finite and > 0, a time that is
+     * not finite and >= 0) produce no samples: only the fixed margin, never a cast of NaN or
+     * of a negative number */
+    if (!leap || !(leap->stance_dt_s > 0.0) || !(leap->flight_dt_s > 0.0) ||
+        !isfinite(leap->stance_dt_s) || !isfinite(leap->flight_dt_s) ||
+        !(leap->max_stance_time_s >= 0.0) || !(leap->max_flight_time_s >= 0.0) ||
+        !isfinite(leap->max_stance_time_s) || !isfinite(leap->max_flight_time_s)) {
+        return 256;
+    }
     double n = ceil(leap->max_stance_time_s / leap->stance_dt_s) +
                ceil(leap->max_flight_time_s / leap->flight_dt_s) + 256.0;
-    return n > 1e8 ? (size_t)1e8 : (size_t)n;
+    return !(n <= 1e8) ? (size_t)1e8 : (size_t)n;
 }
 
 /* ---- stance ---------------------------------------------------------------------------------- */

@@ -35,10 +35,28 @@ lf_status lf_fourbar_defects(const lf_fourbar *fb, const double *theta2_rad, con
     if (s != LF_OK) {
         return s;
     }
-    memset(def, 0, sizeof *def);
     if (n < 1) {
-        return LF_OK;
+        return lf_error_set(err, LF_EINVAL,
+                            "four-bar defects: n = %d precision positions: must be >= 1", n);
     }
+    if (!theta2_rad || !br || !def) {
+        return lf_error_set(err, LF_EINVAL,
+                            "four-bar defects: the angles, branches or result is NULL");
+    }
+    for (int j = 0; j < n; j++) {
+        if (!isfinite(theta2_rad[j])) {
+            return lf_error_set(err, LF_EINVAL,
+                                "four-bar defects: theta2[%d] = %g rad: must be finite", j,
+                                theta2_rad[j]);
+        }
+        if (br[j] != LF_BRANCH_OPEN && br[j] != LF_BRANCH_CROSSED) {
+            return lf_error_set(err, LF_EINVAL,
+                                "four-bar defects: branch[%d] = %d: must be 0 (open) or 1 "
+                                "(crossed)",
+                                j, (int)br[j]);
+        }
+    }
+    memset(def, 0, sizeof *def);
     int same_label = 1;
     for (int j = 1; j < n; j++) {
         same_label &= br[j] == br[0];

@@ -393,6 +393,17 @@ lf_status lf_fourbar_kinematics(const lf_fourbar *fb, lf_branch br, double theta
                             theta2_rad * RAD2DEG,
                             fabs(sin(kin->theta_rad[LF_COUPLER] - kin->theta_rad[LF_ROCKER])));
     }
+    for (int k = LF_COUPLER; k <= LF_ROCKER; k++) {
+        if (!isfinite(kin->omega_rad_s[k]) || !isfinite(kin->alpha_rad_s2[k])) {
+            return lf_error_set(err, LF_EINVAL,
+                                "four-bar kinematics at input angle %.6g deg: input rate = %g "
+                                "rad/s, acceleration = %g rad/s^2 give a %s rate %g rad/s and "
+                                "acceleration %g rad/s^2 beyond the double range: reduce the "
+                                "input rate or acceleration",
+                                theta2_rad * RAD2DEG, omega2_rad_s, alpha2_rad_s2, lf_link_name(k),
+                                kin->omega_rad_s[k], kin->alpha_rad_s2[k]);
+        }
+    }
     return LF_OK;
 }
 
@@ -421,6 +432,32 @@ lf_status lf_fourbar_link_point(const lf_fourbar *fb, const lf_fourbar_kin *kin,
         return lf_error_set(err, LF_EINVAL, "link point: p = %g, delta = %g rad: must be finite",
                             p_m, delta_rad);
     }
+    lf_status st = lf_fourbar_check(fb, err);
+    if (st != LF_OK) {
+        return st;
+    }
+    if (!kin) {
+        return lf_error_set(err, LF_EINVAL, "link point: no kinematic state given (NULL)");
+    }
+    /* the state must be one lf_fourbar_position/kinematics can produce: all finite */
+    static const char *const fields[] = {"theta_rad", "omega_rad_s", "alpha_rad_s2", "h",
+                                         "dh_per_rad"};
+    for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
+        const double v[5] = {kin->theta_rad[k], kin->omega_rad_s[k], kin->alpha_rad_s2[k],
+                             kin->h[k], kin->dh_per_rad[k]};
+        for (int f = 0; f < 5; f++) {
+            if (!isfinite(v[f])) {
+                return lf_error_set(err, LF_EINVAL,
+                                    "link point: kinematic state %s[%d] (%s) = %g: must be finite",
+                                    fields[f], k, lf_link_name(k), v[f]);
+            }
+        }
+    }
+    if (!isfinite(kin->ax_m) || !isfinite(kin->ay_m)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "link point: kinematic state joint A = (%g, %g): must be finite",
+                            kin->ax_m, kin->ay_m);
+    }
     double a = fb->crank_m, t2 = kin->theta_rad[LF_CRANK];
     double w2 = kin->omega_rad_s[LF_CRANK], al2 = kin->alpha_rad_s2[LF_CRANK];
     double sx = 0, sy = 0, svx = 0, svy = 0, sax = 0, say = 0; /* base joint rates */
@@ -444,6 +481,16 @@ lf_status lf_fourbar_link_point(const lf_fourbar *fb, const lf_fourbar_kin *kin,
     double x, y;
     carry(sx, sy, skx, sky, sdkx, sdky, th, kin->h[link], kin->dh_per_rad[link], p_m, delta_rad, &x,
           &y, &pt->kx_m, &pt->ky_m, &pt->dkx_m, &pt->dky_m);
+    const double out[10] = {pt->x_m,     pt->y_m,  pt->vx_m_s, pt->vy_m_s, pt->ax_m_s2,
+                            pt->ay_m_s2, pt->kx_m, pt->ky_m,   pt->dkx_m,  pt->dky_m};
+    for (int i = 0; i < 10; i++) {
+        if (!isfinite(out[i])) {
+            return lf_error_set(err, LF_EINVAL,
+                                "link point: p = %g on the %s gives a position, velocity or "
+                                "acceleration beyond the double range: reduce p or the rates",
+                                p_m, lf_link_name(link));
+        }
+    }
     return LF_OK;
 }
 

@@ -68,14 +68,57 @@ static lf_status check_link(int link, lf_error *err)
     return LF_OK;
 }
 
+/* An inversion as lf_fourbar_invert builds it: fixed and input adjacent links in 1..4, every
+ * role in 1..4 and every flip 0 or 1 (the role indexes the [5] arrays of a state). */
+static lf_status check_inv(const lf_fourbar_inv *inv, lf_error *err)
+{
+    if (!inv) {
+        return lf_error_set(err, LF_EINVAL, "four-bar inversion: no inversion given (NULL)");
+    }
+    if (inv->fixed < LF_GROUND || inv->fixed > LF_ROCKER || inv->input < LF_GROUND ||
+        inv->input > LF_ROCKER ||
+        (inv->input != cyc(inv->fixed + 1) && inv->input != cyc(inv->fixed - 1))) {
+        return lf_error_set(err, LF_EINVAL,
+                            "four-bar inversion: fixed link = %d, input link = %d: must be "
+                            "adjacent links in 1..4 (build the inversion with lf_fourbar_invert)",
+                            inv->fixed, inv->input);
+    }
+    for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
+        if (inv->role[k] < LF_GROUND || inv->role[k] > LF_ROCKER) {
+            return lf_error_set(err, LF_EINVAL,
+                                "four-bar inversion: role[%d] (%s) = %d: must be 1..4 (build the "
+                                "inversion with lf_fourbar_invert)",
+                                k, lf_link_name(k), inv->role[k]);
+        }
+        if (inv->flip[k] != 0 && inv->flip[k] != 1) {
+            return lf_error_set(err, LF_EINVAL,
+                                "four-bar inversion: flip[%d] (%s) = %d: must be 0 or 1", k,
+                                lf_link_name(k), inv->flip[k]);
+        }
+    }
+    return LF_OK;
+}
+
 lf_status lf_fourbar_inv_link(const lf_fourbar_inv *inv, const lf_fourbar_kin *kin, int link,
                               double *theta_rad, double *h, double *dh_per_rad, lf_error *err)
 {
     lf_status s = check_link(link, err);
+    if (s == LF_OK) {
+        s = check_inv(inv, err);
+    }
     if (s != LF_OK) {
         return s;
     }
+    if (!kin) {
+        return lf_error_set(err, LF_EINVAL, "four-bar inversion: no kinematic state given (NULL)");
+    }
     int r = inv->role[link];
+    if (!isfinite(kin->theta_rad[r]) || !isfinite(kin->h[r]) || !isfinite(kin->dh_per_rad[r])) {
+        return lf_error_set(err, LF_EINVAL,
+                            "four-bar inversion: kinematic state of chain link %d: theta = %g "
+                            "rad, h = %g, h' = %g: must be finite",
+                            r, kin->theta_rad[r], kin->h[r], kin->dh_per_rad[r]);
+    }
     if (theta_rad) {
         *theta_rad = lf_wrap_pi(kin->theta_rad[r] + (inv->flip[link] ? LF_PI : 0.0));
     }
@@ -92,6 +135,9 @@ lf_status lf_fourbar_inv_point(const lf_fourbar_inv *inv, const lf_fourbar_kin *
                                double p_m, double delta_rad, lf_point_kin *pt, lf_error *err)
 {
     lf_status s = check_link(link, err);
+    if (s == LF_OK) {
+        s = check_inv(inv, err);
+    }
     if (s != LF_OK) {
         return s;
     }
@@ -110,6 +156,28 @@ lf_status lf_fourbar_inv_point(const lf_fourbar_inv *inv, const lf_fourbar_kin *
 lf_status lf_fourbar_inv_from_original(const lf_fourbar_inv *inv, const lf_fourbar_kin *orig,
                                        double *theta_in_rad, lf_branch *br, lf_error *err)
 {
+    lf_status s0 = check_inv(inv, err);
+    if (s0 != LF_OK) {
+        return s0;
+    }
+    if (!orig) {
+        return lf_error_set(err, LF_EINVAL, "four-bar inversion: no configuration given (NULL)");
+    }
+    for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
+        if (!isfinite(orig->theta_rad[k])) {
+            return lf_error_set(err, LF_EINVAL,
+                                "four-bar inversion: original %s angle theta_rad[%d] = %g: must "
+                                "be finite",
+                                lf_link_name(k), k, orig->theta_rad[k]);
+        }
+    }
+    if (!isfinite(orig->ax_m) || !isfinite(orig->ay_m) || !isfinite(orig->bx_m) ||
+        !isfinite(orig->by_m)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "four-bar inversion: original joints A = (%g, %g), B = (%g, %g): "
+                            "must be finite",
+                            orig->ax_m, orig->ay_m, orig->bx_m, orig->by_m);
+    }
     /* original joints j1..j4 in the original ground frame */
     double jx[5], jy[5];
     jx[1] = 0.0;

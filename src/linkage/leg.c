@@ -125,6 +125,27 @@ lf_status lf_leg_validate(const lf_leg_def *def, lf_error *err)
         return lf_error_set(err, LF_EINVAL, "[leg] grashof_rtol = %g: must be in [0, 0.01]",
                             def->grashof_rtol);
     }
+    /* tube dimensions, density and masses within the [leg] table's ranges (a struct filled in
+     * code never passed the INI reader's checks), so that masses and inertias stay finite; the
+     * link lengths are scale-free and checked by lf_fourbar_check above */
+    const char *b = (const char *)def;
+    for (size_t i = 0; i < lf_leg_table.nrows; i++) {
+        const lf_param *p = &leg_rows[i];
+        if (p->type != LF_PT_DOUBLE || p->offset == offsetof(lf_leg_def, ground_m) ||
+            p->offset == offsetof(lf_leg_def, crank_m) ||
+            p->offset == offsetof(lf_leg_def, coupler_m) ||
+            p->offset == offsetof(lf_leg_def, rocker_m)) {
+            continue;
+        }
+        double v = *(const double *)(b + p->offset);
+        int lo_bad = (p->flags & LF_PF_MIN_EXCL) ? !(v > p->min) : !(v >= p->min);
+        int hi_bad = (p->flags & LF_PF_MAX_EXCL) ? !(v < p->max) : !(v <= p->max);
+        if (!isfinite(v) || lo_bad || hi_bad) {
+            return lf_error_set(err, LF_EINVAL, "[leg] %s = %g %s: must be in %s%g, %g%s", p->key,
+                                v, p->unit, (p->flags & LF_PF_MIN_EXCL) ? "(" : "[", p->min, p->max,
+                                (p->flags & LF_PF_MAX_EXCL) ? ")" : "]");
+        }
+    }
     return LF_OK;
 }
 
@@ -167,6 +188,12 @@ lf_status lf_leg_masses(const lf_leg_def *def, lf_leg_mass *out, lf_error *err)
         lm->inertia_kg_m2 = I;
         lm->tube_kg = mt;
         out->total_kg += M;
+        if (!isfinite(M) || !isfinite(xc) || !isfinite(I)) {
+            return lf_error_set(err, LF_EINVAL,
+                                "[leg] %s: mass %g kg, inertia %g kg*m^2 not finite (length %g "
+                                "m, tube %g/%g m): reduce the dimensions",
+                                lf_link_name(k), M, I, L, od, id);
+        }
     }
     return LF_OK;
 }

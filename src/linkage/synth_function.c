@@ -24,6 +24,13 @@ lf_status lf_chebyshev_points(double xs, double xf, int n, double *x, lf_error *
                             "Chebyshev spacing: n = %d on [%g, %g]: need n >= 1 and a finite range",
                             n, xs, xf);
     }
+    if (!isfinite(0.5 * (xs + xf)) || !isfinite(0.5 * (xf - xs))) {
+        /* xs + xf or xf - xs overflows: the formula's midpoint or half width is not a double */
+        return lf_error_set(err, LF_EINVAL,
+                            "Chebyshev spacing: range [%g, %g]: the sum and difference of the "
+                            "ends must be finite (|xs| + |xf| <= %g)",
+                            xs, xf, DBL_MAX);
+    }
     for (int j = 1; j <= n; j++) {
         x[j - 1] = 0.5 * (xs + xf) - 0.5 * (xf - xs) * cos((2.0 * j - 1.0) * LF_PI / (2.0 * n));
     }
@@ -42,6 +49,13 @@ lf_status lf_fgen_uicker_lengths(double K1U, double K2U, double K3U, double grou
     }
     double d = ground_m, r2 = d / K2U, r4 = d / K1U;
     double r3sq = 2.0 * r2 * r4 * K3U + d * d + r2 * r2 + r4 * r4;
+    if (!isfinite(r2) || !isfinite(r4) || !isfinite(r3sq)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "Uicker lengths: K1U = %g, K2U = %g, K3U = %g, ground = %g give "
+                            "r2 = %g, r4 = %g, r3^2 = %g beyond the double range: |K1U|, |K2U| "
+                            "too small for the ground length or |K3U| too large",
+                            K1U, K2U, K3U, ground_m, r2, r4, r3sq);
+    }
     if (!(r3sq > 0.0)) {
         return lf_error_set(err, LF_EASSEMBLY,
                             "Uicker lengths: coupler length squared = %g <= 0: no linkage", r3sq);

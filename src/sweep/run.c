@@ -3,6 +3,7 @@
  * on its own copy of the base model with its own error record; threads share
  * only the read-only sweep and evaluator, so a case's numbers do not depend
  * on the thread that computed it. */
+#include <limits.h>
 #include <math.h>
 #include <omp.h>
 #include <stdlib.h>
@@ -12,6 +13,9 @@
 
 void lf_format_double(double v, char *buf, size_t n)
 {
+    if (!buf || n == 0) {
+        return; /* nowhere to write, not even the terminating NUL */
+    }
     int prec = 1;
     for (; prec <= 17; prec++) {
         snprintf(buf, n, "%.*g", prec, v);
@@ -88,6 +92,13 @@ static lf_status run_many(const lf_sweep *s, const lf_case_eval *ev, long first,
     if (!ev || !ev->fn || ev->nmetrics < 0) {
         return lf_error_set(err, LF_EINVAL, "sweep: no evaluator");
     }
+    if (!list && (first < 0 || count < 0 || first > n - count)) {
+        /* first + count - 1 may overflow: name first and count instead */
+        return lf_error_set(err, LF_EINVAL,
+                            "sweep: %ld cases from case %ld (first) outside 0..%ld (the sweep's "
+                            "%ld cases)",
+                            count, first, n - 1, n);
+    }
     for (long k = 0; list && k < count; k++) {
         if (list[k] < 0 || list[k] >= n) {
             return lf_error_set(err, LF_EINVAL, "sweep: case %ld outside 0..%ld", list[k], n - 1);
@@ -120,8 +131,14 @@ lf_status lf_sweep_run(const lf_sweep *s, const lf_case_eval *ev, long first, lo
 {
     long n = lf_sweep_ncases(s);
     if (n > 0 && (first < 0 || count < 0 || first > n - count)) {
-        return lf_error_set(err, LF_EINVAL, "sweep: cases %ld..%ld outside 0..%ld", first,
-                            first + count - 1, n - 1);
+        if (count > 0 && first <= LONG_MAX - (count - 1)) {
+            return lf_error_set(err, LF_EINVAL, "sweep: cases %ld..%ld outside 0..%ld", first,
+                                first + (count - 1), n - 1);
+        }
+        return lf_error_set(err, LF_EINVAL,
+                            "sweep: %ld cases (count) from case %ld (first) outside 0..%ld; "
+                            "first and count must be >= 0 with first + count <= %ld",
+                            count, first, n - 1, n);
     }
     return run_many(s, ev, first, NULL, count, nthreads, res, metrics, err);
 }
