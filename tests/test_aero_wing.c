@@ -235,6 +235,101 @@ static void test_bad_input(void)
     lf_wing_free(wg);
 }
 
+/* Every output of lf_wing_eval is finite, or the call is LF_EINVAL naming the input. */
+static int eval_finite(const lf_wing *wg, const lf_aero_loads *ld, const double *xd,
+                       const double *st)
+{
+    const double v[] = {
+        ld->fx_N,    ld->fz_N,         ld->my_Nm,       ld->lift_N,          ld->thrust_N,
+        ld->power_W, ld->airspeed_m_s, ld->theta_a_rad, ld->hinge_moment_Nm, ld->attached_fraction};
+    int ok = 1;
+    for (size_t j = 0; j < sizeof v / sizeof v[0]; j++) {
+        ok = ok && isfinite(v[j]);
+    }
+    for (int i = 0; i < lf_wing_nstates(wg); i++) {
+        ok = ok && isfinite(xd[i]);
+    }
+    for (int j = 0; j < 2 * lf_wing_strips(wg) * LF_STRIP_NCOMP; j++) {
+        ok = ok && isfinite(st[j]);
+    }
+    return ok;
+}
+
+/* lf_wing_eval refuses what it cannot compute: a non-finite separation state, an airspeed
+ * too small for DeLaurier's MST (dynamic_stall = off divides by U), and finite inputs so large
+ * that a load overflows; out-of-range states are clamped (documented). On/off fields of
+ * [mst] must be 0 or 1. */
+static void test_eval_validation(void)
+{
+    lf_mst_def m;
+    lf_wing_def d;
+    lf_wing_default(&d);
+    lf_mst_default(&m);
+    m.dynamic_stall = 9;
+    expect_error(&d, &m, "mst.dynamic_stall = 9", "not a boolean");
+    lf_mst_default(&m);
+    m.finite_ar_cd90 = -1;
+    expect_error(&d, &m, "mst.finite_ar_cd90 = -1", "not a boolean");
+
+    lf_wing *wg;
+    lf_error e;
+    LF_CHECK(create(&d, &wg, &e) == LF_OK);
+    const int ns = lf_wing_nstates(wg);
+    LF_CHECK(ns == 12);
+    double x[LF_WING_MAX_STRIPS], xd[LF_WING_MAX_STRIPS], st[2 * 12 * LF_STRIP_NCOMP];
+    lf_wing_init_states(wg, x);
+    lf_aero_input in = {0};
+    in.t_s = 0.01;
+    in.u_air_m_s = 10;
+    lf_wing_flap(wg, in.t_s, 0, &in.beta_rad, &in.betadot_rad_s, &in.betaddot_rad_s2);
+    lf_aero_loads ld, l0;
+    /* a NaN separation state */
+    x[0] = NAN;
+    LF_CHECK(lf_wing_eval(wg, &in, x, xd, &ld, st, &e) == LF_EINVAL);
+    LF_CHECK(strstr(e.msg, "separation state x[0] = nan") != NULL);
+    x[0] = INFINITY;
+    LF_CHECK(lf_wing_eval(wg, &in, x, xd, &ld, st, &e) == LF_EINVAL);
+    /* out of [0, 1]: clamped for the loads, the rate relaxes the given value */
+    x[0] = 0;
+    LF_CHECK(lf_wing_eval(wg, &in, x, xd, &l0, NULL, &e) == LF_OK);
+    double xd0 = xd[0];
+    x[0] = -5;
+    LF_CHECK(lf_wing_eval(wg, &in, x, xd, &ld, st, &e) == LF_OK && eval_finite(wg, &ld, xd, st));
+    LF_CHECK(ld.fx_N == l0.fx_N && ld.fz_N == l0.fz_N && ld.my_Nm == l0.my_Nm);
+    LF_CHECK(xd[0] > xd0);
+    x[0] = 1;
+    /* finite but huge inputs: an error naming the inputs, never NaN loads with LF_OK */
+    const char *names[] = {"u_air_m_s", "w_air_m_s", "q_rad_s", "betadot_rad_s", "frequency_hz"};
+    const double huge[] = {1e155, 1e155, 1e160, 1e160, 1e160};
+    for (int k = 0; k < 5; k++) {
+        lf_aero_input h = in;
+        double *f[] = {&h.u_air_m_s, &h.w_air_m_s, &h.q_rad_s, &h.betadot_rad_s, &h.frequency_hz};
+        *f[k] = huge[k];
+        lf_status s = lf_wing_eval(wg, &h, x, xd, &ld, st, &e);
+        LF_CHECK(s == LF_EINVAL);
+        LF_CHECK(s != LF_EINVAL || (strstr(e.msg, "not finite") && strstr(e.msg, names[k])));
+        LF_CHECK(s != LF_OK || eval_finite(wg, &ld, xd, st));
+    }
+    printf("eval validation: %s\n", e.msg);
+    lf_wing_free(wg);
+    /* DeLaurier's MST: an airspeed below LF_WING_MIN_AIRSPEED_OFF is refused, not only 0 */
+    lf_mst_default(&m);
+    m.dynamic_stall = 0;
+    lf_air_def a;
+    lf_air_default(&a);
+    LF_CHECK(lf_wing_create(&d, &a, &m, &wg, &e) == LF_OK);
+    in.u_air_m_s = 1e-200;
+    LF_CHECK(lf_wing_eval(wg, &in, NULL, NULL, &ld, st, &e) == LF_EINVAL);
+    LF_CHECK(strstr(e.msg, "U = 1e-200") != NULL && strstr(e.msg, "dynamic_stall") != NULL);
+    in.u_air_m_s = 0.5 * LF_WING_MIN_AIRSPEED_OFF;
+    LF_CHECK(lf_wing_eval(wg, &in, NULL, NULL, &ld, st, &e) == LF_EINVAL);
+    in.u_air_m_s = LF_WING_MIN_AIRSPEED_OFF;
+    lf_status s = lf_wing_eval(wg, &in, NULL, NULL, &ld, st, &e);
+    LF_CHECK(s == LF_EINVAL || (s == LF_OK && eval_finite(wg, &ld, xd, st)));
+    printf("eval validation: %s\n", e.msg);
+    lf_wing_free(wg);
+}
+
 /* The fixed configuration keys exist, take the _deg spellings and reach the structs. */
 static void test_config_keys(void)
 {
@@ -412,6 +507,7 @@ int main(void)
     LF_RUN(test_planform_elliptical);
     LF_RUN(test_planform_others);
     LF_RUN(test_bad_input);
+    LF_RUN(test_eval_validation);
     LF_RUN(test_config_keys);
     LF_RUN(test_flap_table);
     LF_RUN(test_size);

@@ -343,6 +343,237 @@ static void test_bad_input(void)
     printf("bad input: %s\n", err.msg);
 }
 
+/* The struct fields set in code (not through the parser) are range-checked against their
+ * parameter table rows, by lf_flight_validate, lf_pipeline_run and lf_trim_run alike: each
+ * bad value gives LF_EINVAL naming the key, the value and the allowed range, and none hangs. */
+typedef struct bad_field {
+    const char *key;  /* expected in the message */
+    const char *want; /* another expected fragment (the allowed range), or NULL */
+    void (*set)(lf_model *m);
+} bad_field;
+
+static void bf_t_end_nan(lf_model *m)
+{
+    m->flight.t_end_s = NAN;
+}
+static void bf_t_end_neg(lf_model *m)
+{
+    m->flight.t_end_s = -1;
+}
+static void bf_t_end_huge(lf_model *m)
+{
+    m->flight.t_end_s = 1e300;
+}
+static void bf_mass_nan(lf_model *m)
+{
+    m->flight.mass_kg = NAN;
+}
+static void bf_mass_neg(lf_model *m)
+{
+    m->flight.mass_kg = -1;
+}
+static void bf_inertia(lf_model *m)
+{
+    m->flight.pitch_inertia_kg_m2 = -1;
+}
+static void bf_start(lf_model *m)
+{
+    m->flight.start = 9;
+}
+static void bf_aero(lf_model *m)
+{
+    m->flight.aero = 9;
+}
+static void bf_touchdown(lf_model *m)
+{
+    m->flight.touchdown = 9;
+}
+static void bf_rotation(lf_model *m)
+{
+    m->flight.liftoff_rotation = 9;
+}
+static void bf_steady0(lf_model *m)
+{
+    m->flight.steady_cycles = 0;
+}
+static void bf_steady_neg(lf_model *m)
+{
+    m->flight.steady_cycles = -5;
+}
+static void bf_max_step(lf_model *m)
+{
+    m->flight.max_step_s = -1;
+}
+static void bf_restitution(lf_model *m)
+{
+    m->flight.restitution = 5;
+}
+static void bf_nlscoef(lf_model *m)
+{
+    m->flight.nonlin_conv_coef = 0;
+}
+static void bf_out_dt0(lf_model *m)
+{
+    m->flight.output_dt_s = 0;
+}
+static void bf_out_dt_tiny(lf_model *m)
+{
+    m->flight.output_dt_s = 1e-300;
+}
+static void bf_tail_area(lf_model *m)
+{
+    m->tail.area_m2 = NAN;
+}
+static void bf_tail_on(lf_model *m)
+{
+    m->tail.enabled = 2;
+}
+static void bf_schedule(lf_model *m)
+{
+    m->drive.schedule = 9;
+}
+static void bf_drive_start(lf_model *m)
+{
+    m->drive.start = 9;
+}
+static void bf_theta_mode(lf_model *m)
+{
+    m->drive.theta_a_mode = 9;
+}
+static void bf_ramp(lf_model *m)
+{
+    m->drive.ramp_time_s = 0;
+}
+static void bf_condition(lf_model *m)
+{
+    m->trim.condition = 9;
+}
+static void bf_unknowns(lf_model *m)
+{
+    m->trim.unknowns = -1;
+}
+static void bf_tol(lf_model *m)
+{
+    m->trim.tol = NAN;
+}
+static void bf_settle(lf_model *m)
+{
+    m->trim.settle_periods = 2000000000;
+}
+static void bf_run_hz(lf_model *m)
+{
+    m->run.case2_hz = NAN;
+}
+static void bf_ballistic_hz(lf_model *m)
+{
+    m->flight.aero = 0; /* the drive still counts flap cycles: this one hung */
+    m->wing.frequency_hz = 1e300;
+}
+
+static void test_api_ranges(void)
+{
+    static const bad_field bf[] = {
+        {"[flight] t_end_s = nan", "(allowed: (0, 3600] s)", bf_t_end_nan},
+        {"[flight] t_end_s = -1", "(0, 3600] s", bf_t_end_neg},
+        {"[flight] t_end_s = 1e+300", "(0, 3600] s", bf_t_end_huge},
+        {"[flight] mass_kg = nan", "[0, 100] kg", bf_mass_nan},
+        {"[flight] mass_kg = -1", "[0, 100] kg", bf_mass_neg},
+        {"[flight] pitch_inertia_kg_m2 = -1", "[0, 1e+12] kg*m^2", bf_inertia},
+        {"[flight] start = 9", "leap (0), given (1), ground (2)", bf_start},
+        {"[flight] aero = 9", "not a boolean", bf_aero},
+        {"[flight] touchdown = 9", "stop (0), continue (1)", bf_touchdown},
+        {"[flight] liftoff_rotation = 9", "leap (0), none (1)", bf_rotation},
+        {"[flight] steady_cycles = 0", "(allowed: [2, 1000])", bf_steady0},
+        {"[flight] steady_cycles = -5", "[2, 1000]", bf_steady_neg},
+        {"[flight] max_step_s = -1", "[0, 10] s", bf_max_step},
+        {"[flight] restitution = 5", "[0, 1] 1", bf_restitution},
+        {"[flight] nonlin_conv_coef = 0", "[0.001, 10]", bf_nlscoef},
+        {"[flight] output_dt_s = 0", "(allowed: (0, 10] s)", bf_out_dt0},
+        {"[flight] output_dt_s = 1e-300", "at most 1e+07 samples", bf_out_dt_tiny},
+        {"[tail] area_m2 = nan", "(0, 1] m^2", bf_tail_area},
+        {"[tail] enabled = 2", "not a boolean", bf_tail_on},
+        {"[drive] schedule = 9", "off (0), constant (1), ramp (2)", bf_schedule},
+        {"[drive] start = 9", "liftoff (0), stance (1)", bf_drive_start},
+        {"[drive] theta_a_mode = 9", "body (0), hold (1)", bf_theta_mode},
+        {"[drive] ramp_time_s = 0", "(0, 100] s", bf_ramp},
+        {"[trim] condition = 9", "level (0), climb (1)", bf_condition},
+        {"[trim] unknowns = -1", "frequency (0)", bf_unknowns},
+        {"[trim] tol = nan", "(0, 0.01]", bf_tol},
+        {"[trim] settle_periods = 2000000000", "[0, 100000]", bf_settle},
+        {"[run] case2_hz = nan", "(0, 100] Hz", bf_run_hz},
+        {"[wing] frequency_hz = 1e+300", "(0, 1000] Hz", bf_ballistic_hz},
+    };
+    lf_error err;
+    lf_pipeline_result r;
+    static lf_trim_result t;
+    for (size_t i = 0; i < sizeof bf / sizeof bf[0]; i++) {
+        model(NULL);
+        bf[i].set(&g_m);
+        lf_error_clear(&err);
+        LF_CHECK(lf_flight_validate(&g_m, &err) == LF_EINVAL);
+        int ok = strstr(err.msg, bf[i].key) != NULL && strstr(err.msg, bf[i].want) != NULL;
+        if (!ok) {
+            fprintf(stderr, "case %zu: '%s' lacks '%s' / '%s'\n", i, err.msg, bf[i].key,
+                    bf[i].want);
+        }
+        LF_CHECK(ok);
+        /* the runs check the same before they start (none of these may hang) */
+        LF_CHECK(lf_pipeline_run(&g_m, NULL, &r, &err) == LF_EINVAL);
+        LF_CHECK(strstr(err.msg, bf[i].key) != NULL);
+        /* the trim writes no time series and needs the aerodynamics */
+        if (strstr(bf[i].key, "output_dt_s") == NULL && g_m.flight.aero) {
+            LF_CHECK(lf_trim_run(&g_m, &t, &err) == LF_EINVAL && !t.found);
+            LF_CHECK(strstr(err.msg, bf[i].key) != NULL);
+        }
+    }
+    printf("api ranges: %s\n", err.msg);
+    /* the options' sample spacing: 0 is output_dt_s; NaN, negative, or too many samples */
+    model(NULL);
+    lf_pipeline_opts o;
+    lf_pipeline_opts_default(&o);
+    const double dts[] = {NAN, -1, 1e-300, INFINITY};
+    const char *want[] = {"sample_dt_s = nan", "sample_dt_s = -1", "samples", "sample_dt_s = inf"};
+    for (int i = 0; i < 4; i++) {
+        o.sample_dt_s = dts[i];
+        LF_CHECK(lf_pipeline_run(&g_m, &o, &r, &err) == LF_EINVAL);
+        LF_CHECK(strstr(err.msg, "sample_dt_s") != NULL && strstr(err.msg, want[i]) != NULL);
+    }
+    printf("api ranges: %s\n", err.msg);
+    /* a trim orbit of absurd length is refused before it starts */
+    static lf_trim_result ft;
+    memset(&ft, 0, sizeof ft);
+    ft.found = 1;
+    ft.period_s = 0.2;
+    ft.nstates = 4;
+    size_t n = 1;
+    LF_CHECK(lf_trim_orbit(&g_m, &ft, 2000000000, NULL, 0, &n, &err) == LF_EINVAL && n == 0);
+    LF_CHECK(strstr(err.msg, "periods = 2000000000") != NULL);
+    ft.period_s = NAN;
+    LF_CHECK(lf_trim_orbit(&g_m, &ft, 2, NULL, 0, &n, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "period_s = nan") != NULL);
+    /* a paper case's inputs have the ranges of their [run] keys */
+    lf_paper_case pc[LF_PAPER_NCASES];
+    lf_paper_cases(&g_m.run, pc);
+    static lf_model cm;
+    lf_leap_sizing sz;
+    const double bad[3] = {NAN, -1, 1e300};
+    for (int k = 0; k < 3; k++) {
+        lf_paper_case p = pc[LF_PAPER_CASE2];
+        if (k == 0) {
+            p.frequency_hz = bad[0];
+        } else if (k == 1) {
+            p.liftoff_m_s = bad[1];
+        } else {
+            p.theta_a_rad = bad[2];
+        }
+        sz.found = 1;
+        LF_CHECK(lf_paper_case_model(&g_m, &p, &cm, &sz, &err) == LF_EINVAL && !sz.found);
+        LF_CHECK(strstr(err.msg, "paper case case2: ") != NULL);
+    }
+    LF_CHECK(strstr(err.msg, "theta_a_rad = 1e+300: out of range (allowed: [-0.7, 0.7] rad)"));
+    printf("api ranges: %s\n", err.msg);
+}
+
 /* Leap -> flight: the flight starts from the lift-off state; hand-over series. */
 static void test_pipeline_handover(void)
 {
@@ -535,6 +766,7 @@ static void test_threads(void)
 int main(void)
 {
     LF_RUN(test_bad_input);
+    LF_RUN(test_api_ranges);
     LF_RUN(test_glide_equilibrium);
     LF_RUN(test_energy_balance);
     LF_RUN(test_tolerance_convergence);

@@ -43,6 +43,10 @@ extern "C" {
 /** Capacity of the flapping-angle table (flap = table). */
 #define LF_WING_MAX_FLAP 256
 
+/** Smallest airspeed lf_wing_eval accepts with mst.dynamic_stall = off, m/s: DeLaurier's
+ *  small-angle MST divides by U (the extension is valid down to U = 0). */
+#define LF_WING_MIN_AIRSPEED_OFF 1e-6
+
 /** Number of force components reported per strip (the paper's 8 per strip). */
 #define LF_STRIP_NCOMP 8
 
@@ -185,7 +189,8 @@ typedef struct lf_wing_info {
     double cd90; /**< post-stall normal-force coefficient used (extension) */
 } lf_wing_info;
 
-/** Check @p wd, @p air and @p mst (ranges and cross-field consistency). */
+/** Check @p wd, @p air and @p mst (ranges, on/off fields 0 or 1, enums one of their choices,
+ *  and cross-field consistency). */
 LF_API lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air,
                                   const lf_mst_def *mst, lf_error *err);
 
@@ -242,12 +247,16 @@ typedef struct lf_aero_loads {
 /**
  * Loads at one instant. Thread-safe (w is read-only).
  * @param x       separation states (lf_wing_nstates values), or NULL for the quasi-static
- *                state X = X0 (the target of the separation ODE)
+ *                state X = X0 (the target of the separation ODE); each must be finite, values
+ *                outside [0, 1] are clamped to it (an integrator may step slightly past the
+ *                bounds) while xdot still relaxes the unclamped value towards X0
  * @param xdot    their time derivatives, or NULL
  * @param strips  NULL or 2*N*LF_STRIP_NCOMP doubles: strips[(wing*N + i)*LF_STRIP_NCOMP + comp],
  *                wing 0 right, 1 left, strip i = 0 at the root
- * @return LF_OK; LF_EINVAL for non-finite input or U = 0 with dynamic_stall = off (DeLaurier's
- *         small-angle MST divides by U)
+ * @return LF_OK; LF_EINVAL for non-finite input or separation state, for an airspeed
+ *         U < LF_WING_MIN_AIRSPEED_OFF with dynamic_stall = off (DeLaurier's small-angle MST
+ *         divides by U), and for finite input too large for the model (e.g. |u|, |w| ~ 1e155
+ *         m/s): then a load would not be finite, and the outputs must not be used
  */
 LF_API lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x,
                               double *xdot, lf_aero_loads *out, double *strips, lf_error *err);
@@ -259,7 +268,10 @@ LF_API void lf_wing_flap(const lf_wing *w, double t_s, double frequency_hz, doub
 
 /** Modified Theodorsen function (R. T. Jones finite-span form, Scherer fit) at reduced frequency
  *  k >= 0 for whole-wing aspect ratio AR: F'(k), G'(k) and G'(k)/k (finite at k = 0). Constants
- *  from @p mst (NULL: the defaults). */
+ *  from @p mst (NULL: the defaults). At the ends the limits are returned (finite): AR -> 0
+ *  gives F' = 1, G' = G'/k = 0; AR = inf the two-dimensional constants c1 = jones_c1_num,
+ *  c2 = jones_c2_const; |k| with k^2 beyond the double range F' = 1 - c1, G' = G'/k = 0.
+ *  AR < 0, AR NaN or k NaN give NaN. */
 LF_API void lf_jones_ck(const lf_mst_def *mst, double aspect_ratio, double k, double *F, double *G,
                         double *G_over_k);
 
@@ -289,7 +301,8 @@ typedef struct lf_aero_series {
     double *attached; /**< n * N attached fractions */
 } lf_aero_series;
 
-/** Samples written by lf_aero_run for @p c. */
+/** Samples written by lf_aero_run for @p c: cycles * steps_per_cycle + 1, computed without
+ *  overflow and capped at INT_MAX; 0 for NULL or negative counts (cases lf_aero_run rejects). */
 LF_API int lf_aero_run_samples(const lf_aero_case_def *c);
 
 /** Fly the wing at constant speed U (body fixed, theta_a from the def) over c->cycles cycles of
@@ -299,10 +312,11 @@ LF_API lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aer
 
 /* ---- weight determination (`leapflap size`) ------------------------------------------ */
 
-/** Weight carried: W = 1/2 C_L rho V^2 S. */
+/** Weight carried: W = 1/2 C_L rho V^2 S (LF_EINVAL, naming the inputs, if W overflows). */
 LF_API lf_status lf_size_weight(double lift_coefficient, double density_kg_m3, double speed_m_s,
                                 double area_m2, double *weight_N, lf_error *err);
-/** Speed needed for a weight: V = sqrt(2 W / (C_L rho S)). */
+/** Speed needed for a weight: V = sqrt(2 W / (C_L rho S)) (LF_EINVAL, naming the inputs, if V
+ *  is not a positive finite double). */
 LF_API lf_status lf_size_speed(double lift_coefficient, double density_kg_m3, double weight_N,
                                double area_m2, double *speed_m_s, lf_error *err);
 

@@ -202,7 +202,15 @@ LF_API void lf_drive_default(lf_drive_def *d);
 LF_API void lf_trim_default(lf_trim_def *d);
 LF_API void lf_run_default(lf_run_def *d);
 
-/** Cross-field checks of the flight-related sections of @p m. */
+/** Most time-series samples one flight may produce: [flight] t_end_s over the sample spacing
+ *  ([flight] output_dt_s, or lf_pipeline_opts::sample_dt_s) must not exceed it. */
+#define LF_FLIGHT_MAX_SAMPLES 10000000
+
+/** Checks of the flight-related sections of @p m, for models filled in code as for
+ *  configuration files: every field of [flight], [tail], [drive], [trim] and [run] against the
+ *  range of its parameter table row (doubles finite and in range, booleans 0 or 1, enums one of
+ *  the choices), t_end_s / output_dt_s <= LF_FLIGHT_MAX_SAMPLES, then the cross-field checks.
+ *  LF_EINVAL names the key, its value and the allowed range. */
 LF_API lf_status lf_flight_validate(const struct lf_model *m, lf_error *err);
 
 /* ---- results ---------------------------------------------------------------- */
@@ -290,7 +298,8 @@ typedef struct lf_flight_result {
 typedef struct lf_pipeline_opts {
     lf_flight_sample *samples; /**< caller buffer for the time series (stance + flight), or NULL */
     size_t samples_cap;        /**< its capacity */
-    double sample_dt_s;        /**< sample spacing; 0: [flight] output_dt_s */
+    double sample_dt_s;        /**< sample spacing; 0: [flight] output_dt_s; else finite, > 0
+                                    and t_end_s / sample_dt_s <= LF_FLIGHT_MAX_SAMPLES */
     int stop_at_steady;        /**< 1: end the flight once steady state is detected */
     int skip_flight;           /**< 1: stop after the leap (leap-only sweeps) */
 } lf_pipeline_opts;
@@ -323,7 +332,8 @@ typedef struct lf_pipeline_result {
  * given or ground. No files, no printing, thread-safe (@p m is read only).
  * Returns LF_OK when the simulation ran, whatever its outcome (see
  * r->flight.outcome and r->flight.reason); an error for invalid input
- * (LF_EINVAL) or an integrator failure (LF_ESOLVER).
+ * (LF_EINVAL: lf_flight_validate, and @p o's sample_dt_s) or an integrator
+ * failure (LF_ESOLVER).
  */
 LF_API lf_status lf_pipeline_run(const struct lf_model *m, const lf_pipeline_opts *o,
                                  lf_pipeline_result *r, lf_error *err);
@@ -353,7 +363,9 @@ LF_API int lf_paper_cases(const lf_run_def *run, lf_paper_case cases[LF_PAPER_NC
 
 /** The case's model: @p base with the case's drive (frequency, theta_a), a
  *  leap start, [run] t_end_s and the spring sized (lf_leap_size_spring) for
- *  the case's lift-off speed. LF_EMODEL when the spring cannot be sized
+ *  the case's lift-off speed. LF_EINVAL when @p pc's lift-off speed,
+ *  frequency or theta_a is outside the range of its [run] key (case1_liftoff_m_s,
+ *  case1_hz, case1_theta_a_rad), LF_EMODEL when the spring cannot be sized
  *  (the message says why), LF_OK otherwise; *sz is filled either way. */
 LF_API lf_status lf_paper_case_model(const struct lf_model *base, const lf_paper_case *pc,
                                      struct lf_model *m, lf_leap_sizing *sz, lf_error *err);
@@ -422,12 +434,14 @@ typedef struct lf_trim_result {
 } lf_trim_result;
 
 /** Periodic trim of @p m's flight for [trim]'s condition; Floquet multipliers.
- *  Returns LF_OK when the trim was found, LF_EMODEL with the reason when not. */
+ *  Returns LF_OK when the trim was found, LF_EMODEL with the reason when not,
+ *  LF_EINVAL for invalid input (lf_flight_validate's checks, except those about the
+ *  flight's start and its samples). */
 LF_API lf_status lf_trim_run(const struct lf_model *m, lf_trim_result *r, lf_error *err);
 
 /** Fly the trimmed orbit of @p t (from lf_trim_run on the same @p m) for
- *  @p periods periods from its exact initial state, samples into @p s
- *  (capacity @p cap, count in *n). */
+ *  @p periods periods (1 to LF_FLIGHT_MAX_SAMPLES / 100: 100 samples a period)
+ *  from its exact initial state, samples into @p s (capacity @p cap, count in *n). */
 LF_API lf_status lf_trim_orbit(const struct lf_model *m, const lf_trim_result *t, int periods,
                                lf_flight_sample *s, size_t cap, size_t *n, lf_error *err);
 

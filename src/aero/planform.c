@@ -298,6 +298,18 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
             }
         }
     }
+    const struct {
+        const char *name;
+        int v;
+    } flags[] = {{"mst.dynamic_stall", mst->dynamic_stall},
+                 {"mst.finite_ar_cd90", mst->finite_ar_cd90}};
+    for (size_t j = 0; j < sizeof flags / sizeof flags[0]; j++) {
+        if (flags[j].v != 0 && flags[j].v != 1) {
+            return lf_error_set(err, LF_EINVAL,
+                                "%s = %d is not a boolean (allowed: 0 (off) or 1 (on))",
+                                flags[j].name, flags[j].v);
+        }
+    }
     CHECK(check_range(err, "mst.eta_s", mst->eta_s, 0, 1, ""));
     CHECK(check_range(err, "mst.alpha0_rad", mst->alpha0_rad, -0.5, 0.5, "rad"));
     CHECK(check_range(err, "mst.stall_max_rad", mst->stall_max_rad, 0, LFA_PI, "rad"));

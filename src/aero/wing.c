@@ -161,12 +161,12 @@ static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfa_wing_
         }
     }
     const double U = hypot(in->u_air_m_s, in->w_air_m_s);
-    if (!w->k.ext && !(U > 0)) {
+    if (!w->k.ext && !(U >= LF_WING_MIN_AIRSPEED_OFF)) {
         return lf_error_set(err, LF_EINVAL,
                             "airspeed U = %g m/s: with mst.dynamic_stall = off (DeLaurier's "
-                            "small-angle MST, which divides by U) U must be > 0; turn "
+                            "small-angle MST, which divides by U) U must be >= %g m/s; turn "
                             "dynamic_stall on for launch and hover conditions",
-                            U);
+                            U, LF_WING_MIN_AIRSPEED_OFF);
     }
     lv->U = U;
     lv->ab = U > 0 ? atan2(in->w_air_m_s, in->u_air_m_s) : 0;
@@ -183,6 +183,61 @@ static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfa_wing_
     lv->cmp = cos(w->def.mean_pitch_rad);
     lv->smp = sin(w->def.mean_pitch_rad);
     return LF_OK;
+}
+
+/* The separation states must be finite (values outside [0, 1] are clamped to it). */
+static lf_status check_states(const lf_wing *w, const double *x, lf_error *err)
+{
+    for (int i = 0; x && i < w->info.nstates; i++) {
+        if (!isfinite(x[i])) {
+            return lf_error_set(err, LF_EINVAL,
+                                "lf_wing_eval: separation state x[%d] = %g is not finite (allowed: "
+                                "a finite attached fraction; values outside [0, 1] are clamped)",
+                                i, x[i]);
+        }
+    }
+    return LF_OK;
+}
+
+/* Every output finite: finite but huge inputs (|u|, |w| ~ 1e155, rates ~ 1e160) overflow. */
+static lf_status check_outputs(const lf_wing *w, const lf_aero_input *in, const double *xdot,
+                               const lf_aero_loads *out, const double *strips,
+                               const double *attached, lf_error *err)
+{
+    const double lo[] = {out->fx_N,
+                         out->fz_N,
+                         out->my_Nm,
+                         out->lift_N,
+                         out->thrust_N,
+                         out->power_W,
+                         out->airspeed_m_s,
+                         out->theta_a_rad,
+                         out->hinge_moment_Nm,
+                         out->attached_fraction};
+    int ok = 1;
+    for (size_t j = 0; j < sizeof lo / sizeof lo[0]; j++) {
+        ok = ok && isfinite(lo[j]);
+    }
+    for (int i = 0; xdot && i < w->info.nstates; i++) {
+        ok = ok && isfinite(xdot[i]);
+    }
+    for (size_t j = 0; strips && j < (size_t)(2 * w->n * LF_STRIP_NCOMP); j++) {
+        ok = ok && isfinite(strips[j]);
+    }
+    for (int i = 0; attached && i < w->n; i++) {
+        ok = ok && isfinite(attached[i]);
+    }
+    if (ok) {
+        return LF_OK;
+    }
+    return lf_error_set(err, LF_EINVAL,
+                        "lf_wing_eval: the loads are not finite (fx_N = %g, fz_N = %g, my_Nm = %g) "
+                        "for the input u_air_m_s = %g, w_air_m_s = %g, q_rad_s = %g, "
+                        "qdot_rad_s2 = %g, beta_rad = %g, betadot_rad_s = %g, betaddot_rad_s2 = "
+                        "%g, frequency_hz = %g, t_s = %g: the input is out of the model's range",
+                        out->fx_N, out->fz_N, out->my_Nm, in->u_air_m_s, in->w_air_m_s, in->q_rad_s,
+                        in->qdot_rad_s2, in->beta_rad, in->betadot_rad_s, in->betaddot_rad_s2,
+                        in->frequency_hz, in->t_s);
 }
 
 /* Strip i up to the pitch acceleration; *thwdd receives its twist acceleration. */
@@ -314,6 +369,9 @@ lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double 
 {
     lfa_wing_level lv;
     lf_status st = wing_level(w, in, &lv, err);
+    if (st == LF_OK) {
+        st = check_states(w, x, err);
+    }
     if (st != LF_OK) {
         return st;
     }
@@ -325,13 +383,16 @@ lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double 
         strip_finish(w, &lv, i, &p, thwdd, in->qdot_rad_s2, xdot, &a, strips, attached);
     }
     wing_sum(w, &lv, &a, out);
-    return LF_OK;
+    return check_outputs(w, in, xdot, out, strips, attached, err);
 }
 
 lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
                            lfa_wing_cache *cache, lf_error *err)
 {
     lf_status st = wing_level(w, in, &cache->lv, err);
+    if (st == LF_OK) {
+        st = check_states(w, x, err);
+    }
     if (st != LF_OK) {
         return st;
     }

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "flight/fl_case.h"
+#include "flight/fl_params.h"
 #include "leapflap/model.h"
 
 /* What the paper reports for its flights (/work/shared/paper, §6.2). */
@@ -162,13 +163,28 @@ lf_status lf_paper_case_model(const lf_model *base, const lf_paper_case *pc, lf_
 {
     lf_error e;
     lf_error_clear(&e);
+    memset(sz, 0, sizeof *sz);
+    /* the case's inputs have the ranges of the [run] keys they come from */
+    const struct {
+        const char *key, *name;
+        double v;
+    } in[3] = {{"case1_liftoff_m_s", "liftoff_m_s", pc->liftoff_m_s},
+               {"case1_hz", "frequency_hz", pc->frequency_hz},
+               {"case1_theta_a_rad", "theta_a_rad", pc->theta_a_rad}};
+    for (int i = 0; i < 3; i++) {
+        char what[96];
+        snprintf(what, sizeof what, "paper case %.16s: %s", pc->id ? pc->id : "?", in[i].name);
+        lf_status st = fl_check_value(&lf_run_table, in[i].key, in[i].v, what, err);
+        if (st != LF_OK) {
+            return st;
+        }
+    }
     *m = *base;
     m->wing.frequency_hz = pc->frequency_hz;
     m->wing.theta_a_rad = pc->theta_a_rad;
     m->flight.start = LF_START_LEAP;
     m->flight.t_end_s = base->run.t_end_s;
     lf_spring_def sized;
-    memset(sz, 0, sizeof *sz);
     lf_status st = lf_leap_size_spring(&m->leg, &m->body, &m->spring, &m->leap, pc->liftoff_m_s,
                                        &sized, sz, &e);
     if (st != LF_OK || !sz->found) {
@@ -183,7 +199,11 @@ lf_status lf_paper_case_model(const lf_model *base, const lf_paper_case *pc, lf_
 size_t lf_paper_case_samples_bound(const lf_model *base)
 {
     double dt = base->flight.output_dt_s > 0 ? base->flight.output_dt_s : 0.005;
-    return lf_leap_samples_bound(&base->leap) + (size_t)(base->run.t_end_s / dt) + 64;
+    double nf = base->run.t_end_s / dt;
+    if (!(nf <= LF_FLIGHT_MAX_SAMPLES)) {
+        nf = LF_FLIGHT_MAX_SAMPLES; /* lf_pipeline_run refuses more (NaN too) */
+    }
+    return lf_leap_samples_bound(&base->leap) + (size_t)nf + 64;
 }
 
 lf_status lf_paper_case_run(const lf_model *base, const lf_paper_case *pc,

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "flight/fl_case.h"
+#include "flight/fl_params.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
@@ -20,13 +21,54 @@ lf_status lf_flight_validate(const lf_model *m, lf_error *err)
     return fl_validate(m, 1, err);
 }
 
+/* Samples a flight of @p t_end_s at spacing @p dt_s produces: at most LF_FLIGHT_MAX_SAMPLES. */
+static lf_status check_sample_count(const char *what, double dt_s, double t_end_s, lf_error *err)
+{
+    double n = t_end_s / dt_s;
+    if (!(n <= LF_FLIGHT_MAX_SAMPLES)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "%s = %g s over [flight] t_end_s = %g s gives %.3g samples (allowed: "
+                            "at most %g samples, t_end_s / spacing <= %g): raise the spacing",
+                            what, dt_s, t_end_s, n, (double)LF_FLIGHT_MAX_SAMPLES,
+                            (double)LF_FLIGHT_MAX_SAMPLES);
+    }
+    return LF_OK;
+}
+
 lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
 {
+    if (!m) {
+        return lf_error_set(err, LF_EINVAL, "flight: the model is NULL");
+    }
     const lf_flight_def *fd = &m->flight;
     const lf_tail_def *td = &m->tail;
     const lf_drive_def *dd = &m->drive;
     const lf_trim_def *tr = &m->trim;
     const lf_run_def *rn = &m->run;
+    /* every field against its table row first: the enums are used as indices below */
+    const lf_param_table *const tabs[] = {&lf_flight_table, &lf_tail_table, &lf_drive_table,
+                                          &lf_trim_table, &lf_run_table};
+    const void *const defs[] = {fd, td, dd, tr, rn};
+    for (size_t i = 0; i < sizeof tabs / sizeof tabs[0]; i++) {
+        lf_status s = fl_check_table(tabs[i], defs[i], err);
+        if (s != LF_OK) {
+            return s;
+        }
+    }
+    if (with_start) {
+        lf_status s = check_sample_count("[flight] output_dt_s", fd->output_dt_s, fd->t_end_s, err);
+        if (s != LF_OK) {
+            return s;
+        }
+    }
+    if (!fd->aero && dd->schedule != LF_DRIVE_OFF) {
+        /* ballistic, but the drive still sets the flap cycles the flight is measured over */
+        lf_status s = fl_check_value(&lf_wing_table, "frequency_hz", m->wing.frequency_hz,
+                                     "[wing] frequency_hz", err);
+        if (s != LF_OK) {
+            return s;
+        }
+    }
     if (fd->aero) {
         lf_status s = lf_wing_validate(&m->wing, &m->air, &m->mst, err);
         if (s != LF_OK) {
@@ -288,6 +330,9 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         lf_pipeline_opts_default(&od);
         opts = &od;
     }
+    if (!r) {
+        return lf_error_set(err, LF_EINVAL, "lf_pipeline_run: the result is NULL");
+    }
     memset(r, 0, sizeof *r);
     r->flight.carry_time_s = -1.0;
     lf_status s = lf_flight_validate(m, err);
@@ -295,6 +340,18 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         return s;
     }
     const lf_flight_def *fd = &m->flight;
+    if (opts->sample_dt_s != 0) {
+        if (!(opts->sample_dt_s > 0) || !isfinite(opts->sample_dt_s)) {
+            return lf_error_set(err, LF_EINVAL,
+                                "pipeline: sample_dt_s = %g s: out of range (allowed: 0 for "
+                                "[flight] output_dt_s, or a finite spacing > 0 s)",
+                                opts->sample_dt_s);
+        }
+        s = check_sample_count("pipeline: sample_dt_s", opts->sample_dt_s, fd->t_end_s, err);
+        if (s != LF_OK) {
+            return s;
+        }
+    }
     size_t used = 0;
     fl_case c;
     double mass = 0.0, inertia = 0.0;

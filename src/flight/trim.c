@@ -617,13 +617,27 @@ lf_status lf_trim_orbit(const lf_model *m, const lf_trim_result *t, int periods,
                         lf_flight_sample *smp, size_t cap, size_t *n, lf_error *err)
 {
     *n = 0;
-    if (!t->found || periods < 1) {
+    if (!t->found || periods < 1 || periods > LF_FLIGHT_MAX_SAMPLES / 100) {
         return lf_error_set(err, LF_EINVAL,
-                            "trim orbit: %s (periods = %d, allowed: a found trim and >= 1)",
-                            t->found ? "found" : "no trim was found", periods);
+                            "trim orbit: %s (periods = %d, allowed: a found trim and [1, %d] "
+                            "periods of 100 samples)",
+                            t->found ? "found" : "no trim was found", periods,
+                            LF_FLIGHT_MAX_SAMPLES / 100);
+    }
+    lf_status s = fl_validate(m, 0, err);
+    if (s != LF_OK) {
+        return s;
+    }
+    if (!(t->period_s > 0) || !isfinite(t->period_s) || t->nstates < 4 ||
+        t->nstates > LF_TRIM_MAX_STATES) {
+        return lf_error_set(err, LF_EINVAL,
+                            "trim orbit: the trim result has period_s = %g s and %d states "
+                            "(allowed: a finite period > 0 and 4 to %d states, as lf_trim_run "
+                            "gives)",
+                            t->period_s, t->nstates, LF_TRIM_MAX_STATES);
     }
     double mass, inertia;
-    lf_status s = fl_vehicle_mass(m, &mass, &inertia, err);
+    s = fl_vehicle_mass(m, &mass, &inertia, err);
     if (s != LF_OK) {
         return s;
     }
