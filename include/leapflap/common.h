@@ -9,9 +9,10 @@
  * quantity, its value and the allowed range. The library never prints and
  * never exits.
  *
- * What is checked: every number and every field of a definition struct
- * (ranges, finiteness, enum values, array counts against their capacity);
- * a bad one gives LF_EINVAL, never a crash or a NaN result. What is not:
+ * What is checked: numbers and the fields of definition structs, on entry
+ * (ranges, finiteness, enum values, list counts against their capacity), and
+ * results that come out non-finite; a bad one gives LF_EINVAL, not a crash
+ * or a NaN result. What is not:
  * pointer arguments. Unless a function's comment says that a pointer may be
  * NULL (the ::lf_error record always may), passing NULL, or a pointer to too
  * little storage, is a programming error, as in the C library. GSL's error
