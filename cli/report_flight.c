@@ -141,6 +141,16 @@ static void flight_compare(rep_row *w, const fcase *c, double paper, double ours
     rep_row_compare(w, paper, ours, FLIGHT_RTOL, 3, REP_DIFFERS);
     if (c->ran && !isfinite(ours)) {
         const lf_flight_result *f = &c->res.flight;
+        if (c->res.lifted_off && f->outcome == LF_OUT_TIME_LIMIT) {
+            /* still flying when the run ended, before one complete flap cycle: no cycle
+             * mean to compare, which says nothing about the flight */
+            snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
+                     f->event_time_s);
+            w->verdict = REP_NOT_RUN;
+            rep_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
+                            "lengthen [run] t_end_s.");
+            return;
+        }
         snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
                  lf_flight_outcome_name(f->outcome), f->event_time_s);
         w->verdict = REP_DIFFERS;
@@ -184,14 +194,18 @@ static void case_rows(lf_report *r, const fcase *cs)
                 const lf_flight_result *f = &c1->res.flight;
                 int climbing =
                     cl > 0 && (f->outcome == LF_OUT_STEADY || f->outcome == LF_OUT_TIME_LIMIT);
+                w->verdict = climbing ? REP_REPRODUCED : REP_DIFFERS;
                 if (isfinite(cl)) {
                     snprintf(w->ours, sizeof w->ours, "%s at t = %.2f s; climb %.2f m/s at the end",
                              lf_flight_outcome_name(f->outcome), f->event_time_s, cl);
+                } else if (f->outcome == LF_OUT_TIME_LIMIT) {
+                    snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
+                             f->event_time_s);
+                    w->verdict = REP_NOT_RUN;
                 } else {
                     snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
                              lf_flight_outcome_name(f->outcome), f->event_time_s);
                 }
-                w->verdict = climbing ? REP_REPRODUCED : REP_DIFFERS;
             } else {
                 snprintf(w->ours, sizeof w->ours, "not computed");
                 w->verdict = REP_NOT_RUN;

@@ -224,5 +224,10 @@ moved_rows=$(grep -c "Not the paper's case: the inputs differ (lift-off 9 m/s (t
 if [ "$moved_rows" -eq 3 ] && grep "R29 " "$work/moved/reproduction.md" | grep -q "not computed"; then
   ok "moved case: 3 rows not compared"; else bad "moved case: $moved_rows rows with the note"; fi
 
+# a run shorter than one flap cycle at 1 Hz: the 1 Hz rows are 'not computed', never 'differs'
+"$cli" report --config "$ini" --set run.t_end_s=0.5 --set run.no_leap_count=2 --set run.no_leap_time_s=1 --out "$work/short" --quiet > /dev/null 2>&1
+short_rows=$(grep -c "no complete flap cycle by t = 0.50 s |  | \*\*not computed\*\*" "$work/short/reproduction.md")
+if [ "$short_rows" -eq 5 ]; then ok "short run: 5 rows not computed"; else bad "short run: $short_rows rows 'not computed' (expected 5)"; fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
