@@ -166,7 +166,9 @@ void rep_section_linkage(lf_report *r);
 void rep_section_leap(lf_report *r);
 void rep_section_wing(lf_report *r);
 void rep_section_flight(lf_report *r);
-int rep_section_sweep(lf_report *r, const char *sweep_path); /* -1 on unreadable input */
+/* -1 on unreadable input; with r == NULL it only reads and checks the sweep (report.c does
+ * this before anything is computed or written) */
+int rep_section_sweep(lf_report *r, const char *sweep_path);
 
 /* Figures: drawn with cli/plot.h into a temporary SVG, inlined, deleted.
  * @p caption names what is shown with units. Return 0 on success, -1 when the
