@@ -352,123 +352,43 @@ typedef struct bad_field {
     void (*set)(lf_model *m);
 } bad_field;
 
-static void bf_t_end_nan(lf_model *m)
-{
-    m->flight.t_end_s = NAN;
-}
-static void bf_t_end_neg(lf_model *m)
-{
-    m->flight.t_end_s = -1;
-}
-static void bf_t_end_huge(lf_model *m)
-{
-    m->flight.t_end_s = 1e300;
-}
-static void bf_mass_nan(lf_model *m)
-{
-    m->flight.mass_kg = NAN;
-}
-static void bf_mass_neg(lf_model *m)
-{
-    m->flight.mass_kg = -1;
-}
-static void bf_inertia(lf_model *m)
-{
-    m->flight.pitch_inertia_kg_m2 = -1;
-}
-static void bf_start(lf_model *m)
-{
-    m->flight.start = 9;
-}
-static void bf_aero(lf_model *m)
-{
-    m->flight.aero = 9;
-}
-static void bf_touchdown(lf_model *m)
-{
-    m->flight.touchdown = 9;
-}
-static void bf_rotation(lf_model *m)
-{
-    m->flight.liftoff_rotation = 9;
-}
-static void bf_steady0(lf_model *m)
-{
-    m->flight.steady_cycles = 0;
-}
-static void bf_steady_neg(lf_model *m)
-{
-    m->flight.steady_cycles = -5;
-}
-static void bf_max_step(lf_model *m)
-{
-    m->flight.max_step_s = -1;
-}
-static void bf_restitution(lf_model *m)
-{
-    m->flight.restitution = 5;
-}
-static void bf_nlscoef(lf_model *m)
-{
-    m->flight.nonlin_conv_coef = 0;
-}
-static void bf_out_dt0(lf_model *m)
-{
-    m->flight.output_dt_s = 0;
-}
-static void bf_out_dt_tiny(lf_model *m)
-{
-    m->flight.output_dt_s = 1e-300;
-}
-static void bf_tail_area(lf_model *m)
-{
-    m->tail.area_m2 = NAN;
-}
-static void bf_tail_on(lf_model *m)
-{
-    m->tail.enabled = 2;
-}
-static void bf_schedule(lf_model *m)
-{
-    m->drive.schedule = 9;
-}
-static void bf_drive_start(lf_model *m)
-{
-    m->drive.start = 9;
-}
-static void bf_theta_mode(lf_model *m)
-{
-    m->drive.theta_a_mode = 9;
-}
-static void bf_ramp(lf_model *m)
-{
-    m->drive.ramp_time_s = 0;
-}
-static void bf_condition(lf_model *m)
-{
-    m->trim.condition = 9;
-}
-static void bf_unknowns(lf_model *m)
-{
-    m->trim.unknowns = -1;
-}
-static void bf_tol(lf_model *m)
-{
-    m->trim.tol = NAN;
-}
-static void bf_settle(lf_model *m)
-{
-    m->trim.settle_periods = 2000000000;
-}
-static void bf_run_hz(lf_model *m)
-{
-    m->run.case2_hz = NAN;
-}
-static void bf_ballistic_hz(lf_model *m)
-{
-    m->flight.aero = 0; /* the drive still counts flap cycles: this one hung */
-    m->wing.frequency_hz = 1e300;
-}
+/* one setter per bad value */
+#define BAD_FIELD(name, ...)                                                                       \
+    static void bf_##name(lf_model *m)                                                             \
+    {                                                                                              \
+        __VA_ARGS__;                                                                               \
+    }
+BAD_FIELD(t_end_nan, m->flight.t_end_s = NAN)
+BAD_FIELD(t_end_neg, m->flight.t_end_s = -1)
+BAD_FIELD(t_end_huge, m->flight.t_end_s = 1e300)
+BAD_FIELD(mass_nan, m->flight.mass_kg = NAN)
+BAD_FIELD(mass_neg, m->flight.mass_kg = -1)
+BAD_FIELD(inertia, m->flight.pitch_inertia_kg_m2 = -1)
+BAD_FIELD(start, m->flight.start = 9)
+BAD_FIELD(aero, m->flight.aero = 9)
+BAD_FIELD(touchdown, m->flight.touchdown = 9)
+BAD_FIELD(rotation, m->flight.liftoff_rotation = 9)
+BAD_FIELD(steady0, m->flight.steady_cycles = 0)
+BAD_FIELD(steady_neg, m->flight.steady_cycles = -5)
+BAD_FIELD(max_step, m->flight.max_step_s = -1)
+BAD_FIELD(restitution, m->flight.restitution = 5)
+BAD_FIELD(nlscoef, m->flight.nonlin_conv_coef = 0)
+BAD_FIELD(out_dt0, m->flight.output_dt_s = 0)
+BAD_FIELD(out_dt_tiny, m->flight.output_dt_s = 1e-300)
+BAD_FIELD(tail_area, m->tail.area_m2 = NAN)
+BAD_FIELD(tail_on, m->tail.enabled = 2)
+BAD_FIELD(schedule, m->drive.schedule = 9)
+BAD_FIELD(drive_start, m->drive.start = 9)
+BAD_FIELD(theta_mode, m->drive.theta_a_mode = 9)
+BAD_FIELD(ramp, m->drive.ramp_time_s = 0)
+BAD_FIELD(condition, m->trim.condition = 9)
+BAD_FIELD(unknowns, m->trim.unknowns = -1)
+BAD_FIELD(tol, m->trim.tol = NAN)
+BAD_FIELD(settle, m->trim.settle_periods = 2000000000)
+BAD_FIELD(run_hz, m->run.case2_hz = NAN)
+/* the drive still counts flap cycles: this one hung */
+BAD_FIELD(ballistic_hz, m->flight.aero = 0; m->wing.frequency_hz = 1e300)
+#undef BAD_FIELD
 
 static void test_api_ranges(void)
 {
