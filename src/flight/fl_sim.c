@@ -1036,6 +1036,18 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                "(flight-path angle %.1f deg)",
                r->steady.time_s, r->steady.speed_m_s, r->steady.climb_rate_m_s,
                r->steady.path_angle_rad * 180 / FL_PI);
+    } else if (isnan(r->last_speed_m_s) && (!rs.ever_airborne || sim->mode == FL_MODE_AIR)) {
+        /* no cycle boundary reached: no cycle means to quote */
+        char cyc[64] = "";
+        if (active && d->f_hz > 0) {
+            snprintf(cyc, sizeof cyc, "; one flap cycle takes %.3g s", 1.0 / d->f_hz);
+        }
+        finish(r, rs.ever_airborne ? LF_OUT_TIME_LIMIT : LF_OUT_NO_LIFTOFF, t,
+               "%s by t = %.3f s: %s, but no complete flap cycle in %.3g s ([flight] t_end_s%s), "
+               "so no cycle-mean airspeed, climb rate or share of the weight carried was "
+               "obtained",
+               rs.ever_airborne ? "no steady state" : "no lift-off", t,
+               rs.ever_airborne ? "still airborne" : "still on the ground", t_end - o->t0_s, cyc);
     } else if (!rs.ever_airborne) {
         finish(r, LF_OUT_NO_LIFTOFF, t,
                "no lift-off by t = %.3f s: the wings carry at most %.1f %% of the weight (cycle "

@@ -133,31 +133,6 @@ void fl_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len)
     }
 }
 
-/* A flight that ended before its first cycle boundary (shorter than a flap
- * cycle) has no cycle means: the simulator leaves them NAN (written as null).
- * Say so in the outcome sentence. */
-static int unset(double v)
-{
-    return isnan(v);
-}
-
-static void no_cycle_mean(lf_pipeline_result *res, const lf_paper_case *pc, double t_end_s)
-{
-    lf_flight_result *f = &res->flight;
-    if (!res->lifted_off || !unset(f->last_speed_m_s) || !unset(f->last_climb_m_s) ||
-        !unset(f->max_carry_fraction)) {
-        return;
-    }
-    f->last_speed_m_s = f->last_climb_m_s = f->max_carry_fraction = NAN;
-    if (f->outcome == LF_OUT_TIME_LIMIT) {
-        snprintf(f->reason, sizeof f->reason,
-                 "no steady state by t = %.3f s: still airborne, but no complete flap cycle in "
-                 "%.3g s ([run] t_end_s; one cycle at %.3g Hz takes %.3g s), so no cycle-mean "
-                 "airspeed or climb rate was obtained",
-                 f->event_time_s, t_end_s, pc->frequency_hz, 1.0 / pc->frequency_hz);
-    }
-}
-
 lf_status lf_paper_case_model(const lf_model *base, const lf_paper_case *pc, lf_model *m,
                               lf_leap_sizing *sz, lf_error *err)
 {
@@ -228,15 +203,11 @@ lf_status lf_paper_case_run(const lf_model *base, const lf_paper_case *pc,
         return lf_error_set(err, st, "%s", e.msg);
     }
     r->ran = 1;
-    no_cycle_mean(&r->res, pc, base->run.t_end_s);
     r->weight_N = r->res.mass_kg * LF_G0;
     if (o && o->other_rotation) {
         int mine = m->flight.liftoff_rotation;
         m->flight.liftoff_rotation = mine == LF_ROTATION_NONE ? LF_ROTATION_LEAP : LF_ROTATION_NONE;
         r->alt_ran = lf_pipeline_run(m, NULL, &r->alt, NULL) == LF_OK;
-        if (r->alt_ran) {
-            no_cycle_mean(&r->alt, pc, base->run.t_end_s);
-        }
         m->flight.liftoff_rotation = mine;
     }
     /* the wing alone at the paper's reported speed, frequency and theta_a */

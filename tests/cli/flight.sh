@@ -119,7 +119,12 @@ rc_is 2 "starts beyond the tumbling limit" "$CLI" fly --config "$INI" --set flig
 # shorter than one flap cycle: the cycle means were not obtained, null rather than 0
 rc_is 0 "" "$CLI" fly --config "$INI" --set flight.t_end_s=0.1 --out short --no-figures --json --quiet
 jq_ok out.txt "j['last_cycle_speed_m_s'] is None and j['last_cycle_climb_m_s'] is None" \
-    "j['handover']['max_carry_fraction'] is None"
+    "j['handover']['max_carry_fraction'] is None" \
+    "'no complete flap cycle in 0.1 s' in j['reason'] and 'nan' not in j['reason']"
+rc_is 0 "" "$CLI" fly --config "$INI" --set flight.start=ground --set flight.t_end_s=0.1 --out short_g \
+    --no-figures --json --quiet
+jq_ok out.txt "j['outcome'] == 'no_liftoff' and 'no complete flap cycle' in j['reason']" \
+    "'nan' not in j['reason']"
 # a series that would not fit in memory is an input error, before anything is written
 rm -rf huge
 rc_is 2 "gives 1e+10 samples .*the limit is 1 GiB" "$CLI" fly --config "$INI" --dt 1e-9 --out huge
