@@ -529,17 +529,11 @@ int cmd_linkage(int argc, char **argv)
     if (rc != LF_EXIT_OK) {
         return rc;
     }
-    if (have_rtol) { /* --rtol stands for [leg] grashof_rtol: the key's range and message */
-        char set[96];
-        snprintf(set, sizeof set, "leg.grashof_rtol=%.60s", rtol_text);
-        if (lf_config_set(&cfg, set, &err) != LF_OK) {
-            const char *msg = err.msg;
-            if (strncmp(msg, "--set: ", 7) == 0) {
-                msg += 7;
-            }
-            lf_cli_error(o.cmd, "--rtol: %s", msg);
-            return LF_EXIT_USAGE;
-        }
+    /* --rtol stands for [leg] grashof_rtol: the key's range and message */
+    if (have_rtol &&
+        lf_config_apply(&cfg, "leg", "grashof_rtol", rtol_text, "--rtol", &err) != LF_OK) {
+        lf_cli_error(o.cmd, "%s", err.msg);
+        return LF_EXIT_USAGE;
     }
     lf_fourbar fb;
     if (nlen == 4) {

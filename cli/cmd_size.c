@@ -39,15 +39,15 @@ int cmd_size(int argc, char **argv)
     double cl = -1, rho = -1, area = -1, speed = -1, weight = -1, mass = -1;
     /* key: the parameter an option sets, so that it is range-checked like the key */
     struct {
-        const char *name, *key;
+        const char *name, *section, *key;
         double *v;
         const char *text;
-    } opts[] = {{"--cl", "size.lift_coefficient", &cl, NULL},
-                {"--density", "air.density_kg_m3", &rho, NULL},
-                {"--area", NULL, &area, NULL},
-                {"--speed", "flight.speed_m_s", &speed, NULL},
-                {"--weight", "size.weight_N", &weight, NULL},
-                {"--mass", NULL, &mass, NULL}};
+    } opts[] = {{"--cl", "size", "lift_coefficient", &cl, NULL},
+                {"--density", "air", "density_kg_m3", &rho, NULL},
+                {"--area", NULL, NULL, &area, NULL},
+                {"--speed", "flight", "speed_m_s", &speed, NULL},
+                {"--weight", "size", "weight_N", &weight, NULL},
+                {"--mass", NULL, NULL, &mass, NULL}};
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
@@ -119,17 +119,11 @@ int cmd_size(int argc, char **argv)
         return rc;
     }
     for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
-        char set[256];
-        if (opts[k].key && opts[k].text) {
-            snprintf(set, sizeof set, "%s=%s", opts[k].key, opts[k].text);
-            if (lf_config_set(&cfg, set, &err) != LF_OK) {
-                const char *msg = err.msg;
-                if (strncmp(msg, "--set: ", 7) == 0) {
-                    msg += 7; /* the value came from the option, not from --set */
-                }
-                lf_cli_error("size", "%s: %s", opts[k].name, msg);
-                return LF_EXIT_USAGE;
-            }
+        if (opts[k].section && opts[k].text &&
+            lf_config_apply(&cfg, opts[k].section, opts[k].key, opts[k].text, opts[k].name, &err) !=
+                LF_OK) {
+            lf_cli_error("size", "%s", err.msg);
+            return LF_EXIT_USAGE;
         }
     }
     if (speed < 0 && weight < 0 && mass < 0 && m.size.weight_N > 0) {
