@@ -126,24 +126,11 @@ int lf_cli_common_opt(int argc, char **argv, int *i, lf_cli_opts *o)
 
 int lf_cli_parse_double(const char *cmd, const char *opt, const char *s, double *out)
 {
-    char *e = NULL;
-    const char *p = s + (s[0] == '+' || s[0] == '-');
-    if (p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
-        lf_cli_error(cmd, "%s: '%s' is not a decimal number (hexadecimal is not accepted)", opt, s);
+    const char *why = "";
+    if (lf_parse_decimal(s, out, &why) != LF_OK) { /* the rules of a key's value */
+        lf_cli_error(cmd, "%s: '%s' is %s", opt, s, why);
         return -1;
     }
-    errno = 0;
-    double v = strtod(s, &e);
-    if (e != s && *e == '\0' && errno == ERANGE) {
-        lf_cli_error(cmd, "%s: '%s' is out of range: %s to represent", opt, s,
-                     fabs(v) > 1 ? "too large" : "nonzero but too small");
-        return -1;
-    }
-    if (e == s || *e != '\0' || !isfinite(v)) {
-        lf_cli_error(cmd, "%s: '%s' is not a finite number", opt, s);
-        return -1;
-    }
-    *out = v;
     return 0;
 }
 

@@ -148,6 +148,33 @@ static void test_errors(void)
 
 /* Numbers are decimal; overflow and underflow are out of range; a key in
  * another unit shows its range in that unit and in SI. */
+/* lf_parse_decimal reads a number as a key's value is read (the CLI's numeric options) */
+static void test_parse_decimal(void)
+{
+    double v = 0;
+    const char *why = NULL;
+    LF_CHECK(lf_parse_decimal(" 1.5e-3 ", &v, &why) == LF_OK && v == 1.5e-3);
+    LF_CHECK(lf_parse_decimal("-2", &v, &why) == LF_OK && v == -2);
+    static const struct {
+        const char *s, *why;
+    } bad[] = {{"0x10", "hexadecimal"},
+               {"1e999", "too large to represent"},
+               {"1e-400", "too small to represent"},
+               {"nan", "not a finite number"},
+               {"inf", "not a finite number"},
+               {"abc", "not a number"},
+               {"1.5x", "not a number"},
+               {"", "not a number"}};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        v = 7;
+        why = NULL;
+        LF_CHECK(lf_parse_decimal(bad[i].s, &v, &why) == LF_EINVAL);
+        LF_CHECK(why && strstr(why, bad[i].why) != NULL);
+        LF_CHECK(v == 7); /* untouched on error */
+    }
+    LF_CHECK(lf_parse_decimal(NULL, &v, &why) == LF_EINVAL);
+}
+
 static void test_numbers(void)
 {
     expect_error("[wing]\nspan_m = 1e999\n", LF_EINVAL, "bad.ini:2: [wing] span_m = 1e999",
@@ -488,6 +515,7 @@ int main(void)
     LF_RUN(test_defaults);
     LF_RUN(test_parse_and_units);
     LF_RUN(test_errors);
+    LF_RUN(test_parse_decimal);
     LF_RUN(test_numbers);
     LF_RUN(test_inline_comments);
     LF_RUN(test_duplicates);

@@ -110,6 +110,14 @@ LF_API lf_status lf_config_load_string(lf_config *cfg, const char *text, const c
 LF_API lf_status lf_config_set(lf_config *cfg, const char *assignment, lf_error *err);
 
 /**
+ * Read @p s as a configuration value reads a number: a finite decimal filling all of
+ * it (white space around allowed; hexadecimal, nan and inf refused). LF_OK and *out, or
+ * LF_EINVAL and *why, a static phrase such as "not a number" or "out of range: too large
+ * to represent". For options that stand beside keys.
+ */
+LF_API lf_status lf_parse_decimal(const char *s, double *out, const char **why);
+
+/**
  * Apply one value to section/key. @p where prefixes messages (e.g. "paper.ini:12"
  * or "--set"). Accepts the converted unit spellings listed in the file comment.
  */

@@ -312,7 +312,7 @@ static const char *decimal_end(const char *s)
 }
 
 /* Parse one finite decimal number occupying all of [s, end) but for spaces;
- * NUM_OK or why not. */
+ * NUM_OK or why not (num_problem). */
 static int parse_number(const char *s, const char *end, double *out)
 {
     char buf[128];
@@ -347,6 +347,20 @@ static int parse_number(const char *s, const char *end, double *out)
     }
     *out = v;
     return NUM_OK;
+}
+
+lf_status lf_parse_decimal(const char *s, double *out, const char **why)
+{
+    double v = 0;
+    int rc = s ? parse_number(s, s + strlen(s), &v) : NUM_BAD;
+    if (why) {
+        *why = rc == NUM_OK ? "" : num_problem(rc);
+    }
+    if (rc != NUM_OK) {
+        return LF_EINVAL;
+    }
+    *out = v;
+    return LF_OK;
 }
 
 static void choices_text(const lf_param *p, char *buf, size_t n)
