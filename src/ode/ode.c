@@ -1,19 +1,23 @@
 /* SPDX-License-Identifier: MIT */
-/* CVODE (SUNDIALS 6.x) behind the lf_ode interface. This is the only file of
- * the project that includes SUNDIALS headers.
+/* CVODE (SUNDIALS 6.x) behind the lf_ode interface. The files of src/ode/
+ * (this one and nvec.c) are the only ones of the project that include
+ * SUNDIALS headers.
  *
  * Choices (see docs/numerics.md):
  *  - each lf_ode owns its SUNContext, vectors, matrix, linear solver and
  *    CVODE memory, so integrators in different threads share nothing;
- *  - both methods (Adams and BDF) use CVODE's default Newton iteration with a
- *    dense linear solver and a difference-quotient Jacobian: robust when a
- *    stiff ground-contact spring appears in otherwise non-stiff mechanics;
+ *  - Adams or BDF, with Newton iteration (dense linear solver, difference-
+ *    quotient Jacobian: robust when a stiff ground-contact spring appears in
+ *    otherwise non-stiff mechanics) or fixed-point iteration (lf_ode_opts);
+ *  - the state vectors are serial vectors whose arithmetic is compiled with
+ *    the project (nvec.h: Debian's SUNDIALS is built without optimisation);
  *  - SUNDIALS' own messages are captured by an error handler into the lf_ode
  *    (the library never prints) and quoted in error messages;
  *  - a right-hand side that returns a non-finite derivative is treated as a
  *    recoverable failure (CVODE retries with a smaller step) and named in the
  *    message if the step still fails. */
 #include "ode/ode.h"
+#include "ode/nvec.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -261,7 +265,7 @@ lf_ode *lf_ode_create(int n, lf_ode_rhs_fn rhs, void *user, const lf_ode_opts *o
     if (SUNContext_Create(NULL, &ode->ctx) != 0)
         goto fail_mem;
     stage = "N_VNew_Serial";
-    ode->y = N_VNew_Serial(n, ode->ctx);
+    ode->y = lf_nvec_new(n, ode->ctx);
     if (!ode->y)
         goto fail_mem;
     memcpy(N_VGetArrayPointer(ode->y), y0, (size_t)n * sizeof(double));

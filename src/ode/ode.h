@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /* Internal ODE integrator interface: the only code that includes SUNDIALS
- * headers is src/ode/ode.c (CVODE, BDF or Adams, dense linear solver, root
- * finding for events). Each lf_ode owns its own SUNContext, so integrators in
- * different threads never share state. */
+ * headers is in src/ode/ (ode.c: CVODE, BDF or Adams, dense linear solver,
+ * root finding for events; nvec.c: the state vectors' arithmetic). Each
+ * lf_ode owns its own SUNContext, so integrators in different threads never
+ * share state. */
 #ifndef LF_ODE_H
 #define LF_ODE_H
 

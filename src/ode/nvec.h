@@ -1,0 +1,20 @@
+/* SPDX-License-Identifier: MIT */
+/* The state vectors of the integrators (src/ode/ only; it includes SUNDIALS).
+ *
+ * Why: Debian's libsundials 6.4.1 is compiled without optimisation (-O0, every
+ * local variable kept on the stack), and CVODE spent about a third of a flight
+ * step in the serial N_Vector's loops (measured with perf and callgrind;
+ * docs/performance.md). The vectors made here are ordinary N_VNew_Serial
+ * vectors (same content, clone, destroy and data pointer) whose arithmetic
+ * operations are replaced by the project's own, compiled with the project's
+ * optimisation. Clones made by CVODE inherit them (N_VCopyOps). */
+#ifndef LF_ODE_NVEC_H
+#define LF_ODE_NVEC_H
+
+#include <nvector/nvector_serial.h>
+
+/* A serial vector of @p n elements with the project's arithmetic; NULL when
+ * out of memory (as N_VNew_Serial). */
+N_Vector lf_nvec_new(int n, SUNContext ctx);
+
+#endif
