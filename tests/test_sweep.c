@@ -280,6 +280,17 @@ static void test_bad_input(void)
     expect_error(same, 0, LF_EINVAL, "empty range: start equals stop");
     const char *nan_start[] = {"fx.length_m=nan:1:3", NULL};
     expect_error(nan_start, 0, LF_EINVAL, "not a finite number");
+    /* numbers follow the configuration's rules (lf_parse_decimal), in ranges and lists */
+    const char *hex_stop[] = {"fx.length_m=1:0x10:3", NULL};
+    expect_error(hex_stop, 0, LF_EINVAL, "stop '0x10' is not a decimal number (hexadecimal");
+    const char *huge_start[] = {"fx.length_m=1e999:2:3", NULL};
+    expect_error(huge_start, 0, LF_EINVAL, "start '1e999' is out of range: too large");
+    const char *hex_count[] = {"fx.length_m=1:2:0x3", NULL};
+    expect_error(hex_count, 0, LF_EINVAL, "count '0x3' is not a whole number");
+    const char *hex_item[] = {"fx.length_m=1,0x2,3", NULL};
+    expect_error(hex_item, 0, LF_EINVAL, "value 2 '0x2' is not a decimal number");
+    const char *inf_item[] = {"fx.length_m=1,inf", NULL};
+    expect_error(inf_item, 0, LF_EINVAL, "value 2 'inf' is not a finite number");
     const char *word[] = {"fx.length_m=one:2:3", NULL};
     expect_error(word, 0, LF_EINVAL, "start 'one' is not a number");
     const char *colons[] = {"fx.length_m=1:2:3:4", NULL};

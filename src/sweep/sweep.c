@@ -122,35 +122,28 @@ static long trimmed(const char *b, const char *e, char *buf, size_t n)
     return (long)len;
 }
 
-/* A finite number filling all of @p text: 0; not a number: -1; NaN/inf: -2. */
-static int parse_finite(const char *text, double *out)
+/* A number as a configuration value reads one (lf_parse_decimal): 0 and *out;
+ * otherwise -1 and *why. -2 instead when C would read the text as a number
+ * all the same (nan, inf, hexadecimal, beyond the range of a double): the
+ * text is a number, but not one that a key accepts. */
+static int parse_finite(const char *text, double *out, const char **why)
 {
+    if (lf_parse_decimal(text, out, why) == LF_OK) {
+        return 0;
+    }
     char *e = NULL;
-    errno = 0;
-    double v = strtod(text, &e);
-    if (e == text || *e != '\0' || errno == ERANGE) {
-        return -1;
-    }
-    if (!isfinite(v)) {
-        return -2;
-    }
-    *out = v;
-    return 0;
+    (void)strtod(text, &e);
+    return e != text && *e == '\0' ? -2 : -1;
 }
 
 static lf_status parse_number_part(const axis *x, const char *what, const char *text, double *out,
                                    lf_error *err)
 {
-    int rc = parse_finite(text, out);
-    if (rc == -2) {
-        return lf_error_set(err, LF_EINVAL, "--vary %s: %s '%s' is not a finite number", x->name,
-                            what, text);
-    }
-    if (rc != 0) {
+    const char *why = "";
+    if (parse_finite(text, out, &why) != 0) {
         return lf_error_set(err, LF_EINVAL,
-                            "--vary %s: %s '%s' is not a number (expected start:stop:count or "
-                            "a,b,c)",
-                            x->name, what, text);
+                            "--vary %s: %s '%s' is %s (expected start:stop:count or a,b,c)",
+                            x->name, what, text, why);
     }
     return LF_OK;
 }
@@ -198,7 +191,8 @@ static lf_status parse_range(axis *x, const char *rest, lf_error *err)
         return LF_OK;
     }
     double c = 0;
-    if (parse_finite(part[2], &c) != 0 || c != floor(c)) {
+    const char *why = "";
+    if (parse_finite(part[2], &c, &why) != 0 || c != floor(c)) {
         return lf_error_set(err, LF_EINVAL,
                             "--vary %s=%s: count '%s' is not a whole number (allowed: 1 to %ld)",
                             x->name, rest, part[2], LF_SWEEP_MAX_CASES);
@@ -252,10 +246,11 @@ static lf_status parse_list(axis *x, const char *rest, lf_error *err)
                                 "--vary %s=%s: value %ld of the list is empty (expected a,b,c)",
                                 x->name, rest, k + 1);
         }
-        int rc = parse_finite(x->items[k], &x->item_values[k]);
+        const char *why = "";
+        int rc = parse_finite(x->items[k], &x->item_values[k], &why);
         if (rc == -2) {
-            return lf_error_set(err, LF_EINVAL, "--vary %s=%s: value %ld '%s' is not finite",
-                                x->name, rest, k + 1, x->items[k]);
+            return lf_error_set(err, LF_EINVAL, "--vary %s=%s: value %ld '%s' is %s", x->name, rest,
+                                k + 1, x->items[k], why);
         }
         if (rc != 0) {
             x->item_values[k] = NAN;
