@@ -533,6 +533,16 @@ static void test_bad_input(void)
     v.spring.stiffness_Nm_per_radian = 0.0;
     LF_CHECK(lf_leap_validate(&v.leg, &v.body, &v.spring, &v.leap, &err) == LF_EINVAL);
     LF_CHECK(strstr(err.msg, "stiffness_Nm_per_radian") && strstr(err.msg, "(0, "));
+    /* a struct filled in code gets the parser's message, list values included */
+    LF_CHECK(strstr(err.msg, "[spring] stiffness_Nm_per_radian = 0: out of range (allowed: (0, "));
+    paper(&v);
+    v.spring.ntwist = v.spring.ntorque = 2;
+    v.spring.twist_rad[0] = 0.0;
+    v.spring.twist_rad[1] = 1.0;
+    v.spring.torque_Nm[0] = 0.0;
+    v.spring.torque_Nm[1] = -3.0;
+    LF_CHECK(lf_leap_validate(&v.leg, &v.body, &v.spring, &v.leap, &err) == LF_EINVAL);
+    LF_CHECK(strstr(err.msg, "[spring] torque_Nm[1] = -3: out of range (allowed: [0, ") != NULL);
     /* the graphical linkage cannot close for |th2| < 2.497 deg */
     paper(&v);
     v.leg.crank_m = 0.03010;

@@ -4,6 +4,7 @@
  * validation with messages that name file:line, key, value and range, and the
  * dump of the effective configuration. */
 #include "leapflap/config.h"
+#include "config/config_internal.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -1023,4 +1024,122 @@ lf_status lf_config_dump(const lf_config *cfg, FILE *out)
         return LF_EIO;
     }
     return bad_count ? LF_EINVAL : LF_OK;
+}
+
+/* ---- range checks of structs filled in code (config_internal.h) ---------- */
+
+static int finite_in_range(const lf_param *p, double v)
+{
+    return isfinite(v) && in_range(p, v);
+}
+
+static lf_status range_error(const lf_param *p, const char *what, double v, lf_error *err)
+{
+    char val[40], range[128];
+    format_double(v, val, sizeof val);
+    allowed_text(p, NULL, range, sizeof range);
+    if (what) {
+        return lf_error_set(err, LF_EINVAL, "%s = %s: out of range (allowed: %s)", what, val,
+                            range);
+    }
+    return lf_error_set(err, LF_EINVAL, "[%s] %s = %s: out of range (allowed: %s)", p->section,
+                        p->key, val, range);
+}
+
+static lf_status check_struct_row(const lf_param *p, const char *b, lf_error *err)
+{
+    switch (p->type) {
+    case LF_PT_DOUBLE: {
+        double v;
+        memcpy(&v, b + p->offset, sizeof v);
+        return finite_in_range(p, v) ? LF_OK : range_error(p, NULL, v, err);
+    }
+    case LF_PT_INT: {
+        int v;
+        memcpy(&v, b + p->offset, sizeof v);
+        if (finite_in_range(p, v)) {
+            return LF_OK;
+        }
+        char range[128];
+        allowed_text(p, NULL, range, sizeof range);
+        return lf_error_set(err, LF_EINVAL, "[%s] %s = %d: out of range (allowed: %s)", p->section,
+                            p->key, v, range);
+    }
+    case LF_PT_BOOL: {
+        int v;
+        memcpy(&v, b + p->offset, sizeof v);
+        if (v == 0 || v == 1) {
+            return LF_OK;
+        }
+        return lf_error_set(err, LF_EINVAL,
+                            "[%s] %s = %d: not a boolean (allowed: 0 (off) or 1 (on))", p->section,
+                            p->key, v);
+    }
+    case LF_PT_ENUM: {
+        int v, n = 0;
+        memcpy(&v, b + p->offset, sizeof v);
+        while (p->choices && p->choices[n]) {
+            n++;
+        }
+        if (v >= 0 && v < n) {
+            return LF_OK;
+        }
+        char ch[256];
+        size_t used = 0;
+        ch[0] = '\0';
+        for (int i = 0; i < n; i++) {
+            int w =
+                snprintf(ch + used, sizeof ch - used, "%s%s (%d)", i ? ", " : "", p->choices[i], i);
+            if (w < 0 || (size_t)w >= sizeof ch - used) {
+                break;
+            }
+            used += (size_t)w;
+        }
+        return lf_error_set(err, LF_EINVAL, "[%s] %s = %d: unknown choice (allowed: %s)",
+                            p->section, p->key, v, ch);
+    }
+    case LF_PT_DLIST: {
+        int cnt;
+        memcpy(&cnt, b + p->count_offset, sizeof cnt);
+        if (cnt < 0 || cnt > p->cap) {
+            return lf_error_set(err, LF_EINVAL, "[%s] %s has %d values (allowed: 0 to %d)",
+                                p->section, p->key, cnt, p->cap);
+        }
+        for (int i = 0; i < cnt; i++) {
+            double v;
+            memcpy(&v, b + p->offset + (size_t)i * sizeof v, sizeof v);
+            if (!finite_in_range(p, v)) {
+                char what[128];
+                snprintf(what, sizeof what, "[%s] %s[%d]", p->section, p->key, i);
+                return range_error(p, what, v, err);
+            }
+        }
+        return LF_OK;
+    }
+    }
+    return lf_error_set(err, LF_EINVAL, "[%s] %s: unknown parameter type %d", p->section, p->key,
+                        (int)p->type);
+}
+
+lf_status lfc_check_struct(const lf_param_table *t, const void *base, lf_error *err)
+{
+    for (size_t i = 0; i < t->nrows; i++) {
+        lf_status s = check_struct_row(&t->rows[i], base, err);
+        if (s != LF_OK) {
+            return s;
+        }
+    }
+    return LF_OK;
+}
+
+lf_status lfc_check_value(const lf_param_table *t, const char *key, double v, const char *what,
+                          lf_error *err)
+{
+    for (size_t i = 0; i < t->nrows; i++) {
+        const lf_param *p = &t->rows[i];
+        if (strcmp(p->key, key) == 0) {
+            return finite_in_range(p, v) ? LF_OK : range_error(p, what, v, err);
+        }
+    }
+    return lf_error_set(err, LF_EINVAL, "[%s] has no key %s", t->name, key);
 }

@@ -10,8 +10,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "config/config_internal.h"
 #include "flight/fl_case.h"
-#include "flight/fl_params.h"
 #include "leapflap/model.h"
 
 /* What the paper reports for its flights (/work/shared/paper, §6.2). */
@@ -149,7 +149,7 @@ lf_status lf_paper_case_model(const lf_model *base, const lf_paper_case *pc, lf_
     for (int i = 0; i < 3; i++) {
         char what[96];
         snprintf(what, sizeof what, "paper case %.16s: %s", pc->id ? pc->id : "?", in[i].name);
-        lf_status st = fl_check_value(&lf_run_table, in[i].key, in[i].v, what, err);
+        lf_status st = lfc_check_value(&lf_run_table, in[i].key, in[i].v, what, err);
         if (st != LF_OK) {
             return st;
         }

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "config/config_internal.h"
 #include "flight/fl_case.h"
-#include "flight/fl_params.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
@@ -50,7 +50,7 @@ lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
                                           &lf_trim_table, &lf_run_table};
     const void *const defs[] = {fd, td, dd, tr, rn};
     for (size_t i = 0; i < sizeof tabs / sizeof tabs[0]; i++) {
-        lf_status s = fl_check_table(tabs[i], defs[i], err);
+        lf_status s = lfc_check_struct(tabs[i], defs[i], err);
         if (s != LF_OK) {
             return s;
         }
@@ -63,8 +63,8 @@ lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
     }
     if (!fd->aero && dd->schedule != LF_DRIVE_OFF) {
         /* ballistic, but the drive still sets the flap cycles the flight is measured over */
-        lf_status s = fl_check_value(&lf_wing_table, "frequency_hz", m->wing.frequency_hz,
-                                     "[wing] frequency_hz", err);
+        lf_status s = lfc_check_value(&lf_wing_table, "frequency_hz", m->wing.frequency_hz,
+                                      "[wing] frequency_hz", err);
         if (s != LF_OK) {
             return s;
         }

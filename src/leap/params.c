@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "config/config_internal.h"
 #include "leap/leap_internal.h"
 #include "leapflap/leap.h"
 
@@ -156,42 +157,6 @@ void lf_leap_default(lf_leap_def *d)
 
 /* ---- validation ----------------------------------------------------------------------------- */
 
-/* Check one double against its table row (for structs filled in code). */
-static lf_status check_row(const lf_param_table *t, const void *base, lf_error *err)
-{
-    const char *b = base;
-    for (size_t i = 0; i < t->nrows; i++) {
-        const lf_param *p = &t->rows[i];
-        if (p->type == LF_PT_DOUBLE) {
-            double v = *(const double *)(b + p->offset);
-            int lo_bad = (p->flags & LF_PF_MIN_EXCL) ? !(v > p->min) : !(v >= p->min);
-            int hi_bad = (p->flags & LF_PF_MAX_EXCL) ? !(v < p->max) : !(v <= p->max);
-            if (!isfinite(v) || lo_bad || hi_bad) {
-                return lf_error_set(err, LF_EINVAL, "[%s] %s = %g %s is out of range %s%g, %g%s",
-                                    p->section, p->key, v, p->unit,
-                                    (p->flags & LF_PF_MIN_EXCL) ? "(" : "[", p->min, p->max,
-                                    (p->flags & LF_PF_MAX_EXCL) ? ")" : "]");
-            }
-        } else if (p->type == LF_PT_INT || p->type == LF_PT_BOOL) {
-            int v = *(const int *)(b + p->offset);
-            if (v < p->min || v > p->max) {
-                return lf_error_set(err, LF_EINVAL, "[%s] %s = %d is out of range [%g, %g]",
-                                    p->section, p->key, v, p->min, p->max);
-            }
-        } else if (p->type == LF_PT_ENUM) {
-            int v = *(const int *)(b + p->offset), n = 0;
-            while (p->choices[n]) {
-                n++;
-            }
-            if (v < 0 || v >= n) {
-                return lf_error_set(err, LF_EINVAL, "[%s] %s = %d is not one of the %d choices",
-                                    p->section, p->key, v, n);
-            }
-        }
-    }
-    return LF_OK;
-}
-
 static lf_status check_table(const lf_spring_def *s, lf_error *err)
 {
     if (s->ntwist != s->ntorque) {
@@ -236,13 +201,13 @@ lf_status lf_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
     }
     lf_status s = lf_leg_validate(leg, err);
     if (s == LF_OK) {
-        s = check_row(&lf_body_table, body, err);
+        s = lfc_check_struct(&lf_body_table, body, err);
     }
     if (s == LF_OK) {
-        s = check_row(&lf_spring_table, spring, err);
+        s = lfc_check_struct(&lf_spring_table, spring, err);
     }
     if (s == LF_OK) {
-        s = check_row(&lf_leap_table, leap, err);
+        s = lfc_check_struct(&lf_leap_table, leap, err);
     }
     if (s == LF_OK) {
         s = check_table(spring, err);

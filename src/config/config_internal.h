@@ -1,0 +1,24 @@
+/* SPDX-License-Identifier: MIT */
+/* Range checks of structs filled in code against their parameter tables:
+ * the same ranges, and the same "(allowed: ...)" text, as the configuration
+ * parser applies to INI keys, so that a caller of the public API who skips
+ * the parser gets the errors an INI file would get. Used by every stage's
+ * validate function. */
+#ifndef LF_CONFIG_INTERNAL_H
+#define LF_CONFIG_INTERNAL_H
+
+#include "leapflap/common.h"
+#include "leapflap/config.h"
+
+/* Check every row of @p t against the struct at @p base: doubles finite and
+ * in their range, ints in theirs, booleans 0 or 1, enums one of the choices,
+ * lists with a count in [0, cap] and each value in range. The first failure
+ * is LF_EINVAL with a message "[section] key = value: ... (allowed: ...)". */
+lf_status lfc_check_struct(const lf_param_table *t, const void *base, lf_error *err);
+
+/* Check the double @p v against the range of row @p key of @p t; @p what
+ * names the value in the message (NULL: "[section] key"). */
+lf_status lfc_check_value(const lf_param_table *t, const char *key, double v, const char *what,
+                          lf_error *err);
+
+#endif
