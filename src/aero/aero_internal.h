@@ -86,6 +86,15 @@ void lfa_strip_pre(const lfa_consts *k, double c, double dy, const lfa_kin *s, c
                    const double *X, lfa_pre *p);
 void lfa_strip_post(const lfa_consts *k, const lfa_pre *p, double thetaddot, lfa_strip *o);
 
+/* The same for @p n strips at once: chords c[i], kinematics s[i], trig tr[i], states X[i]
+ * (X NULL: none), pitch accelerations thetaddot[i]. Strip i's result is exactly what the
+ * one-strip functions give for it (their elementary functions work on arrays, and every
+ * element goes through the same one: numeric/vmath.h), whatever n. */
+void lfa_strips_pre(const lfa_consts *k, int n, const double *c, double dy, const lfa_kin *s,
+                    const lfa_trig *tr, const double *X, lfa_pre *p);
+void lfa_strips_post(const lfa_consts *k, int n, const lfa_pre *p, const double *thetaddot,
+                     lfa_strip *o);
+
 /* Derived planform: strip centres and chords. Returns LF_OK or LF_EINVAL with a message. */
 lf_status lfa_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
                        lf_error *err);

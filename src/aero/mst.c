@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "aero/aero_internal.h"
+#include "numeric/vmath.h"
 
 double lfa_wrap_pi(double x)
 {
@@ -234,9 +235,15 @@ static void strip_delaurier(const lfa_consts *k, double c, double dy, const lfa_
  * acceleration (the costly angles, the friction, the separated-flow force),
  * then the rest at a given pitch acceleration. The flight stage evaluates the
  * second part twice per right-hand side (apparent-mass coupling), the first
- * once. */
-static void pre_extended(const lfa_consts *k, double c, double dy, const lfa_kin *s,
-                         const lfa_trig *tr, const double *Xin, lfa_pre *p)
+ * once. Both parts work on blocks of strips so that their atan2, sin, cos, exp
+ * and log go through the array functions of numeric/vmath.h. */
+#define LFA_BLOCK 16
+
+/* Up to the flow angle and the friction's Reynolds number; *ya, *xa: the
+ * arguments of the dynamic flow angle atan2(ya, xa); *re: Re, floored. */
+static void pre_ext_a(const lfa_consts *k, double c, double dy, const lfa_kin *s,
+                      const lfa_trig *tr, const double *Xin, lfa_pre *p, double *ya, double *xa,
+                      double *re)
 {
     const double U = s->U, thd = s->thetadot, hd = s->hdot, hdd = s->hddot;
     const double rho = k->rho, phd = s->phidot;
@@ -244,7 +251,7 @@ static void pre_extended(const lfa_consts *k, double c, double dy, const lfa_kin
 
     /* exact velocity of the air relative to the strip: tangential (toward the LE) and
      * normal at 3/4 chord, and their rates (U constant); the pitch-acceleration term of
-     * the normal rate is added in post_extended */
+     * the normal rate is added in the second part */
     double Vt = U * ct - hd * sd;
     double Vn3 = U * st + hd * cd + 0.75 * c * thd;
     p->Vtd = -U * st * thd - hdd * sd - hd * cd * phd;
@@ -253,14 +260,15 @@ static void pre_extended(const lfa_consts *k, double c, double dy, const lfa_kin
     p->Vn3 = Vn3;
     p->V3s = Vt * Vt + Vn3 * Vn3;
     p->V3 = sqrt(p->V3s);
+    *ya = Vn3;
+    *xa = Vt;
     /* C'(k) lag of the dynamic part, as F' and G'/omega written without 1/U */
-    p->adyn = lfa_wrap_pi(atan2(Vn3, Vt) - s->theta_bar);
     double cw = c * s->omega, c2u = 2 * k->c2 * U;
     double den = cw * cw + c2u * c2u;
     p->Fp = den > 0 ? 1 - k->c1 * cw * cw / den : 1;
     p->KG = den > 0 ? -2 * k->c1 * k->c2 * c * U / den : 0; /* G'(k)/omega, s */
-    double Cdf = friction_cdf(k, p->V3 * c / k->nu);
-    p->dDf = Cdf * 0.5 * rho * Vt * fabs(Vt) * c * dy;
+    double r = p->V3 * c / k->nu;
+    *re = r > k->re_min ? r : k->re_min;
     /* separated flow: normal force from the flow at 1/2 chord */
     double Vn2 = U * st + hd * cd + 0.5 * c * thd;
     double Vhat = sqrt(Vt * Vt + Vn2 * Vn2);
@@ -283,75 +291,158 @@ static void pre_extended(const lfa_consts *k, double c, double dy, const lfa_kin
     }
 }
 
-static void post_extended(const lfa_consts *k, const lfa_pre *p, double thdd, lfa_strip *o)
+/* n <= LFA_BLOCK strips of the extension, first part. */
+static void pre_ext_block(const lfa_consts *k, int n, const double *c, double dy, const lfa_kin *s,
+                          const lfa_trig *tr, const double *X, lfa_pre *p)
 {
-    const lfa_kin *s = &p->kin;
-    const double c = p->c, dy = p->dy, thd = s->thetadot, rho = k->rho;
-    const double V3 = p->V3;
-    double Vn3d = p->Vn3d0 + 0.75 * c * thdd;
-    double agd = p->V3s > 0 ? (p->Vt * Vn3d - p->Vn3 * p->Vtd) / p->V3s : 0;
-    double alag = p->Fp * p->adyn + p->KG * agd;
-    double ae = k->arfac * (alag + s->theta_bar + k->alpha0); /* alpha' + alpha0 + theta_bar */
-    double a3 = ae - k->alpha0;                               /* alpha' + theta_bar */
-    double sa3 = sin(a3), ca3 = cos(a3);
-    double sae = sa3 * k->cos_alpha0 + ca3 * k->sin_alpha0; /* sin(ae) */
-    /* lagged flow at 3/4 chord as a vector; the 1/4-chord speed */
-    double T3 = V3 * ca3, W3 = V3 * sa3;
-    double Wq = W3 - 0.5 * c * thd;
-    double V = sqrt(T3 * T3 + Wq * Wq);
-    double q = 0.5 * rho * V3 * V * c * dy;
-    /* attached forces */
-    double dNc = 2 * LFA_PI * sae * q;
-    double v2dot = p->Vn3d0 + 0.5 * c * thdd;
-    double dNa = rho * LFA_PI * c * c / 4 * v2dot * dy;
-    /* leading-edge suction: sin^2 of the 1/2-chord flow angle atan2(Ws, T3) (the 3/4-chord
-     * flow shifted by c/4 * thetadot) */
-    double Ws = W3 - 0.25 * c * thd, r2 = Ws * Ws + T3 * T3;
-    double sas2 = r2 > 0 ? Ws * Ws / r2 : 0;
-    double dTs = k->eta_s * 2 * LFA_PI * sas2 * q;
-    double dDc = -2 * LFA_PI * k->alpha0 * sa3 * q;
-    double ale = atan2(W3 - 0.75 * c * thd, T3);
-    /* separation state: static curve of the rate-lagged LE angle */
-    double lagc = 0;
-    if (k->tau2 > 0 && V3 > 0) {
-        lagc = k->tau2 * c / V3 * agd;
-        if (!(fabs(lagc) <= LFA_PI)) {
-            lagc = lagc > 0 ? LFA_PI : -LFA_PI;
-        }
+    double ya[LFA_BLOCK], xa[LFA_BLOCK], re[LFA_BLOCK], ang[LFA_BLOCK];
+    for (int i = 0; i < n; i++) {
+        pre_ext_a(k, c[i], dy, &s[i], &tr[i], X ? &X[i] : NULL, &p[i], &ya[i], &xa[i], &re[i]);
     }
-    double X0 = lfa_sep_curve(ale - lagc, k->smin, k->smax, k->width);
-    double X = p->has_state ? p->X : X0;
-    parts pp = {q, dNc, dNa, dTs, dDc, p->dDf, p->dNc_s, k->sep_am * dNa};
-    lfa_kin sk = *s;
-    sk.thetaddot = thdd;
-    finish(k, c, dy, &sk, p->tr.cd, p->tr.sd, &pp, X, o);
-    o->X0 = X0;
-    o->rate = p->rate;
-    o->alpha_le = ale;
-    o->alpha_eff = ae;
+    lf_vatan2(n, ya, xa, ang);
+    for (int i = 0; i < n; i++) {
+        p[i].adyn = lfa_wrap_pi(ang[i] - s[i].theta_bar);
+    }
+    /* turbulent flat-plate friction (Hoerner): coef / log10(Re)^e = coef exp(-e log(log(Re) /
+     * ln 10)) */
+    double l[LFA_BLOCK];
+    if (k->cdf_coef != 0) {
+        lf_vlog(n, re, l);
+        for (int i = 0; i < n; i++) {
+            l[i] = l[i] * (1 / LFA_LN10);
+        }
+        lf_vlog(n, l, l);
+        for (int i = 0; i < n; i++) {
+            l[i] = -k->cdf_exp * l[i];
+        }
+        lf_vexp(n, l, l);
+    }
+    for (int i = 0; i < n; i++) {
+        double Cdf = k->cdf_coef != 0 ? k->cdf_coef * l[i] : 0;
+        p[i].dDf = Cdf * 0.5 * k->rho * p[i].Vt * fabs(p[i].Vt) * c[i] * dy;
+    }
+}
+
+/* What the second part carries between its array calls, per strip. */
+typedef struct post_tmp {
+    double agd, ae, a3, sa3, ca3, T3, W3, q, dNc, dNa, dTs, dDc, ale;
+} post_tmp;
+
+/* n <= LFA_BLOCK strips of the extension, second part, at pitch accelerations thdd[i]. */
+static void post_ext_block(const lfa_consts *k, int n, const lfa_pre *pp, const double *thdd,
+                           lfa_strip *out)
+{
+    post_tmp t[LFA_BLOCK];
+    double a[LFA_BLOCK], sv[LFA_BLOCK], cv[LFA_BLOCK], ya[LFA_BLOCK], xa[LFA_BLOCK];
+    for (int i = 0; i < n; i++) {
+        const lfa_pre *p = &pp[i];
+        const double c = p->c;
+        double Vn3d = p->Vn3d0 + 0.75 * c * thdd[i];
+        t[i].agd = p->V3s > 0 ? (p->Vt * Vn3d - p->Vn3 * p->Vtd) / p->V3s : 0;
+        double alag = p->Fp * p->adyn + p->KG * t[i].agd;
+        t[i].ae =
+            k->arfac * (alag + p->kin.theta_bar + k->alpha0); /* alpha' + alpha0 + theta_bar */
+        t[i].a3 = t[i].ae - k->alpha0;                        /* alpha' + theta_bar */
+        a[i] = t[i].a3;
+    }
+    lf_vsin(n, a, sv);
+    lf_vcos(n, a, cv);
+    for (int i = 0; i < n; i++) {
+        const lfa_pre *p = &pp[i];
+        const lfa_kin *s = &p->kin;
+        const double c = p->c, dy = p->dy, thd = s->thetadot, rho = k->rho, V3 = p->V3;
+        double sa3 = sv[i], ca3 = cv[i];
+        double sae = sa3 * k->cos_alpha0 + ca3 * k->sin_alpha0; /* sin(ae) */
+        /* lagged flow at 3/4 chord as a vector; the 1/4-chord speed */
+        double T3 = V3 * ca3, W3 = V3 * sa3;
+        double Wq = W3 - 0.5 * c * thd;
+        double V = sqrt(T3 * T3 + Wq * Wq);
+        double q = 0.5 * rho * V3 * V * c * dy;
+        t[i].q = q;
+        /* attached forces */
+        t[i].dNc = 2 * LFA_PI * sae * q;
+        double v2dot = p->Vn3d0 + 0.5 * c * thdd[i];
+        t[i].dNa = rho * LFA_PI * c * c / 4 * v2dot * dy;
+        /* leading-edge suction: sin^2 of the 1/2-chord flow angle atan2(Ws, T3) (the
+         * 3/4-chord flow shifted by c/4 * thetadot) */
+        double Ws = W3 - 0.25 * c * thd, r2 = Ws * Ws + T3 * T3;
+        double sas2 = r2 > 0 ? Ws * Ws / r2 : 0;
+        t[i].dTs = k->eta_s * 2 * LFA_PI * sas2 * q;
+        t[i].dDc = -2 * LFA_PI * k->alpha0 * sa3 * q;
+        ya[i] = W3 - 0.75 * c * thd;
+        xa[i] = T3;
+    }
+    lf_vatan2(n, ya, xa, a);
+    for (int i = 0; i < n; i++) {
+        const lfa_pre *p = &pp[i];
+        const lfa_kin *s = &p->kin;
+        const double c = p->c, V3 = p->V3, ale = a[i];
+        /* separation state: static curve of the rate-lagged LE angle */
+        double lagc = 0;
+        if (k->tau2 > 0 && V3 > 0) {
+            lagc = k->tau2 * c / V3 * t[i].agd;
+            if (!(fabs(lagc) <= LFA_PI)) {
+                lagc = lagc > 0 ? LFA_PI : -LFA_PI;
+            }
+        }
+        double X0 = lfa_sep_curve(ale - lagc, k->smin, k->smax, k->width);
+        double X = p->has_state ? p->X : X0;
+        parts prt = {t[i].q,   t[i].dNc, t[i].dNa, t[i].dTs,
+                     t[i].dDc, p->dDf,   p->dNc_s, k->sep_am * t[i].dNa};
+        lfa_kin sk = *s;
+        sk.thetaddot = thdd[i];
+        finish(k, c, p->dy, &sk, p->tr.cd, p->tr.sd, &prt, X, &out[i]);
+        out[i].X0 = X0;
+        out[i].rate = p->rate;
+        out[i].alpha_le = ale;
+        out[i].alpha_eff = t[i].ae;
+    }
+}
+
+void lfa_strips_pre(const lfa_consts *k, int n, const double *c, double dy, const lfa_kin *s,
+                    const lfa_trig *tr, const double *X, lfa_pre *p)
+{
+    for (int i = 0; i < n; i++) {
+        p[i].c = c[i];
+        p[i].dy = dy;
+        p[i].kin = s[i];
+        p[i].tr = tr[i];
+    }
+    if (!k->ext) {
+        return;
+    }
+    for (int b = 0; b < n; b += LFA_BLOCK) {
+        int m = n - b < LFA_BLOCK ? n - b : LFA_BLOCK;
+        pre_ext_block(k, m, c + b, dy, s + b, tr + b, X ? X + b : NULL, p + b);
+    }
+}
+
+void lfa_strips_post(const lfa_consts *k, int n, const lfa_pre *p, const double *thetaddot,
+                     lfa_strip *o)
+{
+    if (!k->ext) {
+        for (int i = 0; i < n; i++) {
+            lfa_kin s = p[i].kin;
+            s.thetaddot = thetaddot[i];
+            strip_delaurier(k, p[i].c, p[i].dy, &s, &p[i].tr, &o[i]);
+        }
+        return;
+    }
+    for (int b = 0; b < n; b += LFA_BLOCK) {
+        int m = n - b < LFA_BLOCK ? n - b : LFA_BLOCK;
+        post_ext_block(k, m, p + b, thetaddot + b, o + b);
+    }
 }
 
 void lfa_strip_pre(const lfa_consts *k, double c, double dy, const lfa_kin *s, const lfa_trig *tr,
                    const double *X, lfa_pre *p)
 {
-    p->c = c;
-    p->dy = dy;
-    p->kin = *s;
-    p->tr = *tr;
-    if (k->ext) {
-        pre_extended(k, c, dy, s, tr, X, p);
-    }
+    lfa_strips_pre(k, 1, &c, dy, s, tr, X, p);
 }
 
 void lfa_strip_post(const lfa_consts *k, const lfa_pre *p, double thetaddot, lfa_strip *o)
 {
-    if (k->ext) {
-        post_extended(k, p, thetaddot, o);
-    } else {
-        lfa_kin s = p->kin;
-        s.thetaddot = thetaddot;
-        strip_delaurier(k, p->c, p->dy, &s, &p->tr, o);
-    }
+    lfa_strips_post(k, 1, p, &thetaddot, o);
 }
 
 void lfa_strip_eval(const lfa_consts *k, double c, double dy, const lfa_kin *s, const double *X,

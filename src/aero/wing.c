@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "aero/aero_internal.h"
+#include "numeric/vmath.h"
 
 lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_mst_def *mst,
                          lf_wing **out, lf_error *err)
@@ -240,14 +241,15 @@ static lf_status check_outputs(const lf_wing *w, const lf_aero_input *in, const 
                         in->frequency_hz, in->t_s);
 }
 
-/* Strip i up to the pitch acceleration; *thwdd receives its twist acceleration. */
-static void strip_prepare(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in,
-                          int i, const double *x, lfa_pre *p, double *thwdd)
+/* Strip i's kinematics; *phi: its chord pitch relative to the flapping axis, theta - theta_a
+ * (its trigonometry follows in strip_trig); *thwdd: its twist acceleration. */
+static void strip_kin(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in, int i,
+                      lfa_kin *kout, double *phi, int *rigid, double *thwdd)
 {
     const lf_wing_def *d = &w->def;
     const double om = lv->om, swt = lv->swt, cwt = lv->cwt;
     const double tw = d->twist_rad_per_m;
-    const double y = w->y[i], c = w->c[i];
+    const double y = w->y[i];
     lfa_kin kin;
     kin.U = lv->U;
     kin.omega = om;
@@ -261,23 +263,26 @@ static void strip_prepare(const lf_wing *w, const lfa_wing_level *lv, const lf_a
     kin.phidot = thwd;
     kin.hdot = -y * in->betadot_rad_s;
     kin.hddot = -y * in->betaddot_rad_s2;
-    /* chord pitch relative to the flapping axis, phi = theta - theta_a, and theta itself */
-    const double phi = d->mean_pitch_rad + thw;
-    const double cp = thw == 0 ? lv->cmp : cos(phi), sp = thw == 0 ? lv->smp : sin(phi);
-    lfa_trig tr = {lv->ctha * cp - lv->stha * sp, lv->stha * cp + lv->ctha * sp, cp, sp};
-    lfa_strip_pre(&w->k, c, w->dy, &kin, &tr, x ? &x[i] : NULL, p);
+    *phi = d->mean_pitch_rad + thw;
+    *rigid = thw == 0; /* an untwisted chord (no twist, or not at this instant) */
+    *kout = kin;
 }
 
-/* Strip i at pitch acceleration qdot, added to the sums. */
+/* The pitch trigonometry of a strip from cos and sin of phi = theta - theta_a: of phi
+ * itself and of theta. */
+static lfa_trig strip_trig(const lfa_wing_level *lv, double cp, double sp)
+{
+    lfa_trig tr = {lv->ctha * cp - lv->stha * sp, lv->stha * cp + lv->ctha * sp, cp, sp};
+    return tr;
+}
+
+/* Strip i's result @p o, added to the sums. */
 static void strip_finish(const lf_wing *w, const lfa_wing_level *lv, int i, const lfa_pre *p,
-                         double thwdd, double qdot, double *xdot, wing_acc *a, double *strips,
-                         double *attached)
+                         lfa_strip o, double *xdot, wing_acc *a, double *strips, double *attached)
 {
     const lfa_consts *k = &w->k;
     const int n = w->n;
     const double y = w->y[i], c = w->c[i], cb = lv->cb, sb = lv->sb;
-    lfa_strip o;
-    lfa_strip_post(k, p, thwdd + qdot, &o);
 
     /* strip force in the flapping-axis frame (right wing): n = (-sin phi, -cos phi sin b,
      * -cos phi cos b), t = (cos phi, -sin phi sin b, -sin phi cos b) */
@@ -367,22 +372,12 @@ lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *
 lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
                         lf_aero_loads *out, double *strips, double *attached, lf_error *err)
 {
-    lfa_wing_level lv;
-    lf_status st = wing_level(w, in, &lv, err);
-    if (st == LF_OK) {
-        st = check_states(w, x, err);
-    }
+    lfa_wing_cache cache;
+    lf_status st = lfa_wing_prepare(w, in, x, &cache, err);
     if (st != LF_OK) {
         return st;
     }
-    wing_acc a = {0};
-    for (int i = 0; i < w->n; i++) {
-        lfa_pre p;
-        double thwdd;
-        strip_prepare(w, &lv, in, i, x, &p, &thwdd);
-        strip_finish(w, &lv, i, &p, thwdd, in->qdot_rad_s2, xdot, &a, strips, attached);
-    }
-    wing_sum(w, &lv, &a, out);
+    lfa_wing_finish(w, &cache, in->qdot_rad_s2, xdot, out, strips, attached);
     return check_outputs(w, in, xdot, out, strips, attached, err);
 }
 
@@ -397,9 +392,23 @@ lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const doub
         return st;
     }
     cache->n = w->n;
+    lfa_kin kin[LF_WING_MAX_STRIPS];
+    lfa_trig tr[LF_WING_MAX_STRIPS];
+    double phi[LF_WING_MAX_STRIPS], cphi[LF_WING_MAX_STRIPS], sphi[LF_WING_MAX_STRIPS];
+    int rigid[LF_WING_MAX_STRIPS];
     for (int i = 0; i < w->n; i++) {
-        strip_prepare(w, &cache->lv, in, i, x, &cache->s[i], &cache->thwdd[i]);
+        strip_kin(w, &cache->lv, in, i, &kin[i], &phi[i], &rigid[i], &cache->thwdd[i]);
     }
+    if (w->def.twist_rad_per_m != 0) {
+        lf_vcos(w->n, phi, cphi);
+        lf_vsin(w->n, phi, sphi);
+    }
+    for (int i = 0; i < w->n; i++) {
+        /* an untwisted chord keeps the mean pitch's trigonometry */
+        tr[i] = rigid[i] ? strip_trig(&cache->lv, cache->lv.cmp, cache->lv.smp)
+                         : strip_trig(&cache->lv, cphi[i], sphi[i]);
+    }
+    lfa_strips_pre(&w->k, w->n, w->c, w->dy, kin, tr, x, cache->s);
     return LF_OK;
 }
 
@@ -407,9 +416,14 @@ void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_
                      double *xdot, lf_aero_loads *out, double *strips, double *attached)
 {
     wing_acc a = {0};
+    double thdd[LF_WING_MAX_STRIPS];
+    lfa_strip o[LF_WING_MAX_STRIPS];
     for (int i = 0; i < cache->n; i++) {
-        strip_finish(w, &cache->lv, i, &cache->s[i], cache->thwdd[i], qdot_rad_s2, xdot, &a, strips,
-                     attached);
+        thdd[i] = cache->thwdd[i] + qdot_rad_s2;
+    }
+    lfa_strips_post(&w->k, cache->n, cache->s, thdd, o);
+    for (int i = 0; i < cache->n; i++) {
+        strip_finish(w, &cache->lv, i, &cache->s[i], o[i], xdot, &a, strips, attached);
     }
     wing_sum(w, &cache->lv, &a, out);
 }
