@@ -112,6 +112,7 @@ typedef struct lfa_wing_level {
     double U, ab, tha, inc, cb, sb, ctha, stha; /* airspeed, angles and their trig */
     double om, swt, cwt;                        /* 2 pi f and the phase's sin and cos */
     double cmp, smp;                            /* cos, sin of the mean chord pitch */
+    double cab, sab;                            /* cos, sin of ab */
 } lfa_wing_level;
 
 typedef struct lfa_wing_cache {
@@ -140,6 +141,8 @@ struct lf_wing {
     lf_wing_info info;
     int n;
     double y[LF_WING_MAX_STRIPS], c[LF_WING_MAX_STRIPS], dy;
+    double cmp, smp;   /* cos, sin of def.mean_pitch_rad */
+    double cinc, sinc; /* cos, sin of def.theta_a_rad (the flapping axis's incidence) */
     /* flap = table: trigonometric interpolant beta = a0 + sum a_m cos + b_m sin */
     int nharm;
     double fa[LF_WING_MAX_FLAP / 2 + 1], fb[LF_WING_MAX_FLAP / 2 + 1];

@@ -35,6 +35,10 @@ lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_
     w->n = wd->strips;
     w->dy = w->info.strip_width_m;
     lfa_consts_init(&w->k, air, mst, w->info.aspect_ratio);
+    w->cmp = cos(wd->mean_pitch_rad);
+    w->smp = sin(wd->mean_pitch_rad);
+    w->cinc = cos(wd->theta_a_rad);
+    w->sinc = sin(wd->theta_a_rad);
     w->info.nstates = w->k.nstate ? w->n : 0;
     w->info.cd90 = w->k.ext ? w->k.cd90 : mst->cd_cf;
     if (wd->flap == LF_FLAP_TABLE) {
@@ -181,8 +185,10 @@ static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfa_wing_
     lv->om = 2 * LFA_PI * f;
     lv->swt = sin(lv->om * in->t_s);
     lv->cwt = cos(lv->om * in->t_s);
-    lv->cmp = cos(w->def.mean_pitch_rad);
-    lv->smp = sin(w->def.mean_pitch_rad);
+    lv->cmp = w->cmp;
+    lv->smp = w->smp;
+    lv->cab = cos(lv->ab);
+    lv->sab = sin(lv->ab);
     return LF_OK;
 }
 
@@ -339,21 +345,21 @@ static void strip_finish(const lf_wing *w, const lfa_wing_level *lv, int i, cons
 static void wing_sum(const lf_wing *w, const lfa_wing_level *lv, const wing_acc *a,
                      lf_aero_loads *out)
 {
-    const double inc = lv->inc, ab = lv->ab;
+    const double cab = lv->cab, sab = lv->sab;
     const double FxF = 2 * a->FxF, FzF = 2 * a->FzF;
-    const double fxb = FxF * cos(inc) + FzF * sin(inc);
-    const double fzb = -FxF * sin(inc) + FzF * cos(inc);
+    const double fxb = FxF * w->cinc + FzF * w->sinc;
+    const double fzb = -FxF * w->sinc + FzF * w->cinc;
     memset(out, 0, sizeof *out);
     if (w->k.ext) {
         out->fx_N = fxb;
         out->fz_N = fzb;
-        out->thrust_N = fxb * cos(ab) + fzb * sin(ab);
-        out->lift_N = fxb * sin(ab) - fzb * cos(ab);
+        out->thrust_N = fxb * cab + fzb * sab;
+        out->lift_N = fxb * sab - fzb * cab;
     } else { /* DeLaurier's lift and thrust, then body axes as spec 5.1 */
         out->lift_N = 2 * a->Lsum;
         out->thrust_N = 2 * a->Tsum;
-        out->fx_N = out->thrust_N * cos(ab) + out->lift_N * sin(ab);
-        out->fz_N = out->thrust_N * sin(ab) - out->lift_N * cos(ab);
+        out->fx_N = out->thrust_N * cab + out->lift_N * sab;
+        out->fz_N = out->thrust_N * sab - out->lift_N * cab;
     }
     out->my_Nm = 2 * a->My;
     out->power_W = 2 * a->P;

@@ -171,8 +171,9 @@ static void wing_frame(const fl_sim *sim, double t, const double *y, fl_wing_fra
     f->in = in;
 }
 
-/* Loads at a given pitch acceleration qd. reuse = 1: sim->wframe and the wing's
- * split-evaluation cache already hold this (t, y) (the wing is only finished at qd). */
+/* Loads at a given pitch acceleration qd. reuse = 1: the previous call was at this (t, y),
+ * so sim->wframe, the wing's split-evaluation cache and the trigonometry of the state
+ * (sim->cth, sim->tail_*) already hold it (the wing is only finished at qd). */
 static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads *L, double *wdot,
                     int reuse)
 {
@@ -232,9 +233,17 @@ static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads 
     if (td && td->enabled) {
         double rx = -td->arm_m, rz = -td->height_m;
         double ut = u + q * rz, wt = w - q * rx;
-        double Vt = hypot(ut, wt);
+        if (!reuse) {
+            sim->tail_v = hypot(ut, wt);
+            if (sim->tail_v > 0.0) {
+                sim->tail_a = atan2(wt, ut);
+                sim->tail_sa = sin(sim->tail_a);
+                sim->tail_ca = cos(sim->tail_a);
+            }
+        }
+        double Vt = sim->tail_v;
         if (Vt > 0.0) {
-            double at = atan2(wt, ut);
+            double at = sim->tail_a;
             double eps = 0.0;
             if (s->wing && td->downwash_factor > 0.0) {
                 double Uf = fmax(U, 1.0);
@@ -250,7 +259,7 @@ static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads 
             double sa = sin(ae), ca = cos(ae);
             double lt = qS * cla * sa * ca;
             double dt = qS * (td->cd0 + td->cd90 * sa * sa);
-            double sat = sin(at), cat = cos(at);
+            double sat = sim->tail_sa, cat = sim->tail_ca;
             double tfx = lt * sat - dt * cat, tfz = -lt * cat - dt * sat;
             L->tail_lift_N = lt;
             fx += tfx;
@@ -268,8 +277,12 @@ static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads 
     L->fz_N = fz;
     L->my_Nm = my;
     L->aero_power_W = P;
-    L->fwx_N = fx * cos(th) + fz * sin(th);
-    L->fwz_N = fx * sin(th) - fz * cos(th);
+    if (!reuse) {
+        sim->cth = cos(th);
+        sim->sth = sin(th);
+    }
+    L->fwx_N = fx * sim->cth + fz * sim->sth;
+    L->fwz_N = fx * sim->sth - fz * sim->cth;
     return 0;
 }
 

@@ -144,7 +144,10 @@ typedef struct fl_sim {
     double *xd0, *xd1;    /* scratch for the wing-state derivatives */
     void *wcache;         /* the wing model's split-evaluation cache (NULL: none) */
     fl_wing_frame wframe; /* the wings' input of the last loads_at without reuse */
-    lf_error rhs_err;     /* failure inside the right-hand side */
+    /* trigonometry of the state of the last loads_at without reuse: the pitch, and the
+     * tail's relative flow (its speed, angle, and the angle's cos and sin) */
+    double cth, sth, tail_v, tail_a, tail_sa, tail_ca;
+    lf_error rhs_err; /* failure inside the right-hand side */
     int rhs_failed;
 } fl_sim;
 
