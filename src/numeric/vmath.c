@@ -9,12 +9,15 @@
 #define LF_VMATH_X86 1
 #include <immintrin.h>
 
-/* glibc's libmvec, AVX2 variants (x86_64 vector function ABI names). */
-__m256d _ZGVdN4vv_atan2(__m256d y, __m256d x);
-__m256d _ZGVdN4v_sin(__m256d a);
-__m256d _ZGVdN4v_cos(__m256d a);
-__m256d _ZGVdN4v_exp(__m256d a);
-__m256d _ZGVdN4v_log(__m256d a);
+/* glibc's libmvec, AVX2 variants (x86_64 vector function ABI names); declared for the
+ * AVX2 target, as their callers below are (clang refuses a 256-bit vector argument
+ * across functions of different targets). */
+#define LF_AVX2 __attribute__((target("avx2")))
+LF_AVX2 __m256d _ZGVdN4vv_atan2(__m256d y, __m256d x);
+LF_AVX2 __m256d _ZGVdN4v_sin(__m256d a);
+LF_AVX2 __m256d _ZGVdN4v_cos(__m256d a);
+LF_AVX2 __m256d _ZGVdN4v_exp(__m256d a);
+LF_AVX2 __m256d _ZGVdN4v_log(__m256d a);
 
 /* Four lanes at a time; the tail of 1-3 elements padded with @p pad. */
 #define LF_VLOOP1(FN, pad)                                                                         \
@@ -31,8 +34,7 @@ __m256d _ZGVdN4v_log(__m256d a);
         }                                                                                          \
     } while (0)
 
-__attribute__((target("avx2"))) static void v_atan2(int n, const double *y, const double *x,
-                                                    double *out)
+LF_AVX2 static void v_atan2(int n, const double *y, const double *x, double *out)
 {
     int i = 0;
     for (; i + 4 <= n; i += 4) {
@@ -47,22 +49,22 @@ __attribute__((target("avx2"))) static void v_atan2(int n, const double *y, cons
     }
 }
 
-__attribute__((target("avx2"))) static void v_sin(int n, const double *a, double *out)
+LF_AVX2 static void v_sin(int n, const double *a, double *out)
 {
     LF_VLOOP1(_ZGVdN4v_sin, 0.0);
 }
 
-__attribute__((target("avx2"))) static void v_cos(int n, const double *a, double *out)
+LF_AVX2 static void v_cos(int n, const double *a, double *out)
 {
     LF_VLOOP1(_ZGVdN4v_cos, 0.0);
 }
 
-__attribute__((target("avx2"))) static void v_exp(int n, const double *a, double *out)
+LF_AVX2 static void v_exp(int n, const double *a, double *out)
 {
     LF_VLOOP1(_ZGVdN4v_exp, 0.0);
 }
 
-__attribute__((target("avx2"))) static void v_log(int n, const double *a, double *out)
+LF_AVX2 static void v_log(int n, const double *a, double *out)
 {
     LF_VLOOP1(_ZGVdN4v_log, 1.0);
 }
