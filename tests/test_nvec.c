@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: MIT */
 /* The project's vector arithmetic (src/ode/nvec.c) against SUNDIALS' own
- * N_Vector_Serial, bit for bit: every operation, on vectors of several
- * lengths holding zeros, negatives, tiny and huge values, with the scalars
- * that select N_Vector_Serial's special cases (+-1, a == b, a == -b, 0) and
- * with the output aliasing either input. The integrators' results depend on
+ * N_Vector_Serial, bit for bit (a NaN matches any NaN): every operation, on
+ * vectors of several lengths holding zeros of both signs, infinities,
+ * negatives, tiny and huge values, with the scalars that select
+ * N_Vector_Serial's special cases (+-1, a == b, a == -b, +-0) and with the
+ * output aliasing either input. The integrators' results depend on
  * these being identical, not merely close. */
 #include "lf_test.h"
 #include "ode/nvec.h"
@@ -26,6 +27,10 @@ static void fill(double *v, int n, uint64_t seed)
         int kind = (int)((s >> 3) % 8);
         if (kind == 0) {
             v[i] = 0.0;
+        } else if (kind == 2 && i % 3 == 0) {
+            v[i] = -0.0;
+        } else if (kind == 2 && i % 3 == 1 && seed % 2 == 0) {
+            v[i] = (s >> 9) % 2 ? INFINITY : -INFINITY;
         } else {
             v[i] = (u - 0.5) * pow(10.0, (double)((int)((s >> 7) % 13) - 6));
             if (kind == 1) {
@@ -46,15 +51,22 @@ static void set(pair *p, int which, const double *v)
     memcpy(N_VGetArrayPointer(p->ours[which]), v, sizeof(double) * (size_t)p->n);
 }
 
-static int same(pair *p, int which)
-{
-    return memcmp(N_VGetArrayPointer(p->ref[which]), N_VGetArrayPointer(p->ours[which]),
-                  sizeof(double) * (size_t)p->n) == 0;
-}
-
+/* the same bits, or both NaN (a NaN's sign may differ: nvec.c multiplies by -1 where
+ * N_Vector_Serial negates) */
 static int same_double(double a, double b)
 {
-    return memcmp(&a, &b, sizeof a) == 0;
+    return memcmp(&a, &b, sizeof a) == 0 || (isnan(a) && isnan(b));
+}
+
+static int same(pair *p, int which)
+{
+    const double *a = N_VGetArrayPointer(p->ref[which]), *b = N_VGetArrayPointer(p->ours[which]);
+    for (int i = 0; i < p->n; i++) {
+        if (!same_double(a[i], b[i])) {
+            return 0;
+        }
+    }
+    return 1;
 }
 
 /* reset x, y, z of both from the same data */
@@ -69,7 +81,7 @@ static void reset(pair *p, uint64_t seed)
 
 static void check_linear_sum(pair *p, uint64_t seed)
 {
-    static const double coef[] = {1.0, -1.0, 0.0, 2.5, -2.5, 0.3, -0.3, 1e-7};
+    static const double coef[] = {1.0, -1.0, 0.0, -0.0, 2.5, -2.5, 0.3, -0.3, 1e-7};
     const int nc = (int)(sizeof coef / sizeof coef[0]);
     for (int i = 0; i < nc; i++) {
         for (int j = 0; j < nc; j++) {

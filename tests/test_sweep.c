@@ -286,7 +286,7 @@ static void test_bad_input(void)
     const char *huge_start[] = {"fx.length_m=1e999:2:3", NULL};
     expect_error(huge_start, 0, LF_EINVAL, "start '1e999' is out of range: too large");
     const char *hex_count[] = {"fx.length_m=1:2:0x3", NULL};
-    expect_error(hex_count, 0, LF_EINVAL, "count '0x3' is not a whole number");
+    expect_error(hex_count, 0, LF_EINVAL, "count '0x3' is not a decimal number");
     const char *hex_item[] = {"fx.length_m=1,0x2,3", NULL};
     expect_error(hex_item, 0, LF_EINVAL, "value 2 '0x2' is not a decimal number");
     const char *inf_item[] = {"fx.length_m=1,inf", NULL};

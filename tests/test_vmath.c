@@ -102,7 +102,7 @@ static void test_position_independent(void)
     }
 }
 
-/* lfa_strips_pre/post on 12 strips equal lfa_strip_pre/post strip by strip */
+/* lfa_strips_pre/post on 40 strips (three blocks) equal lfa_strip_pre/post strip by strip */
 static void test_batch_equals_single(void)
 {
     lf_air_def air;
@@ -112,7 +112,7 @@ static void test_batch_equals_single(void)
     lfa_consts k;
     lfa_consts_init(&k, &air, &mst, 4.8);
     LF_CHECK(k.ext == 1);
-    enum { NS = 12 };
+    enum { NS = 40 };
     double c[NS], X[NS], thdd[NS];
     lfa_kin s[NS];
     lfa_trig tr[NS];

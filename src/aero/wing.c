@@ -9,6 +9,9 @@
 #include "aero/aero_internal.h"
 #include "numeric/vmath.h"
 
+/* strips per block of the wing's passes (bounds their stack arrays) */
+#define LFA_WING_BLOCK 16
+
 lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_mst_def *mst,
                          lf_wing **out, lf_error *err)
 {
@@ -378,13 +381,19 @@ lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *
 lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
                         lf_aero_loads *out, double *strips, double *attached, lf_error *err)
 {
-    lfa_wing_cache cache;
-    lf_status st = lfa_wing_prepare(w, in, x, &cache, err);
-    if (st != LF_OK) {
-        return st;
+    /* on the heap: about 50 KB at the most strips */
+    lfa_wing_cache *cache = malloc(sizeof *cache);
+    if (!cache) {
+        return lf_error_set(err, LF_ENOMEM, "lf_wing_eval: out of memory for %zu bytes",
+                            sizeof *cache);
     }
-    lfa_wing_finish(w, &cache, in->qdot_rad_s2, xdot, out, strips, attached);
-    return check_outputs(w, in, xdot, out, strips, attached, err);
+    lf_status st = lfa_wing_prepare(w, in, x, cache, err);
+    if (st == LF_OK) {
+        lfa_wing_finish(w, cache, in->qdot_rad_s2, xdot, out, strips, attached);
+        st = check_outputs(w, in, xdot, out, strips, attached, err);
+    }
+    free(cache);
+    return st;
 }
 
 lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
@@ -398,23 +407,28 @@ lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const doub
         return st;
     }
     cache->n = w->n;
-    lfa_kin kin[LF_WING_MAX_STRIPS];
-    lfa_trig tr[LF_WING_MAX_STRIPS];
-    double phi[LF_WING_MAX_STRIPS], cphi[LF_WING_MAX_STRIPS], sphi[LF_WING_MAX_STRIPS];
-    int rigid[LF_WING_MAX_STRIPS];
-    for (int i = 0; i < w->n; i++) {
-        strip_kin(w, &cache->lv, in, i, &kin[i], &phi[i], &rigid[i], &cache->thwdd[i]);
+    /* in blocks of LFA_WING_BLOCK strips: the kinematics, their trigonometry as arrays
+     * (numeric/vmath.h), the strips' first part */
+    for (int b = 0; b < w->n; b += LFA_WING_BLOCK) {
+        const int m = w->n - b < LFA_WING_BLOCK ? w->n - b : LFA_WING_BLOCK;
+        lfa_kin kin[LFA_WING_BLOCK];
+        lfa_trig tr[LFA_WING_BLOCK];
+        double phi[LFA_WING_BLOCK], cphi[LFA_WING_BLOCK], sphi[LFA_WING_BLOCK];
+        int rigid[LFA_WING_BLOCK];
+        for (int j = 0; j < m; j++) {
+            strip_kin(w, &cache->lv, in, b + j, &kin[j], &phi[j], &rigid[j], &cache->thwdd[b + j]);
+        }
+        if (w->def.twist_rad_per_m != 0) {
+            lf_vcos(m, phi, cphi);
+            lf_vsin(m, phi, sphi);
+        }
+        for (int j = 0; j < m; j++) {
+            /* an untwisted chord keeps the mean pitch's trigonometry */
+            tr[j] = rigid[j] ? strip_trig(&cache->lv, cache->lv.cmp, cache->lv.smp)
+                             : strip_trig(&cache->lv, cphi[j], sphi[j]);
+        }
+        lfa_strips_pre(&w->k, m, w->c + b, w->dy, kin, tr, x ? x + b : NULL, cache->s + b);
     }
-    if (w->def.twist_rad_per_m != 0) {
-        lf_vcos(w->n, phi, cphi);
-        lf_vsin(w->n, phi, sphi);
-    }
-    for (int i = 0; i < w->n; i++) {
-        /* an untwisted chord keeps the mean pitch's trigonometry */
-        tr[i] = rigid[i] ? strip_trig(&cache->lv, cache->lv.cmp, cache->lv.smp)
-                         : strip_trig(&cache->lv, cphi[i], sphi[i]);
-    }
-    lfa_strips_pre(&w->k, w->n, w->c, w->dy, kin, tr, x, cache->s);
     return LF_OK;
 }
 
@@ -422,14 +436,17 @@ void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_
                      double *xdot, lf_aero_loads *out, double *strips, double *attached)
 {
     wing_acc a = {0};
-    double thdd[LF_WING_MAX_STRIPS];
-    lfa_strip o[LF_WING_MAX_STRIPS];
-    for (int i = 0; i < cache->n; i++) {
-        thdd[i] = cache->thwdd[i] + qdot_rad_s2;
-    }
-    lfa_strips_post(&w->k, cache->n, cache->s, thdd, o);
-    for (int i = 0; i < cache->n; i++) {
-        strip_finish(w, &cache->lv, i, &cache->s[i], o[i], xdot, &a, strips, attached);
+    for (int b = 0; b < cache->n; b += LFA_WING_BLOCK) {
+        const int m = cache->n - b < LFA_WING_BLOCK ? cache->n - b : LFA_WING_BLOCK;
+        double thdd[LFA_WING_BLOCK];
+        lfa_strip o[LFA_WING_BLOCK];
+        for (int j = 0; j < m; j++) {
+            thdd[j] = cache->thwdd[b + j] + qdot_rad_s2;
+        }
+        lfa_strips_post(&w->k, m, cache->s + b, thdd, o);
+        for (int j = 0; j < m; j++) {
+            strip_finish(w, &cache->lv, b + j, &cache->s[b + j], o[j], xdot, &a, strips, attached);
+        }
     }
     wing_sum(w, &cache->lv, &a, out);
 }

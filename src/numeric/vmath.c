@@ -5,7 +5,7 @@
 #include <math.h>
 #include <string.h>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(LF_NO_MVEC)
 #define LF_VMATH_X86 1
 #include <immintrin.h>
 
@@ -71,7 +71,8 @@ LF_AVX2 static void v_log(int n, const double *a, double *out)
 
 int lf_vmath_vectorised(void)
 {
-    return __builtin_cpu_supports("avx2") ? 1 : 0;
+    /* glibc runs its AVX2 kernels only where FMA is usable too */
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 1 : 0;
 }
 #else
 int lf_vmath_vectorised(void)

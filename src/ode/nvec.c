@@ -2,15 +2,22 @@
 /* Serial N_Vectors with arithmetic compiled with the project (see nvec.h).
  *
  * Each operation computes exactly what N_Vector_Serial 6.4.1 computes, element
- * by element in the same order, so that results do not change, only the
- * time; tests/test_nvec.c compares every one with N_Vector_Serial bit for bit,
- * including its special cases (unit coefficients, a == b, a == -b, aliased
- * arguments). The fused and vector-array operations stay disabled, as they are
- * by default in N_Vector_Serial, so CVODE composes them of these. */
+ * by element with the same roundings, so that results do not change, only the
+ * time (for every value but NaN, whose sign bit may differ where N_Vector_Serial
+ * negates and this multiplies by -1); tests/test_nvec.c compares every one with N_Vector_Serial bit
+ * for bit, including its special cases (unit coefficients, a == b, a == -b, aliased arguments). The
+ * fused and vector-array operations stay disabled, as they are by default in N_Vector_Serial, so
+ * CVODE composes them of these. */
 #include "ode/nvec.h"
 
 #include <float.h>
 #include <math.h>
+
+/* No fused multiply-add: N_Vector_Serial's a x + b y rounds twice. GCC does not contract
+ * in ISO C mode (-std=c17); clang would on targets with FMA. */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
 
 static inline double *nv_data(N_Vector v)
 {

@@ -192,7 +192,11 @@ static lf_status parse_range(axis *x, const char *rest, lf_error *err)
     }
     double c = 0;
     const char *why = "";
-    if (parse_finite(part[2], &c, &why) != 0 || c != floor(c)) {
+    if (parse_finite(part[2], &c, &why) != 0) {
+        return lf_error_set(err, LF_EINVAL, "--vary %s=%s: count '%s' is %s (allowed: 1 to %ld)",
+                            x->name, rest, part[2], why, LF_SWEEP_MAX_CASES);
+    }
+    if (c != floor(c)) {
         return lf_error_set(err, LF_EINVAL,
                             "--vary %s=%s: count '%s' is not a whole number (allowed: 1 to %ld)",
                             x->name, rest, part[2], LF_SWEEP_MAX_CASES);
