@@ -53,6 +53,7 @@
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
 #include "leapflap/sweep.h"
+#include "numeric/vmath.h"
 
 #define FULL_F 90
 #define FULL_U 100
@@ -840,10 +841,12 @@ int main(int argc, char **argv)
         perror(jp);
         return 1;
     }
-    printf("bench_sweep: leapflap %s, %d processors, OpenMP max threads %d\n", lf_version(),
-           omp_get_num_procs(), omp_get_max_threads());
-    fprintf(js, "{\n  \"version\": \"%s\", \"processors\": %d,\n", lf_version(),
-            omp_get_num_procs());
+    const char *vmath = lf_vmath_vectorised() ? "libmvec (AVX2)" : "libm";
+    printf("bench_sweep: leapflap %s, %d processors, OpenMP max threads %d, strip kernel's "
+           "elementary functions: %s\n",
+           lf_version(), omp_get_num_procs(), omp_get_max_threads(), vmath);
+    fprintf(js, "{\n  \"version\": \"%s\", \"processors\": %d, \"vector_math\": \"%s\",\n",
+            lf_version(), omp_get_num_procs(), vmath);
     for (int i = 0; k_sets[i]; i++) {
         add_set(k_sets[i]);
     }
