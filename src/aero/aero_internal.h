@@ -111,7 +111,6 @@ lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double 
 typedef struct lfa_wing_level {
     double U, ab, tha, inc, cb, sb, ctha, stha; /* airspeed, angles and their trig */
     double om, swt, cwt;                        /* 2 pi f and the phase's sin and cos */
-    double cmp, smp;                            /* cos, sin of the mean chord pitch */
     double cab, sab;                            /* cos, sin of ab */
 } lfa_wing_level;
 

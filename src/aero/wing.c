@@ -188,8 +188,6 @@ static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfa_wing_
     lv->om = 2 * LFA_PI * f;
     lv->swt = sin(lv->om * in->t_s);
     lv->cwt = cos(lv->om * in->t_s);
-    lv->cmp = w->cmp;
-    lv->smp = w->smp;
     lv->cab = cos(lv->ab);
     lv->sab = sin(lv->ab);
     return LF_OK;
@@ -378,56 +376,90 @@ lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *
     return lfa_wing_eval(w, in, x, xdot, out, strips, NULL, err);
 }
 
+/* The instant's wing-level quantities, after checking the input and the states. */
+static lf_status wing_begin(const lf_wing *w, const lf_aero_input *in, const double *x,
+                            lfa_wing_level *lv, lf_error *err)
+{
+    lf_status st = wing_level(w, in, lv, err);
+    return st == LF_OK ? check_states(w, x, err) : st;
+}
+
+/* Strips b .. b+m-1 (m <= LFA_WING_BLOCK) up to the pitch acceleration: the kinematics,
+ * their trigonometry as arrays (numeric/vmath.h), the strips' first part, into s[0..m-1]
+ * and thwdd[0..m-1]. */
+static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in,
+                          const double *x, int b, int m, lfa_pre *s, double *thwdd)
+{
+    lfa_kin kin[LFA_WING_BLOCK];
+    lfa_trig tr[LFA_WING_BLOCK];
+    double phi[LFA_WING_BLOCK], cphi[LFA_WING_BLOCK], sphi[LFA_WING_BLOCK];
+    int rigid[LFA_WING_BLOCK];
+    for (int j = 0; j < m; j++) {
+        strip_kin(w, lv, in, b + j, &kin[j], &phi[j], &rigid[j], &thwdd[j]);
+    }
+    if (w->def.twist_rad_per_m != 0) {
+        lf_vcos(m, phi, cphi);
+        lf_vsin(m, phi, sphi);
+    }
+    for (int j = 0; j < m; j++) {
+        /* an untwisted chord keeps the mean pitch's trigonometry */
+        tr[j] = rigid[j] ? strip_trig(lv, w->cmp, w->smp) : strip_trig(lv, cphi[j], sphi[j]);
+    }
+    lfa_strips_pre(&w->k, m, w->c + b, w->dy, kin, tr, x ? x + b : NULL, s);
+}
+
+/* The same strips finished at body pitch acceleration qdot and added to the sums. */
+static void finish_block(const lf_wing *w, const lfa_wing_level *lv, int b, int m, const lfa_pre *s,
+                         const double *thwdd, double qdot, double *xdot, wing_acc *a,
+                         double *strips, double *attached)
+{
+    double thdd[LFA_WING_BLOCK];
+    lfa_strip o[LFA_WING_BLOCK];
+    for (int j = 0; j < m; j++) {
+        thdd[j] = thwdd[j] + qdot;
+    }
+    lfa_strips_post(&w->k, m, s, thdd, o);
+    for (int j = 0; j < m; j++) {
+        strip_finish(w, lv, b + j, &s[j], o[j], xdot, a, strips, attached);
+    }
+}
+
+static int block_len(int n, int b)
+{
+    return n - b < LFA_WING_BLOCK ? n - b : LFA_WING_BLOCK;
+}
+
 lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
                         lf_aero_loads *out, double *strips, double *attached, lf_error *err)
 {
-    /* on the heap: about 50 KB at the most strips */
-    lfa_wing_cache *cache = malloc(sizeof *cache);
-    if (!cache) {
-        return lf_error_set(err, LF_ENOMEM, "lf_wing_eval: out of memory for %zu bytes",
-                            sizeof *cache);
+    lfa_wing_level lv;
+    lf_status st = wing_begin(w, in, x, &lv, err);
+    if (st != LF_OK) {
+        return st;
     }
-    lf_status st = lfa_wing_prepare(w, in, x, cache, err);
-    if (st == LF_OK) {
-        lfa_wing_finish(w, cache, in->qdot_rad_s2, xdot, out, strips, attached);
-        st = check_outputs(w, in, xdot, out, strips, attached, err);
+    /* block by block: prepared and finished at once, nothing kept for a second finish */
+    wing_acc a = {0};
+    for (int b = 0; b < w->n; b += LFA_WING_BLOCK) {
+        const int m = block_len(w->n, b);
+        lfa_pre s[LFA_WING_BLOCK];
+        double thwdd[LFA_WING_BLOCK];
+        prepare_block(w, &lv, in, x, b, m, s, thwdd);
+        finish_block(w, &lv, b, m, s, thwdd, in->qdot_rad_s2, xdot, &a, strips, attached);
     }
-    free(cache);
-    return st;
+    wing_sum(w, &lv, &a, out);
+    return check_outputs(w, in, xdot, out, strips, attached, err);
 }
 
 lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
                            lfa_wing_cache *cache, lf_error *err)
 {
-    lf_status st = wing_level(w, in, &cache->lv, err);
-    if (st == LF_OK) {
-        st = check_states(w, x, err);
-    }
+    lf_status st = wing_begin(w, in, x, &cache->lv, err);
     if (st != LF_OK) {
         return st;
     }
     cache->n = w->n;
-    /* in blocks of LFA_WING_BLOCK strips: the kinematics, their trigonometry as arrays
-     * (numeric/vmath.h), the strips' first part */
     for (int b = 0; b < w->n; b += LFA_WING_BLOCK) {
-        const int m = w->n - b < LFA_WING_BLOCK ? w->n - b : LFA_WING_BLOCK;
-        lfa_kin kin[LFA_WING_BLOCK];
-        lfa_trig tr[LFA_WING_BLOCK];
-        double phi[LFA_WING_BLOCK], cphi[LFA_WING_BLOCK], sphi[LFA_WING_BLOCK];
-        int rigid[LFA_WING_BLOCK];
-        for (int j = 0; j < m; j++) {
-            strip_kin(w, &cache->lv, in, b + j, &kin[j], &phi[j], &rigid[j], &cache->thwdd[b + j]);
-        }
-        if (w->def.twist_rad_per_m != 0) {
-            lf_vcos(m, phi, cphi);
-            lf_vsin(m, phi, sphi);
-        }
-        for (int j = 0; j < m; j++) {
-            /* an untwisted chord keeps the mean pitch's trigonometry */
-            tr[j] = rigid[j] ? strip_trig(&cache->lv, cache->lv.cmp, cache->lv.smp)
-                             : strip_trig(&cache->lv, cphi[j], sphi[j]);
-        }
-        lfa_strips_pre(&w->k, m, w->c + b, w->dy, kin, tr, x ? x + b : NULL, cache->s + b);
+        prepare_block(w, &cache->lv, in, x, b, block_len(w->n, b), cache->s + b, cache->thwdd + b);
     }
     return LF_OK;
 }
@@ -437,16 +469,8 @@ void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_
 {
     wing_acc a = {0};
     for (int b = 0; b < cache->n; b += LFA_WING_BLOCK) {
-        const int m = cache->n - b < LFA_WING_BLOCK ? cache->n - b : LFA_WING_BLOCK;
-        double thdd[LFA_WING_BLOCK];
-        lfa_strip o[LFA_WING_BLOCK];
-        for (int j = 0; j < m; j++) {
-            thdd[j] = cache->thwdd[b + j] + qdot_rad_s2;
-        }
-        lfa_strips_post(&w->k, m, cache->s + b, thdd, o);
-        for (int j = 0; j < m; j++) {
-            strip_finish(w, &cache->lv, b + j, &cache->s[b + j], o[j], xdot, &a, strips, attached);
-        }
+        finish_block(w, &cache->lv, b, block_len(cache->n, b), cache->s + b, cache->thwdd + b,
+                     qdot_rad_s2, xdot, &a, strips, attached);
     }
     wing_sum(w, &cache->lv, &a, out);
 }
