@@ -296,9 +296,11 @@ static void pre_ext_block(const lfa_consts *k, int n, const double *c, double dy
                           const lfa_trig *tr, const double *X, lfa_pre *p)
 {
     double ya[LFA_BLOCK], xa[LFA_BLOCK], re[LFA_BLOCK], ang[LFA_BLOCK];
-    /* the compiler cannot see that the loop below fills the first n of the array
-     * functions' inputs (-Wmaybe-uninitialized at -O1); the first one says it */
-    ya[0] = xa[0] = re[0] = 0;
+    if (n <= 0) {
+        /* (also tells the compiler that the loops fill the array functions' inputs:
+         * -Wmaybe-uninitialized at -O1 otherwise) */
+        return;
+    }
     for (int i = 0; i < n; i++) {
         pre_ext_a(k, c[i], dy, &s[i], &tr[i], X ? &X[i] : NULL, &p[i], &ya[i], &xa[i], &re[i]);
     }
@@ -309,7 +311,6 @@ static void pre_ext_block(const lfa_consts *k, int n, const double *c, double dy
     /* turbulent flat-plate friction (Hoerner): coef / log10(Re)^e = coef exp(-e log(log(Re) /
      * ln 10)) */
     double l[LFA_BLOCK];
-    l[0] = 0;
     if (k->cdf_coef != 0) {
         lf_vlog(n, re, l);
         for (int i = 0; i < n; i++) {
@@ -338,7 +339,9 @@ static void post_ext_block(const lfa_consts *k, int n, const lfa_pre *pp, const 
 {
     post_tmp t[LFA_BLOCK];
     double a[LFA_BLOCK], sv[LFA_BLOCK], cv[LFA_BLOCK], ya[LFA_BLOCK], xa[LFA_BLOCK];
-    a[0] = ya[0] = xa[0] = 0; /* as in pre_ext_block */
+    if (n <= 0) {
+        return; /* as in pre_ext_block */
+    }
     for (int i = 0; i < n; i++) {
         const lfa_pre *p = &pp[i];
         const double c = p->c;

@@ -415,6 +415,9 @@ static void finish_block(const lf_wing *w, const lfa_wing_level *lv, int b, int 
 {
     double thdd[LFA_WING_BLOCK];
     lfa_strip o[LFA_WING_BLOCK];
+    if (m <= 0) {
+        return; /* (also tells the compiler that the loop fills thdd) */
+    }
     for (int j = 0; j < m; j++) {
         thdd[j] = thwdd[j] + qdot;
     }
