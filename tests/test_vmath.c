@@ -102,43 +102,111 @@ static void test_position_independent(void)
     }
 }
 
-/* lfa_strips_pre/post on 40 strips (three blocks) equal lfa_strip_pre/post strip by strip */
-static void test_batch_equals_single(void)
+/* 40 strips (three blocks of up to LFA_BLOCK) of varied kinematics, states (some outside
+ * [0, 1]: clamped) and pitch accelerations. */
+enum { NS = 40 };
+typedef struct strips40 {
+    double c[NS], X[NS];
+    lfa_kin s[NS];
+    lfa_trig tr[NS];
+} strips40;
+
+static void make_strips(strips40 *t)
+{
+    for (int i = 0; i < NS; i++) {
+        t->c[i] = 0.05 + 0.004 * i;
+        t->X[i] = i % 3 == 0 ? 1.0 : 0.1 * i - 0.3;
+        lfa_kin ki = {6.0 + 0.3 * i, 2 * LFA_PI * 15,     0.1, 0.12,           0.12 + 0.02 * sin(i),
+                      3.0 * cos(i),  50.0 * cos(0.7 * i), 1.5, -2.0 + 0.4 * i, 30.0 * sin(0.5 * i)};
+        t->s[i] = ki;
+        double d = ki.theta - ki.theta_a;
+        lfa_trig tr = {cos(ki.theta), sin(ki.theta), cos(d), sin(d)};
+        t->tr[i] = tr;
+    }
+}
+
+static void kernel_consts(lfa_consts *k, int dynamic_stall)
 {
     lf_air_def air;
     lf_mst_def mst;
     lf_air_default(&air);
     lf_mst_default(&mst);
-    lfa_consts k;
-    lfa_consts_init(&k, &air, &mst, 4.8);
-    LF_CHECK(k.ext == 1);
-    enum { NS = 40 };
-    double c[NS], X[NS], thdd[NS];
-    lfa_kin s[NS];
-    lfa_trig tr[NS];
-    for (int i = 0; i < NS; i++) {
-        c[i] = 0.05 + 0.004 * i;
-        X[i] = i % 3 == 0 ? 1.0 : 0.1 * i - 0.3; /* some outside [0, 1]: clamped */
-        lfa_kin ki = {6.0 + 0.3 * i,        2 * LFA_PI * 15,    0.1, 0.12,
-                      0.12 + 0.02 * sin(i), 3.0 * cos(i),       0,   1.5,
-                      -2.0 + 0.4 * i,       30.0 * sin(0.5 * i)};
-        s[i] = ki;
-        double d = ki.theta - ki.theta_a;
-        lfa_trig t = {cos(ki.theta), sin(ki.theta), cos(d), sin(d)};
-        tr[i] = t;
-        thdd[i] = 50.0 * cos(0.7 * i);
+    mst.dynamic_stall = dynamic_stall;
+    lfa_consts_init(k, &air, &mst, 4.8);
+    LF_CHECK(k->ext == dynamic_stall);
+}
+
+/* lfa_strips_eval on 40 strips (three blocks) equals lfa_strip_eval strip by strip: a
+ * strip's result does not depend on the block's length or its position in it */
+static void test_batch_equals_single(void)
+{
+    for (int ds = 0; ds <= 1; ds++) {
+        lfa_consts k;
+        kernel_consts(&k, ds);
+        strips40 t;
+        make_strips(&t);
+        lfa_strip ob[NS], o1;
+        lfa_strips_eval(&k, NS, t.c, 0.02, t.s, t.tr, t.X, ob);
+        for (int i = 0; i < NS; i++) {
+            lfa_strip_eval(&k, t.c[i], 0.02, &t.s[i], &t.X[i], &o1);
+            LF_CHECK(memcmp(&o1, &ob[i], sizeof o1) == 0);
+            LF_CHECK(isfinite(o1.power) && isfinite(o1.comp[LF_STRIP_DN]));
+        }
     }
-    lfa_pre pb[NS], p1;
-    lfa_strip ob[NS], o1;
-    lfa_strips_pre(&k, NS, c, 0.02, s, tr, X, pb);
-    lfa_strips_post(&k, NS, pb, thdd, ob);
-    for (int i = 0; i < NS; i++) {
-        lfa_strip_pre(&k, c[i], 0.02, &s[i], &tr[i], &X[i], &p1);
-        lfa_strip_post(&k, &p1, thdd[i], &o1);
-        LF_CHECK(memcmp(&p1, &pb[i], offsetof(lfa_pre, has_state)) == 0);
-        LF_CHECK(p1.has_state == pb[i].has_state);
-        LF_CHECK(memcmp(&o1, &ob[i], sizeof o1) == 0);
+}
+
+/* The kernel's AVX2 compilation gives the same bits as the baseline one, on every field of
+ * the first part and of the results (strip_block.c), in both models, with and without
+ * states, on blocks of every length. */
+static void test_avx2_equals_generic(void)
+{
+#ifdef LF_BLK_AVX2
+    if (!lf_vmath_vectorised()) {
+        printf("  (no AVX2+FMA on this processor: the AVX2 kernel is not run here)\n");
+        return;
     }
+    strips40 t;
+    make_strips(&t);
+    long compared = 0;
+    for (int ds = 0; ds <= 1; ds++) {
+        lfa_consts k;
+        kernel_consts(&k, ds);
+        for (int withx = 0; withx <= 1; withx++) {
+            for (int m = 1; m <= LFA_BLOCK; m++) {
+                lfa_blk b1, b2;
+                lfa_blk_out o1, o2;
+                double thdd[LFA_BLOCK];
+                memset(&b1, 0, sizeof b1);
+                memset(&o1, 0, sizeof o1);
+                memset(&o2, 0, sizeof o2);
+                b1.n = m;
+                b1.dy = 0.02;
+                for (int i = 0; i < m; i++) {
+                    int j = (i * 7 + m) % NS; /* a different mix of strips per length */
+                    lfa_blk_set(&b1, i, t.c[j], &t.s[j], &t.tr[j]);
+                    thdd[i] = t.s[j].thetaddot;
+                }
+                b2 = b1;
+                const double *X = withx ? t.X + m : NULL;
+                if (ds) {
+                    lfa_blk_pre_generic(&k, &b1, X);
+                    lfa_blk_pre_avx2(&k, &b2, X);
+                }
+                LF_CHECK(memcmp(&b1, &b2, sizeof b1) == 0);
+                lfa_blk_post_generic(&k, &b1, thdd, &o1);
+                lfa_blk_post_avx2(&k, &b1, thdd, &o2);
+                const lfa_blk_frame f = {cos(0.3), sin(0.3), cos(0.1), sin(0.1), 0.25};
+                lfa_blk_wing_generic(&k, &f, &b1, t.c, &o1);
+                lfa_blk_wing_avx2(&k, &f, &b1, t.c, &o2);
+                LF_CHECK(memcmp(&o1, &o2, sizeof o1) == 0);
+                compared++;
+            }
+        }
+    }
+    LF_CHECK(compared == 2 * 2 * LFA_BLOCK);
+#else
+    printf("  (built without the AVX2 kernel)\n");
+#endif
 }
 
 int main(void)
@@ -146,5 +214,6 @@ int main(void)
     LF_RUN(test_against_libm);
     LF_RUN(test_position_independent);
     LF_RUN(test_batch_equals_single);
+    LF_RUN(test_avx2_equals_generic);
     LF_TEST_MAIN_END();
 }

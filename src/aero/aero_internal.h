@@ -56,20 +56,82 @@ typedef struct lfa_trig {
     double ct, st, cd, sd;
 } lfa_trig;
 
-/* One strip prepared at one instant up to its pitch acceleration: the
- * kinematics, and in the extension every term that does not depend on
- * thetaddot (the relative flow, its angle, the friction and separated-flow
- * forces, the separation state). lfa_strip_post completes it. */
-typedef struct lfa_pre {
-    double c, dy;
-    lfa_kin kin;
-    lfa_trig tr;
-    double Vt, Vn3, Vtd, Vn3d0, V3s, V3; /* relative flow at 3/4 chord and rates w/o thetaddot */
-    double adyn, Fp, KG;                 /* dynamic flow angle and the C'(k) lag */
-    double dDf, dNc_s;                   /* friction drag, separated normal force */
-    double X, Xraw, rate;                /* separation state (clamped, as given), its rate */
-    int has_state;                       /* 1: X is the integrated state, 0: use X0 */
-} lfa_pre;
+/* Strips in blocks of at most LFA_BLOCK, held as structures of arrays so that the
+ * kernel's loops over them vectorise (strip_block.c). A block is filled with the strips'
+ * chords, kinematics and trigonometry (lfa_blk_set), prepared up to the pitch
+ * acceleration (lfa_blk_pre: in the extension every term that does not depend on
+ * thetaddot: the relative flow, its angle, the friction and separated-flow forces, the
+ * separation state) and then finished at given pitch accelerations (lfa_blk_post) any
+ * number of times. Strip i's result depends only on strip i, not on the block's length
+ * or the strip's position in it (tests/test_vmath.c). */
+#define LFA_BLOCK 16
+
+typedef struct lfa_blk {
+    int n;         /* strips in the block, 1..LFA_BLOCK */
+    int has_state; /* 1: X holds integrated separation states; 0: the static X0 is used */
+    double dy;     /* strip width, m */
+    double c[LFA_BLOCK];
+    /* lfa_kin and lfa_trig, by field (thetaddot is lfa_blk_post's argument) */
+    double U[LFA_BLOCK], omega[LFA_BLOCK], theta_a[LFA_BLOCK], theta_bar[LFA_BLOCK];
+    double theta[LFA_BLOCK], thetadot[LFA_BLOCK], phidot[LFA_BLOCK];
+    double hdot[LFA_BLOCK], hddot[LFA_BLOCK];
+    double ct[LFA_BLOCK], st[LFA_BLOCK], cd[LFA_BLOCK], sd[LFA_BLOCK];
+    /* lfa_blk_pre, the extension: relative flow at 3/4 chord and its rates without
+     * thetaddot; the dynamic flow angle and the C'(k) lag; friction drag, separated
+     * normal force; separation state (clamped, as given) and its rate */
+    double Vt[LFA_BLOCK], Vn3[LFA_BLOCK], Vtd[LFA_BLOCK], Vn3d0[LFA_BLOCK];
+    double V3s[LFA_BLOCK], V3[LFA_BLOCK];
+    double adyn[LFA_BLOCK], Fp[LFA_BLOCK], KG[LFA_BLOCK];
+    double dDf[LFA_BLOCK], dNc_s[LFA_BLOCK];
+    double X[LFA_BLOCK], Xraw[LFA_BLOCK], rate[LFA_BLOCK];
+} lfa_blk;
+
+/* A block's results: lfa_strip by field, and (lfa_blk_wing) each strip's contributions
+ * to the wing's sums. */
+typedef struct lfa_blk_out {
+    double comp[LF_STRIP_NCOMP][LFA_BLOCK];
+    double dfx[LFA_BLOCK], n_qc[LFA_BLOCK], n_hc[LFA_BLOCK], couple[LFA_BLOCK];
+    double power[LFA_BLOCK], X[LFA_BLOCK], X0[LFA_BLOCK], rate[LFA_BLOCK];
+    double alpha_le[LFA_BLOCK], alpha_eff[LFA_BLOCK];
+    /* lfa_blk_wing: moment about the hinge, hinge moment, force in the flapping-axis
+     * frame (one wing) */
+    double m[LFA_BLOCK], mr[LFA_BLOCK], fxs[LFA_BLOCK], fzs[LFA_BLOCK];
+} lfa_blk_out;
+
+/* What lfa_blk_wing needs of the wing at the instant. */
+typedef struct lfa_blk_frame {
+    double cb, sb;          /* cos, sin of the flap angle */
+    double ctha, stha;      /* cos, sin of the flapping axis's pitch relative to U */
+    double axis_chord_frac; /* flapping axis's position along the chord */
+} lfa_blk_frame;
+
+/* Strip i of @p b from its chord, kinematics and trigonometry. */
+void lfa_blk_set(lfa_blk *b, int i, double c, const lfa_kin *s, const lfa_trig *tr);
+/* The first part; @p X: NULL or b->n separation states. */
+void lfa_blk_pre(const lfa_consts *k, lfa_blk *b, const double *X);
+/* The second part at the pitch accelerations thetaddot[i]. */
+void lfa_blk_post(const lfa_consts *k, const lfa_blk *b, const double *thetaddot, lfa_blk_out *o);
+/* Each strip's contributions to the wing's sums, and DL, DT (after lfa_blk_post);
+ * @p y: the strips' spanwise positions. */
+void lfa_blk_wing(const lfa_consts *k, const lfa_blk_frame *f, const lfa_blk *b, const double *y,
+                  lfa_blk_out *o);
+/* Strip i of @p o as an lfa_strip. */
+void lfa_blk_get(const lfa_blk_out *o, int i, lfa_strip *s);
+
+/* The two compilations of strip_block.c behind the three above (tests compare them); the
+ * _avx2 ones exist when LF_BLK_AVX2 is defined and run only where lf_vmath_vectorised(). */
+void lfa_blk_pre_generic(const lfa_consts *k, lfa_blk *b, const double *X);
+void lfa_blk_post_generic(const lfa_consts *k, const lfa_blk *b, const double *thetaddot,
+                          lfa_blk_out *o);
+void lfa_blk_wing_generic(const lfa_consts *k, const lfa_blk_frame *f, const lfa_blk *b,
+                          const double *y, lfa_blk_out *o);
+#ifdef LF_BLK_AVX2
+void lfa_blk_pre_avx2(const lfa_consts *k, lfa_blk *b, const double *X);
+void lfa_blk_post_avx2(const lfa_consts *k, const lfa_blk *b, const double *thetaddot,
+                       lfa_blk_out *o);
+void lfa_blk_wing_avx2(const lfa_consts *k, const lfa_blk_frame *f, const lfa_blk *b,
+                       const double *y, lfa_blk_out *o);
+#endif
 
 /* Fill @p k from the definitions for whole-wing aspect ratio @p ar. */
 void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst, double ar);
@@ -79,21 +141,11 @@ void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst
 void lfa_strip_eval(const lfa_consts *k, double c, double dy, const lfa_kin *s, const double *X,
                     lfa_strip *o);
 
-/* The same in two parts: lfa_strip_pre at the instant (trig of s->theta given in @p tr;
- * s->thetaddot is not used), then lfa_strip_post at pitch acceleration @p thetaddot. The
- * pair gives exactly what lfa_strip_eval gives (which is built from them). */
-void lfa_strip_pre(const lfa_consts *k, double c, double dy, const lfa_kin *s, const lfa_trig *tr,
-                   const double *X, lfa_pre *p);
-void lfa_strip_post(const lfa_consts *k, const lfa_pre *p, double thetaddot, lfa_strip *o);
-
-/* The same for @p n strips at once: chords c[i], kinematics s[i], trig tr[i], states X[i]
- * (X NULL: none), pitch accelerations thetaddot[i]. Strip i's result is exactly what the
- * one-strip functions give for it (their elementary functions work on arrays, and every
- * element goes through the same one: numeric/vmath.h), whatever n. */
-void lfa_strips_pre(const lfa_consts *k, int n, const double *c, double dy, const lfa_kin *s,
-                    const lfa_trig *tr, const double *X, lfa_pre *p);
-void lfa_strips_post(const lfa_consts *k, int n, const lfa_pre *p, const double *thetaddot,
-                     lfa_strip *o);
+/* The same for @p n strips (in blocks): chords c[i], kinematics s[i] (with their
+ * thetaddot), trig tr[i], states X[i] (X NULL: none). Strip i's result is exactly what
+ * lfa_strip_eval gives for it. */
+void lfa_strips_eval(const lfa_consts *k, int n, const double *c, double dy, const lfa_kin *s,
+                     const lfa_trig *tr, const double *X, lfa_strip *o);
 
 /* Derived planform: strip centres and chords. Returns LF_OK or LF_EINVAL with a message. */
 lf_status lfa_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
@@ -118,7 +170,7 @@ typedef struct lfa_wing_cache {
     int n;
     lfa_wing_level lv;
     double thwdd[LF_WING_MAX_STRIPS]; /* twist acceleration of each strip */
-    lfa_pre s[LF_WING_MAX_STRIPS];
+    lfa_blk blk[(LF_WING_MAX_STRIPS + LFA_BLOCK - 1) / LFA_BLOCK];
 } lfa_wing_cache;
 
 lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,

@@ -9,9 +9,6 @@
 #include "aero/aero_internal.h"
 #include "numeric/vmath.h"
 
-/* strips per block of the wing's passes (bounds their stack arrays) */
-#define LFA_WING_BLOCK 16
-
 lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_mst_def *mst,
                          lf_wing **out, lf_error *err)
 {
@@ -283,61 +280,36 @@ static lfa_trig strip_trig(const lfa_wing_level *lv, double cp, double sp)
     return tr;
 }
 
-/* Strip i's result @p o, added to the sums. */
-static void strip_finish(const lf_wing *w, const lfa_wing_level *lv, int i, const lfa_pre *p,
-                         lfa_strip o, double *xdot, wing_acc *a, double *strips, double *attached)
+/* Strips b .. b+m-1 of the block's results @p o (after lfa_blk_wing) added to the sums,
+ * in strip order, and the optional outputs. */
+static void block_sums(const lf_wing *w, int b, const lfa_blk *blk, const lfa_blk_out *o,
+                       double *xdot, wing_acc *a, double *strips, double *attached)
 {
-    const lfa_consts *k = &w->k;
     const int n = w->n;
-    const double y = w->y[i], c = w->c[i], cb = lv->cb, sb = lv->sb;
-
-    /* strip force in the flapping-axis frame (right wing): n = (-sin phi, -cos phi sin b,
-     * -cos phi cos b), t = (cos phi, -sin phi sin b, -sin phi cos b) */
-    const double cp = p->tr.cd, sp = p->tr.sd;
-    const double N = o.comp[LF_STRIP_DN], Fc = o.dfx;
-    const double fxs = -N * sp + Fc * cp, fzs = -cb * (N * cp + Fc * sp);
-    /* pitching moment about the hinge: forces at c/4 (attached circulation), c/2
-     * (apparent mass, separated flow) and the LE (chordwise), plus the couple */
-    const double xle = w->def.axis_chord_frac * c, zle = -y * sb;
-    const double nx = -sp, nz = -cp * cb, tx = cp, tz = -sp * cb;
-    double m = 0;
-    const double xi[2] = {0.25 * c, 0.5 * c}, nf[2] = {o.n_qc, o.n_hc};
-    for (int j = 0; j < 2; j++) {
-        double rx = xle - xi[j] * tx, rz = zle - xi[j] * tz;
-        m += rz * (nf[j] * nx) - rx * (nf[j] * nz);
-    }
-    m += zle * (Fc * tx) - xle * (Fc * tz);
-    m += o.couple * cb;
-    a->My += m;
-    a->Mr += y * (N * cp + Fc * sp);
-    a->FxF += fxs;
-    a->FzF += fzs;
-    a->P += o.power;
-    /* wind-axis contributions */
-    double dL, dT;
-    if (k->ext) {
-        dT = fxs * lv->ctha + fzs * lv->stha;
-        dL = fxs * lv->stha - fzs * lv->ctha;
-    } else { /* spec 1.11: dL, dT relative to U; cos(beta) on lift only */
-        const double ct = p->tr.ct, st = p->tr.st;
-        dT = Fc * ct - N * st;
-        dL = cb * (N * ct + Fc * st);
-    }
-    o.comp[LF_STRIP_DL] = dL;
-    o.comp[LF_STRIP_DT] = dT;
-    a->Lsum += dL;
-    a->Tsum += dT;
-    a->Xa += o.X * c;
-    if (attached) {
-        attached[i] = o.X;
-    }
-    a->Asum += c;
-    if (strips) {
-        memcpy(&strips[(size_t)i * LF_STRIP_NCOMP], o.comp, sizeof o.comp);
-        memcpy(&strips[(size_t)(n + i) * LF_STRIP_NCOMP], o.comp, sizeof o.comp);
-    }
-    if (xdot && k->nstate) {
-        xdot[i] = p->has_state ? (o.X0 - p->Xraw) * o.rate : 0;
+    for (int j = 0; j < blk->n; j++) {
+        const int i = b + j;
+        const double c = w->c[i];
+        a->My += o->m[j];
+        a->Mr += o->mr[j];
+        a->FxF += o->fxs[j];
+        a->FzF += o->fzs[j];
+        a->P += o->power[j];
+        a->Lsum += o->comp[LF_STRIP_DL][j];
+        a->Tsum += o->comp[LF_STRIP_DT][j];
+        a->Xa += o->X[j] * c;
+        a->Asum += c;
+        if (attached) {
+            attached[i] = o->X[j];
+        }
+        if (strips) {
+            lfa_strip s;
+            lfa_blk_get(o, j, &s);
+            memcpy(&strips[(size_t)i * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
+            memcpy(&strips[(size_t)(n + i) * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
+        }
+        if (xdot && w->k.nstate) {
+            xdot[i] = blk->has_state ? (o->X0[j] - blk->Xraw[j]) * o->rate[j] : 0;
+        }
     }
 }
 
@@ -384,16 +356,15 @@ static lf_status wing_begin(const lf_wing *w, const lf_aero_input *in, const dou
     return st == LF_OK ? check_states(w, x, err) : st;
 }
 
-/* Strips b .. b+m-1 (m <= LFA_WING_BLOCK) up to the pitch acceleration: the kinematics,
- * their trigonometry as arrays (numeric/vmath.h), the strips' first part, into s[0..m-1]
- * and thwdd[0..m-1]. */
+/* Strips b .. b+m-1 (m <= LFA_BLOCK) up to the pitch acceleration: the kinematics,
+ * their trigonometry as arrays (numeric/vmath.h), the strips' first part, into @p blk and
+ * thwdd[0..m-1]. */
 static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in,
-                          const double *x, int b, int m, lfa_pre *s, double *thwdd)
+                          const double *x, int b, int m, lfa_blk *blk, double *thwdd)
 {
-    lfa_kin kin[LFA_WING_BLOCK];
-    lfa_trig tr[LFA_WING_BLOCK];
-    double phi[LFA_WING_BLOCK], cphi[LFA_WING_BLOCK], sphi[LFA_WING_BLOCK];
-    int rigid[LFA_WING_BLOCK];
+    lfa_kin kin[LFA_BLOCK];
+    double phi[LFA_BLOCK], cphi[LFA_BLOCK], sphi[LFA_BLOCK];
+    int rigid[LFA_BLOCK];
     for (int j = 0; j < m; j++) {
         strip_kin(w, lv, in, b + j, &kin[j], &phi[j], &rigid[j], &thwdd[j]);
     }
@@ -401,35 +372,38 @@ static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_a
         lf_vcos(m, phi, cphi);
         lf_vsin(m, phi, sphi);
     }
+    blk->n = m;
+    blk->dy = w->dy;
     for (int j = 0; j < m; j++) {
         /* an untwisted chord keeps the mean pitch's trigonometry */
-        tr[j] = rigid[j] ? strip_trig(lv, w->cmp, w->smp) : strip_trig(lv, cphi[j], sphi[j]);
+        lfa_trig tr = rigid[j] ? strip_trig(lv, w->cmp, w->smp) : strip_trig(lv, cphi[j], sphi[j]);
+        lfa_blk_set(blk, j, w->c[b + j], &kin[j], &tr);
     }
-    lfa_strips_pre(&w->k, m, w->c + b, w->dy, kin, tr, x ? x + b : NULL, s);
+    lfa_blk_pre(&w->k, blk, x ? x + b : NULL);
 }
 
 /* The same strips finished at body pitch acceleration qdot and added to the sums. */
-static void finish_block(const lf_wing *w, const lfa_wing_level *lv, int b, int m, const lfa_pre *s,
+static void finish_block(const lf_wing *w, const lfa_wing_level *lv, int b, const lfa_blk *blk,
                          const double *thwdd, double qdot, double *xdot, wing_acc *a,
                          double *strips, double *attached)
 {
-    double thdd[LFA_WING_BLOCK];
-    lfa_strip o[LFA_WING_BLOCK];
-    if (m <= 0) {
+    double thdd[LFA_BLOCK];
+    lfa_blk_out o;
+    if (blk->n <= 0) {
         return; /* (also tells the compiler that the loop fills thdd) */
     }
-    for (int j = 0; j < m; j++) {
+    for (int j = 0; j < blk->n; j++) {
         thdd[j] = thwdd[j] + qdot;
     }
-    lfa_strips_post(&w->k, m, s, thdd, o);
-    for (int j = 0; j < m; j++) {
-        strip_finish(w, lv, b + j, &s[j], o[j], xdot, a, strips, attached);
-    }
+    const lfa_blk_frame f = {lv->cb, lv->sb, lv->ctha, lv->stha, w->def.axis_chord_frac};
+    lfa_blk_post(&w->k, blk, thdd, &o);
+    lfa_blk_wing(&w->k, &f, blk, w->y + b, &o);
+    block_sums(w, b, blk, &o, xdot, a, strips, attached);
 }
 
 static int block_len(int n, int b)
 {
-    return n - b < LFA_WING_BLOCK ? n - b : LFA_WING_BLOCK;
+    return n - b < LFA_BLOCK ? n - b : LFA_BLOCK;
 }
 
 lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
@@ -442,12 +416,11 @@ lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double 
     }
     /* block by block: prepared and finished at once, nothing kept for a second finish */
     wing_acc a = {0};
-    for (int b = 0; b < w->n; b += LFA_WING_BLOCK) {
-        const int m = block_len(w->n, b);
-        lfa_pre s[LFA_WING_BLOCK];
-        double thwdd[LFA_WING_BLOCK];
-        prepare_block(w, &lv, in, x, b, m, s, thwdd);
-        finish_block(w, &lv, b, m, s, thwdd, in->qdot_rad_s2, xdot, &a, strips, attached);
+    for (int b = 0; b < w->n; b += LFA_BLOCK) {
+        lfa_blk blk;
+        double thwdd[LFA_BLOCK];
+        prepare_block(w, &lv, in, x, b, block_len(w->n, b), &blk, thwdd);
+        finish_block(w, &lv, b, &blk, thwdd, in->qdot_rad_s2, xdot, &a, strips, attached);
     }
     wing_sum(w, &lv, &a, out);
     return check_outputs(w, in, xdot, out, strips, attached, err);
@@ -461,8 +434,9 @@ lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const doub
         return st;
     }
     cache->n = w->n;
-    for (int b = 0; b < w->n; b += LFA_WING_BLOCK) {
-        prepare_block(w, &cache->lv, in, x, b, block_len(w->n, b), cache->s + b, cache->thwdd + b);
+    for (int b = 0; b < w->n; b += LFA_BLOCK) {
+        prepare_block(w, &cache->lv, in, x, b, block_len(w->n, b), &cache->blk[b / LFA_BLOCK],
+                      cache->thwdd + b);
     }
     return LF_OK;
 }
@@ -471,9 +445,9 @@ void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_
                      double *xdot, lf_aero_loads *out, double *strips, double *attached)
 {
     wing_acc a = {0};
-    for (int b = 0; b < cache->n; b += LFA_WING_BLOCK) {
-        finish_block(w, &cache->lv, b, block_len(cache->n, b), cache->s + b, cache->thwdd + b,
-                     qdot_rad_s2, xdot, &a, strips, attached);
+    for (int b = 0; b < cache->n; b += LFA_BLOCK) {
+        finish_block(w, &cache->lv, b, &cache->blk[b / LFA_BLOCK], cache->thwdd + b, qdot_rad_s2,
+                     xdot, &a, strips, attached);
     }
     wing_sum(w, &cache->lv, &a, out);
 }
