@@ -60,7 +60,8 @@ set(LF_KERNEL_FLAGS -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   list(APPEND LF_KERNEL_FLAGS -ftree-vectorize -fvect-cost-model=dynamic)
 endif()
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block.c ${PROJECT_SOURCE_DIR}/src/ode/nvec.c
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block.c ${PROJECT_SOURCE_DIR}/src/aero/wing.c
+  ${PROJECT_SOURCE_DIR}/src/ode/nvec.c
   PROPERTIES COMPILE_OPTIONS "${LF_KERNEL_FLAGS}")
 include(CheckCCompilerFlag)
 check_c_compiler_flag(-mavx2 LF_HAVE_MAVX2)

@@ -245,70 +245,45 @@ static lf_status check_outputs(const lf_wing *w, const lf_aero_input *in, const 
                         in->frequency_hz, in->t_s);
 }
 
-/* Strip i's kinematics; *phi: its chord pitch relative to the flapping axis, theta - theta_a
- * (its trigonometry follows in strip_trig); *thwdd: its twist acceleration. */
-static void strip_kin(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in, int i,
-                      lfa_kin *kout, double *phi, int *rigid, double *thwdd)
-{
-    const lf_wing_def *d = &w->def;
-    const double om = lv->om, swt = lv->swt, cwt = lv->cwt;
-    const double tw = d->twist_rad_per_m;
-    const double y = w->y[i];
-    lfa_kin kin;
-    kin.U = lv->U;
-    kin.omega = om;
-    kin.theta_a = lv->tha;
-    kin.theta_bar = lv->tha + d->mean_pitch_rad;
-    const double thw = -tw * y * swt, thwd = -tw * y * om * cwt;
-    *thwdd = tw * y * om * om * swt;
-    kin.theta = kin.theta_bar + thw;
-    kin.thetadot = thwd + in->q_rad_s;
-    kin.thetaddot = 0; /* set by lfa_strip_post */
-    kin.phidot = thwd;
-    kin.hdot = -y * in->betadot_rad_s;
-    kin.hddot = -y * in->betaddot_rad_s2;
-    *phi = d->mean_pitch_rad + thw;
-    *rigid = thw == 0; /* an untwisted chord (no twist, or not at this instant) */
-    *kout = kin;
-}
-
-/* The pitch trigonometry of a strip from cos and sin of phi = theta - theta_a: of phi
- * itself and of theta. */
-static lfa_trig strip_trig(const lfa_wing_level *lv, double cp, double sp)
-{
-    lfa_trig tr = {lv->ctha * cp - lv->stha * sp, lv->stha * cp + lv->ctha * sp, cp, sp};
-    return tr;
-}
-
 /* Strips b .. b+m-1 of the block's results @p o (after lfa_blk_wing) added to the sums,
  * in strip order, and the optional outputs. */
 static void block_sums(const lf_wing *w, int b, const lfa_blk *blk, const lfa_blk_out *o,
                        double *xdot, wing_acc *a, double *strips, double *attached)
 {
-    const int n = w->n;
-    for (int j = 0; j < blk->n; j++) {
-        const int i = b + j;
-        const double c = w->c[i];
-        a->My += o->m[j];
-        a->Mr += o->mr[j];
-        a->FxF += o->fxs[j];
-        a->FzF += o->fzs[j];
-        a->P += o->power[j];
-        a->Lsum += o->comp[LF_STRIP_DL][j];
-        a->Tsum += o->comp[LF_STRIP_DT][j];
-        a->Xa += o->X[j] * c;
-        a->Asum += c;
-        if (attached) {
-            attached[i] = o->X[j];
+    const int n = w->n, m = blk->n;
+    const double *c = w->c + b;
+    double My = a->My, Mr = a->Mr, FxF = a->FxF, FzF = a->FzF, P = a->P;
+    double Lsum = a->Lsum, Tsum = a->Tsum, Xa = a->Xa, Asum = a->Asum;
+    for (int j = 0; j < m; j++) {
+        My += o->m[j];
+        Mr += o->mr[j];
+        FxF += o->fxs[j];
+        FzF += o->fzs[j];
+        P += o->power[j];
+        Lsum += o->comp[LF_STRIP_DL][j];
+        Tsum += o->comp[LF_STRIP_DT][j];
+        Xa += o->X[j] * c[j];
+        Asum += c[j];
+    }
+    const wing_acc r = {FxF, FzF, My, Mr, P, Lsum, Tsum, Xa, Asum};
+    *a = r;
+    if (attached) {
+        for (int j = 0; j < m; j++) {
+            attached[b + j] = o->X[j];
         }
-        if (strips) {
+    }
+    if (strips) {
+        for (int j = 0; j < m; j++) {
             lfa_strip s;
             lfa_blk_get(o, j, &s);
-            memcpy(&strips[(size_t)i * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
-            memcpy(&strips[(size_t)(n + i) * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
+            memcpy(&strips[(size_t)(b + j) * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
+            memcpy(&strips[(size_t)(n + b + j) * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
         }
-        if (xdot && w->k.nstate) {
-            xdot[i] = blk->has_state ? (o->X0[j] - blk->Xraw[j]) * o->rate[j] : 0;
+    }
+    if (xdot && w->k.nstate) {
+        for (int j = 0; j < m; j++) {
+            const double d = (o->X0[j] - blk->Xraw[j]) * o->rate[j];
+            xdot[b + j] = blk->has_state ? d : 0;
         }
     }
 }
@@ -356,28 +331,55 @@ static lf_status wing_begin(const lf_wing *w, const lf_aero_input *in, const dou
     return st == LF_OK ? check_states(w, x, err) : st;
 }
 
-/* Strips b .. b+m-1 (m <= LFA_BLOCK) up to the pitch acceleration: the kinematics,
- * their trigonometry as arrays (numeric/vmath.h), the strips' first part, into @p blk and
- * thwdd[0..m-1]. */
+/* Strips b .. b+m-1 (m <= LFA_BLOCK) up to the pitch acceleration, into @p blk and
+ * thwdd[0..m-1] (their twist accelerations): the kinematics in DeLaurier's frame, their
+ * trigonometry (numeric/vmath.h), the strips' first part. */
 static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in,
                           const double *x, int b, int m, lfa_blk *blk, double *thwdd)
 {
-    lfa_kin kin[LFA_BLOCK];
+    const lf_wing_def *d = &w->def;
+    const double om = lv->om, swt = lv->swt, cwt = lv->cwt;
+    const double tw = d->twist_rad_per_m, thb = lv->tha + d->mean_pitch_rad;
+    const double q = in->q_rad_s, bd = in->betadot_rad_s, bdd = in->betaddot_rad_s2;
     double phi[LFA_BLOCK], cphi[LFA_BLOCK], sphi[LFA_BLOCK];
     int rigid[LFA_BLOCK];
-    for (int j = 0; j < m; j++) {
-        strip_kin(w, lv, in, b + j, &kin[j], &phi[j], &rigid[j], &thwdd[j]);
-    }
-    if (w->def.twist_rad_per_m != 0) {
-        lf_vcos(m, phi, cphi);
-        lf_vsin(m, phi, sphi);
-    }
     blk->n = m;
     blk->dy = w->dy;
     for (int j = 0; j < m; j++) {
-        /* an untwisted chord keeps the mean pitch's trigonometry */
-        lfa_trig tr = rigid[j] ? strip_trig(lv, w->cmp, w->smp) : strip_trig(lv, cphi[j], sphi[j]);
-        lfa_blk_set(blk, j, w->c[b + j], &kin[j], &tr);
+        const double y = w->y[b + j];
+        /* twist: the chord's pitch relative to its mean, and its rates */
+        const double thw = -tw * y * swt, thwd = -tw * y * om * cwt;
+        thwdd[j] = tw * y * om * om * swt;
+        blk->c[j] = w->c[b + j];
+        blk->U[j] = lv->U;
+        blk->omega[j] = om;
+        blk->theta_a[j] = lv->tha;
+        blk->theta_bar[j] = thb;
+        blk->theta[j] = thb + thw;
+        blk->thetadot[j] = thwd + q;
+        blk->phidot[j] = thwd;
+        blk->hdot[j] = -y * bd;
+        blk->hddot[j] = -y * bdd;
+        phi[j] = d->mean_pitch_rad + thw; /* theta - theta_a */
+        rigid[j] = thw == 0;              /* an untwisted chord (no twist, or not now) */
+    }
+    /* cos and sin of phi; an untwisted chord keeps the mean pitch's */
+    if (tw != 0) {
+        lf_vcos(m, phi, cphi);
+        lf_vsin(m, phi, sphi);
+    }
+    for (int j = 0; j < m; j++) {
+        if (tw == 0 || rigid[j]) {
+            cphi[j] = w->cmp;
+            sphi[j] = w->smp;
+        }
+    }
+    for (int j = 0; j < m; j++) {
+        const double cp = cphi[j], sp = sphi[j];
+        blk->ct[j] = lv->ctha * cp - lv->stha * sp;
+        blk->st[j] = lv->stha * cp + lv->ctha * sp;
+        blk->cd[j] = cp;
+        blk->sd[j] = sp;
     }
     lfa_blk_pre(&w->k, blk, x ? x + b : NULL);
 }
