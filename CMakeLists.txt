@@ -49,25 +49,28 @@ endif()
 
 # ---- the library: every .c under src/ ---------------------------------------
 file(GLOB_RECURSE LF_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
-# The strip kernel (src/aero/strip_block.c) is written for the vectoriser: no errno from
+# The strip kernel (src/aero/strip_block.c, and the wing around it) and the integrators'
+# vector arithmetic (src/ode/nvec_ops.c) are written for the vectoriser: no errno from
 # sqrt (its arguments are sums of squares), no floating-point traps assumed (a select of
 # two computed values may then be a blend; the kernel never enables traps), no FMA
 # contraction (its two compilations give the same bits) and, with GCC, the vectoriser's
-# cost model instead of -O2's "very cheap" one. On x86-64 it is compiled a second time
-# for AVX2 (strip_block_avx2.c), chosen at run time (mst.c). None of these flags changes
+# cost model instead of -O2's "very cheap" one. On x86-64 the kernel and the vector
+# arithmetic are compiled a second time for AVX2 (strip_block_avx2.c, nvec_ops_avx2.c),
+# chosen at run time (mst.c, nvec.c). None of these flags changes
 # a computed value (unlike -ffast-math, which is not used).
 set(LF_KERNEL_FLAGS -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   list(APPEND LF_KERNEL_FLAGS -ftree-vectorize -fvect-cost-model=dynamic)
 endif()
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block.c ${PROJECT_SOURCE_DIR}/src/aero/wing.c
-  ${PROJECT_SOURCE_DIR}/src/ode/nvec.c
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block.c
+  ${PROJECT_SOURCE_DIR}/src/aero/wing.c ${PROJECT_SOURCE_DIR}/src/ode/nvec_ops.c
   PROPERTIES COMPILE_OPTIONS "${LF_KERNEL_FLAGS}")
 include(CheckCCompilerFlag)
 check_c_compiler_flag(-mavx2 LF_HAVE_MAVX2)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND LF_HAVE_MAVX2 AND MVEC_LIB)
   add_compile_definitions(LF_BLK_AVX2)
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block_avx2.c
+    ${PROJECT_SOURCE_DIR}/src/ode/nvec_ops_avx2.c
     PROPERTIES COMPILE_OPTIONS "${LF_KERNEL_FLAGS};-mavx2")
 endif()
 add_library(leapflap_obj OBJECT ${LF_LIB_SOURCES})

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* The project's vector arithmetic (src/ode/nvec.c) against SUNDIALS' own
+/* The project's vector arithmetic (src/ode/nvec_ops.c, both compilations) against SUNDIALS' own
  * N_Vector_Serial, bit for bit (a NaN matches any NaN): every operation, on
  * vectors of several lengths holding zeros of both signs, infinities,
  * negatives, tiny and huge values, with the scalars that select
@@ -7,10 +7,12 @@
  * output aliasing either input. The integrators' results depend on
  * these being identical, not merely close. */
 #include "lf_test.h"
+#include "numeric/vmath.h"
 #include "ode/nvec.h"
 
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <sundials/sundials_context.h>
@@ -171,14 +173,14 @@ static void check_reductions(pair *p, uint64_t seed)
     LF_CHECK(same(p, 1) && same(p, 2));
 }
 
-static void test_against_serial(void)
+static void against_serial(int avx2)
 {
     SUNContext ctx = NULL;
     LF_CHECK(SUNContext_Create(NULL, &ctx) == 0);
     static const int lengths[] = {1, 2, 7, 23, 64};
     for (int li = 0; li < 5; li++) {
         pair p = {{NULL}, {NULL}, lengths[li]};
-        N_Vector r0 = N_VNew_Serial(p.n, ctx), o0 = lf_nvec_new(p.n, ctx);
+        N_Vector r0 = N_VNew_Serial(p.n, ctx), o0 = lf_nvec_new_variant(p.n, ctx, avx2);
         LF_CHECK(r0 && o0);
         if (!r0 || !o0) {
             break;
@@ -204,6 +206,19 @@ static void test_against_serial(void)
         N_VDestroy(o0);
     }
     SUNContext_Free(&ctx);
+}
+
+/* both compilations of the operations (src/ode/nvec_ops.c) */
+static void test_against_serial(void)
+{
+    against_serial(0);
+#ifdef LF_BLK_AVX2
+    if (lf_vmath_vectorised()) {
+        against_serial(1);
+    } else {
+        printf("  (no AVX2+FMA on this processor: the AVX2 operations are not run here)\n");
+    }
+#endif
 }
 
 int main(void)
