@@ -8,7 +8,7 @@
  *
  *  1. cases per second and CPU time per case on a uniform random subset of
  *     the 99,000 cases, with 1 and 2 OpenMP threads;
- *  2. scaling of `leapflap sweep` on a 50-case grid: 1 -> 2 threads, and
+ *  2. scaling of `leapflap sweep` on a 200-case grid: 1 -> 2 threads, and
  *     1 -> 2 MPI ranks (mpirun, 1 thread each), parallel efficiency, and the
  *     result files compared byte for byte;
  *  3. the cost of one case against the number of strips and the simulated time;
@@ -407,8 +407,12 @@ static void summary(const rates *r, FILE *js)
 
 /* ---- 2. scaling of the CLI: threads and MPI ranks ------------------------------------ */
 
-static const char *const k_grid =
-    "--vary wing.frequency_hz=1:9:5 --vary flight.speed0_m_s=4:20:5 --vary wing.theta_a_deg=0,5";
+/* 200 cases: a run of several seconds at one thread, long against the process's start-up
+ * (about 0.04 s; mpirun's about 0.6 s) and the last case's imbalance (the 50 cases of
+ * sessions 1-4 took about 1 s once a case had become 2.5 times cheaper, and their
+ * efficiency scattered from 83 to 103 % between runs) */
+static const char *const k_grid = "--vary wing.frequency_hz=1:9:5 --vary flight.speed0_m_s=4:20:5 "
+                                  "--vary wing.theta_a_deg=0:10:8";
 
 /* Run the CLI sweep (prefix: "" or an mpirun command) into DIR; wall seconds or -1. */
 static double run_cli(const opts *o, const char *prefix, int threads, const char *dir)
@@ -447,7 +451,7 @@ static double cli_scaling(const opts *o, FILE *js)
         snprintf(d[i], sizeof d[i], "%s/cli_%s", o->out, names[i]);
         snprintf(csv[i], sizeof csv[i], "%s/sweep.csv", d[i]);
     }
-    printf("\n2. leapflap sweep on a 50-case grid (%s), best of %d interleaved runs each; load "
+    printf("\n2. leapflap sweep on a 200-case grid (%s), best of %d interleaved runs each; load "
            "average %.2f\n",
            k_grid, o->repeat, loadavg());
     const char *mpirun = "OMPI_MCA_plm=isolated OMPI_MCA_btl_vader_single_copy_mechanism=none "
