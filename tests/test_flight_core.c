@@ -172,7 +172,7 @@ static void test_bounce_slide(void)
     double z0 = 0.5, vx0 = 3.0;
     LF_CHECK(rig_run(&k, 0, z0, vx0, 0.0, 0.0, 3.0, FL_MODE_AIR, &r, smp, 4000) == LF_OK);
     /* analytic: impacts at v_n = sqrt(2 g h), e^k v_n; bounce while e v >= 0.3 */
-    double h = z0 - k.s.ground_z_m, vn = sqrt(2 * G * h), t = sqrt(2 * h / G), vx = vx0;
+    double h = z0 - k.s.ground_z_m, vn = sqrt(2 * G * h), vx = vx0;
     int n = 0;
     for (;;) {
         n++;
@@ -180,7 +180,6 @@ static void test_bounce_slide(void)
         if (e * vn >= 0.3) {
             vx = fmax(vx - mu * (1 + e) * vn, 0.0);
             vn *= e;
-            t += 2 * vn / G;
         } else {
             vx = fmax(vx - mu * vn, 0.0);
             break;
