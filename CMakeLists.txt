@@ -54,10 +54,13 @@ file(GLOB_RECURSE LF_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c
 # sqrt (its arguments are sums of squares), no floating-point traps assumed (a select of
 # two computed values may then be a blend; the kernel never enables traps), no FMA
 # contraction (its two compilations give the same bits) and, with GCC, the vectoriser's
-# cost model instead of -O2's "very cheap" one. On x86-64 the kernel and the vector
-# arithmetic are compiled a second time for AVX2 (strip_block_avx2.c, nvec_ops_avx2.c),
-# chosen at run time (mst.c, nvec.c). None of these flags changes
-# a computed value (unlike -ffast-math, which is not used).
+# cost model instead of -O2's "very cheap" one. On x86-64, where CMake also found
+# libmvec (one run-time switch, lf_vmath_vectorised, turns on the whole vector path), the
+# kernel and the vector arithmetic are compiled a second time for AVX2 (strip_block_avx2.c,
+# nvec_ops_avx2.c; LF_AVX2_VARIANTS), chosen at run time (mst.c, nvec.c). Apart from
+# -ffp-contract=off, which forbids the fused multiply-adds that clang would otherwise
+# form on processors with FMA (GCC does not contract in ISO C mode), none of these flags
+# changes a computed value (unlike -ffast-math, which is not used).
 set(LF_KERNEL_FLAGS -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   list(APPEND LF_KERNEL_FLAGS -ftree-vectorize -fvect-cost-model=dynamic)
@@ -68,7 +71,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block.c
 include(CheckCCompilerFlag)
 check_c_compiler_flag(-mavx2 LF_HAVE_MAVX2)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND LF_HAVE_MAVX2 AND MVEC_LIB)
-  add_compile_definitions(LF_BLK_AVX2)
+  add_compile_definitions(LF_AVX2_VARIANTS)
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block_avx2.c
     ${PROJECT_SOURCE_DIR}/src/ode/nvec_ops_avx2.c
     PROPERTIES COMPILE_OPTIONS "${LF_KERNEL_FLAGS};-mavx2")

@@ -3,7 +3,7 @@
 """DeLaurier's Modified Strip Theory in plain NumPy, written the way a
 researcher would: one function per instant, vectorised over the strips of one
 wing, a Python loop over time. It implements the same equations as
-src/aero/mst.c (docs/aero.md): DeLaurier's model (dynamic_stall = off) and the
+src/aero/strip_block.c (docs/aero.md): DeLaurier's model (dynamic_stall = off) and the
 extension with a quasi-static separation curve (dynamic_stall = on,
 tau1 = tau2 = 0), for a rigid, sinusoidally flapping wing in level flight.
 

@@ -11,7 +11,8 @@ It implements the same model as the C code, independently of it:
     (mst.dynamic_stall = on: exact flow angles, the Jones/Scherer C'(k) lag,
     the per-strip separation state dX/dt = (X0 - X) V3 / (tau1 c) with the
     rate-lagged smooth static curve, finite-AR post-stall normal force) on an
-    elliptical planform with area-preserving strip chords (src/aero/mst.c,
+    elliptical planform with area-preserving strip chords (src/aero/strip_block.c,
+    src/aero/planform.c,
     src/aero/wing.c, docs/aero.md);
   - the body: longitudinal rigid body (x, z, u, w, pitch, q) with gravity,
     body drag, a quasi-steady horizontal tail with downwash, and the wings'

@@ -212,7 +212,7 @@ static void against_serial(int avx2)
 static void test_against_serial(void)
 {
     against_serial(0);
-#ifdef LF_BLK_AVX2
+#ifdef LF_AVX2_VARIANTS
     if (lf_vmath_vectorised()) {
         against_serial(1);
     } else {

@@ -111,13 +111,23 @@ typedef struct strips40 {
     lfa_trig tr[NS];
 } strips40;
 
-static void make_strips(strips40 *t)
+/* @p degenerate: every fifth strip of the extension's edge cases instead: at rest in still
+ * air (U = 0 and no motion: no relative flow at all), or pitched so far (theta_bar = 3
+ * rad) that the dynamic flow angle needs the wrap into (-pi, pi]. */
+static void make_strips(strips40 *t, int degenerate)
 {
     for (int i = 0; i < NS; i++) {
         t->c[i] = 0.05 + 0.004 * i;
         t->X[i] = i % 3 == 0 ? 1.0 : 0.1 * i - 0.3;
         lfa_kin ki = {6.0 + 0.3 * i, 2 * LFA_PI * 15,     0.1, 0.12,           0.12 + 0.02 * sin(i),
                       3.0 * cos(i),  50.0 * cos(0.7 * i), 1.5, -2.0 + 0.4 * i, 30.0 * sin(0.5 * i)};
+        if (degenerate && i % 5 == 1) {
+            lfa_kin still = {0, 2 * LFA_PI * 15, 0.1, 0.12, 0.12, 0, 0, 0, 0, 0};
+            ki = still;
+        } else if (degenerate && i % 5 == 3) {
+            ki.theta_bar = 3.0;
+            ki.theta = 3.0 + 0.02 * sin(i);
+        }
         t->s[i] = ki;
         double d = ki.theta - ki.theta_a;
         lfa_trig tr = {cos(ki.theta), sin(ki.theta), cos(d), sin(d)};
@@ -125,15 +135,34 @@ static void make_strips(strips40 *t)
     }
 }
 
-static void kernel_consts(lfa_consts *k, int dynamic_stall)
+/* The kernel's constants for AR 4.8: the defaults in either model, or (variant 1-5) the
+ * extension with one term switched to its other branch. */
+enum { NVARIANT = 6 };
+static void kernel_consts_variant(lfa_consts *k, int dynamic_stall, int variant)
 {
     lf_air_def air;
     lf_mst_def mst;
     lf_air_default(&air);
     lf_mst_default(&mst);
     mst.dynamic_stall = dynamic_stall;
+    if (variant == 1) {
+        mst.stall_width_rad = 0; /* DeLaurier's switch */
+    } else if (variant == 2) {
+        mst.tau1 = 0; /* quasi-static separation: no states */
+    } else if (variant == 3) {
+        mst.tau2 = 0; /* no rate lag */
+    } else if (variant == 4) {
+        mst.cdf_coef = 0; /* no friction */
+    } else if (variant == 5) {
+        mst.finite_ar_cd90 = 0; /* 2-D post-stall normal force */
+    }
     lfa_consts_init(k, &air, &mst, 4.8);
     LF_CHECK(k->ext == dynamic_stall);
+}
+
+static void kernel_consts(lfa_consts *k, int dynamic_stall)
+{
+    kernel_consts_variant(k, dynamic_stall, 0);
 }
 
 /* lfa_strips_eval on 40 strips (three blocks) equals lfa_strip_eval strip by strip: a
@@ -144,7 +173,7 @@ static void test_batch_equals_single(void)
         lfa_consts k;
         kernel_consts(&k, ds);
         strips40 t;
-        make_strips(&t);
+        make_strips(&t, 0);
         lfa_strip ob[NS], o1;
         lfa_strips_eval(&k, NS, t.c, 0.02, t.s, t.tr, t.X, ob);
         for (int i = 0; i < NS; i++) {
@@ -155,58 +184,106 @@ static void test_batch_equals_single(void)
     }
 }
 
+/* Both compilations of the kernel on one block of m strips (starting at strip m of @p t,
+ * so that each length mixes other strips); 1 when every field agrees bit for bit. */
+static int blocks_agree(const lfa_consts *k, const strips40 *t, int m, int withx)
+{
+    int same = 1;
+#ifdef LF_AVX2_VARIANTS
+    lfa_blk b1, b2;
+    lfa_blk_out o1, o2;
+    double thdd[LFA_BLOCK];
+    memset(&b1, 0, sizeof b1);
+    memset(&o1, 0, sizeof o1);
+    memset(&o2, 0, sizeof o2);
+    b1.n = m;
+    b1.dy = 0.02;
+    for (int i = 0; i < m; i++) {
+        int j = (i * 7 + m) % NS;
+        lfa_blk_set(&b1, i, t->c[j], &t->s[j], &t->tr[j]);
+        thdd[i] = t->s[j].thetaddot;
+    }
+    b2 = b1;
+    const double *X = withx ? t->X + m : NULL;
+    if (k->ext) {
+        lfa_blk_pre_generic(k, &b1, X);
+        lfa_blk_pre_avx2(k, &b2, X);
+    }
+    same = same && memcmp(&b1, &b2, sizeof b1) == 0;
+    lfa_blk_post_generic(k, &b1, thdd, &o1);
+    lfa_blk_post_avx2(k, &b1, thdd, &o2);
+    const lfa_blk_frame f = {cos(0.3), sin(0.3), cos(0.1), sin(0.1), 0.25};
+    lfa_blk_wing_generic(k, &f, &b1, t->c, &o1);
+    lfa_blk_wing_avx2(k, &f, &b1, t->c, &o2);
+    same = same && memcmp(&o1, &o2, sizeof o1) == 0;
+#else
+    (void)k;
+    (void)t;
+    (void)m;
+    (void)withx;
+#endif
+    return same;
+}
+
 /* The kernel's AVX2 compilation gives the same bits as the baseline one, on every field of
- * the first part and of the results (strip_block.c), in both models, with and without
- * states, on blocks of every length. */
+ * the first part and of the results (strip_block.c): both models; in the extension each
+ * term's other branch (a step separation curve, no states, no rate lag, no friction, the
+ * 2-D post-stall force) and the edge-case strips; with and without states; blocks of every
+ * length. */
 static void test_avx2_equals_generic(void)
 {
-#ifdef LF_BLK_AVX2
+#ifdef LF_AVX2_VARIANTS
     if (!lf_vmath_vectorised()) {
         printf("  (no AVX2+FMA on this processor: the AVX2 kernel is not run here)\n");
         return;
     }
-    strips40 t;
-    make_strips(&t);
     long compared = 0;
     for (int ds = 0; ds <= 1; ds++) {
-        lfa_consts k;
-        kernel_consts(&k, ds);
-        for (int withx = 0; withx <= 1; withx++) {
-            for (int m = 1; m <= LFA_BLOCK; m++) {
-                lfa_blk b1, b2;
-                lfa_blk_out o1, o2;
-                double thdd[LFA_BLOCK];
-                memset(&b1, 0, sizeof b1);
-                memset(&o1, 0, sizeof o1);
-                memset(&o2, 0, sizeof o2);
-                b1.n = m;
-                b1.dy = 0.02;
-                for (int i = 0; i < m; i++) {
-                    int j = (i * 7 + m) % NS; /* a different mix of strips per length */
-                    lfa_blk_set(&b1, i, t.c[j], &t.s[j], &t.tr[j]);
-                    thdd[i] = t.s[j].thetaddot;
+        for (int v = 0; v < (ds ? NVARIANT : 1); v++) {
+            lfa_consts k;
+            kernel_consts_variant(&k, ds, v);
+            strips40 t;
+            make_strips(&t, ds); /* DeLaurier's model divides by U: no strips at rest */
+            for (int withx = 0; withx <= ds; withx++) {
+                for (int m = 1; m <= LFA_BLOCK; m++) {
+                    LF_CHECK(blocks_agree(&k, &t, m, withx));
+                    compared++;
                 }
-                b2 = b1;
-                const double *X = withx ? t.X + m : NULL;
-                if (ds) {
-                    lfa_blk_pre_generic(&k, &b1, X);
-                    lfa_blk_pre_avx2(&k, &b2, X);
-                }
-                LF_CHECK(memcmp(&b1, &b2, sizeof b1) == 0);
-                lfa_blk_post_generic(&k, &b1, thdd, &o1);
-                lfa_blk_post_avx2(&k, &b1, thdd, &o2);
-                const lfa_blk_frame f = {cos(0.3), sin(0.3), cos(0.1), sin(0.1), 0.25};
-                lfa_blk_wing_generic(&k, &f, &b1, t.c, &o1);
-                lfa_blk_wing_avx2(&k, &f, &b1, t.c, &o2);
-                LF_CHECK(memcmp(&o1, &o2, sizeof o1) == 0);
-                compared++;
             }
         }
     }
-    LF_CHECK(compared == 2 * 2 * LFA_BLOCK);
+    LF_CHECK(compared == (1 + NVARIANT * 2) * LFA_BLOCK);
 #else
     printf("  (built without the AVX2 kernel)\n");
 #endif
+}
+
+/* The extension on its edge-case strips (at rest in still air, a flow angle that needs the
+ * wrap) gives finite loads in every variant, a strip at rest in still air none, and in
+ * blocks what it gives one strip at a time. (Its
+ * exception flags are not checked: the vectorised loops compute values they then do not
+ * choose, docs/numerics.md.) */
+static void test_edge_strips(void)
+{
+    for (int v = 0; v < NVARIANT; v++) {
+        lfa_consts k;
+        kernel_consts_variant(&k, 1, v);
+        strips40 t;
+        make_strips(&t, 1);
+        lfa_strip o[NS];
+        lfa_strips_eval(&k, NS, t.c, 0.02, t.s, t.tr, t.X, o);
+        for (int i = 0; i < NS; i++) {
+            LF_CHECK(isfinite(o[i].power) && isfinite(o[i].comp[LF_STRIP_DN]) &&
+                     isfinite(o[i].dfx) && isfinite(o[i].couple) && isfinite(o[i].alpha_le));
+        }
+        LF_CHECK(o[1].comp[LF_STRIP_DN] == 0 && o[1].dfx == 0 && o[1].power == 0);
+        /* in blocks exactly as one at a time, the edge cases included */
+        for (int i = 0; i < NS; i++) {
+            lfa_strip o1;
+            lfa_strip_eval(&k, t.c[i], 0.02, &t.s[i], &t.X[i], &o1);
+            LF_CHECK(memcmp(&o1, &o[i], sizeof o1) == 0);
+        }
+    }
 }
 
 int main(void)
@@ -215,5 +292,6 @@ int main(void)
     LF_RUN(test_position_independent);
     LF_RUN(test_batch_equals_single);
     LF_RUN(test_avx2_equals_generic);
+    LF_RUN(test_edge_strips);
     LF_TEST_MAIN_END();
 }

@@ -72,7 +72,7 @@ typedef struct lfa_blk {
     double dy;     /* strip width, m */
     double c[LFA_BLOCK];
     /* lfa_kin and lfa_trig, by field (thetaddot is lfa_blk_post's argument) */
-    double U[LFA_BLOCK], omega[LFA_BLOCK], theta_a[LFA_BLOCK], theta_bar[LFA_BLOCK];
+    double U[LFA_BLOCK], omega[LFA_BLOCK], theta_bar[LFA_BLOCK];
     double theta[LFA_BLOCK], thetadot[LFA_BLOCK], phidot[LFA_BLOCK];
     double hdot[LFA_BLOCK], hddot[LFA_BLOCK];
     double ct[LFA_BLOCK], st[LFA_BLOCK], cd[LFA_BLOCK], sd[LFA_BLOCK];
@@ -119,13 +119,13 @@ void lfa_blk_wing(const lfa_consts *k, const lfa_blk_frame *f, const lfa_blk *b,
 void lfa_blk_get(const lfa_blk_out *o, int i, lfa_strip *s);
 
 /* The two compilations of strip_block.c behind the three above (tests compare them); the
- * _avx2 ones exist when LF_BLK_AVX2 is defined and run only where lf_vmath_vectorised(). */
+ * _avx2 ones exist when LF_AVX2_VARIANTS is defined and run only where lf_vmath_vectorised(). */
 void lfa_blk_pre_generic(const lfa_consts *k, lfa_blk *b, const double *X);
 void lfa_blk_post_generic(const lfa_consts *k, const lfa_blk *b, const double *thetaddot,
                           lfa_blk_out *o);
 void lfa_blk_wing_generic(const lfa_consts *k, const lfa_blk_frame *f, const lfa_blk *b,
                           const double *y, lfa_blk_out *o);
-#ifdef LF_BLK_AVX2
+#ifdef LF_AVX2_VARIANTS
 void lfa_blk_pre_avx2(const lfa_consts *k, lfa_blk *b, const double *X);
 void lfa_blk_post_avx2(const lfa_consts *k, const lfa_blk *b, const double *thetaddot,
                        lfa_blk_out *o);
@@ -181,8 +181,26 @@ void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_
 /* x wrapped into (-pi, pi]. */
 double lfa_wrap_pi(double x);
 
-/* smoothstep-based static separation curve: 1 attached, 0 separated. */
-double lfa_sep_curve(double a, double amin, double amax, double width);
+/* 0 for z <= 0, 1 for z >= 1, C1 cubic between. */
+static inline double lfa_smoothstep(double z)
+{
+    double s = z * z * (3 - 2 * z);
+    s = z >= 1 ? 1 : s;
+    return z <= 0 ? 0 : s;
+}
+
+/* The static separation curve of the flow angle a: 1 attached, 0 separated; smoothstep
+ * bands of @p width outside [amin, amax], or DeLaurier's switch (limits inclusive) for
+ * width <= 0. Written as selects of computed values, so that the kernel's loops that call
+ * it vectorise (strip_block.c); no division by a zero width. */
+static inline double lfa_sep_curve(double a, double amin, double amax, double width)
+{
+    const int sharp = width <= 0;
+    const double wd = sharp ? 1 : width;
+    const double sw = (a >= amin && a <= amax) ? 1.0 : 0.0;
+    const double sm = (1 - lfa_smoothstep((a - amax) / wd)) * (1 - lfa_smoothstep((amin - a) / wd));
+    return sharp ? sw : sm;
+}
 
 struct lf_wing {
     lf_wing_def def;

@@ -21,26 +21,6 @@ double lfa_wrap_pi(double x)
     return x;
 }
 
-/* 0 for z <= 0, 1 for z >= 1, C1 cubic between. */
-static double smoothstep(double z)
-{
-    if (z <= 0) {
-        return 0;
-    }
-    if (z >= 1) {
-        return 1;
-    }
-    return z * z * (3 - 2 * z);
-}
-
-double lfa_sep_curve(double a, double amin, double amax, double width)
-{
-    if (width <= 0) {
-        return (a >= amin && a <= amax) ? 1.0 : 0.0; /* DeLaurier's switch, limits inclusive */
-    }
-    return (1 - smoothstep((a - amax) / width)) * (1 - smoothstep((amin - a) / width));
-}
-
 void lf_jones_ck(const lf_mst_def *mst, double aspect_ratio, double k, double *F, double *G,
                  double *G_over_k)
 {
@@ -131,7 +111,7 @@ void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst
 /* The kernel's two compilations (strip_block.c): AVX2 where the processor has it and the
  * array functions of numeric/vmath.h are vectorised too (one switch for the whole vector
  * path), else the baseline one. They give the same bits. */
-#ifdef LF_BLK_AVX2
+#ifdef LF_AVX2_VARIANTS
 #define LFA_BLK_DISPATCH(fn, ...)                                                                  \
     do {                                                                                           \
         if (lf_vmath_vectorised()) {                                                               \
@@ -146,8 +126,10 @@ void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst
 
 void lfa_blk_pre(const lfa_consts *k, lfa_blk *b, const double *X)
 {
-    if (k->ext) { /* DeLaurier's model has no first part */
+    if (k->ext) {
         LFA_BLK_DISPATCH(lfa_blk_pre, k, b, X);
+    } else {
+        b->has_state = 0; /* DeLaurier's model has no first part and no states */
     }
 }
 
@@ -167,7 +149,6 @@ void lfa_blk_set(lfa_blk *b, int i, double c, const lfa_kin *s, const lfa_trig *
     b->c[i] = c;
     b->U[i] = s->U;
     b->omega[i] = s->omega;
-    b->theta_a[i] = s->theta_a;
     b->theta_bar[i] = s->theta_bar;
     b->theta[i] = s->theta;
     b->thetadot[i] = s->thetadot;

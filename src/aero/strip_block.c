@@ -4,9 +4,13 @@
  * section 1 (dynamic_stall = off) and the extension of sections 2.3-2.4
  * (dynamic_stall = on); docs/aero.md writes out both equation sets.
  *
- * The loops over the strips of a block have no calls and no branches (a
- * choice between two values is a select of values both computed), so that
- * the compiler vectorises them. This file is compiled twice: as it is
+ * The extension's loops over the strips of a block have no calls and no
+ * branches (a choice between two values is a select of values both computed),
+ * so that the compiler vectorises them. The value not chosen may have divided
+ * by zero: the kernel raises floating-point exception flags that the chosen
+ * values do not explain (as libmvec does), and a program must not run it with
+ * floating-point traps enabled (docs/numerics.md). DeLaurier's model calls its scalar friction law
+ * inside its loop, which therefore stays scalar. This file is compiled twice: as it is
  * (functions named *_generic) and, on x86-64, by strip_block_avx2.c with
  * -mavx2 (functions *_avx2, four strips per instruction); mst.c chooses at
  * run time. Both are compiled without FMA contraction and evaluate every
@@ -18,6 +22,11 @@
 
 #include "aero/aero_internal.h"
 #include "numeric/vmath.h"
+
+/* each operation rounded on its own (also -ffp-contract=off in CMakeLists.txt) */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
 
 #ifndef LFA_BLK_SUFFIX
 #define LFA_BLK_SUFFIX _generic
@@ -41,12 +50,12 @@ static double friction_cdf(const lfa_consts *k, double re)
 
 /* The strips' force terms before blending (spec 1.7, 1.8, 1.10), by strip. */
 typedef struct parts {
-    double q[LFA_BLOCK];                       /* dynamic pressure times strip area, N */
-    double dNc[LFA_BLOCK], dNa[LFA_BLOCK];     /* attached normal forces */
-    double dTs[LFA_BLOCK], dDc[LFA_BLOCK];     /* attached chordwise forces */
-    double dNc_s[LFA_BLOCK], dNa_s[LFA_BLOCK]; /* separated flow */
-    const double *dDf;                         /* friction drag */
-    const double *dNcs_in;                     /* NULL: dNc_s above; else this */
+    double q[LFA_BLOCK];                   /* dynamic pressure times strip area, N */
+    double dNc[LFA_BLOCK], dNa[LFA_BLOCK]; /* attached normal forces */
+    double dTs[LFA_BLOCK], dDc[LFA_BLOCK]; /* attached chordwise forces */
+    double dNa_s[LFA_BLOCK];               /* separated flow: apparent mass */
+    const double *dDf;                     /* friction drag */
+    const double *dNc_s;                   /* separated flow: normal force */
 } parts;
 
 /* Moments and input power (spec 1.12), then the attached/separated blend with attached
@@ -56,12 +65,11 @@ static void finish(const lfa_consts *k, const lfa_blk *restrict b, const double 
 {
     const int n = b->n;
     const double rho = k->rho, dy = b->dy;
-    const double *dNcs = p->dNcs_in ? p->dNcs_in : p->dNc_s;
     for (int i = 0; i < n; i++) {
         const double c = b->c[i], thd = b->thetadot[i], hd = b->hdot[i], X = Xv[i];
         const double cd = b->cd[i], sd = b->sd[i];
         const double q = p->q[i], dNc = p->dNc[i], dNa = p->dNa[i], dTs = p->dTs[i];
-        const double dDc = p->dDc[i], dDf = p->dDf[i], dNc_s = dNcs[i], dNa_s = p->dNa_s[i];
+        const double dDc = p->dDc[i], dDf = p->dDf[i], dNc_s = p->dNc_s[i], dNa_s = p->dNa_s[i];
         const double dMac = k->cmac * q * c;
         const double dMa = -(rho * LFA_PI * c * c * c * thd * b->U[i] / 16 +
                              rho * LFA_PI * c * c * c * c * thdd[i] / 128) *
@@ -95,7 +103,7 @@ static void post_delaurier(const lfa_consts *k, const lfa_blk *restrict b,
                            const double *restrict thddv, lfa_blk_out *restrict o)
 {
     parts p;
-    double dDf[LFA_BLOCK], X[LFA_BLOCK];
+    double dDf[LFA_BLOCK], dNc_s[LFA_BLOCK], X[LFA_BLOCK];
     const double rho = k->rho, dy = b->dy;
     for (int i = 0; i < b->n; i++) {
         const double U = b->U[i], th = b->theta[i], thd = b->thetadot[i], thdd = thddv[i];
@@ -135,7 +143,7 @@ static void post_delaurier(const lfa_consts *k, const lfa_blk *restrict b,
         double ale = alphap + thb - 0.75 * c * thd / U;
         X[i] = (ale >= k->smin && ale <= k->smax) ? 1.0 : 0.0;
         /* 1.10 separated flow */
-        p.dNc_s[i] = k->cd_cf * 0.5 * rho * Vhat * Vn * c * dy;
+        dNc_s[i] = k->cd_cf * 0.5 * rho * Vhat * Vn * c * dy;
         p.dNa_s[i] = k->sep_am * p.dNa[i];
         o->X0[i] = X[i];
         o->rate[i] = 0;
@@ -143,7 +151,7 @@ static void post_delaurier(const lfa_consts *k, const lfa_blk *restrict b,
         o->alpha_eff[i] = ae;
     }
     p.dDf = dDf;
-    p.dNcs_in = NULL;
+    p.dNc_s = dNc_s;
     /* 1.12 moments and power, blend */
     finish(k, b, thddv, &p, X, o);
 }
@@ -240,19 +248,13 @@ void LFA_FN(lfa_blk_pre)(const lfa_consts *k, lfa_blk *restrict b, const double 
             b->dDf[i] = k->cdf_coef * l[i] * 0.5 * k->rho * Vt * fabs(Vt) * b->c[i] * dy;
         }
     } else {
+        /* (a zero coefficient times the same factors, as the scalar code had: the sign of
+         * zero and a NaN carry over) */
         for (int i = 0; i < n; i++) {
             const double Vt = b->Vt[i];
             b->dDf[i] = 0 * 0.5 * k->rho * Vt * fabs(Vt) * b->c[i] * dy;
         }
     }
-}
-
-/* 0 for z <= 0, 1 for z >= 1, C1 cubic between (as lfa_sep_curve, as selects). */
-static inline double smoothstep_v(double z)
-{
-    double s = z * z * (3 - 2 * z);
-    s = z >= 1 ? 1 : s;
-    return z <= 0 ? 0 : s;
 }
 
 /* The extension, second part, at the chords' pitch accelerations thdd[i]. */
@@ -305,18 +307,14 @@ static void post_ext(const lfa_consts *k, const lfa_blk *restrict b, const doubl
         xa[i] = T3;
     }
     lf_vatan2(n, ya, xa, a);
-    const int lag = k->tau2 > 0, sharp = k->width <= 0;
+    const int lag = k->tau2 > 0;
     for (int i = 0; i < n; i++) {
         const double c = b->c[i], V3 = b->V3[i], ale = a[i];
         /* separation state: static curve of the rate-lagged LE angle */
         double lg = k->tau2 * c / V3 * agd[i];
         lg = fabs(lg) <= LFA_PI ? lg : (lg > 0 ? LFA_PI : -LFA_PI);
         double lagc = lag && V3 > 0 ? lg : 0;
-        double al = ale - lagc;
-        double sw = (al >= k->smin && al <= k->smax) ? 1.0 : 0.0; /* DeLaurier's switch */
-        double sm = (1 - smoothstep_v((al - k->smax) / k->width)) *
-                    (1 - smoothstep_v((k->smin - al) / k->width));
-        double X0 = sharp ? sw : sm;
+        double X0 = lfa_sep_curve(ale - lagc, k->smin, k->smax, k->width);
         X[i] = b->has_state ? b->X[i] : X0;
         o->X0[i] = X0;
         o->rate[i] = b->rate[i];
@@ -324,7 +322,7 @@ static void post_ext(const lfa_consts *k, const lfa_blk *restrict b, const doubl
         o->alpha_eff[i] = ae[i];
     }
     p.dDf = b->dDf;
-    p.dNcs_in = b->dNc_s;
+    p.dNc_s = b->dNc_s;
     finish(k, b, thdd, &p, X, o);
 }
 

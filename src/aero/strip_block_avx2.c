@@ -2,7 +2,7 @@
 /* strip_block.c compiled a second time with -mavx2 (CMakeLists.txt): the *_avx2
  * functions, chosen at run time by mst.c where the processor has AVX2. Empty on
  * other processors. */
-#if defined(LF_BLK_AVX2)
+#if defined(LF_AVX2_VARIANTS)
 #define LFA_BLK_SUFFIX _avx2
 #include "strip_block.c"
 #else

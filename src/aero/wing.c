@@ -245,8 +245,8 @@ static lf_status check_outputs(const lf_wing *w, const lf_aero_input *in, const 
                         in->frequency_hz, in->t_s);
 }
 
-/* Strips b .. b+m-1 of the block's results @p o (after lfa_blk_wing) added to the sums,
- * in strip order, and the optional outputs. */
+/* The block's results @p o (after lfa_blk_wing; its strips are the wing's b ..
+ * b + blk->n - 1) added to the sums, in strip order, and the optional outputs. */
 static void block_sums(const lf_wing *w, int b, const lfa_blk *blk, const lfa_blk_out *o,
                        double *xdot, wing_acc *a, double *strips, double *attached)
 {
@@ -353,7 +353,6 @@ static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_a
         blk->c[j] = w->c[b + j];
         blk->U[j] = lv->U;
         blk->omega[j] = om;
-        blk->theta_a[j] = lv->tha;
         blk->theta_bar[j] = thb;
         blk->theta[j] = thb + thw;
         blk->thetadot[j] = thwd + q;

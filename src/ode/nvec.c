@@ -8,11 +8,12 @@
 N_Vector lf_nvec_new_variant(int n, SUNContext ctx, int avx2)
 {
     N_Vector v = N_VNew_Serial(n, ctx);
-    if (!v)
+    if (!v) {
         return NULL;
-        /* the table is copied to every clone by N_VCopyOps */
-#ifdef LF_BLK_AVX2
-    if (avx2) {
+    }
+    /* (the table is copied to every clone by N_VCopyOps) */
+#ifdef LF_AVX2_VARIANTS
+    if (avx2 && lf_vmath_vectorised()) { /* never on a processor without AVX2 */
         lf_nvec_set_ops_avx2(v->ops);
         return v;
     }

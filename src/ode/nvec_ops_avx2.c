@@ -2,7 +2,7 @@
 /* nvec_ops.c compiled a second time with -mavx2 (CMakeLists.txt):
  * lf_nvec_set_ops_avx2, chosen at run time by nvec.c where the processor has
  * AVX2. Empty on other processors. */
-#if defined(LF_BLK_AVX2)
+#if defined(LF_AVX2_VARIANTS)
 #define LF_NVEC_SUFFIX _avx2
 #include "nvec_ops.c"
 #else
