@@ -9,15 +9,17 @@
  * so that the compiler vectorises them. The value not chosen may have divided
  * by zero: the kernel raises floating-point exception flags that the chosen
  * values do not explain (as libmvec does), and a program must not run it with
- * floating-point traps enabled (docs/numerics.md). DeLaurier's model calls its scalar friction law
- * inside its loop, which therefore stays scalar. This file is compiled twice: as it is
- * (functions named *_generic) and, on x86-64, by strip_block_avx2.c with
- * -mavx2 (functions *_avx2, four strips per instruction); mst.c chooses at
- * run time. Both are compiled without FMA contraction and evaluate every
- * expression in the same order, so they give the same bits: IEEE addition,
- * multiplication, division and square root are correctly rounded whether
- * done one or four at a time. Sums over strips stay in strip order (the
- * caller's scalar loops), as the compiler does not reassociate them. */
+ * floating-point traps enabled (docs/numerics.md). DeLaurier's model calls its
+ * scalar friction law inside its loop, which therefore stays scalar.
+ *
+ * This file is compiled twice: as it is (functions named *_generic) and, on
+ * x86-64, by strip_block_avx2.c with -mavx2 (functions *_avx2, four strips
+ * per instruction); mst.c chooses at run time. Both are compiled without FMA
+ * contraction and evaluate every expression in the same order, so they give
+ * the same bits: IEEE addition, multiplication, division and square root are
+ * correctly rounded whether done one or four at a time. Sums over strips stay
+ * in strip order (the caller's scalar loops), as the compiler does not
+ * reassociate them. */
 #include <math.h>
 
 #include "aero/aero_internal.h"
