@@ -55,7 +55,7 @@ file(GLOB_RECURSE LF_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c
 # two computed values may then be a blend; the kernel never enables traps), no FMA
 # contraction (its two compilations give the same bits) and, with GCC, the vectoriser's
 # cost model instead of -O2's "very cheap" one. On x86-64, where CMake also found
-# libmvec (one run-time switch, lf_vmath_vectorised, turns on the whole vector path), the
+# libmvec (one run-time switch, lfi_num_vmath_vectorised, turns on the whole vector path), the
 # kernel and the vector arithmetic are compiled a second time for AVX2 (strip_block_avx2.c,
 # nvec_ops_avx2.c; LF_AVX2_VARIANTS), chosen at run time (mst.c, nvec.c). Apart from
 # -ffp-contract=off, which forbids the fused multiply-adds that clang would otherwise

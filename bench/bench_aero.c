@@ -193,7 +193,7 @@ int main(int argc, char **argv)
     int agree = 1;
     printf("bench_aero: paper MST case (elliptical AR 4.8, 12 strips/wing, 15 Hz, 10 m/s), %d "
            "samples of one period, best of %d; elementary functions: %s\n",
-           M, R, lf_vmath_vectorised() ? "libmvec (AVX2)" : "libm");
+           M, R, lfi_num_vmath_vectorised() ? "libmvec (AVX2)" : "libm");
     for (int ext = 0; ext < 2; ext++) {
         printf("  dynamic_stall %-3s  C %.4g strip evals/s, NumPy %.4g strip evals/s, ratio %.1f\n",
                ext ? "on" : "off", rate_c[ext], rate_py[ext], rate_c[ext] / rate_py[ext]);

@@ -845,7 +845,7 @@ int main(int argc, char **argv)
         perror(jp);
         return 1;
     }
-    const char *vmath = lf_vmath_vectorised() ? "libmvec (AVX2)" : "libm";
+    const char *vmath = lfi_num_vmath_vectorised() ? "libmvec (AVX2)" : "libm";
     printf("bench_sweep: leapflap %s, %d processors, OpenMP max threads %d, strip kernel's "
            "elementary functions: %s\n",
            lf_version(), omp_get_num_procs(), omp_get_max_threads(), vmath);

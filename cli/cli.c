@@ -8,7 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-const char lf_cli_common_help[] =
+const char cli_common_help[] =
     "Common options:\n"
     "  --config FILE          read parameters from an INI file (see `leapflap config dump`);\n"
     "                         repeatable: files are applied in order, later ones override\n"
@@ -21,14 +21,14 @@ const char lf_cli_common_help[] =
     "  -h, --help             this help\n"
     "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error.\n";
 
-void lf_cli_opts_init(lf_cli_opts *o, const char *cmd)
+void cli_opts_init(cli_opts *o, const char *cmd)
 {
     memset(o, 0, sizeof *o);
     o->cmd = cmd;
     o->outdir = "leapflap-out";
 }
 
-void lf_cli_error(const char *cmd, const char *fmt, ...)
+void cli_error(const char *cmd, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -38,7 +38,7 @@ void lf_cli_error(const char *cmd, const char *fmt, ...)
     va_end(ap);
 }
 
-void lf_cli_info(const lf_cli_opts *o, const char *fmt, ...)
+void cli_info(const cli_opts *o, const char *fmt, ...)
 {
     if (o && o->quiet) {
         return;
@@ -51,7 +51,7 @@ void lf_cli_info(const lf_cli_opts *o, const char *fmt, ...)
     va_end(ap);
 }
 
-int lf_cli_opt_value(int argc, char **argv, int *i, const char *name, const char **value)
+int cli_opt_value(int argc, char **argv, int *i, const char *name, const char **value)
 {
     const char *a = argv[*i];
     size_t n = strlen(name);
@@ -73,7 +73,7 @@ int lf_cli_opt_value(int argc, char **argv, int *i, const char *name, const char
     return 1;
 }
 
-int lf_cli_common_opt(int argc, char **argv, int *i, lf_cli_opts *o)
+int cli_common_opt(int argc, char **argv, int *i, cli_opts *o)
 {
     const char *a = argv[*i];
     const char *v = NULL;
@@ -90,10 +90,10 @@ int lf_cli_common_opt(int argc, char **argv, int *i, lf_cli_opts *o)
         o->no_figures = 1;
         return 1;
     }
-    if ((r = lf_cli_opt_value(argc, argv, i, "--config", &v)) != 0) {
+    if ((r = cli_opt_value(argc, argv, i, "--config", &v)) != 0) {
         if (r > 0) {
-            if (o->nconfigs >= LF_CLI_MAX_CONFIGS) {
-                lf_cli_error(o->cmd, "too many --config options (at most %d)", LF_CLI_MAX_CONFIGS);
+            if (o->nconfigs >= CLI_MAX_CONFIGS) {
+                cli_error(o->cmd, "too many --config options (at most %d)", CLI_MAX_CONFIGS);
                 return -1;
             }
             o->configs[o->nconfigs++] = v;
@@ -101,20 +101,20 @@ int lf_cli_common_opt(int argc, char **argv, int *i, lf_cli_opts *o)
         }
         return r;
     }
-    if ((r = lf_cli_opt_value(argc, argv, i, "--out", &v)) != 0) {
+    if ((r = cli_opt_value(argc, argv, i, "--out", &v)) != 0) {
         if (r > 0) {
             if (*v == '\0') {
-                lf_cli_error(o->cmd, "--out needs a directory name");
+                cli_error(o->cmd, "--out needs a directory name");
                 return -1;
             }
             o->outdir = v;
         }
         return r;
     }
-    if ((r = lf_cli_opt_value(argc, argv, i, "--set", &v)) != 0) {
+    if ((r = cli_opt_value(argc, argv, i, "--set", &v)) != 0) {
         if (r > 0) {
-            if (o->nsets >= LF_CLI_MAX_SETS) {
-                lf_cli_error(o->cmd, "too many --set options (at most %d)", LF_CLI_MAX_SETS);
+            if (o->nsets >= CLI_MAX_SETS) {
+                cli_error(o->cmd, "too many --set options (at most %d)", CLI_MAX_SETS);
                 return -1;
             }
             o->sets[o->nsets++] = v;
@@ -124,30 +124,30 @@ int lf_cli_common_opt(int argc, char **argv, int *i, lf_cli_opts *o)
     return 0;
 }
 
-int lf_cli_parse_double(const char *cmd, const char *opt, const char *s, double *out)
+int cli_parse_double(const char *cmd, const char *opt, const char *s, double *out)
 {
     const char *why = "";
     if (lf_parse_decimal(s, out, &why) != LF_OK) { /* the rules of a key's value */
-        lf_cli_error(cmd, "%s: '%s' is %s", opt, s, why);
+        cli_error(cmd, "%s: '%s' is %s", opt, s, why);
         return -1;
     }
     return 0;
 }
 
-int lf_cli_parse_int(const char *cmd, const char *opt, const char *s, int *out)
+int cli_parse_int(const char *cmd, const char *opt, const char *s, int *out)
 {
     char *e = NULL;
     errno = 0;
     long v = strtol(s, &e, 10);
     if (e == s || *e != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L) {
-        lf_cli_error(cmd, "%s: '%s' is not an integer", opt, s);
+        cli_error(cmd, "%s: '%s' is not an integer", opt, s);
         return -1;
     }
     *out = (int)v;
     return 0;
 }
 
-int lf_cli_parse_list(const char *cmd, const char *opt, const char *s, double *out, int cap)
+int cli_parse_list(const char *cmd, const char *opt, const char *s, double *out, int cap)
 {
     int n = 0;
     const char *p = s;
@@ -156,16 +156,16 @@ int lf_cli_parse_list(const char *cmd, const char *opt, const char *s, double *o
         size_t len = c ? (size_t)(c - p) : strlen(p);
         char buf[64];
         if (len == 0 || len >= sizeof buf) {
-            lf_cli_error(cmd, "%s: '%s' is not a comma-separated list of numbers", opt, s);
+            cli_error(cmd, "%s: '%s' is not a comma-separated list of numbers", opt, s);
             return -1;
         }
         if (n >= cap) {
-            lf_cli_error(cmd, "%s: more than %d values", opt, cap);
+            cli_error(cmd, "%s: more than %d values", opt, cap);
             return -1;
         }
         memcpy(buf, p, len);
         buf[len] = '\0';
-        if (lf_cli_parse_double(cmd, opt, buf, &out[n]) != 0) {
+        if (cli_parse_double(cmd, opt, buf, &out[n]) != 0) {
             return -1;
         }
         n++;
@@ -177,31 +177,31 @@ int lf_cli_parse_list(const char *cmd, const char *opt, const char *s, double *o
     return n;
 }
 
-int lf_cli_load_config(lf_config *cfg, const lf_cli_opts *o)
+int cli_load_config(lf_config *cfg, const cli_opts *o)
 {
     lf_error err;
     lf_error_clear(&err);
     for (int k = 0; k < o->nconfigs; k++) {
         if (lf_config_load_file(cfg, o->configs[k], &err) != LF_OK) {
-            lf_cli_error(o->cmd, "%s", err.msg);
-            return LF_EXIT_USAGE;
+            cli_error(o->cmd, "%s", err.msg);
+            return CLI_EXIT_USAGE;
         }
     }
     for (int k = 0; k < o->nsets; k++) {
         if (lf_config_set(cfg, o->sets[k], &err) != LF_OK) {
-            lf_cli_error(o->cmd, "%s", err.msg);
-            return LF_EXIT_USAGE;
+            cli_error(o->cmd, "%s", err.msg);
+            return CLI_EXIT_USAGE;
         }
     }
-    return LF_EXIT_OK;
+    return CLI_EXIT_OK;
 }
 
-int lf_cli_make_outdir(const lf_cli_opts *o)
+int cli_make_outdir(const cli_opts *o)
 {
     char path[4096];
     size_t n = strlen(o->outdir);
     if (n >= sizeof path) {
-        lf_cli_error(o->cmd, "--out path too long");
+        cli_error(o->cmd, "--out path too long");
         return -1;
     }
     memcpy(path, o->outdir, n + 1);
@@ -210,7 +210,7 @@ int lf_cli_make_outdir(const lf_cli_opts *o)
             char saved = path[k];
             path[k] = '\0';
             if (mkdir(path, 0777) != 0 && errno != EEXIST) {
-                lf_cli_error(o->cmd, "cannot create output directory %s: %s", path,
+                cli_error(o->cmd, "cannot create output directory %s: %s", path,
                              strerror(errno));
                 return -1;
             }
@@ -219,36 +219,36 @@ int lf_cli_make_outdir(const lf_cli_opts *o)
     }
     struct stat st;
     if (stat(o->outdir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        lf_cli_error(o->cmd, "output path %s is not a directory", o->outdir);
+        cli_error(o->cmd, "output path %s is not a directory", o->outdir);
         return -1;
     }
     return 0;
 }
 
-const char *lf_cli_path(const lf_cli_opts *o, const char *name, char *buf, size_t n)
+const char *cli_path(const cli_opts *o, const char *name, char *buf, size_t n)
 {
     snprintf(buf, n, "%s/%s", o->outdir, name);
     return buf;
 }
 
-int lf_cli_exit_for(lf_status s)
+int cli_exit_for(lf_status s)
 {
     switch (s) {
-    case LF_OK: return LF_EXIT_OK;
+    case LF_OK: return CLI_EXIT_OK;
     case LF_EINVAL:
     case LF_ENOTFOUND:
     case LF_EIO:
     case LF_EASSEMBLY:
-    case LF_ESINGULAR: return LF_EXIT_USAGE;
+    case LF_ESINGULAR: return CLI_EXIT_USAGE;
     case LF_ENOMEM:
     case LF_ESOLVER:
-    case LF_EMODEL: return LF_EXIT_FAIL;
+    case LF_EMODEL: return CLI_EXIT_FAIL;
     }
-    return LF_EXIT_FAIL;
+    return CLI_EXIT_FAIL;
 }
 
-int lf_cli_fail(const char *cmd, const lf_error *err)
+int cli_fail(const char *cmd, const lf_error *err)
 {
-    lf_cli_error(cmd, "%s", err->msg[0] ? err->msg : lf_status_name(err->code));
-    return lf_cli_exit_for(err->code);
+    cli_error(cmd, "%s", err->msg[0] ? err->msg : lf_status_name(err->code));
+    return cli_exit_for(err->code);
 }

@@ -42,7 +42,7 @@ static void usage(FILE *out)
         "the attached fraction), aero_coefficients.svg (C_L(t), C_T(t)), aero_span_loads.svg.\n"
         "JSON keys: mean_lift_N, mean_thrust_N, mean_power_W (W), CL_mean, CT_mean,\n"
         "efficiency (null when the mean thrust is not positive), planform {...}, ...\n\n%s",
-        lf_cli_common_help);
+        cli_common_help);
 }
 
 typedef struct series_buf {
@@ -72,29 +72,29 @@ static int series_alloc(series_buf *b, int n, int N)
     return 0;
 }
 
-static int write_main_csv(const lf_cli_opts *o, const series_buf *b)
+static int write_main_csv(const cli_opts *o, const series_buf *b)
 {
-    lf_outfile *f = lf_out_open(o->outdir, "aero.csv");
+    cli_outfile *f = cli_out_open(o->outdir, "aero.csv");
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "t_s,lift_N,thrust_N,power_W,CL,CT\n");
     for (int j = 0; j < b->n; j++) {
         fprintf(fp, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", b->t[j], b->L[j], b->T[j], b->P[j], b->cl[j],
                 b->ct[j]);
     }
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
-static int write_strip_csv(const lf_cli_opts *o, const series_buf *b, const double *y,
+static int write_strip_csv(const cli_opts *o, const series_buf *b, const double *y,
                            const double *c)
 {
-    lf_outfile *f = lf_out_open(o->outdir, "aero_strips.csv");
+    cli_outfile *f = cli_out_open(o->outdir, "aero_strips.csv");
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "t_s,wing,strip,y_m,chord_m");
     for (int k = 0; k < LF_STRIP_NCOMP; k++) {
         fprintf(fp, ",%s", lf_strip_comp_name(k));
@@ -115,17 +115,17 @@ static int write_strip_csv(const lf_cli_opts *o, const series_buf *b, const doub
             }
         }
     }
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
 /* C_L(t) and C_T(t) (paper Fig. 12) and the span loads of the last cycle. */
-static int write_figures(const lf_cli_opts *o, const series_buf *b, const lf_aero_case_def *c,
+static int write_figures(const cli_opts *o, const series_buf *b, const lf_aero_case_def *c,
                          const double *y, const lf_wing_info *info, int coeffs, char *err,
                          size_t errlen)
 {
     char path[4096];
     const char *ylab[2];
-    lf_series s[2];
+    cli_series s[2];
     const int first[2] = {0, 1}, count[2] = {1, 1};
     memset(s, 0, sizeof s);
     s[0].x = b->t;
@@ -136,8 +136,8 @@ static int write_figures(const lf_cli_opts *o, const series_buf *b, const lf_aer
     s[1].y = coeffs ? b->ct : b->T;
     ylab[0] = coeffs ? "lift coefficient C_L [1]" : "lift L [N]";
     ylab[1] = coeffs ? "thrust coefficient C_T [1]" : "thrust T [N]";
-    lf_cli_path(o, "aero_coefficients.svg", path, sizeof path);
-    if (lf_plot_panels(path,
+    cli_path(o, "aero_coefficients.svg", path, sizeof path);
+    if (cli_plot_panels(path,
                        coeffs ? "Lift and thrust coefficients vs time (MST)"
                               : "Lift and thrust vs time (MST, U = 0)",
                        "time t [s]", 2, ylab, s, first, count, err, errlen) != 0) {
@@ -162,7 +162,7 @@ static int write_figures(const lf_cli_opts *o, const series_buf *b, const lf_aer
     static const char *const phl[4] = {"dL/dy at t/T = 0 (top)", "dL/dy at t/T = 1/4 (mid-down)",
                                        "dL/dy at t/T = 1/2 (bottom)",
                                        "dL/dy at t/T = 3/4 (mid-up)"};
-    lf_series ss[6];
+    cli_series ss[6];
     memset(ss, 0, sizeof ss);
     for (int p = 0; p < 4; p++) {
         const double *row = b->strips + (size_t)(j0 + p * spc / 4) * 2 * N * LF_STRIP_NCOMP;
@@ -185,33 +185,33 @@ static int write_figures(const lf_cli_opts *o, const series_buf *b, const lf_aer
     ss[5].n = N;
     ss[5].label = "cycle-mean thrust dT/dy";
     ss[5].style = 4;
-    lf_axes ax;
+    cli_axes ax;
     memset(&ax, 0, sizeof ax);
     ax.title = "Span loads of one wing (last cycle)";
     ax.xlabel = "spanwise position y from the hinge [m]";
     ax.ylabel = "load per unit span [N/m]";
-    lf_cli_path(o, "aero_span_loads.svg", path, sizeof path);
-    int r = lf_plot_lines(path, &ax, ss, 6, err, errlen);
+    cli_path(o, "aero_span_loads.svg", path, sizeof path);
+    int r = cli_plot_lines(path, &ax, ss, 6, err, errlen);
     free(buf);
     return r;
 }
 
-int cmd_aero(int argc, char **argv)
+int cli_cmd_aero(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "aero");
+    cli_opts o;
+    cli_opts_init(&o, "aero");
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
-            return LF_EXIT_OK;
+            return CLI_EXIT_OK;
         }
-        int r = lf_cli_common_opt(argc, argv, &i, &o);
+        int r = cli_common_opt(argc, argv, &i, &o);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r == 0) {
-            lf_cli_error("aero", "unknown option '%s' (see leapflap aero --help)", argv[i]);
-            return LF_EXIT_USAGE;
+            cli_error("aero", "unknown option '%s' (see leapflap aero --help)", argv[i]);
+            return CLI_EXIT_USAGE;
         }
     }
     static lf_model m; /* large; one per process */
@@ -219,20 +219,20 @@ int cmd_aero(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return lf_cli_fail("aero", &err);
+        return cli_fail("aero", &err);
     }
-    int rc = lf_cli_load_config(&cfg, &o);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_load_config(&cfg, &o);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     lf_wing *w = NULL;
     if (lf_wing_create(&m.wing, &m.air, &m.mst, &w, &err) != LF_OK) {
-        return lf_cli_fail("aero", &err);
+        return cli_fail("aero", &err);
     }
     lf_wing_info info;
     lf_wing_get_info(w, &info);
     static const char *const pnames[] = {"elliptical", "rectangular", "tapered", "table", "strips"};
-    lf_cli_info(&o,
+    cli_info(&o,
                 "planform %s: span %.4g m, area %.5g m^2 (both wings), aspect ratio %.4f, root "
                 "chord %.4g m, tip chord %.4g m, mean chord %.4g m, MAC %.4g m, %d strips of %.4g "
                 "m per wing",
@@ -240,7 +240,7 @@ int cmd_aero(int argc, char **argv)
                 info.root_chord_m, info.tip_chord_m, info.mean_chord_m, info.mac_m, info.strips,
                 info.strip_width_m);
     const lf_aero_case_def *c = &m.aerocase;
-    lf_cli_info(&o,
+    cli_info(&o,
                 "U = %g m/s, f = %g Hz, amplitude %.4g deg, theta_a %.4g deg, dynamic_stall %s, "
                 "%d cycles x %d steps",
                 c->speed_m_s, m.wing.frequency_hz, m.wing.amplitude_rad * DEG,
@@ -251,17 +251,17 @@ int cmd_aero(int argc, char **argv)
     const double bytes = (double)n * (7.0 + 2.0 * N * LF_STRIP_NCOMP + N) * sizeof(double);
     if (!(bytes <= 1073741824.0)) {
         lf_wing_free(w);
-        lf_cli_error("aero",
+        cli_error("aero",
                      "[sim] cycles = %d times steps_per_cycle = %d gives %d samples of %d strips "
                      "(%.3g GB; the limit is 1 GiB of samples): fewer cycles or steps",
                      c->cycles, c->steps_per_cycle, n, N, bytes / 1e9);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     series_buf b;
     if (series_alloc(&b, n, N) != 0) {
         lf_wing_free(w);
-        lf_cli_error("aero", "out of memory for %d samples of %d strips", n, N);
-        return LF_EXIT_FAIL;
+        cli_error("aero", "out of memory for %d samples of %d strips", n, N);
+        return CLI_EXIT_FAIL;
     }
     lf_aero_series ser = {b.t, b.L, b.T, b.P, b.cl, b.ct, b.beta, b.strips, b.att};
     lf_aero_summary sum;
@@ -269,31 +269,31 @@ int cmd_aero(int argc, char **argv)
     if (st != LF_OK) {
         free(b.mem);
         lf_wing_free(w);
-        return lf_cli_fail("aero", &err);
+        return cli_fail("aero", &err);
     }
     double y[LF_WING_MAX_STRIPS], ch[LF_WING_MAX_STRIPS];
     lf_wing_strip_geometry(w, y, ch);
     lf_wing_free(w);
     int coeffs = sum.dynamic_pressure_area_N > 0;
     if (!coeffs) {
-        lf_cli_info(&o, "U = 0: the coefficients C_L, C_T are undefined and written as 0; see "
+        cli_info(&o, "U = 0: the coefficients C_L, C_T are undefined and written as 0; see "
                         "the forces in newtons");
     }
-    if (lf_cli_make_outdir(&o) != 0) {
+    if (cli_make_outdir(&o) != 0) {
         free(b.mem);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     if (write_main_csv(&o, &b) != 0 || write_strip_csv(&o, &b, y, ch) != 0) {
         free(b.mem);
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
     int figs = 0;
     if (!o.no_figures) {
         char perr[512] = "";
         if (write_figures(&o, &b, c, y, &info, coeffs, perr, sizeof perr) != 0) {
-            lf_cli_error("aero", "figure: %s", perr);
+            cli_error("aero", "figure: %s", perr);
             free(b.mem);
-            return LF_EXIT_FAIL;
+            return CLI_EXIT_FAIL;
         }
         figs = 1;
     }
@@ -303,61 +303,61 @@ int cmd_aero(int argc, char **argv)
                                                   "the mean thrust (or power, or U) is not "
                                                   "positive";
     if (o.json) {
-        lf_json *j = lf_json_object();
-        lf_json_str(j, "command", "aero");
-        lf_json *pl = lf_json_child(j, "planform");
-        lf_json_str(pl, "shape", pnames[m.wing.planform]);
-        lf_json_num(pl, "span_m", info.span_m);
-        lf_json_num(pl, "area_m2", info.area_m2);
-        lf_json_num(pl, "aspect_ratio", info.aspect_ratio);
-        lf_json_num(pl, "root_chord_m", info.root_chord_m);
-        lf_json_num(pl, "tip_chord_m", info.tip_chord_m);
-        lf_json_num(pl, "mean_chord_m", info.mean_chord_m);
-        lf_json_num(pl, "mac_m", info.mac_m);
-        lf_json_int(pl, "strips", info.strips);
-        lf_json_num(j, "speed_m_s", sum.speed_m_s);
-        lf_json_num(j, "frequency_hz", sum.frequency_hz);
-        lf_json_num(j, "reduced_frequency_root", sum.reduced_frequency_root);
-        lf_json_bool(j, "dynamic_stall", m.mst.dynamic_stall);
-        lf_json_num(j, "mean_lift_N", sum.mean_lift_N);
-        lf_json_num(j, "mean_thrust_N", sum.mean_thrust_N);
-        lf_json_num(j, "mean_power_W", sum.mean_power_W);
+        cli_json *j = cli_json_object();
+        cli_json_str(j, "command", "aero");
+        cli_json *pl = cli_json_child(j, "planform");
+        cli_json_str(pl, "shape", pnames[m.wing.planform]);
+        cli_json_num(pl, "span_m", info.span_m);
+        cli_json_num(pl, "area_m2", info.area_m2);
+        cli_json_num(pl, "aspect_ratio", info.aspect_ratio);
+        cli_json_num(pl, "root_chord_m", info.root_chord_m);
+        cli_json_num(pl, "tip_chord_m", info.tip_chord_m);
+        cli_json_num(pl, "mean_chord_m", info.mean_chord_m);
+        cli_json_num(pl, "mac_m", info.mac_m);
+        cli_json_int(pl, "strips", info.strips);
+        cli_json_num(j, "speed_m_s", sum.speed_m_s);
+        cli_json_num(j, "frequency_hz", sum.frequency_hz);
+        cli_json_num(j, "reduced_frequency_root", sum.reduced_frequency_root);
+        cli_json_bool(j, "dynamic_stall", m.mst.dynamic_stall);
+        cli_json_num(j, "mean_lift_N", sum.mean_lift_N);
+        cli_json_num(j, "mean_thrust_N", sum.mean_thrust_N);
+        cli_json_num(j, "mean_power_W", sum.mean_power_W);
         if (coeffs) {
-            lf_json_num(j, "CL_mean", sum.CL_mean);
-            lf_json_num(j, "CT_mean", sum.CT_mean);
+            cli_json_num(j, "CL_mean", sum.CL_mean);
+            cli_json_num(j, "CT_mean", sum.CT_mean);
         } else {
-            lf_json_null(j, "CL_mean");
-            lf_json_null(j, "CT_mean");
-            lf_json_str(j, "coefficients_note", "U = 0: coefficients undefined");
+            cli_json_null(j, "CL_mean");
+            cli_json_null(j, "CT_mean");
+            cli_json_str(j, "coefficients_note", "U = 0: coefficients undefined");
         }
         if (sum.efficiency_valid) {
-            lf_json_num(j, "efficiency", sum.efficiency);
+            cli_json_num(j, "efficiency", sum.efficiency);
         } else {
-            lf_json_null(j, "efficiency");
-            lf_json_str(j, "efficiency_note", eta_note);
+            cli_json_null(j, "efficiency");
+            cli_json_str(j, "efficiency_note", eta_note);
         }
-        lf_json_num(j, "lift_max_N", sum.lift_max_N);
-        lf_json_num(j, "lift_min_N", sum.lift_min_N);
-        lf_json_num(j, "lift_downstroke_max_abs_N", sum.lift_down_amp_N);
-        lf_json_num(j, "lift_upstroke_max_abs_N", sum.lift_up_amp_N);
-        lf_json_num(j, "thrust_max_N", sum.thrust_max_N);
-        lf_json_num(j, "thrust_min_N", sum.thrust_min_N);
-        lf_json_num(j, "min_attached_fraction", sum.min_attached_fraction);
-        lf_json_num(j, "cycle_change", sum.cycle_change);
-        lf_json_int(j, "samples", n);
-        lf_json_int(j, "strip_forces", 2 * N * LF_STRIP_NCOMP);
-        lf_json *files = lf_json_child(j, "files");
+        cli_json_num(j, "lift_max_N", sum.lift_max_N);
+        cli_json_num(j, "lift_min_N", sum.lift_min_N);
+        cli_json_num(j, "lift_downstroke_max_abs_N", sum.lift_down_amp_N);
+        cli_json_num(j, "lift_upstroke_max_abs_N", sum.lift_up_amp_N);
+        cli_json_num(j, "thrust_max_N", sum.thrust_max_N);
+        cli_json_num(j, "thrust_min_N", sum.thrust_min_N);
+        cli_json_num(j, "min_attached_fraction", sum.min_attached_fraction);
+        cli_json_num(j, "cycle_change", sum.cycle_change);
+        cli_json_int(j, "samples", n);
+        cli_json_int(j, "strip_forces", 2 * N * LF_STRIP_NCOMP);
+        cli_json *files = cli_json_child(j, "files");
         char path[4096];
-        lf_json_str(files, "series", lf_cli_path(&o, "aero.csv", path, sizeof path));
-        lf_json_str(files, "strips", lf_cli_path(&o, "aero_strips.csv", path, sizeof path));
+        cli_json_str(files, "series", cli_path(&o, "aero.csv", path, sizeof path));
+        cli_json_str(files, "strips", cli_path(&o, "aero_strips.csv", path, sizeof path));
         if (figs) {
-            lf_json_str(files, "coefficients_figure",
-                        lf_cli_path(&o, "aero_coefficients.svg", path, sizeof path));
-            lf_json_str(files, "span_loads_figure",
-                        lf_cli_path(&o, "aero_span_loads.svg", path, sizeof path));
+            cli_json_str(files, "coefficients_figure",
+                        cli_path(&o, "aero_coefficients.svg", path, sizeof path));
+            cli_json_str(files, "span_loads_figure",
+                        cli_path(&o, "aero_span_loads.svg", path, sizeof path));
         }
-        lf_json_print(j, stdout);
-        lf_json_free(j);
+        cli_json_print(j, stdout);
+        cli_json_free(j);
     } else {
         printf("mean lift      %.6g N\n", sum.mean_lift_N);
         printf("mean thrust    %.6g N\n", sum.mean_thrust_N);
@@ -377,5 +377,5 @@ int cmd_aero(int argc, char **argv)
         printf("%d strip forces per sample (2 wings x %d strips x %d) in %s/aero_strips.csv\n",
                2 * N * LF_STRIP_NCOMP, N, LF_STRIP_NCOMP, o.outdir);
     }
-    return LF_EXIT_OK;
+    return CLI_EXIT_OK;
 }

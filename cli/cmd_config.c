@@ -17,7 +17,7 @@ static void usage(FILE *out)
             "      be read back with --config.\n"
             "keys  lists every parameter: section, key, type, unit, default, range, meaning\n"
             "      (--markdown: as a Markdown table, as in docs/config.md).\n\n%s",
-            lf_cli_common_help);
+            cli_common_help);
 }
 
 static void print_keys(const lf_config *cfg, int markdown)
@@ -59,32 +59,32 @@ static void print_keys(const lf_config *cfg, int markdown)
     }
 }
 
-int cmd_config(int argc, char **argv)
+int cli_cmd_config(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "config");
+    cli_opts o;
+    cli_opts_init(&o, "config");
     if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
         usage(argc < 2 ? stderr : stdout);
-        return argc < 2 ? LF_EXIT_USAGE : LF_EXIT_OK;
+        return argc < 2 ? CLI_EXIT_USAGE : CLI_EXIT_OK;
     }
     const char *sub = argv[1];
     int markdown = 0;
     for (int i = 2; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
-            return LF_EXIT_OK;
+            return CLI_EXIT_OK;
         }
         if (strcmp(argv[i], "--markdown") == 0) {
             markdown = 1;
             continue;
         }
-        int r = lf_cli_common_opt(argc, argv, &i, &o);
+        int r = cli_common_opt(argc, argv, &i, &o);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r == 0) {
-            lf_cli_error("config", "unknown option '%s' (see leapflap help config)", argv[i]);
-            return LF_EXIT_USAGE;
+            cli_error("config", "unknown option '%s' (see leapflap help config)", argv[i]);
+            return CLI_EXIT_USAGE;
         }
     }
     static lf_model model; /* large; not on the stack */
@@ -92,19 +92,19 @@ int cmd_config(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&model, &cfg, &err) != LF_OK) {
-        return lf_cli_fail("config", &err);
+        return cli_fail("config", &err);
     }
-    int rc = lf_cli_load_config(&cfg, &o);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_load_config(&cfg, &o);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     if (strcmp(sub, "dump") == 0) {
-        return lf_config_dump(&cfg, stdout) == LF_OK ? LF_EXIT_OK : LF_EXIT_FAIL;
+        return lf_config_dump(&cfg, stdout) == LF_OK ? CLI_EXIT_OK : CLI_EXIT_FAIL;
     }
     if (strcmp(sub, "keys") == 0) {
         print_keys(&cfg, markdown);
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
-    lf_cli_error("config", "unknown subcommand '%s' (expected dump or keys)", sub);
-    return LF_EXIT_USAGE;
+    cli_error("config", "unknown subcommand '%s' (expected dump or keys)", sub);
+    return CLI_EXIT_USAGE;
 }

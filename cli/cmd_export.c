@@ -30,112 +30,112 @@ static void usage(FILE *out)
                  "  --file NAME            file name in --out (default leapflap_leap.xml)\n"
                  "  --stdout               print the XML on stdout instead (not with --json)\n"
                  "JSON keys: format, path, bytes.\n\n");
-    fputs(lf_cli_common_help, out);
+    fputs(cli_common_help, out);
 }
 
-int cmd_export(int argc, char **argv)
+int cli_cmd_export(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "export");
+    cli_opts o;
+    cli_opts_init(&o, "export");
     const char *file = "leapflap_leap.xml", *what = NULL;
     int to_stdout = 0;
     for (int i = 1; i < argc; i++) {
         int r;
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
-            return LF_EXIT_OK;
+            return CLI_EXIT_OK;
         } else if (strcmp(argv[i], "--stdout") == 0) {
             to_stdout = 1;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--file", &file)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--file", &file)) != 0) {
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             size_t len = strlen(file);
             if (!file[0] || strchr(file, '/') || strcmp(file, ".") == 0 ||
                 strcmp(file, "..") == 0 || isspace((unsigned char)file[0]) ||
                 isspace((unsigned char)file[len ? len - 1 : 0])) {
-                lf_cli_error(o.cmd,
+                cli_error(o.cmd,
                              "--file '%s': give a plain file name, without a directory (that is "
                              "--out) and without leading or trailing blanks",
                              file);
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
         } else if (argv[i][0] != '-' && !what) {
             what = argv[i];
         } else {
-            r = lf_cli_common_opt(argc, argv, &i, &o);
+            r = cli_common_opt(argc, argv, &i, &o);
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             if (r == 0) {
-                lf_cli_error(o.cmd, "unknown option '%s' (see leapflap help export)", argv[i]);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "unknown option '%s' (see leapflap help export)", argv[i]);
+                return CLI_EXIT_USAGE;
             }
         }
     }
     if (!what) {
-        lf_cli_error(o.cmd, "what to export is missing: leapflap export mjcf");
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "what to export is missing: leapflap export mjcf");
+        return CLI_EXIT_USAGE;
     }
     if (strcmp(what, "mjcf") != 0) {
-        lf_cli_error(o.cmd, "unknown export format '%s' (known: mjcf)", what);
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "unknown export format '%s' (known: mjcf)", what);
+        return CLI_EXIT_USAGE;
     }
     if (to_stdout && o.json) {
-        lf_cli_error(o.cmd, "--stdout and --json both want stdout: choose one");
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "--stdout and --json both want stdout: choose one");
+        return CLI_EXIT_USAGE;
     }
     static lf_model m;
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
-    int rc = lf_cli_load_config(&cfg, &o);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_load_config(&cfg, &o);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     long n = lf_leap_export_mjcf(&m.leg, &m.body, &m.spring, &m.leap, NULL, 0, &err);
     if (n < 0) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
     char *xml = malloc((size_t)n + 1);
     if (!xml) {
-        lf_cli_error(o.cmd, "out of memory for %ld bytes of XML", n);
-        return LF_EXIT_FAIL;
+        cli_error(o.cmd, "out of memory for %ld bytes of XML", n);
+        return CLI_EXIT_FAIL;
     }
     lf_leap_export_mjcf(&m.leg, &m.body, &m.spring, &m.leap, xml, (size_t)n + 1, &err);
     if (to_stdout) {
         fputs(xml, stdout);
         free(xml);
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
-    lf_outfile *f = NULL;
-    if (lf_cli_make_outdir(&o) != 0) {
+    cli_outfile *f = NULL;
+    if (cli_make_outdir(&o) != 0) {
         free(xml);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
-    if (!(f = lf_out_open(o.outdir, file))) {
+    if (!(f = cli_out_open(o.outdir, file))) {
         free(xml);
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
-    fputs(xml, lf_out_fp(f));
+    fputs(xml, cli_out_fp(f));
     free(xml);
     char path[4096];
-    snprintf(path, sizeof path, "%s", lf_out_path(f));
-    if (lf_out_commit(f) != 0) {
-        return LF_EXIT_FAIL;
+    snprintf(path, sizeof path, "%s", cli_out_path(f));
+    if (cli_out_commit(f) != 0) {
+        return CLI_EXIT_FAIL;
     }
     if (o.json) {
-        lf_json *j = lf_json_object();
-        lf_json_str(j, "format", "mjcf");
-        lf_json_str(j, "path", path);
-        lf_json_int(j, "bytes", n);
-        lf_json_print(j, stdout);
-        lf_json_free(j);
+        cli_json *j = cli_json_object();
+        cli_json_str(j, "format", "mjcf");
+        cli_json_str(j, "path", path);
+        cli_json_int(j, "bytes", n);
+        cli_json_print(j, stdout);
+        cli_json_free(j);
     } else {
-        lf_cli_info(&o, "wrote %s (%ld bytes)", path, n);
+        cli_info(&o, "wrote %s (%ld bytes)", path, n);
     }
-    return LF_EXIT_OK;
+    return CLI_EXIT_OK;
 }

@@ -41,71 +41,71 @@ static void usage(FILE *out)
             "handover {wings_carry_weight, carry_time_s, max_carry_fraction}, max_height_m,\n"
             "range_m, energy {...}, files.\n"
             "Exit status 0 whenever the flight was simulated, whatever its outcome.\n\n%s",
-            lf_cli_common_help);
+            cli_common_help);
 }
 
-int cmd_fly(int argc, char **argv)
+int cli_cmd_fly(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "fly");
+    cli_opts o;
+    cli_opts_init(&o, "fly");
     double dt = 0.0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
-            return LF_EXIT_OK;
+            return CLI_EXIT_OK;
         }
         const char *v = NULL;
-        int r = lf_cli_common_opt(argc, argv, &i, &o);
+        int r = cli_common_opt(argc, argv, &i, &o);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r > 0) {
             continue;
         }
-        r = lf_cli_opt_value(argc, argv, &i, "--dt", &v);
+        r = cli_opt_value(argc, argv, &i, "--dt", &v);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r > 0) {
-            if (lf_cli_parse_double("fly", "--dt", v, &dt) != 0) {
-                return LF_EXIT_USAGE;
+            if (cli_parse_double("fly", "--dt", v, &dt) != 0) {
+                return CLI_EXIT_USAGE;
             }
             if (!(dt > 0)) {
-                lf_cli_error("fly", "--dt %s: the sample spacing must be > 0 s", v);
-                return LF_EXIT_USAGE;
+                cli_error("fly", "--dt %s: the sample spacing must be > 0 s", v);
+                return CLI_EXIT_USAGE;
             }
             continue;
         }
-        lf_cli_error("fly", "unknown option '%s' (see leapflap fly --help)", argv[i]);
-        return LF_EXIT_USAGE;
+        cli_error("fly", "unknown option '%s' (see leapflap fly --help)", argv[i]);
+        return CLI_EXIT_USAGE;
     }
     static lf_model m;
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
-    int rc = fo_load_model(&o, &m, &cfg);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_fo_load_model(&o, &m, &cfg);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     /* the time series is held in memory: refuse one that would not fit in 1 GiB */
     const double dts = dt > 0 ? dt : m.flight.output_dt_s, max_bytes = 1073741824.0;
     const double nwant = m.flight.t_end_s / dts;
     if (!(nwant * (double)sizeof(lf_flight_sample) <= max_bytes)) {
-        lf_cli_error("fly",
+        cli_error("fly",
                      "%s = %g s over [flight] t_end_s = %g s gives %.3g samples (%.3g GB; the "
                      "limit is 1 GiB of samples): raise the sample spacing",
                      dt > 0 ? "--dt" : "[flight] output_dt_s", dts, m.flight.t_end_s, nwant,
                      nwant * (double)sizeof(lf_flight_sample) / 1e9);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
-    size_t cap = fo_samples_capacity(&m, dt);
+    size_t cap = cli_fo_samples_capacity(&m, dt);
     lf_flight_sample *smp = calloc(cap, sizeof *smp);
     if (!smp) {
-        lf_cli_error("fly", "out of memory for %zu samples", cap);
-        return LF_EXIT_FAIL;
+        cli_error("fly", "out of memory for %zu samples", cap);
+        return CLI_EXIT_FAIL;
     }
     static const char *const starts[] = {"leap", "given", "ground"};
-    lf_cli_info(&o, "flight from %s, %g s, %g Hz, theta_a %.3g deg", starts[m.flight.start],
+    cli_info(&o, "flight from %s, %g s, %g Hz, theta_a %.3g deg", starts[m.flight.start],
                 m.flight.t_end_s, m.drive.schedule ? m.wing.frequency_hz : 0.0,
                 m.wing.theta_a_rad * 57.29577951308232);
     lf_pipeline_opts po;
@@ -117,47 +117,47 @@ int cmd_fly(int argc, char **argv)
     lf_status st = lf_pipeline_run(&m, &po, &r, &err);
     if (st != LF_OK) {
         free(smp);
-        return lf_cli_fail("fly", &err);
+        return cli_fail("fly", &err);
     }
-    lf_cli_info(&o, "%s", r.flight.reason);
-    if (lf_cli_make_outdir(&o) != 0) {
+    cli_info(&o, "%s", r.flight.reason);
+    if (cli_make_outdir(&o) != 0) {
         free(smp);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
-    if (fo_write_csv(&o, "fly.csv", smp, r.nsamples) != 0) {
+    if (cli_fo_write_csv(&o, "fly.csv", smp, r.nsamples) != 0) {
         free(smp);
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
-    int figs = 0, handover = fo_has_handover(smp, r.nsamples);
+    int figs = 0, handover = cli_fo_has_handover(smp, r.nsamples);
     if (!o.no_figures && r.nsamples >= 2) {
         char perr[512] = "";
         double W = r.flight.mass_kg * LF_G0;
-        if (fo_figures(&o, "fly", "flight", smp, r.nsamples, W, perr, sizeof perr) != 0) {
-            lf_cli_error("fly", "figure: %s", perr);
+        if (cli_fo_figures(&o, "fly", "flight", smp, r.nsamples, W, perr, sizeof perr) != 0) {
+            cli_error("fly", "figure: %s", perr);
             free(smp);
-            return LF_EXIT_FAIL;
+            return CLI_EXIT_FAIL;
         }
         figs = 1;
     }
     free(smp);
     if (o.json) {
-        lf_json *j = lf_json_object();
-        lf_json_str(j, "command", "fly");
-        lf_json_str(j, "start", starts[m.flight.start]);
-        fo_json_flight(j, &r);
-        lf_json_int(j, "samples", (long)r.nsamples);
-        lf_json *fl = lf_json_array(j, "files");
-        lf_json_push_str(fl, "fly.csv");
+        cli_json *j = cli_json_object();
+        cli_json_str(j, "command", "fly");
+        cli_json_str(j, "start", starts[m.flight.start]);
+        cli_fo_json_flight(j, &r);
+        cli_json_int(j, "samples", (long)r.nsamples);
+        cli_json *fl = cli_json_array(j, "files");
+        cli_json_push_str(fl, "fly.csv");
         if (figs) {
-            lf_json_push_str(fl, "fly_displacement.svg");
-            lf_json_push_str(fl, "fly_speed.svg");
+            cli_json_push_str(fl, "fly_displacement.svg");
+            cli_json_push_str(fl, "fly_speed.svg");
             if (handover) {
-                lf_json_push_str(fl, "fly_handover.svg");
+                cli_json_push_str(fl, "fly_handover.svg");
             }
         }
-        lf_json_print(j, stdout);
-        lf_json_free(j);
+        cli_json_print(j, stdout);
+        cli_json_free(j);
     }
     /* the leap never left the ground: nothing flew (as `leapflap leap` exits 1) */
-    return r.leap_run && !r.lifted_off ? LF_EXIT_FAIL : LF_EXIT_OK;
+    return r.leap_run && !r.lifted_off ? CLI_EXIT_FAIL : CLI_EXIT_OK;
 }

@@ -49,7 +49,7 @@ static void usage(FILE *out)
             "peak_grf_bw, spring_energy_J, kinetic_energy_liftoff_J, energy_efficiency,\n"
             "apex_height_m, range_m, lifted_off (bool), and more (docs/leap.md).\n"
             "Exit code 1 when the vehicle does not leave the ground (the reason is printed).\n\n");
-    fputs(lf_cli_common_help, out);
+    fputs(cli_common_help, out);
 }
 
 static const char *const k_cols[] = {"t_s",
@@ -81,13 +81,13 @@ static const char *const k_cols[] = {"t_s",
                                      "total_J",
                                      "mu_rad"};
 
-static int write_csv(const lf_cli_opts *o, const lf_leap_sample *s, size_t n)
+static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n)
 {
-    lf_outfile *f = lf_out_open(o->outdir, "leap.csv");
+    cli_outfile *f = cli_out_open(o->outdir, "leap.csv");
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     size_t nc = sizeof k_cols / sizeof k_cols[0];
     for (size_t c = 0; c < nc; c++) {
         fprintf(fp, "%s%s", k_cols[c], c + 1 < nc ? "," : "\n");
@@ -130,7 +130,7 @@ static int write_csv(const lf_cli_opts *o, const lf_leap_sample *s, size_t n)
             }
         }
     }
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
 /* ---- figures ------------------------------------------------------------------------------- */
@@ -178,26 +178,26 @@ static int fig_alloc(figdata *f, const lf_leap_sample *s, size_t n)
     return 0;
 }
 
-static int plot_lines(const lf_cli_opts *o, const char *name, const lf_axes *ax, const lf_series *s,
+static int plot_lines(const cli_opts *o, const char *name, const cli_axes *ax, const cli_series *s,
                       int ns)
 {
     char path[4096], e[256];
-    lf_cli_path(o, name, path, sizeof path);
-    if (lf_plot_lines(path, ax, s, ns, e, sizeof e) != 0) {
-        lf_cli_error(o->cmd, "%s", e); /* e names the file */
+    cli_path(o, name, path, sizeof path);
+    if (cli_plot_lines(path, ax, s, ns, e, sizeof e) != 0) {
+        cli_error(o->cmd, "%s", e); /* e names the file */
         return -1;
     }
     return 0;
 }
 
 /* The leg drawn at up to 6 instants of the stance and at lift-off. */
-static int plot_stance(const lf_cli_opts *o, const lf_leap_chain *c, const lf_leap_sample *s,
+static int plot_stance(const cli_opts *o, const lf_leap_chain *c, const lf_leap_sample *s,
                        size_t ns)
 {
     enum { NI = 7, NP = 9 };
     static double lx[NI][NP], lz[NI][NP], bx[NI], bz[NI];
     static char labels[NI][48];
-    lf_series ser[NI + 3];
+    cli_series ser[NI + 3];
     int k = 0;
     double gx[2] = {1e9, -1e9}, gz[2] = {0.0, 0.0};
     for (int i = 0; i < NI && ns > 0; i++) {
@@ -217,13 +217,13 @@ static int plot_stance(const lf_cli_opts *o, const lf_leap_chain *c, const lf_le
         bx[k] = 1e3 * p.body[0];
         bz[k] = 1e3 * p.body[1];
         snprintf(labels[k], sizeof labels[k], "t = %.2f ms", 1e3 * s[idx].t_s);
-        ser[k] = (lf_series){lx[k], lz[k], NP, labels[k], i == NI - 1 ? 4 : 0};
+        ser[k] = (cli_series){lx[k], lz[k], NP, labels[k], i == NI - 1 ? 4 : 0};
         k++;
     }
     int nl = k;
-    ser[nl] = (lf_series){bx, bz, k, "body CoM", 3};
-    ser[nl + 1] = (lf_series){gx, gz, 2, "ground", 1};
-    lf_axes ax = {0};
+    ser[nl] = (cli_series){bx, bz, k, "body CoM", 3};
+    ser[nl + 1] = (cli_series){gx, gz, 2, "ground", 1};
+    cli_axes ax = {0};
     ax.title = "The leg during the stance (foot on the ground, body on the coupler)";
     ax.xlabel = "x [mm]";
     ax.ylabel = "z [mm]";
@@ -231,11 +231,11 @@ static int plot_stance(const lf_cli_opts *o, const lf_leap_chain *c, const lf_le
     return plot_lines(o, "leap_stance.svg", &ax, ser, nl + 2);
 }
 
-static int figures(const lf_cli_opts *o, const lf_leap_chain *c, const lf_leap_sample *s, size_t n)
+static int figures(const cli_opts *o, const lf_leap_chain *c, const lf_leap_sample *s, size_t n)
 {
     figdata f;
     if (fig_alloc(&f, s, n) != 0) {
-        lf_cli_error(o->cmd, "out of memory for the figures");
+        cli_error(o->cmd, "out of memory for the figures");
         return -1;
     }
     int rc = 0;
@@ -243,42 +243,42 @@ static int figures(const lf_cli_opts *o, const lf_leap_chain *c, const lf_leap_s
     /* the paper's Fig. 10 a-c: height, speed, kinetic energy over time */
     {
         const char *yl[3] = {"height of CoM z [m]", "speed [m/s]", "kinetic energy [J]"};
-        lf_series ser[3] = {
+        cli_series ser[3] = {
             {f.t, f.z, (int)n, NULL, 0}, {f.t, f.v, (int)n, NULL, 0}, {f.t, f.ke, (int)n, NULL, 0}};
         int first[3] = {0, 1, 2}, count[3] = {1, 1, 1};
-        lf_cli_path(o, "leap_fig10.svg", path, sizeof path);
-        if (lf_plot_panels(path, "Leap without aerodynamics (cf. paper Fig. 10 a-c)", "time t [s]",
+        cli_path(o, "leap_fig10.svg", path, sizeof path);
+        if (cli_plot_panels(path, "Leap without aerodynamics (cf. paper Fig. 10 a-c)", "time t [s]",
                            3, yl, ser, first, count, e, sizeof e) != 0) {
-            lf_cli_error(o->cmd, "%s", e); /* e names the file */
+            cli_error(o->cmd, "%s", e); /* e names the file */
             rc = -1;
         }
     }
-    lf_axes ax = {0};
+    cli_axes ax = {0};
     ax.title = "Leap trajectory of the vehicle's centre of mass";
     ax.xlabel = "x [m]";
     ax.ylabel = "z [m]";
     ax.equal_aspect = 1;
-    lf_series tr = {f.x, f.z, (int)n, "vehicle CoM", 0};
+    cli_series tr = {f.x, f.z, (int)n, "vehicle CoM", 0};
     rc |= plot_lines(o, "leap_trajectory.svg", &ax, &tr, 1);
-    lf_axes av = {0};
+    cli_axes av = {0};
     av.title = "Speed of the vehicle's centre of mass";
     av.xlabel = "time t [s]";
     av.ylabel = "speed [m/s]";
-    lf_series sv = {f.t, f.v, (int)n, "speed", 0};
+    cli_series sv = {f.t, f.v, (int)n, "speed", 0};
     rc |= plot_lines(o, "leap_speed.svg", &av, &sv, 1);
-    lf_axes ae = {0};
+    cli_axes ae = {0};
     ae.title = "Energies";
     ae.xlabel = "time t [s]";
     ae.ylabel = "energy [J]";
-    lf_series se[3] = {{f.t, f.ke, (int)n, "kinetic", 0},
+    cli_series se[3] = {{f.t, f.ke, (int)n, "kinetic", 0},
                        {f.t, f.spe, (int)n, "spring", 1},
                        {f.t, f.ge, (int)n, "gravitational", 2}};
     rc |= plot_lines(o, "leap_energy.svg", &ae, se, 3);
-    lf_axes ag = {0};
+    cli_axes ag = {0};
     ag.title = "Ground reaction in the stance";
     ag.xlabel = "time t [ms]";
     ag.ylabel = "ground reaction [body weights]";
-    lf_series sg[2] = {{f.tms, f.gn, (int)f.ns, "normal", 0},
+    cli_series sg[2] = {{f.tms, f.gn, (int)f.ns, "normal", 0},
                        {f.tms, f.gt, (int)f.ns, "tangential", 1}};
     rc |= plot_lines(o, "leap_grf.svg", &ag, sg, 2);
     rc |= plot_stance(o, c, s, f.ns);
@@ -288,56 +288,56 @@ static int figures(const lf_cli_opts *o, const lf_leap_chain *c, const lf_leap_s
 
 /* ---- JSON and text -------------------------------------------------------------------------- */
 
-static void num_or_null(lf_json *j, const char *key, int ok, double v)
+static void num_or_null(cli_json *j, const char *key, int ok, double v)
 {
     if (ok) {
-        lf_json_num(j, key, v);
+        cli_json_num(j, key, v);
     } else {
-        lf_json_null(j, key);
+        cli_json_null(j, key);
     }
 }
 
-static void json_result(lf_json *j, const lf_leap_result *r, const lf_spring_def *sp)
+static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_def *sp)
 {
     int ok = r->lifted_off;
-    lf_json_bool(j, "lifted_off", r->lifted_off);
-    lf_json_str(j, "reason", r->reason);
-    lf_json_str(j, "liftoff_cause",
+    cli_json_bool(j, "lifted_off", r->lifted_off);
+    cli_json_str(j, "reason", r->reason);
+    cli_json_str(j, "liftoff_cause",
                 r->cause == LF_LIFTOFF_NORMAL ? "normal_force_zero"
                 : r->cause == LF_LIFTOFF_STOP ? "stop"
                                               : "none");
     num_or_null(j, "liftoff_time_s", ok, r->t_s);
     num_or_null(j, "liftoff_speed_m_s", ok, r->liftoff_speed_m_s);
     num_or_null(j, "liftoff_angle_deg", ok, r->liftoff_angle_rad / DEG);
-    lf_json_num(j, "stance_time_s", r->stance_time_s);
-    lf_json_num(j, "peak_grf_N", r->peak_grf_N);
-    lf_json_num(j, "peak_grf_bw", r->peak_grf_bw);
+    cli_json_num(j, "stance_time_s", r->stance_time_s);
+    cli_json_num(j, "peak_grf_N", r->peak_grf_N);
+    cli_json_num(j, "peak_grf_bw", r->peak_grf_bw);
     double bw = r->mass_kg * LF_G0; /* one vehicle weight, N */
-    lf_json_num(j, "peak_grf_tangential_bw", bw > 0.0 ? r->peak_tangential_N / bw : 0.0);
-    lf_json_num(j, "peak_grf_resultant_bw", bw > 0.0 ? r->peak_resultant_N / bw : 0.0);
-    lf_json_num(j, "spring_energy_J", ok ? r->spring_energy_J : 0.0);
-    lf_json_num(j, "spring_energy_stored_J", r->spring_initial_J);
+    cli_json_num(j, "peak_grf_tangential_bw", bw > 0.0 ? r->peak_tangential_N / bw : 0.0);
+    cli_json_num(j, "peak_grf_resultant_bw", bw > 0.0 ? r->peak_resultant_N / bw : 0.0);
+    cli_json_num(j, "spring_energy_J", ok ? r->spring_energy_J : 0.0);
+    cli_json_num(j, "spring_energy_stored_J", r->spring_initial_J);
     num_or_null(j, "kinetic_energy_liftoff_J", ok, r->kinetic_liftoff_J);
     num_or_null(j, "energy_efficiency", ok, r->energy_efficiency);
     num_or_null(j, "lock_loss_J", ok, r->lock_loss_J);
-    lf_json_num(j, "damping_loss_J", r->damping_loss_J);
-    lf_json_num(j, "peak_speed_m_s", r->peak_speed_m_s);
-    lf_json_num(j, "peak_kinetic_energy_J", r->peak_kinetic_J);
+    cli_json_num(j, "damping_loss_J", r->damping_loss_J);
+    cli_json_num(j, "peak_speed_m_s", r->peak_speed_m_s);
+    cli_json_num(j, "peak_kinetic_energy_J", r->peak_kinetic_J);
     num_or_null(j, "body_speed_liftoff_m_s", ok, r->body_speed_m_s);
     num_or_null(j, "apex_height_m", ok && r->apex_reached, r->apex_height_m);
     num_or_null(j, "apex_time_s", ok && r->apex_reached, r->apex_time_s);
     num_or_null(j, "range_m", ok, r->range_m);
-    lf_json_bool(j, "touched_down", r->touched_down);
+    cli_json_bool(j, "touched_down", r->touched_down);
     num_or_null(j, "touchdown_time_s", r->touched_down, r->touchdown_time_s);
-    lf_json_num(j, "stop_deg", r->stop_rad / DEG);
-    lf_json_bool(j, "stop_moved", r->stop_moved);
-    lf_json_str(j, "note", r->note);
-    lf_json_bool(j, "slipped", r->slipped);
+    cli_json_num(j, "stop_deg", r->stop_rad / DEG);
+    cli_json_bool(j, "stop_moved", r->stop_moved);
+    cli_json_str(j, "note", r->note);
+    cli_json_bool(j, "slipped", r->slipped);
     num_or_null(j, "slip_time_s", r->slipped, r->slip_time_s);
-    lf_json_num(j, "max_friction_ratio", r->max_friction_ratio);
-    lf_json_bool(j, "heel_lifted", r->heel_lifted);
-    lf_json_num(j, "stiffness_Nm_per_radian", sp->stiffness_Nm_per_radian);
-    lf_json *l = lf_json_child(j, "liftoff_state");
+    cli_json_num(j, "max_friction_ratio", r->max_friction_ratio);
+    cli_json_bool(j, "heel_lifted", r->heel_lifted);
+    cli_json_num(j, "stiffness_Nm_per_radian", sp->stiffness_Nm_per_radian);
+    cli_json *l = cli_json_child(j, "liftoff_state");
     num_or_null(l, "t_s", ok, r->t_s);
     num_or_null(l, "x_m", ok, r->x_m);
     num_or_null(l, "z_m", ok, r->z_m);
@@ -345,8 +345,8 @@ static void json_result(lf_json *j, const lf_leap_result *r, const lf_spring_def
     num_or_null(l, "vz_m_s", ok, r->vz_m_s);
     num_or_null(l, "pitch_deg", ok, r->pitch_rad / DEG);
     num_or_null(l, "pitch_rate_rad_s", ok, r->q_rad_s);
-    lf_json_num(l, "mass_kg", r->mass_kg);
-    lf_json_num(l, "inertia_kg_m2", r->inertia_kg_m2);
+    cli_json_num(l, "mass_kg", r->mass_kg);
+    cli_json_num(l, "inertia_kg_m2", r->inertia_kg_m2);
     num_or_null(l, "crank_deg", ok, r->crank_rad / DEG);
 }
 
@@ -383,10 +383,10 @@ static void print_result(const lf_leap_result *r)
     }
 }
 
-int cmd_leap(int argc, char **argv)
+int cli_cmd_leap(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "leap");
+    cli_opts o;
+    cli_opts_init(&o, "leap");
     const char *v = NULL, *size_what = NULL;
     double target = 0.0;
     int have_target = 0;
@@ -394,32 +394,32 @@ int cmd_leap(int argc, char **argv)
         int r;
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
-            return LF_EXIT_OK;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--target-speed", &v)) != 0) {
-            if (r < 0 || lf_cli_parse_double(o.cmd, "--target-speed", v, &target) != 0) {
-                return LF_EXIT_USAGE;
+            return CLI_EXIT_OK;
+        } else if ((r = cli_opt_value(argc, argv, &i, "--target-speed", &v)) != 0) {
+            if (r < 0 || cli_parse_double(o.cmd, "--target-speed", v, &target) != 0) {
+                return CLI_EXIT_USAGE;
             }
             if (!(target > 0.0) || target > 1000.0) {
-                lf_cli_error(o.cmd, "--target-speed %g m/s is out of range (0, 1000]", target);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "--target-speed %g m/s is out of range (0, 1000]", target);
+                return CLI_EXIT_USAGE;
             }
             have_target = 1;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--size", &size_what)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--size", &size_what)) != 0) {
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             if (strcmp(size_what, "stiffness") != 0 && strcmp(size_what, "windup") != 0) {
-                lf_cli_error(o.cmd, "--size '%s': expected stiffness or windup", size_what);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "--size '%s': expected stiffness or windup", size_what);
+                return CLI_EXIT_USAGE;
             }
         } else {
-            r = lf_cli_common_opt(argc, argv, &i, &o);
+            r = cli_common_opt(argc, argv, &i, &o);
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             if (r == 0) {
-                lf_cli_error(o.cmd, "unknown option '%s' (see leapflap help leap)", argv[i]);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "unknown option '%s' (see leapflap help leap)", argv[i]);
+                return CLI_EXIT_USAGE;
             }
         }
     }
@@ -428,10 +428,10 @@ int cmd_leap(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
-    int rc = lf_cli_load_config(&cfg, &o);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_load_config(&cfg, &o);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     if (have_target) {
@@ -441,43 +441,43 @@ int cmd_leap(int argc, char **argv)
         m.leap.size_param = strcmp(size_what, "windup") == 0 ? LF_SIZE_WINDUP : LF_SIZE_STIFFNESS;
     }
     if (lf_leap_validate(&m.leg, &m.body, &m.spring, &m.leap, &err) != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
-    lf_json *j = lf_json_object();
+    cli_json *j = cli_json_object();
     lf_leap_sizing sz;
     memset(&sz, 0, sizeof sz);
     if (m.leap.target_speed_m_s > 0.0) {
-        lf_cli_info(&o, "sizing the spring for a lift-off speed of %g m/s ...",
+        cli_info(&o, "sizing the spring for a lift-off speed of %g m/s ...",
                     m.leap.target_speed_m_s);
         lf_spring_def sized;
         lf_status s = lf_leap_size_spring(&m.leg, &m.body, &m.spring, &m.leap,
                                           m.leap.target_speed_m_s, &sized, &sz, &err);
-        lf_json *js = lf_json_child(j, "sizing");
-        lf_json_num(js, "target_speed_m_s", m.leap.target_speed_m_s);
-        lf_json_str(js, "param", sz.param == LF_SIZE_WINDUP ? "windup" : "stiffness");
-        lf_json_bool(js, "found", sz.found);
-        lf_json_str(js, "reason", sz.reason);
-        lf_json_int(js, "runs", sz.iterations);
+        cli_json *js = cli_json_child(j, "sizing");
+        cli_json_num(js, "target_speed_m_s", m.leap.target_speed_m_s);
+        cli_json_str(js, "param", sz.param == LF_SIZE_WINDUP ? "windup" : "stiffness");
+        cli_json_bool(js, "found", sz.found);
+        cli_json_str(js, "reason", sz.reason);
+        cli_json_int(js, "runs", sz.iterations);
         if (s != LF_OK) {
             if (o.json) {
-                lf_json_bool(j, "lifted_off", 0);
-                lf_json_print(j, stdout);
+                cli_json_bool(j, "lifted_off", 0);
+                cli_json_print(j, stdout);
             }
-            lf_json_free(j);
-            return lf_cli_fail(o.cmd, &err);
+            cli_json_free(j);
+            return cli_fail(o.cmd, &err);
         }
-        lf_json_num(js, "stiffness_Nm_per_radian", sized.stiffness_Nm_per_radian);
-        lf_json_num(js, "windup_rad", sized.windup_rad);
-        lf_json_num(js, "speed_m_s", sz.speed_m_s);
-        lf_cli_info(&o, "%s", sz.reason);
+        cli_json_num(js, "stiffness_Nm_per_radian", sized.stiffness_Nm_per_radian);
+        cli_json_num(js, "windup_rad", sized.windup_rad);
+        cli_json_num(js, "speed_m_s", sz.speed_m_s);
+        cli_info(&o, "%s", sz.reason);
         m.spring = sized;
     }
     size_t cap = lf_leap_samples_bound(&m.leap);
     lf_leap_sample *samples = malloc(cap * sizeof *samples);
     if (!samples) {
-        lf_json_free(j);
-        lf_cli_error(o.cmd, "out of memory for %zu samples", cap);
-        return LF_EXIT_FAIL;
+        cli_json_free(j);
+        cli_error(o.cmd, "out of memory for %zu samples", cap);
+        return CLI_EXIT_FAIL;
     }
     lf_leap_opts lo;
     lf_leap_opts_default(&lo);
@@ -487,33 +487,33 @@ int cmd_leap(int argc, char **argv)
     lf_status s = lf_leap_run(&m.leg, &m.body, &m.spring, &m.leap, &lo, &res, &err);
     if (s != LF_OK) {
         free(samples);
-        lf_json_free(j);
-        return lf_cli_fail(o.cmd, &err);
+        cli_json_free(j);
+        return cli_fail(o.cmd, &err);
     }
-    rc = LF_EXIT_OK;
-    if (lf_cli_make_outdir(&o) != 0) {
-        rc = LF_EXIT_USAGE;
+    rc = CLI_EXIT_OK;
+    if (cli_make_outdir(&o) != 0) {
+        rc = CLI_EXIT_USAGE;
     } else if (write_csv(&o, samples, res.nsamples) != 0) {
-        rc = LF_EXIT_FAIL;
+        rc = CLI_EXIT_FAIL;
     }
-    if (rc == LF_EXIT_OK && !o.no_figures) {
+    if (rc == CLI_EXIT_OK && !o.no_figures) {
         lf_leap_chain chain;
         if (lf_leap_chain_build(&m.leg, &m.body, &m.spring, &m.leap, &chain, &err) != LF_OK ||
             figures(&o, &chain, samples, res.nsamples) != 0) {
-            rc = LF_EXIT_FAIL;
+            rc = CLI_EXIT_FAIL;
         }
     }
     json_result(j, &res, &m.spring);
     if (o.json) {
-        lf_json_print(j, stdout);
+        cli_json_print(j, stdout);
     } else {
         print_result(&res);
     }
-    lf_json_free(j);
+    cli_json_free(j);
     free(samples);
-    if (rc == LF_EXIT_OK && !res.lifted_off) {
-        lf_cli_error(o.cmd, "%s", res.reason);
-        rc = LF_EXIT_FAIL;
+    if (rc == CLI_EXIT_OK && !res.lifted_off) {
+        cli_error(o.cmd, "%s", res.reason);
+        rc = CLI_EXIT_FAIL;
     }
     return rc;
 }

@@ -25,100 +25,100 @@
 
 static const char *const k_link_names[5] = {"", "ground", "crank", "coupler", "rocker"};
 
-const char *lfl_branch_name(int br)
+const char *cli_link_branch_name(int br)
 {
     return br == LF_BRANCH_OPEN ? "open" : br == LF_BRANCH_CROSSED ? "crossed" : "none";
 }
 
 /* An option the caller did not handle: --help prints @p usage, a common option is
  * consumed, anything else is an error. Returns -1 to go on parsing, else the exit code. */
-int lfl_other_opt(int argc, char **argv, int *i, lf_cli_opts *o, void (*usage)(FILE *),
+int cli_link_other_opt(int argc, char **argv, int *i, cli_opts *o, void (*usage)(FILE *),
                   const char *help)
 {
     if (strcmp(argv[*i], "--help") == 0 || strcmp(argv[*i], "-h") == 0) {
         usage(stdout);
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
-    int r = lf_cli_common_opt(argc, argv, i, o);
+    int r = cli_common_opt(argc, argv, i, o);
     if (r < 0) {
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     if (r == 0) {
-        lf_cli_error(o->cmd, "unknown option '%s' (see leapflap help %s)", argv[*i], help);
-        return LF_EXIT_USAGE;
+        cli_error(o->cmd, "unknown option '%s' (see leapflap help %s)", argv[*i], help);
+        return CLI_EXIT_USAGE;
     }
     return -1;
 }
 
 /* Exactly @p n comma-separated numbers; 0, or -1 with a message naming @p what. */
-int lfl_parse_fixed(const char *cmd, const char *opt, const char *v, double *out, int n,
+int cli_link_parse_fixed(const char *cmd, const char *opt, const char *v, double *out, int n,
                     const char *what)
 {
-    int k = lf_cli_parse_list(cmd, opt, v, out, n);
+    int k = cli_parse_list(cmd, opt, v, out, n);
     if (k == n) {
         return 0;
     }
     if (k >= 0) {
-        lf_cli_error(cmd, "%s '%s': expected %s", opt, v, what);
+        cli_error(cmd, "%s '%s': expected %s", opt, v, what);
     }
     return -1;
 }
 
-int lfl_check_length(const char *cmd, const char *opt, const char *what, double v)
+int cli_link_check_length(const char *cmd, const char *opt, const char *what, double v)
 {
     if (!isfinite(v) || !(v > 0.0)) {
-        lf_cli_error(cmd, "%s: %s length = %g: must be finite and > 0", opt, what, v);
+        cli_error(cmd, "%s: %s length = %g: must be finite and > 0", opt, what, v);
         return -1;
     }
-    if (!(v >= LF_LENGTH_MIN && v <= LF_LENGTH_MAX)) {
-        lf_cli_error(cmd,
+    if (!(v >= LFI_LINK_LENGTH_MIN && v <= LFI_LINK_LENGTH_MAX)) {
+        cli_error(cmd,
                      "%s: %s length = %g: must lie in [%g, %g] (lengths are in any one unit: "
                      "choose one that brings them into this range)",
-                     opt, what, v, LF_LENGTH_MIN, LF_LENGTH_MAX);
+                     opt, what, v, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
         return -1;
     }
     return 0;
 }
 
-int lfl_check_coord(const char *cmd, const char *opt, double v)
+int cli_link_check_coord(const char *cmd, const char *opt, double v)
 {
-    if (!isfinite(v) || !(fabs(v) <= LF_LENGTH_MAX)) {
-        lf_cli_error(cmd,
+    if (!isfinite(v) || !(fabs(v) <= LFI_LINK_LENGTH_MAX)) {
+        cli_error(cmd,
                      "%s: coordinate %g: must be finite with magnitude at most %g (lengths are "
                      "in any one unit: choose one that brings them into this range)",
-                     opt, v, LF_LENGTH_MAX);
+                     opt, v, LFI_LINK_LENGTH_MAX);
         return -1;
     }
     return 0;
 }
 
 /* Lengths, Grashof and Barker into @p j; prints and returns an exit code on failure. */
-int lfl_json_class(lf_json *j, const char *cmd, const lf_fourbar *fb, double rtol)
+int cli_link_json_class(cli_json *j, const char *cmd, const lf_fourbar *fb, double rtol)
 {
     lf_fourbar_class c;
     lf_error err;
     lf_error_clear(&err);
     if (lf_fourbar_classify(fb, rtol, &c, &err) != LF_OK) {
-        return lf_cli_fail(cmd, &err);
+        return cli_fail(cmd, &err);
     }
-    lf_json_num(j, "ground", fb->ground_m);
-    lf_json_num(j, "crank", fb->crank_m);
-    lf_json_num(j, "coupler", fb->coupler_m);
-    lf_json_num(j, "rocker", fb->rocker_m);
-    lf_json_bool(j, "grashof", c.grashof);
-    lf_json_num(j, "grashof_margin", c.grashof_margin_m);
-    lf_json_int(j, "barker_type", c.barker_type);
-    lf_json_str(j, "barker_code", c.barker_code);
-    lf_json_int(j, "barker_class", c.barker_class);
-    lf_json_str(j, "barker_name", c.name);
-    lf_json_num(j, "grashof_rtol", rtol);
-    lf_json_str(j, "shortest", k_link_names[c.shortest]);
-    lf_json_str(j, "longest", k_link_names[c.longest]);
-    lf_json *rot = lf_json_child(j, "rotates");
+    cli_json_num(j, "ground", fb->ground_m);
+    cli_json_num(j, "crank", fb->crank_m);
+    cli_json_num(j, "coupler", fb->coupler_m);
+    cli_json_num(j, "rocker", fb->rocker_m);
+    cli_json_bool(j, "grashof", c.grashof);
+    cli_json_num(j, "grashof_margin", c.grashof_margin_m);
+    cli_json_int(j, "barker_type", c.barker_type);
+    cli_json_str(j, "barker_code", c.barker_code);
+    cli_json_int(j, "barker_class", c.barker_class);
+    cli_json_str(j, "barker_name", c.name);
+    cli_json_num(j, "grashof_rtol", rtol);
+    cli_json_str(j, "shortest", k_link_names[c.shortest]);
+    cli_json_str(j, "longest", k_link_names[c.longest]);
+    cli_json *rot = cli_json_child(j, "rotates");
     for (int k = LF_CRANK; k <= LF_ROCKER; k++) {
-        lf_json_bool(rot, k_link_names[k], c.rotates[k]);
+        cli_json_bool(rot, k_link_names[k], c.rotates[k]);
     }
-    return LF_EXIT_OK;
+    return CLI_EXIT_OK;
 }
 
 static void print_class(const lf_fourbar *fb, double rtol)
@@ -174,7 +174,7 @@ static int interval_of(const lf_fourbar_range *r, double t)
     return -1;
 }
 
-int lfl_figure(const lf_cli_opts *o, const char *name, const char *title, const lf_fourbar *fb,
+int cli_link_figure(const cli_opts *o, const char *name, const char *title, const lf_fourbar *fb,
                const double origin[2], double phi, int npose, const double *theta2,
                const lf_branch *br, const char *const *labels, double p, double delta,
                const double (*marks)[2], int nmarks, char *path, size_t pathlen)
@@ -187,7 +187,7 @@ int lfl_figure(const lf_cli_opts *o, const char *name, const char *title, const 
 #define WX(X, Y) (origin[0] + c * (X)-s * (Y))
 #define WY(X, Y) (origin[1] + s * (X) + c * (Y))
     double lx[MAXP][7], ly[MAXP][7];
-    lf_series ser[MAXP + 5];
+    cli_series ser[MAXP + 5];
     int ns = 0;
     for (int i = 0; i < npose; i++) {
         lf_fourbar_kin k;
@@ -203,7 +203,7 @@ int lfl_figure(const lf_cli_opts *o, const char *name, const char *title, const 
             lx[i][q] = WX(px[q], py[q]);
             ly[i][q] = WY(px[q], py[q]);
         }
-        ser[ns++] = (lf_series){lx[i], ly[i], 7, labels ? labels[i] : NULL, 4};
+        ser[ns++] = (cli_series){lx[i], ly[i], 7, labels ? labels[i] : NULL, 4};
     }
     /* the coupler curve over the circuit(s) of the poses: a full-turn crank has one
      * circuit per branch; a limited range is one circuit through both branches */
@@ -235,11 +235,11 @@ int lfl_figure(const lf_cli_opts *o, const char *name, const char *title, const 
             cy[b][q] = WY(X, Y);
         }
         if (n > 1) {
-            ser[ns++] = (lf_series){cx[b], cy[b], n, clab[b], b ? 2 : 1};
+            ser[ns++] = (cli_series){cx[b], cy[b], n, clab[b], b ? 2 : 1};
         }
     }
     double gx[2] = {WX(0, 0), WX(fb->ground_m, 0)}, gy[2] = {WY(0, 0), WY(fb->ground_m, 0)};
-    ser[ns++] = (lf_series){gx, gy, 2, "fixed pivots O2, O4", 3};
+    ser[ns++] = (cli_series){gx, gy, 2, "fixed pivots O2, O4", 3};
     static double mx[16], my[16];
     if (marks && nmarks > 0) {
         if (nmarks > 16) {
@@ -249,19 +249,19 @@ int lfl_figure(const lf_cli_opts *o, const char *name, const char *title, const 
             mx[i] = marks[i][0];
             my[i] = marks[i][1];
         }
-        ser[ns++] = (lf_series){mx, my, nmarks, "precision points", 3};
+        ser[ns++] = (cli_series){mx, my, nmarks, "precision points", 3};
     }
 #undef WX
 #undef WY
-    lf_axes ax = {0};
+    cli_axes ax = {0};
     ax.title = title;
     ax.xlabel = "x [length unit of the input]";
     ax.ylabel = "y [length unit of the input]";
     ax.equal_aspect = 1;
     char err[512];
-    lf_cli_path(o, name, path, pathlen);
-    if (lf_plot_lines(path, &ax, ser, ns, err, sizeof err) != 0) {
-        lf_cli_error(o->cmd, "figure not written: %s", err);
+    cli_path(o, name, path, pathlen);
+    if (cli_plot_lines(path, &ax, ser, ns, err, sizeof err) != 0) {
+        cli_error(o->cmd, "figure not written: %s", err);
         return -1;
     }
     return 0;
@@ -305,47 +305,47 @@ static void usage(FILE *out)
             "barker_code, barker_class, barker_name, rotates, range, limits; masses (only\n"
             "when the lengths come from [leg]: kg, m, kg m^2); with --input-deg also\n"
             "input_deg, open and crossed (theta3_rad, theta4_rad, ...).\n\n%s",
-            lf_cli_common_help);
+            cli_common_help);
 }
 
-static void json_pose(lf_json *obj, const lf_fourbar *fb, const lf_fourbar_kin *k, double p,
+static void json_pose(cli_json *obj, const lf_fourbar *fb, const lf_fourbar_kin *k, double p,
                       double delta)
 {
-    lf_json_num(obj, "theta3_rad", k->theta_rad[LF_COUPLER]);
-    lf_json_num(obj, "theta4_rad", k->theta_rad[LF_ROCKER]);
-    lf_json_num(obj, "theta3_deg", k->theta_rad[LF_COUPLER] / DEG);
-    lf_json_num(obj, "theta4_deg", k->theta_rad[LF_ROCKER] / DEG);
-    lf_json_num(obj, "mu_deg", k->mu_rad / DEG);
-    lf_json_bool(obj, "at_toggle", k->toggle_margin < 1e-12);
+    cli_json_num(obj, "theta3_rad", k->theta_rad[LF_COUPLER]);
+    cli_json_num(obj, "theta4_rad", k->theta_rad[LF_ROCKER]);
+    cli_json_num(obj, "theta3_deg", k->theta_rad[LF_COUPLER] / DEG);
+    cli_json_num(obj, "theta4_deg", k->theta_rad[LF_ROCKER] / DEG);
+    cli_json_num(obj, "mu_deg", k->mu_rad / DEG);
+    cli_json_bool(obj, "at_toggle", k->toggle_margin < 1e-12);
     if (k->toggle_margin >= 1e-12) {
-        lf_json_num(obj, "h3", k->h[LF_COUPLER]);
-        lf_json_num(obj, "h4", k->h[LF_ROCKER]);
-        lf_json_num(obj, "dh3_per_rad", k->dh_per_rad[LF_COUPLER]);
-        lf_json_num(obj, "dh4_per_rad", k->dh_per_rad[LF_ROCKER]);
+        cli_json_num(obj, "h3", k->h[LF_COUPLER]);
+        cli_json_num(obj, "h4", k->h[LF_ROCKER]);
+        cli_json_num(obj, "dh3_per_rad", k->dh_per_rad[LF_COUPLER]);
+        cli_json_num(obj, "dh4_per_rad", k->dh_per_rad[LF_ROCKER]);
     }
     double A[2] = {k->ax_m, k->ay_m}, B[2] = {k->bx_m, k->by_m};
-    lf_json_num_array(obj, "A", A, 2);
-    lf_json_num_array(obj, "B", B, 2);
+    cli_json_num_array(obj, "A", A, 2);
+    cli_json_num_array(obj, "B", B, 2);
     lf_point_kin pt;
     lf_fourbar_link_point(fb, k, LF_COUPLER, p, delta, &pt, NULL);
     double P[2] = {pt.x_m, pt.y_m};
-    lf_json_num_array(obj, "coupler_point", P, 2);
+    cli_json_num_array(obj, "coupler_point", P, 2);
 }
 
-static int write_csv(const lf_cli_opts *o, const lf_fourbar *fb, int steps, double p, double delta,
+static int write_csv(const cli_opts *o, const lf_fourbar *fb, int steps, double p, double delta,
                      char *path, size_t pathlen, int *nrows, int *nskip)
 {
     lf_fourbar_range r;
     lf_error err;
     if (lf_fourbar_range_of(fb, &r, &err) != LF_OK) {
-        return lf_cli_fail(o->cmd, &err);
+        return cli_fail(o->cmd, &err);
     }
-    lf_outfile *f = lf_out_open(o->outdir, "linkage.csv");
+    cli_outfile *f = cli_out_open(o->outdir, "linkage.csv");
     if (!f) {
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
-    snprintf(path, pathlen, "%s", lf_out_path(f));
-    FILE *fp = lf_out_fp(f);
+    snprintf(path, pathlen, "%s", cli_out_path(f));
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "branch,theta2_deg,theta3_deg,theta4_deg,h3,h4,dh3_per_rad,dh4_per_rad,mu_deg,"
                 "coupler_x,coupler_y\n");
     *nrows = *nskip = 0;
@@ -361,7 +361,7 @@ static int write_csv(const lf_cli_opts *o, const lf_fourbar *fb, int steps, doub
                 lf_point_kin pt;
                 lf_fourbar_link_point(fb, &k, LF_COUPLER, p, delta, &pt, NULL);
                 fprintf(fp, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-                        lfl_branch_name(b), t / DEG, k.theta_rad[LF_COUPLER] / DEG,
+                        cli_link_branch_name(b), t / DEG, k.theta_rad[LF_COUPLER] / DEG,
                         k.theta_rad[LF_ROCKER] / DEG, k.h[LF_COUPLER], k.h[LF_ROCKER],
                         k.dh_per_rad[LF_COUPLER], k.dh_per_rad[LF_ROCKER], k.mu_rad / DEG, pt.x_m,
                         pt.y_m);
@@ -371,15 +371,15 @@ static int write_csv(const lf_cli_opts *o, const lf_fourbar *fb, int steps, doub
     }
     if (*nrows == 0) {
         /* every row was a toggle (a chain that barely moves): no file with a header only */
-        lf_out_abort(f);
-        lf_cli_error(o->cmd,
+        cli_out_abort(f);
+        cli_error(o->cmd,
                      "linkage.csv not written: all %d crank angles of the range are toggles, "
                      "where the rates are unbounded (the chain is flat or nearly so and cannot "
                      "move); give --input-deg for a pose",
                      *nskip);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
-    return lf_out_commit(f) == 0 ? LF_EXIT_OK : LF_EXIT_FAIL;
+    return cli_out_commit(f) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 }
 
 /* The longest link of @p fb (1..4) and the sum of the other three. */
@@ -401,20 +401,20 @@ static int longest_link(const lf_fourbar *fb, double *others)
  * anything is printed or written; so is, without --input-deg, a flat chain (longest link =
  * the sum of the others) that assembles at a single crank angle only, locked at a toggle:
  * there is no range to tabulate. */
-static int check_movable(const lf_cli_opts *o, const lf_fourbar *fb, const lf_fourbar_range *r,
+static int check_movable(const cli_opts *o, const lf_fourbar *fb, const lf_fourbar_range *r,
                          int have_input)
 {
     double others;
     int il = longest_link(fb, &others);
     if (r->nintervals == 0) {
-        lf_cli_error(o->cmd,
+        cli_error(o->cmd,
                      "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) cannot "
                      "be assembled at any crank angle: its longest link, the %s (%.6g), is "
                      "longer than the other three together (%.6g); nothing written%s",
                      fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
                      lf_fourbar_length(fb, il), others,
                      have_input ? "" : " (no linkage.csv, no linkage.svg)");
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     int moves = 0;
     for (int q = 0; q < r->nintervals; q++) {
@@ -422,7 +422,7 @@ static int check_movable(const lf_cli_opts *o, const lf_fourbar *fb, const lf_fo
     }
     if (!moves && !have_input) {
         double at = r->lo_rad[0] / DEG + 0.0; /* + 0.0: 0, not -0 */
-        lf_cli_error(o->cmd,
+        cli_error(o->cmd,
                      "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) is flat: "
                      "its longest link, the %s (%.6g), equals the other three together, so it "
                      "assembles only at crank angle %.6g deg, locked at a toggle, and cannot "
@@ -430,15 +430,15 @@ static int check_movable(const lf_cli_opts *o, const lf_fourbar *fb, const lf_fo
                      "pose)",
                      fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
                      lf_fourbar_length(fb, il), at, at);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
-    return LF_EXIT_OK;
+    return CLI_EXIT_OK;
 }
 
-int cmd_linkage(int argc, char **argv)
+int cli_cmd_linkage(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "linkage");
+    cli_opts o;
+    cli_opts_init(&o, "linkage");
     const char *len_opt[4] = {"--ground", "--crank", "--coupler", "--rocker"};
     double len[4] = {0};
     int have_len[4] = {0};
@@ -450,9 +450,9 @@ int cmd_linkage(int argc, char **argv)
         int r;
         int matched = 0;
         for (int k = 0; k < 4 && !matched; k++) {
-            if ((r = lf_cli_opt_value(argc, argv, &i, len_opt[k], &v)) != 0) {
-                if (r < 0 || lf_cli_parse_double(o.cmd, len_opt[k], v, &len[k]) != 0) {
-                    return LF_EXIT_USAGE;
+            if ((r = cli_opt_value(argc, argv, &i, len_opt[k], &v)) != 0) {
+                if (r < 0 || cli_parse_double(o.cmd, len_opt[k], v, &len[k]) != 0) {
+                    return CLI_EXIT_USAGE;
                 }
                 have_len[k] = 1;
                 matched = 1;
@@ -461,46 +461,46 @@ int cmd_linkage(int argc, char **argv)
         if (matched) {
             continue;
         }
-        if ((r = lf_cli_opt_value(argc, argv, &i, "--input-deg", &v)) != 0) {
-            if (r < 0 || lf_cli_parse_double(o.cmd, "--input-deg", v, &input_deg) != 0) {
-                return LF_EXIT_USAGE;
+        if ((r = cli_opt_value(argc, argv, &i, "--input-deg", &v)) != 0) {
+            if (r < 0 || cli_parse_double(o.cmd, "--input-deg", v, &input_deg) != 0) {
+                return CLI_EXIT_USAGE;
             }
             have_input = 1;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--steps", &v)) != 0) {
-            if (r < 0 || lf_cli_parse_int(o.cmd, "--steps", v, &steps) != 0) {
-                return LF_EXIT_USAGE;
+        } else if ((r = cli_opt_value(argc, argv, &i, "--steps", &v)) != 0) {
+            if (r < 0 || cli_parse_int(o.cmd, "--steps", v, &steps) != 0) {
+                return CLI_EXIT_USAGE;
             }
             if (steps < 3 || steps > 100000) {
-                lf_cli_error(o.cmd, "--steps %d: must be in [3, 100000]", steps);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "--steps %d: must be in [3, 100000]", steps);
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--rtol", &v)) != 0) {
-            if (r < 0 || lf_cli_parse_double(o.cmd, "--rtol", v, &rtol) != 0) {
-                return LF_EXIT_USAGE;
+        } else if ((r = cli_opt_value(argc, argv, &i, "--rtol", &v)) != 0) {
+            if (r < 0 || cli_parse_double(o.cmd, "--rtol", v, &rtol) != 0) {
+                return CLI_EXIT_USAGE;
             }
             have_rtol = 1;
             rtol_text = v;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--branch", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--branch", &v)) != 0) {
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             if (strcmp(v, "open") == 0) {
                 branch = LF_BRANCH_OPEN;
             } else if (strcmp(v, "crossed") == 0) {
                 branch = LF_BRANCH_CROSSED;
             } else {
-                lf_cli_error(o.cmd, "--branch '%s': must be open or crossed", v);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "--branch '%s': must be open or crossed", v);
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--coupler-point", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--coupler-point", &v)) != 0) {
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
-            if (lfl_parse_fixed(o.cmd, "--coupler-point", v, cp, 2, "P,DEG") != 0) {
-                return LF_EXIT_USAGE;
+            if (cli_link_parse_fixed(o.cmd, "--coupler-point", v, cp, 2, "P,DEG") != 0) {
+                return CLI_EXIT_USAGE;
             }
             have_cp = 1;
-        } else if ((r = lfl_other_opt(argc, argv, &i, &o, usage, "linkage")) >= 0) {
+        } else if ((r = cli_link_other_opt(argc, argv, &i, &o, usage, "linkage")) >= 0) {
             return r;
         }
     }
@@ -508,14 +508,14 @@ int cmd_linkage(int argc, char **argv)
     if (nlen != 0 && nlen != 4) {
         for (int k = 0; k < 4; k++) {
             if (!have_len[k]) {
-                lf_cli_error(o.cmd, "%s is missing: give all four lengths or none", len_opt[k]);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "%s is missing: give all four lengths or none", len_opt[k]);
+                return CLI_EXIT_USAGE;
             }
         }
     }
     for (int k = 0; k < 4 && nlen == 4; k++) {
-        if (lfl_check_length(o.cmd, len_opt[k], k_link_names[k + 1], len[k]) != 0) {
-            return LF_EXIT_USAGE;
+        if (cli_link_check_length(o.cmd, len_opt[k], k_link_names[k + 1], len[k]) != 0) {
+            return CLI_EXIT_USAGE;
         }
     }
     static lf_model model;
@@ -523,24 +523,24 @@ int cmd_linkage(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&model, &cfg, &err) != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
-    int rc = lf_cli_load_config(&cfg, &o);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_load_config(&cfg, &o);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     /* --rtol stands for [leg] grashof_rtol: the key's range and message */
     if (have_rtol &&
         lf_config_apply(&cfg, "leg", "grashof_rtol", rtol_text, "--rtol", &err) != LF_OK) {
-        lf_cli_error(o.cmd, "%s", err.msg);
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "%s", err.msg);
+        return CLI_EXIT_USAGE;
     }
     lf_fourbar fb;
     if (nlen == 4) {
         fb = (lf_fourbar){len[0], len[1], len[2], len[3]};
     } else {
         if (lf_leg_validate(&model.leg, &err) != LF_OK) {
-            return lf_cli_fail(o.cmd, &err);
+            return cli_fail(o.cmd, &err);
         }
         lf_leg_fourbar(&model.leg, &fb);
     }
@@ -551,67 +551,67 @@ int cmd_linkage(int argc, char **argv)
         branch = model.leg.branch;
     }
     if (lf_fourbar_check(&fb, &err) != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
     double p = have_cp ? cp[0] : 0.5 * fb.coupler_m, delta = have_cp ? cp[1] * DEG : 0.0;
     if (!isfinite(p) || !isfinite(delta)) {
-        lf_cli_error(o.cmd, "--coupler-point: values must be finite");
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "--coupler-point: values must be finite");
+        return CLI_EXIT_USAGE;
     }
 
-    lf_json *j = lf_json_object();
-    rc = lfl_json_class(j, o.cmd, &fb, rtol);
-    if (rc != LF_EXIT_OK) {
-        lf_json_free(j);
+    cli_json *j = cli_json_object();
+    rc = cli_link_json_class(j, o.cmd, &fb, rtol);
+    if (rc != CLI_EXIT_OK) {
+        cli_json_free(j);
         return rc;
     }
     lf_leg_mass lm;
     if (nlen == 0) {
         /* lengths from [leg] (SI): the link masses of its tubes and point masses */
         if (lf_leg_masses(&model.leg, &lm, &err) != LF_OK) {
-            lf_json_free(j);
-            return lf_cli_fail(o.cmd, &err);
+            cli_json_free(j);
+            return cli_fail(o.cmd, &err);
         }
-        lf_json *jm = lf_json_child(j, "masses");
-        lf_json_num(jm, "total_kg", lm.total_kg);
+        cli_json *jm = cli_json_child(j, "masses");
+        cli_json_num(jm, "total_kg", lm.total_kg);
         for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
-            lf_json *l = lf_json_child(jm, k_link_names[k]);
-            lf_json_num(l, "mass_kg", lm.link[k].mass_kg);
-            lf_json_num(l, "tube_kg", lm.link[k].tube_kg);
-            lf_json_num(l, "com_m", lm.link[k].com_x_m);
-            lf_json_num(l, "inertia_kg_m2", lm.link[k].inertia_kg_m2);
+            cli_json *l = cli_json_child(jm, k_link_names[k]);
+            cli_json_num(l, "mass_kg", lm.link[k].mass_kg);
+            cli_json_num(l, "tube_kg", lm.link[k].tube_kg);
+            cli_json_num(l, "com_m", lm.link[k].com_x_m);
+            cli_json_num(l, "inertia_kg_m2", lm.link[k].inertia_kg_m2);
         }
     }
     lf_fourbar_range r;
     if (lf_fourbar_range_of(&fb, &r, &err) != LF_OK) {
-        lf_json_free(j);
-        return lf_cli_fail(o.cmd, &err);
+        cli_json_free(j);
+        return cli_fail(o.cmd, &err);
     }
     rc = check_movable(&o, &fb, &r, have_input);
-    if (rc != LF_EXIT_OK) {
-        lf_json_free(j);
+    if (rc != CLI_EXIT_OK) {
+        cli_json_free(j);
         return rc;
     }
-    lf_json *jr = lf_json_child(j, "range");
-    lf_json_bool(jr, "full_rotation", r.full_rotation);
-    lf_json *iv = lf_json_array(jr, "intervals_deg");
+    cli_json *jr = cli_json_child(j, "range");
+    cli_json_bool(jr, "full_rotation", r.full_rotation);
+    cli_json *iv = cli_json_array(jr, "intervals_deg");
     for (int q = 0; q < r.nintervals; q++) {
-        lf_json *a = lf_json_push_array(iv);
-        lf_json_push_num(a, r.lo_rad[q] / DEG + 0.0); /* + 0.0: 0, not -0 */
-        lf_json_push_num(a, r.hi_rad[q] / DEG + 0.0);
+        cli_json *a = cli_json_push_array(iv);
+        cli_json_push_num(a, r.lo_rad[q] / DEG + 0.0); /* + 0.0: 0, not -0 */
+        cli_json_push_num(a, r.hi_rad[q] / DEG + 0.0);
     }
     double tog[4];
     for (int q = 0; q < r.ntoggles; q++) {
         tog[q] = r.toggle_rad[q] / DEG + 0.0;
     }
-    lf_json_num_array(jr, "toggles_deg", tog, r.ntoggles);
-    lf_json *jl = lf_json_array(j, "limits");
+    cli_json_num_array(jr, "toggles_deg", tog, r.ntoggles);
+    cli_json *jl = cli_json_array(j, "limits");
     for (int q = 0; q < r.nlimits; q++) {
-        lf_json *l = lf_json_push_object(jl);
-        lf_json_num(l, "theta2_deg", r.limit_theta2_rad[q] / DEG);
-        lf_json_num(l, "theta4_deg", r.limit_theta4_rad[q] / DEG);
-        lf_json_str(l, "branch", lfl_branch_name(r.limit_branch[q]));
-        lf_json_str(l, "kind", r.limit_extended[q] ? "extended" : "folded");
+        cli_json *l = cli_json_push_object(jl);
+        cli_json_num(l, "theta2_deg", r.limit_theta2_rad[q] / DEG);
+        cli_json_num(l, "theta4_deg", r.limit_theta4_rad[q] / DEG);
+        cli_json_str(l, "branch", cli_link_branch_name(r.limit_branch[q]));
+        cli_json_str(l, "kind", r.limit_extended[q] ? "extended" : "folded");
     }
     if (!o.json) {
         print_class(&fb, rtol);
@@ -635,7 +635,7 @@ int cmd_linkage(int argc, char **argv)
             printf("rocker limit (%s): crank %.6g deg, rocker %.6g deg, %s branch\n",
                    r.limit_extended[q] ? "crank and coupler extended" : "folded",
                    r.limit_theta2_rad[q] / DEG, r.limit_theta4_rad[q] / DEG,
-                   lfl_branch_name(r.limit_branch[q]));
+                   cli_link_branch_name(r.limit_branch[q]));
         }
     }
 
@@ -646,18 +646,18 @@ int cmd_linkage(int argc, char **argv)
     int nfig = 0;
     if (have_input) {
         double t2 = input_deg * DEG;
-        lf_json_num(j, "input_deg", input_deg);
+        cli_json_num(j, "input_deg", input_deg);
         for (int b = 0; b < 2; b++) {
             lf_fourbar_kin k;
             if (lf_fourbar_position(&fb, (lf_branch)b, t2, &k, &err) != LF_OK) {
-                lf_json_free(j);
-                return lf_cli_fail(o.cmd, &err);
+                cli_json_free(j);
+                return cli_fail(o.cmd, &err);
             }
-            json_pose(lf_json_child(j, lfl_branch_name(b)), &fb, &k, p, delta);
+            json_pose(cli_json_child(j, cli_link_branch_name(b)), &fb, &k, p, delta);
             if (!o.json) {
                 printf("%-7s at crank %.6g deg: theta3 = %.6g deg, theta4 = %.6g deg, mu = %.6g "
                        "deg",
-                       lfl_branch_name(b), input_deg, k.theta_rad[LF_COUPLER] / DEG,
+                       cli_link_branch_name(b), input_deg, k.theta_rad[LF_COUPLER] / DEG,
                        k.theta_rad[LF_ROCKER] / DEG, k.mu_rad / DEG);
                 if (k.toggle_margin >= 1e-12) {
                     printf(", h3 = %.6g, h4 = %.6g", k.h[LF_COUPLER], k.h[LF_ROCKER]);
@@ -668,7 +668,7 @@ int cmd_linkage(int argc, char **argv)
             }
             t2fig[nfig] = t2;
             brfig[nfig] = (lf_branch)b;
-            snprintf(labbuf[nfig], sizeof labbuf[nfig], "%s, crank %.4g deg", lfl_branch_name(b),
+            snprintf(labbuf[nfig], sizeof labbuf[nfig], "%s, crank %.4g deg", cli_link_branch_name(b),
                      input_deg);
             labfig[nfig] = labbuf[nfig];
             nfig++;
@@ -676,20 +676,20 @@ int cmd_linkage(int argc, char **argv)
     } else if (r.nintervals > 0) {
         char path[1024];
         int nrows = 0, nskip = 0;
-        if (lf_cli_make_outdir(&o) != 0) {
-            lf_json_free(j);
-            return LF_EXIT_USAGE;
+        if (cli_make_outdir(&o) != 0) {
+            cli_json_free(j);
+            return CLI_EXIT_USAGE;
         }
         rc = write_csv(&o, &fb, steps, p, delta, path, sizeof path, &nrows, &nskip);
-        if (rc != LF_EXIT_OK) {
-            lf_json_free(j);
+        if (rc != CLI_EXIT_OK) {
+            cli_json_free(j);
             return rc;
         }
-        lf_json_str(j, "csv", path);
-        lf_json_int(j, "csv_rows", nrows);
-        lf_cli_info(&o, "wrote %s (%d rows)", path, nrows);
+        cli_json_str(j, "csv", path);
+        cli_json_int(j, "csv_rows", nrows);
+        cli_info(&o, "wrote %s (%d rows)", path, nrows);
         if (nskip > 0) {
-            lf_cli_info(&o, "%d rows at toggles left out of the CSV (rates unbounded there)",
+            cli_info(&o, "%d rows at toggles left out of the CSV (rates unbounded there)",
                         nskip);
         }
         /* figure: four poses spread over the range on the chosen branch */
@@ -707,22 +707,22 @@ int cmd_linkage(int argc, char **argv)
     if (!o.no_figures && nfig > 0) {
         char path[1024];
         const double origin[2] = {0, 0};
-        if (lf_cli_make_outdir(&o) != 0) {
-            lf_json_free(j);
-            return LF_EXIT_USAGE;
+        if (cli_make_outdir(&o) != 0) {
+            cli_json_free(j);
+            return CLI_EXIT_USAGE;
         }
-        if (lfl_figure(&o, "linkage.svg", "Four-bar at its poses with the coupler curve", &fb,
+        if (cli_link_figure(&o, "linkage.svg", "Four-bar at its poses with the coupler curve", &fb,
                        origin, 0.0, nfig, t2fig, brfig, labfig, p, delta, NULL, 0, path,
                        sizeof path) == 0) {
-            lf_json_str(j, "figure", path);
-            lf_cli_info(&o, "wrote %s", path);
+            cli_json_str(j, "figure", path);
+            cli_info(&o, "wrote %s", path);
         } else {
-            rc = LF_EXIT_FAIL;
+            rc = CLI_EXIT_FAIL;
         }
     }
     if (o.json) {
-        lf_json_print(j, stdout);
+        cli_json_print(j, stdout);
     }
-    lf_json_free(j);
+    cli_json_free(j);
     return rc;
 }

@@ -34,36 +34,36 @@ static void usage(FILE *out)
             "--json prints {\"command\": \"report\", \"report\": {index_html, figures, "
             "reproduction: [...],\nverdicts: {...}}} on stdout. --no-figures is accepted and "
             "ignored (the page is its figures).\n\n%s",
-            lf_cli_common_help);
+            cli_common_help);
 }
 
-int cmd_report(int argc, char **argv)
+int cli_cmd_report(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "report");
+    cli_opts o;
+    cli_opts_init(&o, "report");
     const char *sweep = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
-            return LF_EXIT_OK;
+            return CLI_EXIT_OK;
         }
-        int r = lf_cli_common_opt(argc, argv, &i, &o);
+        int r = cli_common_opt(argc, argv, &i, &o);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r > 0) {
             continue;
         }
-        r = lf_cli_opt_value(argc, argv, &i, "--sweep", &sweep);
+        r = cli_opt_value(argc, argv, &i, "--sweep", &sweep);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r > 0) {
             continue;
         }
-        lf_cli_error(o.cmd, "unknown option '%s' (see leapflap help report)", a);
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "unknown option '%s' (see leapflap help report)", a);
+        return CLI_EXIT_USAGE;
     }
 
     lf_model m;
@@ -71,21 +71,21 @@ int cmd_report(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
-    int rc = lf_cli_load_config(&cfg, &o);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_load_config(&cfg, &o);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
-    lf_json *root = o.json ? lf_json_object() : NULL;
+    cli_json *root = o.json ? cli_json_object() : NULL;
     if (root) {
-        lf_json_str(root, "command", "report");
+        cli_json_str(root, "command", "report");
     }
-    rc = lf_report_write_json(&o, &m, sweep, root);
+    rc = cli_report_write_json(&o, &m, sweep, root);
     if (root) {
-        lf_json_int(root, "exit_code", rc);
-        lf_json_print(root, stdout);
-        lf_json_free(root);
+        cli_json_int(root, "exit_code", rc);
+        cli_json_print(root, stdout);
+        cli_json_free(root);
     }
     return rc;
 }

@@ -70,7 +70,7 @@ static void usage(FILE *out)
             "result not obtained (no lift-off, a flight shorter than a flap cycle) is null in\n"
             "the JSON, \"n/a: <why>\" in the CSV's ours column and said in the note.\n"
             "Exit status 0 when every case ran (whatever its outcome), 1 if one could not.\n\n%s",
-            lf_cli_common_help);
+            cli_common_help);
 }
 
 /* ---- the comparison table ------------------------------------------------------- */
@@ -154,13 +154,13 @@ static void csv_field(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
-static int write_table_csv(const lf_cli_opts *o, const table *t)
+static int write_table_csv(const cli_opts *o, const table *t)
 {
-    lf_outfile *f = lf_out_open(o->outdir, "run_summary.csv");
+    cli_outfile *f = cli_out_open(o->outdir, "run_summary.csv");
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "case,quantity,unit,paper,ours,verdict,note\n");
     for (int i = 0; i < t->n; i++) {
         const cmp_row *r = &t->r[i];
@@ -182,14 +182,14 @@ static int write_table_csv(const lf_cli_opts *o, const table *t)
         csv_field(fp, r->note);
         fputc('\n', fp);
     }
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
 /* ---- the leap cases ------------------------------------------------------------------ */
 
 /* The paper's leap cases, their models, runs and outcomes are the flight
  * stage's (lf_paper_cases, lf_paper_case_run, lf_paper_case_outcome); they
- * are flown once through lf_report_case_fly (cli/report.h) and the report is
+ * are flown once through cli_report_case_fly (cli/report.h) and the report is
  * given the same runs. */
 static const char *const k_case_fig[LF_PAPER_NCASES] = {
     "case 1 (Fig. 13)", "case 1b (Fig. 13 caption)", "case 2 (Fig. 14)"};
@@ -228,7 +228,7 @@ static void case_row_status(cmp_row *w, double ours, const char *miss, int no_cy
 }
 
 /* Why a flying case differs, in the model's own numbers. */
-static void why_flight(cmp_row *w, const lf_report_case *rc, const lf_model *base)
+static void why_flight(cmp_row *w, const cli_report_case *rc, const lf_model *base)
 {
     const lf_paper_case_result *c = &rc->r;
     const lf_paper_case *pc = &rc->pc;
@@ -308,7 +308,7 @@ static void run_ballistic(const lf_model *base, ballistic *b)
         snprintf(b->why, sizeof b->why, "%s", err.msg);
         return;
     }
-    size_t cap = fo_samples_capacity(&m, 0.0);
+    size_t cap = cli_fo_samples_capacity(&m, 0.0);
     b->s = calloc(cap, sizeof *b->s);
     if (!b->s) {
         snprintf(b->why, sizeof b->why, "out of memory");
@@ -368,13 +368,13 @@ static void run_noleap(const lf_model *base, noleap *nl)
     nl->ran = 1;
 }
 
-static int noleap_outputs(const lf_cli_opts *o, const noleap *nl, char *err, size_t errlen)
+static int noleap_outputs(const cli_opts *o, const noleap *nl, char *err, size_t errlen)
 {
-    lf_outfile *f = lf_out_open(o->outdir, "run_no_leap.csv");
+    cli_outfile *f = cli_out_open(o->outdir, "run_no_leap.csv");
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "frequency_hz,lifted_off,max_carry_fraction,max_height_m,outcome\n");
     for (int i = 0; i < nl->n; i++) {
         char carry[32] = ""; /* empty: no complete flap cycle in no_leap_time_s */
@@ -384,7 +384,7 @@ static int noleap_outputs(const lf_cli_opts *o, const noleap *nl, char *err, siz
         fprintf(fp, "%.6g,%d,%s,%.6g,%s\n", nl->f[i], nl->outcome[i] != LF_OUT_NO_LIFTOFF, carry,
                 nl->height[i], lf_flight_outcome_name(nl->outcome[i]));
     }
-    if (lf_out_commit(f) != 0) {
+    if (cli_out_commit(f) != 0) {
         return -1;
     }
     if (o->no_figures || nl->n < 2) {
@@ -394,10 +394,10 @@ static int noleap_outputs(const lf_cli_opts *o, const noleap *nl, char *err, siz
     for (int i = 0; i < nl->n; i++) {
         one[i] = 1.0;
     }
-    lf_series s[2] = {
+    cli_series s[2] = {
         {nl->f, nl->carry, nl->n, "largest cycle-mean vertical aero force / weight", 4},
         {nl->f, one, nl->n, "the weight (lift-off needs 1)", 1}};
-    lf_axes ax;
+    cli_axes ax;
     memset(&ax, 0, sizeof ax);
     ax.title = "Wings flapping with no leap: share of the weight carried";
     ax.xlabel = "flapping frequency f [Hz]";
@@ -410,47 +410,47 @@ static int noleap_outputs(const lf_cli_opts *o, const noleap *nl, char *err, siz
         ax.ymax = fmax(ax.ymax, nl->carry[i] + 0.4);
     }
     char path[4096];
-    lf_cli_path(o, "run_no_leap.svg", path, sizeof path);
-    return lf_plot_lines(path, &ax, s, 2, err, errlen);
+    cli_path(o, "run_no_leap.svg", path, sizeof path);
+    return cli_plot_lines(path, &ax, s, 2, err, errlen);
 }
 
 /* ---- JSON -------------------------------------------------------------------------- */
 
-static void json_num_or_null(lf_json *j, const char *k, double v)
+static void json_num_or_null(cli_json *j, const char *k, double v)
 {
     if (isfinite(v)) {
-        lf_json_num(j, k, v);
+        cli_json_num(j, k, v);
     } else {
-        lf_json_null(j, k);
+        cli_json_null(j, k);
     }
 }
 
-static void json_table(lf_json *root, const table *t)
+static void json_table(cli_json *root, const table *t)
 {
-    lf_json *a = lf_json_array(root, "comparison");
+    cli_json *a = cli_json_array(root, "comparison");
     for (int i = 0; i < t->n; i++) {
         const cmp_row *r = &t->r[i];
-        lf_json *e = lf_json_push_object(a);
-        lf_json_str(e, "case", r->case_id);
-        lf_json_str(e, "quantity", r->quantity);
-        lf_json_str(e, "unit", r->unit);
+        cli_json *e = cli_json_push_object(a);
+        cli_json_str(e, "case", r->case_id);
+        cli_json_str(e, "quantity", r->quantity);
+        cli_json_str(e, "unit", r->unit);
         json_num_or_null(e, "paper", r->paper);
         json_num_or_null(e, "ours", r->ours);
         if (r->ours_text[0]) {
-            lf_json_str(e, "ours_text", r->ours_text);
+            cli_json_str(e, "ours_text", r->ours_text);
         }
-        lf_json_str(e, "verdict", r->verdict);
-        lf_json_str(e, "note", r->note);
+        cli_json_str(e, "verdict", r->verdict);
+        cli_json_str(e, "note", r->note);
     }
 }
 
 /* ---- the command -------------------------------------------------------------------- */
 
-int cmd_run(int argc, char **argv)
+int cli_cmd_run(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "run");
-    int rc = fo_parse_common(argc, argv, &o, usage);
+    cli_opts o;
+    cli_opts_init(&o, "run");
+    int rc = cli_fo_parse_common(argc, argv, &o, usage);
     if (rc >= 0) {
         return rc;
     }
@@ -458,63 +458,63 @@ int cmd_run(int argc, char **argv)
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
-    rc = fo_load_model(&o, &base, &cfg);
-    if (rc != LF_EXIT_OK) {
+    rc = cli_fo_load_model(&o, &base, &cfg);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     if (lf_flight_validate(&base, &err) != LF_OK ||
         lf_leap_validate(&base.leg, &base.body, &base.spring, &base.leap, &err) != LF_OK) {
-        return lf_cli_fail("run", &err);
+        return cli_fail("run", &err);
     }
-    if (lf_cli_make_outdir(&o) != 0) {
-        return LF_EXIT_USAGE;
+    if (cli_make_outdir(&o) != 0) {
+        return CLI_EXIT_USAGE;
     }
     const lf_run_def *rd = &base.run;
     static table tab;
     memset(&tab, 0, sizeof tab);
     int failures = 0;
-    lf_json *j = lf_json_object();
-    lf_json_str(j, "command", "run");
-    lf_json_str(j, "config", o.config_path ? o.config_path : "(defaults)");
-    lf_json *files = lf_json_array(j, "files");
-    lf_json *cases = lf_json_array(j, "cases");
+    cli_json *j = cli_json_object();
+    cli_json_str(j, "command", "run");
+    cli_json_str(j, "config", o.config_path ? o.config_path : "(defaults)");
+    cli_json *files = cli_json_array(j, "files");
+    cli_json *cases = cli_json_array(j, "cases");
     char perr[512] = "";
 
     /* the design: the leg four-bar and the vehicle */
     {
-        lf_json *v = lf_json_child(j, "vehicle");
+        cli_json *v = cli_json_child(j, "vehicle");
         lf_fourbar fb;
         lf_leg_fourbar(&base.leg, &fb);
         lf_fourbar_class cls;
         lf_leg_mass lm;
-        lf_json *leg = lf_json_child(v, "leg");
-        lf_json_num(leg, "ground_m", base.leg.ground_m);
-        lf_json_num(leg, "crank_m", base.leg.crank_m);
-        lf_json_num(leg, "coupler_m", base.leg.coupler_m);
-        lf_json_num(leg, "rocker_m", base.leg.rocker_m);
+        cli_json *leg = cli_json_child(v, "leg");
+        cli_json_num(leg, "ground_m", base.leg.ground_m);
+        cli_json_num(leg, "crank_m", base.leg.crank_m);
+        cli_json_num(leg, "coupler_m", base.leg.coupler_m);
+        cli_json_num(leg, "rocker_m", base.leg.rocker_m);
         if (lf_fourbar_classify(&fb, LF_GRASHOF_RTOL_DEFAULT, &cls, &err) == LF_OK) {
-            lf_json_num(leg, "grashof_margin_m", cls.grashof_margin_m);
-            lf_json_str(leg, "barker_code", cls.barker_code);
-            lf_cli_info(&o, "leg: %.2f / %.2f / %.2f / %.2f mm, %s (%s, margin %+.3f mm)",
+            cli_json_num(leg, "grashof_margin_m", cls.grashof_margin_m);
+            cli_json_str(leg, "barker_code", cls.barker_code);
+            cli_info(&o, "leg: %.2f / %.2f / %.2f / %.2f mm, %s (%s, margin %+.3f mm)",
                         base.leg.ground_m * 1e3, base.leg.crank_m * 1e3, base.leg.coupler_m * 1e3,
                         base.leg.rocker_m * 1e3, cls.name, cls.barker_code,
                         cls.grashof_margin_m * 1e3);
         }
         if (lf_leg_masses(&base.leg, &lm, &err) == LF_OK) {
-            lf_json_num(leg, "mass_kg", lm.total_kg);
+            cli_json_num(leg, "mass_kg", lm.total_kg);
         }
-        lf_json_num(v, "body_mass_kg", base.body.mass_kg);
-        lf_json_num(v, "wing_span_m", base.wing.span_m);
+        cli_json_num(v, "body_mass_kg", base.body.mass_kg);
+        cli_json_num(v, "wing_span_m", base.wing.span_m);
         lf_wing *w = NULL;
         if (lf_wing_create(&base.wing, &base.air, &base.mst, &w, &err) == LF_OK) {
             lf_wing_info info;
             lf_wing_get_info(w, &info);
-            lf_json_num(v, "wing_area_m2", info.area_m2);
-            lf_json_num(v, "wing_aspect_ratio", info.aspect_ratio);
+            cli_json_num(v, "wing_area_m2", info.area_m2);
+            cli_json_num(v, "wing_aspect_ratio", info.aspect_ratio);
             lf_wing_free(w);
         }
-        lf_json_num(v, "wing_amplitude_deg", base.wing.amplitude_rad * RAD2DEG);
-        lf_json_str(v, "liftoff_rotation",
+        cli_json_num(v, "wing_amplitude_deg", base.wing.amplitude_rad * RAD2DEG);
+        cli_json_str(v, "liftoff_rotation",
                     base.flight.liftoff_rotation == LF_ROTATION_NONE ? "none" : "leap");
     }
 
@@ -522,24 +522,24 @@ int cmd_run(int argc, char **argv)
     static ballistic bal;
     memset(&bal, 0, sizeof bal);
     if (rd->ballistic) {
-        lf_cli_info(&o, "case ballistic: the leap with the wings off");
+        cli_info(&o, "case ballistic: the leap with the wings off");
         run_ballistic(&base, &bal);
-        lf_json *c = lf_json_push_object(cases);
-        lf_json_str(c, "id", "ballistic");
-        lf_json_str(c, "title", "leap with the wings off (paper 6.1, Fig. 10)");
-        lf_json_bool(c, "ran", bal.ran);
+        cli_json *c = cli_json_push_object(cases);
+        cli_json_str(c, "id", "ballistic");
+        cli_json_str(c, "title", "leap with the wings off (paper 6.1, Fig. 10)");
+        cli_json_bool(c, "ran", bal.ran);
         if (!bal.ran) {
             failures++;
-            lf_json_str(c, "reason", bal.why);
-            lf_cli_error("run", "ballistic case: %s", bal.why);
+            cli_json_str(c, "reason", bal.why);
+            cli_error("run", "ballistic case: %s", bal.why);
         } else {
             const lf_leap_result *l = &bal.leap;
             /* without a lift-off there is no launch, leap angle, apex or stance time to
              * report: null and words, never the zeros of an unfilled result */
             int up = l->lifted_off;
             int apex = up && l->apex_reached;
-            lf_json_str(c, "reason", l->reason);
-            lf_json_bool(c, "lifted_off", up);
+            cli_json_str(c, "reason", l->reason);
+            cli_json_bool(c, "lifted_off", up);
             json_num_or_null(c, "liftoff_speed_m_s", up ? l->liftoff_speed_m_s : NAN);
             json_num_or_null(c, "liftoff_angle_deg", up ? l->liftoff_angle_rad * RAD2DEG : NAN);
             json_num_or_null(c, "peak_speed_m_s", up ? l->peak_speed_m_s : NAN);
@@ -547,7 +547,7 @@ int cmd_run(int argc, char **argv)
             json_num_or_null(c, "apex_height_m", apex ? l->apex_height_m : NAN);
             json_num_or_null(c, "peak_kinetic_J", up ? l->peak_kinetic_J : NAN);
             json_num_or_null(c, "range_m", up ? l->range_m : NAN);
-            lf_json_str(c, "flight_reason", bal.res.flight.reason);
+            cli_json_str(c, "flight_reason", bal.res.flight.reason);
             cmp_row *w = row_add(&tab, "ballistic", "peak launch velocity", "m/s", P_PEAK_SPEED,
                                  up ? l->peak_speed_m_s : NAN);
             if (up) {
@@ -598,21 +598,21 @@ int cmd_run(int argc, char **argv)
             } else {
                 no_liftoff_row(w, l->reason);
             }
-            if (fo_write_csv(&o, "run_ballistic.csv", bal.s, bal.n) == 0) {
-                lf_json_push_str(files, "run_ballistic.csv");
+            if (cli_fo_write_csv(&o, "run_ballistic.csv", bal.s, bal.n) == 0) {
+                cli_json_push_str(files, "run_ballistic.csv");
             } else {
                 failures++;
             }
             if (!o.no_figures && bal.n >= 2) {
-                if (fo_figures(&o, "run_ballistic", "wings off", bal.s, bal.n,
+                if (cli_fo_figures(&o, "run_ballistic", "wings off", bal.s, bal.n,
                                bal.res.mass_kg * LF_G0, perr, sizeof perr) == 0) {
-                    lf_json_push_str(files, "run_ballistic_displacement.svg");
-                    lf_json_push_str(files, "run_ballistic_speed.svg");
-                    if (fo_has_handover(bal.s, bal.n)) {
-                        lf_json_push_str(files, "run_ballistic_handover.svg");
+                    cli_json_push_str(files, "run_ballistic_displacement.svg");
+                    cli_json_push_str(files, "run_ballistic_speed.svg");
+                    if (cli_fo_has_handover(bal.s, bal.n)) {
+                        cli_json_push_str(files, "run_ballistic_handover.svg");
                     }
                 } else {
-                    lf_cli_error("run", "figure: %s", perr);
+                    cli_error("run", "figure: %s", perr);
                     failures++;
                 }
             }
@@ -624,34 +624,34 @@ int cmd_run(int argc, char **argv)
     static noleap nl;
     memset(&nl, 0, sizeof nl);
     if (rd->no_leap) {
-        lf_cli_info(&o, "case no_leap: wings flapping at rest, %d frequencies %.3g..%.3g Hz",
+        cli_info(&o, "case no_leap: wings flapping at rest, %d frequencies %.3g..%.3g Hz",
                     rd->no_leap_count, rd->no_leap_min_hz, rd->no_leap_max_hz);
         run_noleap(&base, &nl);
-        lf_json *c = lf_json_push_object(cases);
-        lf_json_str(c, "id", "no_leap");
-        lf_json_str(c, "title", "wings flapping, no leap (paper 6.1)");
-        lf_json_bool(c, "ran", nl.ran);
+        cli_json *c = cli_json_push_object(cases);
+        cli_json_str(c, "id", "no_leap");
+        cli_json_str(c, "title", "wings flapping, no leap (paper 6.1)");
+        cli_json_bool(c, "ran", nl.ran);
         if (!nl.ran) {
             failures++;
-            lf_json_str(c, "reason", nl.why);
-            lf_cli_error("run", "no-leap case: %s", nl.why);
+            cli_json_str(c, "reason", nl.why);
+            cli_error("run", "no-leap case: %s", nl.why);
         } else {
             int imax = 0;
             for (int i = 1; i < nl.n; i++) {
                 imax = nl.carry[i] > nl.carry[imax] ? i : imax;
             }
-            lf_json_int(c, "frequencies", nl.n);
-            lf_json_int(c, "lifted_off_count", nl.lifted);
-            lf_json_bool(c, "lift_off_at_any_frequency", nl.lifted > 0);
-            lf_json_num(c, "max_carry_fraction", nl.carry[imax]);
-            lf_json_num(c, "max_carry_frequency_hz", nl.f[imax]);
-            lf_json *arr = lf_json_array(c, "runs");
+            cli_json_int(c, "frequencies", nl.n);
+            cli_json_int(c, "lifted_off_count", nl.lifted);
+            cli_json_bool(c, "lift_off_at_any_frequency", nl.lifted > 0);
+            cli_json_num(c, "max_carry_fraction", nl.carry[imax]);
+            cli_json_num(c, "max_carry_frequency_hz", nl.f[imax]);
+            cli_json *arr = cli_json_array(c, "runs");
             for (int i = 0; i < nl.n; i++) {
-                lf_json *e = lf_json_push_object(arr);
-                lf_json_num(e, "frequency_hz", nl.f[i]);
-                lf_json_str(e, "outcome", lf_flight_outcome_name(nl.outcome[i]));
-                lf_json_num(e, "max_carry_fraction", nl.carry[i]);
-                lf_json_num(e, "max_height_m", nl.height[i]);
+                cli_json *e = cli_json_push_object(arr);
+                cli_json_num(e, "frequency_hz", nl.f[i]);
+                cli_json_str(e, "outcome", lf_flight_outcome_name(nl.outcome[i]));
+                cli_json_num(e, "max_carry_fraction", nl.carry[i]);
+                cli_json_num(e, "max_height_m", nl.height[i]);
             }
             cmp_row *w = row_add(&tab, "no_leap", "lift-off with the wings alone", "", NAN, NAN);
             if (w) {
@@ -667,24 +667,24 @@ int cmd_run(int argc, char **argv)
                          nl.f[0], nl.f[nl.n - 1], 100 * nl.carry[imax], nl.f[imax]);
             }
             if (noleap_outputs(&o, &nl, perr, sizeof perr) == 0) {
-                lf_json_push_str(files, "run_no_leap.csv");
+                cli_json_push_str(files, "run_no_leap.csv");
                 if (!o.no_figures && nl.n >= 2) {
-                    lf_json_push_str(files, "run_no_leap.svg");
+                    cli_json_push_str(files, "run_no_leap.svg");
                 }
             } else {
-                lf_cli_error("run", "no-leap outputs: %s", perr);
+                cli_error("run", "no-leap outputs: %s", perr);
                 failures++;
             }
         }
     }
 
     /* 3. the leap cases */
-    static lf_report_cases lcs; /* one run at a time (the CLI's main thread) */
+    static cli_report_cases lcs; /* one run at a time (the CLI's main thread) */
     memset(&lcs, 0, sizeof lcs);
     lf_paper_case pcs[LF_PAPER_NCASES];
     lf_paper_cases(rd, pcs);
     for (int k = 0; k < LF_PAPER_NCASES; k++) {
-        lf_report_case *c = &lcs.c[k];
+        cli_report_case *c = &lcs.c[k];
         const lf_paper_case *pc = &c->pc;
         lcs.c[k].pc = pcs[k];
         c->wanted = pc->liftoff_m_s > 0;
@@ -692,51 +692,51 @@ int cmd_run(int argc, char **argv)
             continue;
         }
         /* the values flown, and whether they are still the paper's case */
-        fl_paper_inputs pin;
-        fl_paper_case_inputs(k, &pin);
+        lfi_flight_paper_inputs pin;
+        lfi_flight_paper_case_inputs(k, &pin);
         char label[256], differ[256];
-        fl_paper_case_label(k, pc, label, sizeof label);
-        int ndiff = fl_paper_case_differs(k, pc, differ, sizeof differ);
-        lf_cli_info(&o, "case %s: %s", pc->id, label);
-        lf_report_case_fly(&base, 1, c);
+        lfi_flight_paper_case_label(k, pc, label, sizeof label);
+        int ndiff = lfi_flight_paper_case_differs(k, pc, differ, sizeof differ);
+        cli_info(&o, "case %s: %s", pc->id, label);
+        cli_report_case_fly(&base, 1, c);
         const lf_paper_case_result *cr = &c->r;
-        lf_json *cj = lf_json_push_object(cases);
-        lf_json_str(cj, "id", pc->id);
-        lf_json_str(cj, "title", label);
-        lf_json_bool(cj, "ran", cr->ran);
-        lf_json_num(cj, "requested_liftoff_m_s", pc->liftoff_m_s);
-        lf_json_num(cj, "frequency_hz", pc->frequency_hz);
-        lf_json_num(cj, "theta_a_deg", pc->theta_a_rad * RAD2DEG);
-        lf_json_bool(cj, "inputs_are_papers", ndiff == 0);
+        cli_json *cj = cli_json_push_object(cases);
+        cli_json_str(cj, "id", pc->id);
+        cli_json_str(cj, "title", label);
+        cli_json_bool(cj, "ran", cr->ran);
+        cli_json_num(cj, "requested_liftoff_m_s", pc->liftoff_m_s);
+        cli_json_num(cj, "frequency_hz", pc->frequency_hz);
+        cli_json_num(cj, "theta_a_deg", pc->theta_a_rad * RAD2DEG);
+        cli_json_bool(cj, "inputs_are_papers", ndiff == 0);
         {
-            lf_json *pj = lf_json_child(cj, "paper_inputs");
-            lf_json_num(pj, "liftoff_m_s", pin.liftoff_m_s);
-            lf_json_num(pj, "frequency_hz", pin.frequency_hz);
-            lf_json_num(pj, "theta_a_deg", pin.theta_a_rad * RAD2DEG);
-            lf_json_str(pj, "source", pin.source);
+            cli_json *pj = cli_json_child(cj, "paper_inputs");
+            cli_json_num(pj, "liftoff_m_s", pin.liftoff_m_s);
+            cli_json_num(pj, "frequency_hz", pin.frequency_hz);
+            cli_json_num(pj, "theta_a_deg", pin.theta_a_rad * RAD2DEG);
+            cli_json_str(pj, "source", pin.source);
         }
         if (!cr->ran) {
             failures++;
-            lf_json_str(cj, "reason", cr->why);
-            lf_cli_error("run", "%s: %s", pc->id, cr->why);
+            cli_json_str(cj, "reason", cr->why);
+            cli_error("run", "%s: %s", pc->id, cr->why);
             continue;
         }
-        lf_json_num(cj, "spring_stiffness_Nm_per_radian", cr->sizing.value);
-        fo_json_flight(cj, &cr->res);
+        cli_json_num(cj, "spring_stiffness_Nm_per_radian", cr->sizing.value);
+        cli_fo_json_flight(cj, &cr->res);
         if (cr->alt_ran) {
-            lf_json *a = lf_json_child(cj, "other_liftoff_rotation");
-            lf_json_str(a, "liftoff_rotation",
+            cli_json *a = cli_json_child(cj, "other_liftoff_rotation");
+            cli_json_str(a, "liftoff_rotation",
                         base.flight.liftoff_rotation == LF_ROTATION_NONE ? "leap" : "none");
-            lf_json_str(a, "outcome", lf_flight_outcome_name(cr->alt.flight.outcome));
-            lf_json_str(a, "reason", cr->alt.flight.reason);
+            cli_json_str(a, "outcome", lf_flight_outcome_name(cr->alt.flight.outcome));
+            cli_json_str(a, "reason", cr->alt.flight.reason);
         }
         if (cr->wing_ok) {
-            lf_json *wj = lf_json_child(cj, "wing_alone_at_paper_speed");
-            lf_json_num(wj, "speed_m_s", pc->paper_speed_m_s);
-            lf_json_num(wj, "mean_lift_N", cr->wing.mean_lift_N);
-            lf_json_num(wj, "mean_thrust_N", cr->wing.mean_thrust_N);
-            lf_json_num(wj, "mean_power_W", cr->wing.mean_power_W);
-            lf_json_num(wj, "weight_N", cr->weight_N);
+            cli_json *wj = cli_json_child(cj, "wing_alone_at_paper_speed");
+            cli_json_num(wj, "speed_m_s", pc->paper_speed_m_s);
+            cli_json_num(wj, "mean_lift_N", cr->wing.mean_lift_N);
+            cli_json_num(wj, "mean_thrust_N", cr->wing.mean_thrust_N);
+            cli_json_num(wj, "mean_power_W", cr->wing.mean_power_W);
+            cli_json_num(wj, "weight_N", cr->weight_N);
         }
         double sp, cl;
         lf_paper_case_outcome(cr, &sp, &cl);
@@ -785,51 +785,51 @@ int cmd_run(int argc, char **argv)
         }
         char name[64];
         snprintf(name, sizeof name, "run_%s.csv", pc->id);
-        if (fo_write_csv(&o, name, c->s, c->n) == 0) {
-            lf_json_push_str(files, name);
+        if (cli_fo_write_csv(&o, name, c->s, c->n) == 0) {
+            cli_json_push_str(files, name);
         } else {
             failures++;
         }
         if (!o.no_figures && c->n >= 2) {
             char prefix[32];
             snprintf(prefix, sizeof prefix, "run_%s", pc->id);
-            if (fo_figures(&o, prefix, k_case_fig[k], c->s, c->n, cr->weight_N, perr,
+            if (cli_fo_figures(&o, prefix, k_case_fig[k], c->s, c->n, cr->weight_N, perr,
                            sizeof perr) == 0) {
                 static const char *const suf[] = {"_displacement.svg", "_speed.svg",
                                                   "_handover.svg"};
                 for (int s = 0; s < 3; s++) {
-                    if (s == 2 && !fo_has_handover(c->s, c->n)) {
+                    if (s == 2 && !cli_fo_has_handover(c->s, c->n)) {
                         continue;
                     }
                     snprintf(name, sizeof name, "%s%s", prefix, suf[s]);
-                    lf_json_push_str(files, name);
+                    cli_json_push_str(files, name);
                 }
             } else {
-                lf_cli_error("run", "figure: %s", perr);
+                cli_error("run", "figure: %s", perr);
                 failures++;
             }
         }
     }
 
     /* the report: every figure and the reproduction table on one page (cli/report.h) */
-    if (lf_report_write_cases(&o, &base, NULL, NULL, &lcs) == LF_EXIT_OK) {
-        lf_json_push_str(files, "index.html");
+    if (cli_report_write_cases(&o, &base, NULL, NULL, &lcs) == CLI_EXIT_OK) {
+        cli_json_push_str(files, "index.html");
     } else {
         failures++;
     }
     for (int k = 0; k < LF_PAPER_NCASES; k++) {
-        lf_report_case_free(&lcs.c[k]);
+        cli_report_case_free(&lcs.c[k]);
     }
     json_table(j, &tab);
-    lf_json_int(j, "failures", failures);
+    cli_json_int(j, "failures", failures);
     if (write_table_csv(&o, &tab) == 0) {
-        lf_json_push_str(files, "run_summary.csv");
+        cli_json_push_str(files, "run_summary.csv");
     } else {
         failures++;
     }
-    lf_json_push_str(files, "run_summary.json");
-    lf_outfile *sf = lf_out_open(o.outdir, "run_summary.json");
-    if (!sf || lf_json_print(j, lf_out_fp(sf)) != 0 || lf_out_commit(sf) != 0) {
+    cli_json_push_str(files, "run_summary.json");
+    cli_outfile *sf = cli_out_open(o.outdir, "run_summary.json");
+    if (!sf || cli_json_print(j, cli_out_fp(sf)) != 0 || cli_out_commit(sf) != 0) {
         failures++;
     }
     /* the table for people, on stderr */
@@ -851,8 +851,8 @@ int cmd_run(int argc, char **argv)
         fprintf(stderr, "\nthe reasons: %s/run_summary.csv (note column)\n", o.outdir);
     }
     if (o.json) {
-        lf_json_print(j, stdout);
+        cli_json_print(j, stdout);
     }
-    lf_json_free(j);
-    return failures ? LF_EXIT_FAIL : LF_EXIT_OK;
+    cli_json_free(j);
+    return failures ? CLI_EXIT_FAIL : CLI_EXIT_OK;
 }

@@ -74,8 +74,8 @@ typedef struct map_plan {
 } map_plan;
 
 typedef struct sweep_ctx {
-    lf_cli_opts o;
-    lf_par par;
+    cli_opts o;
+    cli_par par;
     lf_sweep_stage stage;
     const char *vary[LF_SWEEP_MAX_AXES + 1];
     int nvary;
@@ -105,7 +105,7 @@ static int parse_long(const char *cmd, const char *opt, const char *v, long lo, 
     errno = 0;
     long n = strtol(v, &e, 10);
     if (e == v || *e != '\0' || errno == ERANGE || n < lo || n > hi) {
-        lf_cli_error(cmd, "%s %s: expected a whole number from %ld to %ld", opt, v, lo, hi);
+        cli_error(cmd, "%s %s: expected a whole number from %ld to %ld", opt, v, lo, hi);
         return -1;
     }
     *out = n;
@@ -117,80 +117,80 @@ static int parse_args(sweep_ctx *c, int argc, char **argv)
     const char *cmd = c->o.cmd;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
-        int r = lf_cli_common_opt(argc, argv, &i, &c->o);
+        int r = cli_common_opt(argc, argv, &i, &c->o);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r > 0) {
             continue;
         }
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             fputs(k_usage, stdout);
-            fputs(lf_cli_common_help, stdout);
+            fputs(cli_common_help, stdout);
             return -1;
         }
         long n = 0;
-        if ((r = lf_cli_opt_value(argc, argv, &i, "--vary", &v)) != 0) {
+        if ((r = cli_opt_value(argc, argv, &i, "--vary", &v)) != 0) {
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             if (c->nvary >= LF_SWEEP_MAX_AXES) {
-                lf_cli_error(cmd, "at most %d --vary axes", LF_SWEEP_MAX_AXES);
-                return LF_EXIT_USAGE;
+                cli_error(cmd, "at most %d --vary axes", LF_SWEEP_MAX_AXES);
+                return CLI_EXIT_USAGE;
             }
             c->vary[c->nvary++] = v;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--samples", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--samples", &v)) != 0) {
             if (r < 0 || parse_long(cmd, "--samples", v, 1, LF_SWEEP_MAX_CASES, &c->samples)) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--seed", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--seed", &v)) != 0) {
             char *e = NULL;
             errno = 0;
             unsigned long long sd = r > 0 ? strtoull(v, &e, 10) : 0;
             if (r < 0 || e == v || *e != '\0' || errno == ERANGE || v[0] == '-') {
                 if (r > 0) {
-                    lf_cli_error(cmd, "--seed %s: expected an unsigned whole number", v);
+                    cli_error(cmd, "--seed %s: expected an unsigned whole number", v);
                 }
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             c->seed = (uint64_t)sd;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--threads", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--threads", &v)) != 0) {
             if (r < 0 || parse_long(cmd, "--threads", v, 1, 1024, &n)) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             c->threads = (int)n;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--chunk", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--chunk", &v)) != 0) {
             if (r < 0 || parse_long(cmd, "--chunk", v, 1, 1000000, &c->chunk)) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--stage", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--stage", &v)) != 0) {
             lf_error err;
             if (r < 0 || lf_sweep_stage_parse(v, &c->stage, &err) != LF_OK) {
                 if (r > 0) {
-                    lf_cli_error(cmd, "%s", err.msg);
+                    cli_error(cmd, "%s", err.msg);
                 }
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--map", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--map", &v)) != 0) {
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             if (c->nmaps >= MAX_MAPS) {
-                lf_cli_error(cmd, "at most %d --map options", MAX_MAPS);
-                return LF_EXIT_USAGE;
+                cli_error(cmd, "at most %d --map options", MAX_MAPS);
+                return CLI_EXIT_USAGE;
             }
             c->maps[c->nmaps++].metric = v;
         } else {
-            lf_cli_error(cmd, "unknown option '%s' (see leapflap sweep --help)", a);
-            return LF_EXIT_USAGE;
+            cli_error(cmd, "unknown option '%s' (see leapflap sweep --help)", a);
+            return CLI_EXIT_USAGE;
         }
     }
     if (c->nvary == 0) {
-        lf_cli_error(cmd, "nothing to vary: give at least one --vary SECTION.KEY=START:STOP:COUNT "
+        cli_error(cmd, "nothing to vary: give at least one --vary SECTION.KEY=START:STOP:COUNT "
                           "(see leapflap sweep --help)");
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
-    return LF_EXIT_OK;
+    return CLI_EXIT_OK;
 }
 
 /* ---- setup: model, evaluator, definition, maps -------------------------- */
@@ -218,7 +218,7 @@ static int plan_maps(sweep_ctx *c)
     int explicit_maps = c->nmaps > 0;
     if (c->o.no_figures) {
         c->nmaps = 0;
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
     c->xa = c->ya = -1;
     int na = lf_sweep_naxes(c->s);
@@ -245,11 +245,11 @@ static int plan_maps(sweep_ctx *c)
     }
     if (why) {
         if (explicit_maps) {
-            lf_cli_error(cmd, "--map %s: %s", c->maps[0].metric, why);
-            return LF_EXIT_USAGE;
+            cli_error(cmd, "--map %s: %s", c->maps[0].metric, why);
+            return CLI_EXIT_USAGE;
         }
         c->nmaps = 0; /* no default map for this sweep */
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
     if (!explicit_maps) {
         c->maps[0].metric = c->ev.metrics[c->ev.headline];
@@ -263,11 +263,11 @@ static int plan_maps(sweep_ctx *c)
             }
         }
         if (c->maps[m].mi < 0) {
-            lf_cli_error(cmd,
+            cli_error(cmd,
                          "--map %s: not a metric of --stage %s (its metrics: see "
                          "docs/sweep.md or the header of sweep.csv)",
                          c->maps[m].metric, c->ev.stage);
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
     }
     /* axes must be monotonic for a map */
@@ -282,11 +282,11 @@ static int plan_maps(sweep_ctx *c)
             if (j > 0) {
                 double d = v > prev ? 1 : -1;
                 if (v == prev || (dir != 0 && d != dir)) {
-                    lf_cli_error(cmd,
+                    cli_error(cmd,
                                  "--map: the values of %s are not in increasing or "
                                  "decreasing order",
                                  lf_sweep_axis_name(c->s, a));
-                    return LF_EXIT_USAGE;
+                    return CLI_EXIT_USAGE;
                 }
                 dir = d;
             }
@@ -297,14 +297,14 @@ static int plan_maps(sweep_ctx *c)
     for (int m = 0; m < c->nmaps; m++) {
         c->maps[m].z = malloc((size_t)n * sizeof(double));
         if (!c->maps[m].z) {
-            lf_cli_error(cmd, "out of memory for the maps of %ld cases", n);
-            return LF_EXIT_FAIL;
+            cli_error(cmd, "out of memory for the maps of %ld cases", n);
+            return CLI_EXIT_FAIL;
         }
         for (long i = 0; i < n; i++) {
             c->maps[m].z[i] = NAN;
         }
     }
-    return LF_EXIT_OK;
+    return CLI_EXIT_OK;
 }
 
 static int setup(sweep_ctx *c)
@@ -313,32 +313,32 @@ static int setup(sweep_ctx *c)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&c->model, &c->cfg, &err) != LF_OK) {
-        return lf_cli_fail(cmd, &err);
+        return cli_fail(cmd, &err);
     }
-    int rc = lf_cli_load_config(&c->cfg, &c->o);
-    if (rc != LF_EXIT_OK) {
+    int rc = cli_load_config(&c->cfg, &c->o);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     if (lf_sweep_stage_eval(c->stage, &c->ev, &err) != LF_OK) {
-        lf_cli_error(cmd, "%s", err.msg);
-        return LF_EXIT_USAGE;
+        cli_error(cmd, "%s", err.msg);
+        return CLI_EXIT_USAGE;
     }
     if (lf_sweep_create(&c->model, &c->s, &err) != LF_OK) {
-        return lf_cli_fail(cmd, &err);
+        return cli_fail(cmd, &err);
     }
     for (int k = 0; k < c->nvary; k++) {
         if (lf_sweep_add_vary(c->s, c->vary[k], &err) != LF_OK) {
-            lf_cli_error(cmd, "%s", err.msg);
-            return LF_EXIT_USAGE;
+            cli_error(cmd, "%s", err.msg);
+            return CLI_EXIT_USAGE;
         }
     }
     if (c->samples > 0 && lf_sweep_set_lhs(c->s, c->samples, c->seed, &err) != LF_OK) {
-        lf_cli_error(cmd, "%s", err.msg);
-        return LF_EXIT_USAGE;
+        cli_error(cmd, "%s", err.msg);
+        return CLI_EXIT_USAGE;
     }
     if (lf_sweep_prepare(c->s, &err) != LF_OK) {
-        lf_cli_error(cmd, "%s", err.msg);
-        return lf_cli_exit_for(err.code);
+        cli_error(cmd, "%s", err.msg);
+        return cli_exit_for(err.code);
     }
     long stride = 1;
     for (int a = lf_sweep_naxes(c->s) - 1; a >= 0; a--) {
@@ -347,8 +347,8 @@ static int setup(sweep_ctx *c)
     }
     c->header = header_text(c->s, &c->ev);
     if (!c->header) {
-        lf_cli_error(cmd, "out of memory");
-        return LF_EXIT_FAIL;
+        cli_error(cmd, "out of memory");
+        return CLI_EXIT_FAIL;
     }
     return plan_maps(c);
 }
@@ -386,20 +386,20 @@ typedef struct progress {
 } progress;
 
 /* Cases in complete chunk files now (all processes), for rank 0's progress. */
-static long cases_on_disk(const lf_store *st)
+static long cases_on_disk(const cli_store *st)
 {
     long n = 0;
     for (long k = 0; k < st->nchunks; k++) {
-        if (lf_store_chunk_exists(st, k)) {
+        if (cli_store_chunk_exists(st, k)) {
             long first, count;
-            lf_store_chunk_cases(st, k, &first, &count);
+            cli_store_chunk_cases(st, k, &first, &count);
             n += count;
         }
     }
     return n;
 }
 
-static void report_progress(const sweep_ctx *c, const lf_store *st, progress *p, int final)
+static void report_progress(const sweep_ctx *c, const cli_store *st, progress *p, int final)
 {
     double t = now_s();
     if (c->o.quiet || c->par.rank != 0 || (!final && t - p->last < 2.0)) {
@@ -454,9 +454,9 @@ typedef struct sched {
 
 /* Under the scheduler's lock: the next case to compute (its slot and offset),
  * claiming the next free chunk when the current one is handed out. */
-static inflight *next_case(sched *q, const lf_store *st, long *off)
+static inflight *next_case(sched *q, const cli_store *st, long *off)
 {
-    if (q->rc != LF_EXIT_OK) {
+    if (q->rc != CLI_EXIT_OK) {
         return NULL;
     }
     if (q->cur < 0 || q->slot[q->cur].next == q->slot[q->cur].count) {
@@ -467,12 +467,12 @@ static inflight *next_case(sched *q, const lf_store *st, long *off)
         }
         while (f < q->nslots && q->cursor < st->nchunks) {
             long j = q->cursor++;
-            if (lf_store_chunk_exists(st, j) || !lf_store_claim(st, j)) {
+            if (cli_store_chunk_exists(st, j) || !cli_store_claim(st, j)) {
                 continue; /* done before, or another process has it */
             }
             inflight *sl = &q->slot[f];
             sl->k = j;
-            lf_store_chunk_cases(st, j, &sl->first, &sl->count);
+            cli_store_chunk_cases(st, j, &sl->first, &sl->count);
             sl->next = 0;
             sl->pending = sl->count;
             q->cur = f;
@@ -489,28 +489,28 @@ static inflight *next_case(sched *q, const lf_store *st, long *off)
 
 /* Compute every chunk not yet on disk that this process manages to claim,
  * balancing single cases over the threads. */
-static int run_chunks(sweep_ctx *c, const lf_store *st, progress *p, long *computed)
+static int run_chunks(sweep_ctx *c, const cli_store *st, progress *p, long *computed)
 {
     size_t nm = (size_t)c->ev.nmetrics, cap = (size_t)st->chunk;
-    sched q = {NULL, c->threads + 1, -1, 0, LF_EXIT_OK, 0};
+    sched q = {NULL, c->threads + 1, -1, 0, CLI_EXIT_OK, 0};
     q.slot = calloc((size_t)q.nslots, sizeof *q.slot);
     for (int f = 0; q.slot && f < q.nslots; f++) {
         q.slot[f].k = -1;
         q.slot[f].res = malloc(cap * sizeof *q.slot[f].res);
         q.slot[f].met = malloc(cap * (nm ? nm : 1) * sizeof *q.slot[f].met);
         if (!q.slot[f].res || !q.slot[f].met) {
-            q.rc = LF_EXIT_FAIL;
+            q.rc = CLI_EXIT_FAIL;
         }
     }
-    if (!q.slot || q.rc != LF_EXIT_OK) {
-        lf_cli_error(c->o.cmd, "out of memory for chunks of %ld cases", st->chunk);
-        q.rc = LF_EXIT_FAIL;
+    if (!q.slot || q.rc != CLI_EXIT_OK) {
+        cli_error(c->o.cmd, "out of memory for chunks of %ld cases", st->chunk);
+        q.rc = CLI_EXIT_FAIL;
     }
-#pragma omp parallel num_threads(c->threads) if (q.rc == LF_EXIT_OK)
+#pragma omp parallel num_threads(c->threads) if (q.rc == CLI_EXIT_OK)
     for (;;) {
         long off = 0;
         inflight *sl;
-#pragma omp critical(lf_sweep_sched)
+#pragma omp critical(cli_sweep_sched)
         sl = next_case(&q, st, &off);
         if (!sl) {
             break;
@@ -519,22 +519,22 @@ static int run_chunks(sweep_ctx *c, const lf_store *st, progress *p, long *compu
         lf_status rs = lf_sweep_run(c->s, &c->ev, sl->first + off, 1, 1, &sl->res[off],
                                     sl->met + (size_t)off * nm, &err);
         int last;
-#pragma omp critical(lf_sweep_sched)
+#pragma omp critical(cli_sweep_sched)
         {
             last = --sl->pending == 0;
-            if (rs != LF_OK && q.rc == LF_EXIT_OK) {
-                q.rc = lf_cli_fail(c->o.cmd, &err);
+            if (rs != LF_OK && q.rc == CLI_EXIT_OK) {
+                q.rc = cli_fail(c->o.cmd, &err);
             }
         }
         if (!last) {
             continue;
         }
         int wrc =
-            rs == LF_OK ? lf_store_write_chunk(st, sl->k, c->s, &c->ev, sl->res, sl->met) : -1;
-#pragma omp critical(lf_sweep_sched)
+            rs == LF_OK ? cli_store_write_chunk(st, sl->k, c->s, &c->ev, sl->res, sl->met) : -1;
+#pragma omp critical(cli_sweep_sched)
         {
-            if (wrc != 0 && q.rc == LF_EXIT_OK) {
-                q.rc = LF_EXIT_FAIL;
+            if (wrc != 0 && q.rc == CLI_EXIT_OK) {
+                q.rc = CLI_EXIT_FAIL;
             }
             if (wrc == 0) {
                 q.computed += sl->count;
@@ -599,7 +599,7 @@ static int axis_values(const sweep_ctx *c, int a, double *v, long n)
     return 1;
 }
 
-static int write_maps(sweep_ctx *c, lf_json *files)
+static int write_maps(sweep_ctx *c, cli_json *files)
 {
     int na = lf_sweep_naxes(c->s);
     long nx = lf_sweep_axis_count(c->s, c->xa), ny = lf_sweep_axis_count(c->s, c->ya);
@@ -661,25 +661,25 @@ static int write_maps(sweep_ctx *c, lf_json *files)
                 snprintf(name, sizeof name, "map_%s.svg", c->maps[m].metric);
                 snprintf(title, sizeof title, "%s", c->maps[m].metric);
             }
-            lf_cli_path(&c->o, name, path, sizeof path);
-            lf_axes ax;
+            cli_path(&c->o, name, path, sizeof path);
+            cli_axes ax;
             memset(&ax, 0, sizeof ax);
             ax.title = title;
             ax.xlabel = lf_sweep_axis_name(c->s, c->xa);
             ax.ylabel = lf_sweep_axis_name(c->s, c->ya);
-            if (lf_plot_map(path, &ax, c->maps[m].metric, x, (int)nx, y, (int)ny, z, perr,
+            if (cli_plot_map(path, &ax, c->maps[m].metric, x, (int)nx, y, (int)ny, z, perr,
                             sizeof perr) != 0) {
                 /* a figure that cannot be drawn (e.g. no case succeeded) is reported, the
                  * sweep's results stand */
-                lf_cli_info(&c->o, "note: map %s not drawn: %s", name, perr);
+                cli_info(&c->o, "note: map %s not drawn: %s", name, perr);
                 continue;
             }
-            lf_json_push_str(files, path);
+            cli_json_push_str(files, path);
         }
     }
 done:
     if (rc != 0) {
-        lf_cli_error(c->o.cmd, "out of memory for the maps");
+        cli_error(c->o.cmd, "out of memory for the maps");
     }
     free(x);
     free(y);
@@ -694,72 +694,72 @@ static int default_threads(void)
     if (getenv("OMP_NUM_THREADS")) {
         return omp_get_max_threads();
     }
-    int n = omp_get_num_procs() / lf_par_local_size();
+    int n = omp_get_num_procs() / cli_par_local_size();
     return n < 1 ? 1 : n;
 }
 
 /* The summary object (the map files are already in it). */
-static void fill_json(const sweep_ctx *c, lf_json *j, const lf_store *st, const char *csv,
+static void fill_json(const sweep_ctx *c, cli_json *j, const cli_store *st, const char *csv,
                       long computed, long before, double elapsed)
 {
-    lf_json_str(j, "command", "sweep");
-    lf_json_str(j, "stage", c->ev.stage);
+    cli_json_str(j, "command", "sweep");
+    cli_json_str(j, "stage", c->ev.stage);
     char hash[32];
     snprintf(hash, sizeof hash, "%016llx", (unsigned long long)st->hash);
-    lf_json_str(j, "hash", hash);
-    lf_json_str(j, "sampling", lf_sweep_is_lhs(c->s) ? "lhs" : "grid");
-    lf_json_int(j, "cases", st->ncases);
-    lf_json_int(j, "ok", c->n_ok);
-    lf_json_int(j, "failed", c->n_failed);
-    lf_json *bys = lf_json_child(j, "status_counts");
+    cli_json_str(j, "hash", hash);
+    cli_json_str(j, "sampling", lf_sweep_is_lhs(c->s) ? "lhs" : "grid");
+    cli_json_int(j, "cases", st->ncases);
+    cli_json_int(j, "ok", c->n_ok);
+    cli_json_int(j, "failed", c->n_failed);
+    cli_json *bys = cli_json_child(j, "status_counts");
     for (int s = 0; s < NSTATUS; s++) {
         if (c->by_status[s]) {
-            lf_json_int(bys, lf_sweep_status_token((lf_status)s), c->by_status[s]);
+            cli_json_int(bys, lf_sweep_status_token((lf_status)s), c->by_status[s]);
         }
     }
-    lf_json_int(j, "computed", computed);
-    lf_json_int(j, "resumed", before);
-    lf_json_int(j, "chunks", st->nchunks);
-    lf_json_int(j, "chunk_cases", st->chunk);
-    lf_json_int(j, "threads", c->threads);
-    lf_json_int(j, "ranks", c->par.size);
-    lf_json_num(j, "elapsed_s", elapsed);
-    lf_json_num(j, "cases_per_s", elapsed > 0 ? (double)computed / elapsed : 0);
-    lf_json_str(j, "csv", csv);
-    lf_json *axes = lf_json_array(j, "axes");
+    cli_json_int(j, "computed", computed);
+    cli_json_int(j, "resumed", before);
+    cli_json_int(j, "chunks", st->nchunks);
+    cli_json_int(j, "chunk_cases", st->chunk);
+    cli_json_int(j, "threads", c->threads);
+    cli_json_int(j, "ranks", c->par.size);
+    cli_json_num(j, "elapsed_s", elapsed);
+    cli_json_num(j, "cases_per_s", elapsed > 0 ? (double)computed / elapsed : 0);
+    cli_json_str(j, "csv", csv);
+    cli_json *axes = cli_json_array(j, "axes");
     for (int a = 0; a < lf_sweep_naxes(c->s); a++) {
-        lf_json_push_str(axes, lf_sweep_axis_name(c->s, a));
+        cli_json_push_str(axes, lf_sweep_axis_name(c->s, a));
     }
-    lf_json *mets = lf_json_array(j, "metrics");
+    cli_json *mets = cli_json_array(j, "metrics");
     for (int k = 0; k < c->ev.nmetrics; k++) {
-        lf_json_push_str(mets, c->ev.metrics[k]);
+        cli_json_push_str(mets, c->ev.metrics[k]);
     }
 }
 
 static int run_sweep(sweep_ctx *c)
 {
     const char *cmd = c->o.cmd;
-    lf_store st;
+    cli_store st;
     memset(&st, 0, sizeof st);
     /* rank 0 prepares the directory; the others wait for its verdict */
-    long shared[3] = {LF_EXIT_OK, 0, 0}; /* exit code, chunk, cases done before */
+    long shared[3] = {CLI_EXIT_OK, 0, 0}; /* exit code, chunk, cases done before */
     int resumed = 0;
     if (c->par.rank == 0) {
         char *def = lf_sweep_definition(c->s, &c->ev);
         int rc =
-            !def ? LF_EXIT_FAIL
-                 : (lf_cli_make_outdir(&c->o) != 0
-                        ? LF_EXIT_USAGE
-                        : lf_store_open(&st, cmd, c->o.outdir, lf_sweep_hash(c->s, &c->ev),
+            !def ? CLI_EXIT_FAIL
+                 : (cli_make_outdir(&c->o) != 0
+                        ? CLI_EXIT_USAGE
+                        : cli_store_open(&st, cmd, c->o.outdir, lf_sweep_hash(c->s, &c->ev),
                                         lf_sweep_ncases(c->s), c->chunk, def, c->header, &resumed));
         free(def);
-        if (rc == LF_EXIT_OK) {
-            lf_store_clean(&st);
+        if (rc == CLI_EXIT_OK) {
+            cli_store_clean(&st);
             long before = 0;
             for (long k = 0; k < st.nchunks; k++) {
-                if (lf_store_chunk_done(&st, k)) {
+                if (cli_store_chunk_done(&st, k)) {
                     long first, count;
-                    lf_store_chunk_cases(&st, k, &first, &count);
+                    cli_store_chunk_cases(&st, k, &first, &count);
                     before += count;
                 }
             }
@@ -768,22 +768,22 @@ static int run_sweep(sweep_ctx *c)
         }
         shared[0] = rc;
     }
-    lf_par_bcast_long(&c->par, shared, 3);
-    if (shared[0] != LF_EXIT_OK) {
+    cli_par_bcast_long(&c->par, shared, 3);
+    if (shared[0] != CLI_EXIT_OK) {
         return (int)shared[0];
     }
     if (c->par.rank != 0) {
         /* the same directory, as rank 0 opened it */
-        lf_store_attach(&st, cmd, c->o.outdir, lf_sweep_hash(c->s, &c->ev), lf_sweep_ncases(c->s),
+        cli_store_attach(&st, cmd, c->o.outdir, lf_sweep_hash(c->s, &c->ev), lf_sweep_ncases(c->s),
                         shared[1]);
     }
     long before = shared[2];
     if (c->par.rank == 0) {
         if (resumed && c->chunk > 0 && c->chunk != st.chunk) {
-            lf_cli_info(&c->o, "resuming with the manifest's chunk size %ld (not --chunk %ld)",
+            cli_info(&c->o, "resuming with the manifest's chunk size %ld (not --chunk %ld)",
                         st.chunk, c->chunk);
         }
-        lf_cli_info(&c->o,
+        cli_info(&c->o,
                     "%ld cases (%s, stage %s) in %ld chunks of %ld; %ld done before%s; %d "
                     "thread%s x %d process%s",
                     st.ncases, lf_sweep_is_lhs(c->s) ? "Latin hypercube" : "grid", c->ev.stage,
@@ -795,85 +795,85 @@ static int run_sweep(sweep_ctx *c)
     int rc = run_chunks(c, &st, &p, &computed);
     double mine[2] = {(double)computed, now_s() - p.t0}; /* cases, seconds computing */
     /* a process done early waits here asleep: Open MPI's blocking collectives spin */
-    lf_par_barrier(&c->par);
-    rc = lf_par_max_int(&c->par, rc);
+    cli_par_barrier(&c->par);
+    rc = cli_par_max_int(&c->par, rc);
     int report = c->par.size <= MAX_RANKS_REPORTED;
     if (report) {
-        lf_par_gather_double(&c->par, mine, 2, c->per_rank);
+        cli_par_gather_double(&c->par, mine, 2, c->per_rank);
     }
-    computed = lf_par_sum_long(&c->par, computed);
-    if (rc != LF_EXIT_OK) {
+    computed = cli_par_sum_long(&c->par, computed);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     double elapsed = now_s() - p.t0;
-    long result[1] = {LF_EXIT_OK};
+    long result[1] = {CLI_EXIT_OK};
     if (c->par.rank == 0) {
         char csv[4400];
-        lf_cli_path(&c->o, "sweep.csv", csv, sizeof csv);
+        cli_path(&c->o, "sweep.csv", csv, sizeof csv);
         long missing = 0;
-        if (lf_store_merge(&st, c->header, on_row, c, &missing) != 0) {
-            result[0] = LF_EXIT_FAIL;
+        if (cli_store_merge(&st, c->header, on_row, c, &missing) != 0) {
+            result[0] = CLI_EXIT_FAIL;
         } else {
-            lf_store_release(&st);
+            cli_store_release(&st);
             p.computed = computed;
             report_progress(c, &st, &p, 1);
-            lf_json *j = lf_json_object();
-            lf_json *files = lf_json_array(j, "maps");
+            cli_json *j = cli_json_object();
+            cli_json *files = cli_json_array(j, "maps");
             if (c->nmaps > 0 && write_maps(c, files) != 0) {
-                result[0] = LF_EXIT_FAIL;
+                result[0] = CLI_EXIT_FAIL;
             }
-            lf_cli_info(&c->o, "%ld cases: %ld ok, %ld failed; %ld computed now, %ld before -> %s",
+            cli_info(&c->o, "%ld cases: %ld ok, %ld failed; %ld computed now, %ld before -> %s",
                         st.ncases, c->n_ok, c->n_failed, computed, before, csv);
-            if (c->o.json && result[0] == LF_EXIT_OK) {
+            if (c->o.json && result[0] == CLI_EXIT_OK) {
                 fill_json(c, j, &st, csv, computed, before, elapsed);
                 if (report) {
-                    lf_json *pr = lf_json_array(j, "computed_per_rank");
-                    lf_json *br = lf_json_array(j, "busy_s_per_rank");
+                    cli_json *pr = cli_json_array(j, "computed_per_rank");
+                    cli_json *br = cli_json_array(j, "busy_s_per_rank");
                     for (int r = 0; r < c->par.size; r++) {
-                        lf_json_push_num(pr, c->per_rank[2 * r]);
-                        lf_json_push_num(br, c->per_rank[2 * r + 1]);
+                        cli_json_push_num(pr, c->per_rank[2 * r]);
+                        cli_json_push_num(br, c->per_rank[2 * r + 1]);
                     }
                 }
-                lf_json_print(j, stdout);
+                cli_json_print(j, stdout);
             }
-            lf_json_free(j);
+            cli_json_free(j);
         }
     }
-    lf_par_barrier(&c->par); /* the others wait asleep while rank 0 merges */
-    lf_par_bcast_long(&c->par, result, 1);
+    cli_par_barrier(&c->par); /* the others wait asleep while rank 0 merges */
+    cli_par_bcast_long(&c->par, result, 1);
     return (int)result[0];
 }
 
-int cmd_sweep(int argc, char **argv)
+int cli_cmd_sweep(int argc, char **argv)
 {
     sweep_ctx *c = calloc(1, sizeof *c);
     if (!c) {
         fprintf(stderr, "leapflap sweep: error: out of memory\n");
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
-    lf_cli_opts_init(&c->o, "sweep");
+    cli_opts_init(&c->o, "sweep");
     c->seed = 1;
     c->stage = LF_SWEEP_STAGE_FULL;
     int rc = parse_args(c, argc, argv);
     if (rc < 0) {
         free(c);
-        return LF_EXIT_OK; /* --help */
+        return CLI_EXIT_OK; /* --help */
     }
-    if (rc == LF_EXIT_OK && lf_par_init(&c->par, c->o.cmd) != 0) {
-        rc = LF_EXIT_USAGE;
+    if (rc == CLI_EXIT_OK && cli_par_init(&c->par, c->o.cmd) != 0) {
+        rc = CLI_EXIT_USAGE;
     }
-    if (rc == LF_EXIT_OK) {
+    if (rc == CLI_EXIT_OK) {
         if (c->threads <= 0) {
             c->threads = default_threads();
         }
         rc = setup(c);
         /* every process checked the same input; agree before touching files */
-        rc = lf_par_max_int(&c->par, rc);
-        if (rc == LF_EXIT_OK) {
+        rc = cli_par_max_int(&c->par, rc);
+        if (rc == CLI_EXIT_OK) {
             rc = run_sweep(c);
         }
     }
-    lf_par_finalize(&c->par);
+    cli_par_finalize(&c->par);
     for (int m = 0; m < c->nmaps; m++) {
         free(c->maps[m].z);
     }

@@ -60,7 +60,7 @@ static void usage(FILE *out)
             "ground_angle_deg, coupler_point, poses, pose_error, defects.\n"
             "Figure: DIR/synth-function.svg or DIR/synth-motion.svg (the linkage at its\n"
             "precision positions with the coupler curve).\n\n%s",
-            MAXPTS, lf_cli_common_help);
+            MAXPTS, cli_common_help);
 }
 
 /* Parse "x,y;x,y;..." into @p out rows of @p width numbers; returns rows or -1. */
@@ -69,7 +69,7 @@ static int parse_rows(const char *cmd, const char *opt, const char *s, int width
 {
     char buf[2048];
     if (strlen(s) >= sizeof buf) {
-        lf_cli_error(cmd, "%s: value too long", opt);
+        cli_error(cmd, "%s: value too long", opt);
         return -1;
     }
     snprintf(buf, sizeof buf, "%s", s);
@@ -83,16 +83,16 @@ static int parse_rows(const char *cmd, const char *opt, const char *s, int width
             continue; /* empty entry (e.g. a trailing ';') */
         }
         if (n >= maxrows) {
-            lf_cli_error(cmd, "%s '%s': at most %d entries separated by ';'", opt, s, maxrows);
+            cli_error(cmd, "%s '%s': at most %d entries separated by ';'", opt, s, maxrows);
             return -1;
         }
         double v[8];
-        int k = lf_cli_parse_list(cmd, opt, tok, v, 8);
+        int k = cli_parse_list(cmd, opt, tok, v, 8);
         if (k < 0) {
             return -1;
         }
         if (k != width) {
-            lf_cli_error(cmd, "%s: entry %d '%s' has %d numbers, expected %d", opt, n + 1, tok, k,
+            cli_error(cmd, "%s: entry %d '%s' has %d numbers, expected %d", opt, n + 1, tok, k,
                          width);
             return -1;
         }
@@ -110,22 +110,22 @@ static int parse_pivots(const char *cmd, const char *opt, const char *v, double 
         return -1;
     }
     if (n != 2) {
-        lf_cli_error(cmd, "%s '%s': expected two pivots \"x,y;x,y\"", opt, v);
+        cli_error(cmd, "%s '%s': expected two pivots \"x,y;x,y\"", opt, v);
         return -1;
     }
     return 0;
 }
 
-static void json_defects(lf_json *j, const lf_defects *d)
+static void json_defects(cli_json *j, const lf_defects *d)
 {
-    lf_json *o = lf_json_child(j, "defects");
-    lf_json_bool(o, "circuit", d->circuit);
-    lf_json_bool(o, "branch", d->branch);
-    lf_json_bool(o, "order", d->order);
-    lf_json_int(o, "direction", d->direction);
+    cli_json *o = cli_json_child(j, "defects");
+    cli_json_bool(o, "circuit", d->circuit);
+    cli_json_bool(o, "branch", d->branch);
+    cli_json_bool(o, "order", d->order);
+    cli_json_int(o, "direction", d->direction);
 }
 
-static void warn_defects(const lf_cli_opts *o, const lf_defects *d)
+static void warn_defects(const cli_opts *o, const lf_defects *d)
 {
     if (d->circuit) {
         fprintf(
@@ -150,32 +150,32 @@ static void warn_defects(const lf_cli_opts *o, const lf_defects *d)
 }
 
 /* Common part of both subcommands: config for the Grashof tolerance. */
-static int load_rtol(const lf_cli_opts *o, double *rtol)
+static int load_rtol(const cli_opts *o, double *rtol)
 {
     static lf_model model;
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&model, &cfg, &err) != LF_OK) {
-        return lf_cli_fail(o->cmd, &err);
+        return cli_fail(o->cmd, &err);
     }
-    int rc = lf_cli_load_config(&cfg, o);
-    if (rc == LF_EXIT_OK) {
+    int rc = cli_load_config(&cfg, o);
+    if (rc == CLI_EXIT_OK) {
         *rtol = model.leg.grashof_rtol;
     }
     return rc;
 }
 
-static int finish_figure(lf_cli_opts *o, lf_json *j, const char *name, const char *title,
+static int finish_figure(cli_opts *o, cli_json *j, const char *name, const char *title,
                          const lf_fourbar *fb, const double origin[2], double phi, int n,
                          const double *t2, const lf_branch *br, double p, double delta,
                          const double (*marks)[2], int nmarks)
 {
     if (o->no_figures) {
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
-    if (lf_cli_make_outdir(o) != 0) {
-        return LF_EXIT_USAGE;
+    if (cli_make_outdir(o) != 0) {
+        return CLI_EXIT_USAGE;
     }
     char path[1024], lab[MAXPTS][32];
     const char *labels[MAXPTS];
@@ -183,72 +183,72 @@ static int finish_figure(lf_cli_opts *o, lf_json *j, const char *name, const cha
         snprintf(lab[i], sizeof lab[i], "position %d", i + 1);
         labels[i] = lab[i];
     }
-    if (lfl_figure(o, name, title, fb, origin, phi, n, t2, br, labels, p, delta, marks, nmarks,
+    if (cli_link_figure(o, name, title, fb, origin, phi, n, t2, br, labels, p, delta, marks, nmarks,
                    path, sizeof path) != 0) {
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
-    lf_json_str(j, "figure", path);
-    lf_cli_info(o, "wrote %s", path);
-    return LF_EXIT_OK;
+    cli_json_str(j, "figure", path);
+    cli_info(o, "wrote %s", path);
+    return CLI_EXIT_OK;
 }
 
 static int synth_function(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "synth function");
+    cli_opts o;
+    cli_opts_init(&o, "synth function");
     double in[MAXPTS], out[MAXPTS], ground = 1.0;
     int nin = -1, nout = -1;
     lf_fgen_form form = LF_FGEN_NORTON;
     for (int i = 2; i < argc; i++) {
         const char *v;
         int r;
-        if ((r = lf_cli_opt_value(argc, argv, &i, "--input-deg", &v)) != 0) {
-            if (r < 0 || (nin = lf_cli_parse_list(o.cmd, "--input-deg", v, in, MAXPTS)) < 0) {
-                return LF_EXIT_USAGE;
+        if ((r = cli_opt_value(argc, argv, &i, "--input-deg", &v)) != 0) {
+            if (r < 0 || (nin = cli_parse_list(o.cmd, "--input-deg", v, in, MAXPTS)) < 0) {
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--output-deg", &v)) != 0) {
-            if (r < 0 || (nout = lf_cli_parse_list(o.cmd, "--output-deg", v, out, MAXPTS)) < 0) {
-                return LF_EXIT_USAGE;
+        } else if ((r = cli_opt_value(argc, argv, &i, "--output-deg", &v)) != 0) {
+            if (r < 0 || (nout = cli_parse_list(o.cmd, "--output-deg", v, out, MAXPTS)) < 0) {
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--ground", &v)) != 0) {
-            if (r < 0 || lf_cli_parse_double(o.cmd, "--ground", v, &ground) != 0) {
-                return LF_EXIT_USAGE;
+        } else if ((r = cli_opt_value(argc, argv, &i, "--ground", &v)) != 0) {
+            if (r < 0 || cli_parse_double(o.cmd, "--ground", v, &ground) != 0) {
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--form", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--form", &v)) != 0) {
             if (r < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             if (strcmp(v, "norton") == 0) {
                 form = LF_FGEN_NORTON;
             } else if (strcmp(v, "uicker") == 0) {
                 form = LF_FGEN_UICKER;
             } else {
-                lf_cli_error(o.cmd, "--form '%s': must be norton or uicker", v);
-                return LF_EXIT_USAGE;
+                cli_error(o.cmd, "--form '%s': must be norton or uicker", v);
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lfl_other_opt(argc, argv, &i, &o, usage, "synth")) >= 0) {
+        } else if ((r = cli_link_other_opt(argc, argv, &i, &o, usage, "synth")) >= 0) {
             return r;
         }
     }
     if (nin < 0 || nout < 0) {
-        lf_cli_error(o.cmd, "--input-deg and --output-deg are both required");
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "--input-deg and --output-deg are both required");
+        return CLI_EXIT_USAGE;
     }
     if (nin != nout) {
-        lf_cli_error(o.cmd, "%d input angles but %d output angles: give one output per input", nin,
+        cli_error(o.cmd, "%d input angles but %d output angles: give one output per input", nin,
                      nout);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     if (nin < 3) {
-        lf_cli_error(o.cmd, "%d precision pairs: at least 3 are needed", nin);
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "%d precision pairs: at least 3 are needed", nin);
+        return CLI_EXIT_USAGE;
     }
-    if (lfl_check_length(o.cmd, "--ground", "ground", ground) != 0) {
-        return LF_EXIT_USAGE;
+    if (cli_link_check_length(o.cmd, "--ground", "ground", ground) != 0) {
+        return CLI_EXIT_USAGE;
     }
     double rtol = 0;
     int rc = load_rtol(&o, &rtol);
-    if (rc != LF_EXIT_OK) {
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     double t2[MAXPTS], t4[MAXPTS];
@@ -260,32 +260,32 @@ static int synth_function(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_fgen_synth(t2, t4, nin, ground, form, &g, &err) != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
-    lf_json *j = lf_json_object();
-    rc = lfl_json_class(j, o.cmd, &g.fb, rtol);
-    if (rc != LF_EXIT_OK) {
-        lf_json_free(j);
+    cli_json *j = cli_json_object();
+    rc = cli_link_json_class(j, o.cmd, &g.fb, rtol);
+    if (rc != CLI_EXIT_OK) {
+        cli_json_free(j);
         return rc;
     }
-    lf_json_num(j, "K1", g.K1);
-    lf_json_num(j, "K2", g.K2);
-    lf_json_num(j, "K3", g.K3);
-    lf_json_num(j, "K1U", g.K1U);
-    lf_json_num(j, "K2U", g.K2U);
-    lf_json_num(j, "K3U", g.K3U);
-    lf_json_num(j, "crank_signed", g.crank_signed_m);
-    lf_json_num(j, "rocker_signed", g.rocker_signed_m);
-    lf_json_bool(j, "crank_flipped", g.crank_flipped);
-    lf_json_bool(j, "rocker_flipped", g.rocker_flipped);
-    lf_json_str(j, "form", form == LF_FGEN_UICKER ? "uicker" : "norton");
-    lf_json_bool(j, "least_squares", g.least_squares);
-    lf_json_num(j, "residual_rms", g.residual_rms);
+    cli_json_num(j, "K1", g.K1);
+    cli_json_num(j, "K2", g.K2);
+    cli_json_num(j, "K3", g.K3);
+    cli_json_num(j, "K1U", g.K1U);
+    cli_json_num(j, "K2U", g.K2U);
+    cli_json_num(j, "K3U", g.K3U);
+    cli_json_num(j, "crank_signed", g.crank_signed_m);
+    cli_json_num(j, "rocker_signed", g.rocker_signed_m);
+    cli_json_bool(j, "crank_flipped", g.crank_flipped);
+    cli_json_bool(j, "rocker_flipped", g.rocker_flipped);
+    cli_json_str(j, "form", form == LF_FGEN_UICKER ? "uicker" : "norton");
+    cli_json_bool(j, "least_squares", g.least_squares);
+    cli_json_num(j, "residual_rms", g.residual_rms);
     if (g.branch >= 0) {
-        lf_json_str(j, "branch", lfl_branch_name(g.branch));
-        lf_json_num(j, "max_error_deg", g.max_error_rad / DEG);
+        cli_json_str(j, "branch", cli_link_branch_name(g.branch));
+        cli_json_num(j, "max_error_deg", g.max_error_rad / DEG);
     } else {
-        lf_json_null(j, "branch");
+        cli_json_null(j, "branch");
     }
     json_defects(j, &g.defects);
     /* the physical angles of each position (datum flips applied) and the output generated */
@@ -295,17 +295,17 @@ static int synth_function(int argc, char **argv)
     }
     double pt2[MAXPTS];
     lf_branch pbr[MAXPTS];
-    lf_json *pts = lf_json_array(j, "points");
+    cli_json *pts = cli_json_array(j, "points");
     for (int i = 0; i < nin; i++) {
-        lf_json *q = lf_json_push_object(pts);
-        lf_json_num(q, "input_deg", in[i]);
-        lf_json_num(q, "output_deg", out[i]);
+        cli_json *q = cli_json_push_object(pts);
+        cli_json_num(q, "input_deg", in[i]);
+        cli_json_num(q, "output_deg", out[i]);
         pt2[i] = t2[i] + off2;
         pbr[i] = g.branch >= 0 ? (lf_branch)g.branch : LF_BRANCH_OPEN;
         lf_fourbar_kin k;
         if (g.branch >= 0 && lf_fourbar_position(&g.fb, pbr[i], pt2[i], &k, NULL) == LF_OK) {
             double gen = t4[i] + remainder(k.theta_rad[LF_ROCKER] - off4 - t4[i], 2 * PI_);
-            lf_json_num(q, "generated_deg", gen / DEG);
+            cli_json_num(q, "generated_deg", gen / DEG);
         }
     }
     if (!o.json) {
@@ -325,17 +325,17 @@ static int synth_function(int argc, char **argv)
         }
         if (g.branch >= 0) {
             printf("precision pairs generated on the %s branch, largest output error %.3g deg\n",
-                   lfl_branch_name(g.branch), g.max_error_rad / DEG);
+                   cli_link_branch_name(g.branch), g.max_error_rad / DEG);
         }
     }
     if (g.crank_flipped) {
-        lf_cli_info(&o,
+        cli_info(&o,
                     "note: K1 < 0: the crank is a real link of length %.6g whose angle datum "
                     "is turned by 180 deg (physical crank angle = input + 180 deg)",
                     g.fb.crank_m);
     }
     if (g.rocker_flipped) {
-        lf_cli_info(&o,
+        cli_info(&o,
                     "note: K2 < 0: the rocker is a real link of length %.6g whose angle datum "
                     "is turned by 180 deg (physical rocker angle = output + 180 deg)",
                     g.fb.rocker_m);
@@ -352,70 +352,70 @@ static int synth_function(int argc, char **argv)
                        &g.fb, origin, 0.0, nin < 8 ? nin : 8, pt2, pbr, 0.5 * g.fb.coupler_m, 0.0,
                        NULL, 0);
     if (o.json) {
-        lf_json_print(j, stdout);
+        cli_json_print(j, stdout);
     }
-    lf_json_free(j);
+    cli_json_free(j);
     return rc;
 }
 
 static int synth_motion(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "synth motion");
+    cli_opts o;
+    cli_opts_init(&o, "synth motion");
     double poses[3 * 3], piv[2 * 2], fr[4];
     int nposes = -1, have_mov = 0, have_fix = 0, have_free = 0;
     for (int i = 2; i < argc; i++) {
         const char *v;
         int r;
-        if ((r = lf_cli_opt_value(argc, argv, &i, "--poses", &v)) != 0) {
+        if ((r = cli_opt_value(argc, argv, &i, "--poses", &v)) != 0) {
             if (r < 0 || (nposes = parse_rows(o.cmd, "--poses", v, 3, poses, 3)) < 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--moving-pivots", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--moving-pivots", &v)) != 0) {
             if (r < 0 || parse_pivots(o.cmd, "--moving-pivots", v, piv) != 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             have_mov = 1;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--fixed-pivots", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--fixed-pivots", &v)) != 0) {
             if (r < 0 || parse_pivots(o.cmd, "--fixed-pivots", v, piv) != 0) {
-                return LF_EXIT_USAGE;
+                return CLI_EXIT_USAGE;
             }
             have_fix = 1;
-        } else if ((r = lf_cli_opt_value(argc, argv, &i, "--free-deg", &v)) != 0) {
+        } else if ((r = cli_opt_value(argc, argv, &i, "--free-deg", &v)) != 0) {
             if (r < 0 ||
-                lfl_parse_fixed(o.cmd, "--free-deg", v, fr, 4, "four angles b2,b3,g2,g3 [deg]")) {
-                return LF_EXIT_USAGE;
+                cli_link_parse_fixed(o.cmd, "--free-deg", v, fr, 4, "four angles b2,b3,g2,g3 [deg]")) {
+                return CLI_EXIT_USAGE;
             }
             have_free = 1;
-        } else if ((r = lfl_other_opt(argc, argv, &i, &o, usage, "synth")) >= 0) {
+        } else if ((r = cli_link_other_opt(argc, argv, &i, &o, usage, "synth")) >= 0) {
             return r;
         }
     }
     if (nposes != 3) {
-        lf_cli_error(o.cmd, nposes < 0 ? "--poses is required: three poses \"x,y,deg;x,y,deg;x,y,"
+        cli_error(o.cmd, nposes < 0 ? "--poses is required: three poses \"x,y,deg;x,y,deg;x,y,"
                                          "deg\""
                                        : "--poses: exactly three poses are needed");
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     if (have_mov + have_fix + have_free != 1) {
-        lf_cli_error(o.cmd, "give exactly one of --moving-pivots, --fixed-pivots, --free-deg");
-        return LF_EXIT_USAGE;
+        cli_error(o.cmd, "give exactly one of --moving-pivots, --fixed-pivots, --free-deg");
+        return CLI_EXIT_USAGE;
     }
     for (int i = 0; i < 3 * 3; i++) {
         /* x, y of each pose (its angle is checked for being finite by the parser) */
-        if (i % 3 != 2 && lfl_check_coord(o.cmd, "--poses", poses[i]) != 0) {
-            return LF_EXIT_USAGE;
+        if (i % 3 != 2 && cli_link_check_coord(o.cmd, "--poses", poses[i]) != 0) {
+            return CLI_EXIT_USAGE;
         }
     }
     const char *pivopt = have_mov ? "--moving-pivots" : "--fixed-pivots";
     for (int i = 0; i < 4 && !have_free; i++) {
-        if (lfl_check_coord(o.cmd, pivopt, piv[i]) != 0) {
-            return LF_EXIT_USAGE;
+        if (cli_link_check_coord(o.cmd, pivopt, piv[i]) != 0) {
+            return CLI_EXIT_USAGE;
         }
     }
     double rtol = 0;
     int rc = load_rtol(&o, &rtol);
-    if (rc != LF_EXIT_OK) {
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     lf_pose P[3];
@@ -440,50 +440,50 @@ static int synth_motion(int argc, char **argv)
         s = lf_mgen_dyads(P, f, &m, &err);
     }
     if (s != LF_OK) {
-        return lf_cli_fail(o.cmd, &err);
+        return cli_fail(o.cmd, &err);
     }
-    lf_json *j = lf_json_object();
-    rc = lfl_json_class(j, o.cmd, &m.fb, rtol);
-    if (rc != LF_EXIT_OK) {
-        lf_json_free(j);
+    cli_json *j = cli_json_object();
+    rc = cli_link_json_class(j, o.cmd, &m.fb, rtol);
+    if (rc != CLI_EXIT_OK) {
+        cli_json_free(j);
         return rc;
     }
-    lf_json_str(j, "method", method);
-    lf_json *fp = lf_json_array(j, "fixed_pivots");
-    lf_json *a = lf_json_push_array(fp);
-    lf_json_push_num(a, m.o2_m[0]);
-    lf_json_push_num(a, m.o2_m[1]);
-    a = lf_json_push_array(fp);
-    lf_json_push_num(a, m.o4_m[0]);
-    lf_json_push_num(a, m.o4_m[1]);
-    lf_json *mp = lf_json_array(j, "moving_pivots");
-    a = lf_json_push_array(mp);
-    lf_json_push_num(a, m.a_m[0][0]);
-    lf_json_push_num(a, m.a_m[0][1]);
-    a = lf_json_push_array(mp);
-    lf_json_push_num(a, m.b_m[0][0]);
-    lf_json_push_num(a, m.b_m[0][1]);
-    lf_json_num(j, "ground_angle_deg", m.ground_angle_rad / DEG);
-    lf_json *cp = lf_json_child(j, "coupler_point");
-    lf_json_num(cp, "p", m.coupler_p_m);
-    lf_json_num(cp, "delta_deg", m.coupler_delta_rad / DEG);
-    lf_json *ps = lf_json_array(j, "poses");
+    cli_json_str(j, "method", method);
+    cli_json *fp = cli_json_array(j, "fixed_pivots");
+    cli_json *a = cli_json_push_array(fp);
+    cli_json_push_num(a, m.o2_m[0]);
+    cli_json_push_num(a, m.o2_m[1]);
+    a = cli_json_push_array(fp);
+    cli_json_push_num(a, m.o4_m[0]);
+    cli_json_push_num(a, m.o4_m[1]);
+    cli_json *mp = cli_json_array(j, "moving_pivots");
+    a = cli_json_push_array(mp);
+    cli_json_push_num(a, m.a_m[0][0]);
+    cli_json_push_num(a, m.a_m[0][1]);
+    a = cli_json_push_array(mp);
+    cli_json_push_num(a, m.b_m[0][0]);
+    cli_json_push_num(a, m.b_m[0][1]);
+    cli_json_num(j, "ground_angle_deg", m.ground_angle_rad / DEG);
+    cli_json *cp = cli_json_child(j, "coupler_point");
+    cli_json_num(cp, "p", m.coupler_p_m);
+    cli_json_num(cp, "delta_deg", m.coupler_delta_rad / DEG);
+    cli_json *ps = cli_json_array(j, "poses");
     for (int i = 0; i < 3; i++) {
-        lf_json *q = lf_json_push_object(ps);
-        lf_json_num(q, "crank_deg", m.theta2_rad[i] / DEG);
-        lf_json_num(q, "coupler_deg", m.theta3_rad[i] / DEG);
-        lf_json_num(q, "rocker_deg", m.theta4_rad[i] / DEG);
-        lf_json_num(q, "crank_fixed_frame_deg",
+        cli_json *q = cli_json_push_object(ps);
+        cli_json_num(q, "crank_deg", m.theta2_rad[i] / DEG);
+        cli_json_num(q, "coupler_deg", m.theta3_rad[i] / DEG);
+        cli_json_num(q, "rocker_deg", m.theta4_rad[i] / DEG);
+        cli_json_num(q, "crank_fixed_frame_deg",
                     remainder(m.theta2_rad[i] + m.ground_angle_rad, 2 * PI_) / DEG);
-        lf_json_num(q, "rocker_fixed_frame_deg",
+        cli_json_num(q, "rocker_fixed_frame_deg",
                     remainder(m.theta4_rad[i] + m.ground_angle_rad, 2 * PI_) / DEG);
-        lf_json_str(q, "branch", lfl_branch_name(m.branch[i]));
-        lf_json_num_array(q, "A", m.a_m[i], 2);
-        lf_json_num_array(q, "B", m.b_m[i], 2);
+        cli_json_str(q, "branch", cli_link_branch_name(m.branch[i]));
+        cli_json_num_array(q, "A", m.a_m[i], 2);
+        cli_json_num_array(q, "B", m.b_m[i], 2);
     }
-    lf_json *pe = lf_json_child(j, "pose_error");
-    lf_json_num(pe, "position", m.pose_error_m);
-    lf_json_num(pe, "angle_deg", m.pose_error_rad / DEG);
+    cli_json *pe = cli_json_child(j, "pose_error");
+    cli_json_num(pe, "position", m.pose_error_m);
+    cli_json_num(pe, "angle_deg", m.pose_error_rad / DEG);
     json_defects(j, &m.defects);
     if (!o.json) {
         lf_fourbar_class c;
@@ -499,7 +499,7 @@ static int synth_motion(int argc, char **argv)
                c.barker_code, c.barker_type);
         for (int i = 0; i < 3; i++) {
             printf("pose %d: crank %.6g deg, rocker %.6g deg (from O2->O4), %s branch\n", i + 1,
-                   m.theta2_rad[i] / DEG, m.theta4_rad[i] / DEG, lfl_branch_name(m.branch[i]));
+                   m.theta2_rad[i] / DEG, m.theta4_rad[i] / DEG, cli_link_branch_name(m.branch[i]));
         }
         printf("re-analysis reproduces the poses to %.3g (position), %.3g deg\n", m.pose_error_m,
                m.pose_error_rad / DEG);
@@ -514,21 +514,21 @@ static int synth_motion(int argc, char **argv)
                        m.ground_angle_rad, 3, m.theta2_rad, m.branch, m.coupler_p_m,
                        m.coupler_delta_rad, (const double(*)[2])marks, 3);
     if (o.json) {
-        lf_json_print(j, stdout);
+        cli_json_print(j, stdout);
     }
-    lf_json_free(j);
+    cli_json_free(j);
     return rc;
 }
 
-int cmd_synth(int argc, char **argv)
+int cli_cmd_synth(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
         usage(stdout);
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
     if (strcmp(argv[1], "function") == 0) {
         return synth_function(argc, argv);
@@ -536,6 +536,6 @@ int cmd_synth(int argc, char **argv)
     if (strcmp(argv[1], "motion") == 0) {
         return synth_motion(argc, argv);
     }
-    lf_cli_error("synth", "unknown subcommand '%s' (expected function or motion)", argv[1]);
-    return LF_EXIT_USAGE;
+    cli_error("synth", "unknown subcommand '%s' (expected function or motion)", argv[1]);
+    return CLI_EXIT_USAGE;
 }

@@ -45,34 +45,34 @@ static void usage(FILE *out)
         "floquet_multipliers [{re, im, abs}], max_abs_multiplier, stable, verify_periods,\n"
         "verify_drift, x0 {u_m_s, w_m_s, q_rad_s, pitch_deg}}.\n"
         "Exit status 1 when no trim is found (the reason in words).\n\n%s",
-        lf_cli_common_help);
+        cli_common_help);
 }
 
-static int write_floquet(const lf_cli_opts *o, const lf_trim_result *t)
+static int write_floquet(const cli_opts *o, const lf_trim_result *t)
 {
-    lf_outfile *f = lf_out_open(o->outdir, "trim_floquet.csv");
+    cli_outfile *f = cli_out_open(o->outdir, "trim_floquet.csv");
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "index,re,im,abs\n");
     for (int i = 0; i < t->nmult; i++) {
         fprintf(fp, "%d,%.12g,%.12g,%.12g\n", i, t->mult_re[i], t->mult_im[i],
                 hypot(t->mult_re[i], t->mult_im[i]));
     }
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
-static int floquet_figure(const lf_cli_opts *o, const lf_trim_result *t, char *err, size_t n)
+static int floquet_figure(const cli_opts *o, const lf_trim_result *t, char *err, size_t n)
 {
     double cx[181], cy[181];
     for (int i = 0; i <= 180; i++) {
         cx[i] = cos(i * 2 * 3.14159265358979323846 / 180);
         cy[i] = sin(i * 2 * 3.14159265358979323846 / 180);
     }
-    lf_series s[2] = {{cx, cy, 181, "unit circle", 1},
+    cli_series s[2] = {{cx, cy, 181, "unit circle", 1},
                       {t->mult_re, t->mult_im, t->nmult, "Floquet multipliers", 3}};
-    lf_axes ax;
+    cli_axes ax;
     memset(&ax, 0, sizeof ax);
     ax.title = t->stable ? "Floquet multipliers of the trim (stable)"
                          : "Floquet multipliers of the trim (unstable)";
@@ -80,15 +80,15 @@ static int floquet_figure(const lf_cli_opts *o, const lf_trim_result *t, char *e
     ax.ylabel = "Im mu [1]";
     ax.equal_aspect = 1;
     char path[4096];
-    lf_cli_path(o, "trim_floquet.svg", path, sizeof path);
-    return lf_plot_lines(path, &ax, s, 2, err, n);
+    cli_path(o, "trim_floquet.svg", path, sizeof path);
+    return cli_plot_lines(path, &ax, s, 2, err, n);
 }
 
-int cmd_trim(int argc, char **argv)
+int cli_cmd_trim(int argc, char **argv)
 {
-    lf_cli_opts o;
-    lf_cli_opts_init(&o, "trim");
-    int rc = fo_parse_common(argc, argv, &o, usage);
+    cli_opts o;
+    cli_opts_init(&o, "trim");
+    int rc = cli_fo_parse_common(argc, argv, &o, usage);
     if (rc >= 0) {
         return rc;
     }
@@ -96,107 +96,107 @@ int cmd_trim(int argc, char **argv)
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
-    rc = fo_load_model(&o, &m, &cfg);
-    if (rc != LF_EXIT_OK) {
+    rc = cli_fo_load_model(&o, &m, &cfg);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     static lf_trim_result t;
     static const char *const cn[] = {"level", "climb", "speed", "speed_climb"};
-    lf_cli_info(&o,
+    cli_info(&o,
                 "trim (%s): %d flap periods from the guess, Newton (at most %d iterations), then "
                 "%d periods to verify",
                 cn[m.trim.condition], m.trim.settle_periods, m.trim.max_iter,
                 m.trim.verify_periods);
     lf_status st = lf_trim_run(&m, &t, &err);
     if (st != LF_OK && st != LF_EMODEL) {
-        return lf_cli_fail("trim", &err);
+        return cli_fail("trim", &err);
     }
-    lf_cli_info(&o, "%s", t.reason);
+    cli_info(&o, "%s", t.reason);
     int figs = 0;
-    if (lf_cli_make_outdir(&o) != 0) {
-        return LF_EXIT_USAGE;
+    if (cli_make_outdir(&o) != 0) {
+        return CLI_EXIT_USAGE;
     }
     if (t.found) {
         size_t cap = 2 * 100 + 16, n = 0;
         lf_flight_sample *smp = calloc(cap, sizeof *smp);
         if (!smp) {
-            lf_cli_error("trim", "out of memory");
-            return LF_EXIT_FAIL;
+            cli_error("trim", "out of memory");
+            return CLI_EXIT_FAIL;
         }
         lf_status so = lf_trim_orbit(&m, &t, 2, smp, cap, &n, &err);
         if (so != LF_OK) {
             free(smp);
-            return lf_cli_fail("trim", &err);
+            return cli_fail("trim", &err);
         }
-        if (fo_write_csv(&o, "trim_orbit.csv", smp, n) != 0 || write_floquet(&o, &t) != 0) {
+        if (cli_fo_write_csv(&o, "trim_orbit.csv", smp, n) != 0 || write_floquet(&o, &t) != 0) {
             free(smp);
-            return LF_EXIT_FAIL;
+            return CLI_EXIT_FAIL;
         }
         if (!o.no_figures) {
             char perr[512] = "";
-            if (fo_figures(&o, "trim_orbit", "trimmed orbit (two periods)", smp, n, 0.0, perr,
+            if (cli_fo_figures(&o, "trim_orbit", "trimmed orbit (two periods)", smp, n, 0.0, perr,
                            sizeof perr) != 0 ||
                 floquet_figure(&o, &t, perr, sizeof perr) != 0) {
-                lf_cli_error("trim", "figure: %s", perr);
+                cli_error("trim", "figure: %s", perr);
                 free(smp);
-                return LF_EXIT_FAIL;
+                return CLI_EXIT_FAIL;
             }
             figs = 1;
         }
         free(smp);
     } else {
-        lf_cli_error("trim", "%s", err.msg);
+        cli_error("trim", "%s", err.msg);
     }
     if (o.json) {
-        lf_json *j = lf_json_object();
-        lf_json_str(j, "command", "trim");
-        lf_json *tj = lf_json_child(j, "trim");
-        lf_json_bool(tj, "found", t.found);
-        lf_json_str(tj, "reason", t.reason);
-        lf_json_int(tj, "iterations", t.iterations);
+        cli_json *j = cli_json_object();
+        cli_json_str(j, "command", "trim");
+        cli_json *tj = cli_json_child(j, "trim");
+        cli_json_bool(tj, "found", t.found);
+        cli_json_str(tj, "reason", t.reason);
+        cli_json_int(tj, "iterations", t.iterations);
         if (t.found) {
-            lf_json_num(tj, "frequency_hz", t.frequency_hz);
-            lf_json_num(tj, "theta_a_deg", t.theta_a_rad * RAD2DEG);
-            lf_json_num(tj, "tail_incidence_deg", t.tail_incidence_rad * RAD2DEG);
-            lf_json_num(tj, "period_s", t.period_s);
-            lf_json_num(tj, "residual", t.residual);
-            lf_json_num(tj, "mean_speed_m_s", t.mean_speed_m_s);
-            lf_json_num(tj, "mean_climb_m_s", t.mean_climb_m_s);
-            lf_json_num(tj, "mean_alpha_deg", t.mean_alpha_rad * RAD2DEG);
-            lf_json *fm = lf_json_array(tj, "floquet_multipliers");
+            cli_json_num(tj, "frequency_hz", t.frequency_hz);
+            cli_json_num(tj, "theta_a_deg", t.theta_a_rad * RAD2DEG);
+            cli_json_num(tj, "tail_incidence_deg", t.tail_incidence_rad * RAD2DEG);
+            cli_json_num(tj, "period_s", t.period_s);
+            cli_json_num(tj, "residual", t.residual);
+            cli_json_num(tj, "mean_speed_m_s", t.mean_speed_m_s);
+            cli_json_num(tj, "mean_climb_m_s", t.mean_climb_m_s);
+            cli_json_num(tj, "mean_alpha_deg", t.mean_alpha_rad * RAD2DEG);
+            cli_json *fm = cli_json_array(tj, "floquet_multipliers");
             for (int i = 0; i < t.nmult; i++) {
-                lf_json *e = lf_json_push_object(fm);
-                lf_json_num(e, "re", t.mult_re[i]);
-                lf_json_num(e, "im", t.mult_im[i]);
-                lf_json_num(e, "abs", hypot(t.mult_re[i], t.mult_im[i]));
+                cli_json *e = cli_json_push_object(fm);
+                cli_json_num(e, "re", t.mult_re[i]);
+                cli_json_num(e, "im", t.mult_im[i]);
+                cli_json_num(e, "abs", hypot(t.mult_re[i], t.mult_im[i]));
             }
-            lf_json_num(tj, "max_abs_multiplier", t.max_abs_multiplier);
-            lf_json_bool(tj, "stable", t.stable);
-            lf_json_int(tj, "verify_periods", m.trim.verify_periods);
-            lf_json_num(tj, "verify_drift", t.verify_drift);
-            lf_json *x = lf_json_child(tj, "x0");
-            lf_json_num(x, "u_m_s", t.x0[0]);
-            lf_json_num(x, "w_m_s", t.x0[1]);
-            lf_json_num(x, "q_rad_s", t.x0[2]);
-            lf_json_num(x, "pitch_deg", t.x0[3] * RAD2DEG);
+            cli_json_num(tj, "max_abs_multiplier", t.max_abs_multiplier);
+            cli_json_bool(tj, "stable", t.stable);
+            cli_json_int(tj, "verify_periods", m.trim.verify_periods);
+            cli_json_num(tj, "verify_drift", t.verify_drift);
+            cli_json *x = cli_json_child(tj, "x0");
+            cli_json_num(x, "u_m_s", t.x0[0]);
+            cli_json_num(x, "w_m_s", t.x0[1]);
+            cli_json_num(x, "q_rad_s", t.x0[2]);
+            cli_json_num(x, "pitch_deg", t.x0[3] * RAD2DEG);
         } else {
-            lf_json_null(tj, "frequency_hz");
-            lf_json_null(tj, "theta_a_deg");
-            lf_json_null(tj, "floquet_multipliers");
-            lf_json_null(tj, "stable");
+            cli_json_null(tj, "frequency_hz");
+            cli_json_null(tj, "theta_a_deg");
+            cli_json_null(tj, "floquet_multipliers");
+            cli_json_null(tj, "stable");
         }
-        lf_json *fl = lf_json_array(j, "files");
+        cli_json *fl = cli_json_array(j, "files");
         if (t.found) {
-            lf_json_push_str(fl, "trim_orbit.csv");
-            lf_json_push_str(fl, "trim_floquet.csv");
+            cli_json_push_str(fl, "trim_orbit.csv");
+            cli_json_push_str(fl, "trim_floquet.csv");
             if (figs) {
-                lf_json_push_str(fl, "trim_orbit_displacement.svg");
-                lf_json_push_str(fl, "trim_orbit_speed.svg");
-                lf_json_push_str(fl, "trim_floquet.svg");
+                cli_json_push_str(fl, "trim_orbit_displacement.svg");
+                cli_json_push_str(fl, "trim_orbit_speed.svg");
+                cli_json_push_str(fl, "trim_floquet.svg");
             }
         }
-        lf_json_print(j, stdout);
-        lf_json_free(j);
+        cli_json_print(j, stdout);
+        cli_json_free(j);
     }
-    return t.found ? LF_EXIT_OK : LF_EXIT_FAIL;
+    return t.found ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 }

@@ -16,42 +16,42 @@
 
 static const char *const k_phase[] = {"stance", "air", "slide", "sit"};
 
-int fo_parse_common(int argc, char **argv, lf_cli_opts *o, void (*usage)(FILE *))
+int cli_fo_parse_common(int argc, char **argv, cli_opts *o, void (*usage)(FILE *))
 {
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
-            return LF_EXIT_OK;
+            return CLI_EXIT_OK;
         }
-        int r = lf_cli_common_opt(argc, argv, &i, o);
+        int r = cli_common_opt(argc, argv, &i, o);
         if (r < 0) {
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (r == 0) {
-            lf_cli_error(o->cmd, "unknown option '%s' (see leapflap %s --help)", argv[i], o->cmd);
-            return LF_EXIT_USAGE;
+            cli_error(o->cmd, "unknown option '%s' (see leapflap %s --help)", argv[i], o->cmd);
+            return CLI_EXIT_USAGE;
         }
     }
     return -1;
 }
 
-int fo_load_model(const lf_cli_opts *o, struct lf_model *m, lf_config *cfg)
+int cli_fo_load_model(const cli_opts *o, struct lf_model *m, lf_config *cfg)
 {
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(m, cfg, &err) != LF_OK) {
-        return lf_cli_fail(o->cmd, &err);
+        return cli_fail(o->cmd, &err);
     }
-    return lf_cli_load_config(cfg, o);
+    return cli_load_config(cfg, o);
 }
 
-int fo_write_csv(const lf_cli_opts *o, const char *name, const lf_flight_sample *s, size_t n)
+int cli_fo_write_csv(const cli_opts *o, const char *name, const lf_flight_sample *s, size_t n)
 {
-    lf_outfile *f = lf_out_open(o->outdir, name);
+    cli_outfile *f = cli_out_open(o->outdir, name);
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "t_s,phase,x_m,z_m,u_m_s,w_m_s,pitch_rad,q_rad_s,vx_m_s,vz_m_s,airspeed_m_s,"
                 "alpha_rad,lift_N,thrust_N,aero_fx_N,aero_fz_N,tail_lift_N,leg_fx_N,leg_fz_N,"
                 "frequency_hz,beta_rad,theta_a_rad,power_W\n");
@@ -65,7 +65,7 @@ int fo_write_csv(const lf_cli_opts *o, const char *name, const lf_flight_sample 
                 q->thrust_N, q->aero_fx_N, q->aero_fz_N, q->tail_lift_N, q->leg_fx_N, q->leg_fz_N,
                 q->frequency_hz, q->beta_rad, q->theta_a_rad, q->power_W);
     }
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
 /* Columns of the samples as arrays. */
@@ -97,7 +97,7 @@ static int cols_fill(cols *c, const lf_flight_sample *s, size_t n, double weight
     return 0;
 }
 
-int fo_figures(const lf_cli_opts *o, const char *prefix, const char *what,
+int cli_fo_figures(const cli_opts *o, const char *prefix, const char *what,
                const lf_flight_sample *s, size_t n, double weight_N, char *err, size_t errlen)
 {
     if (n < 2) {
@@ -113,30 +113,30 @@ int fo_figures(const lf_cli_opts *o, const char *prefix, const char *what,
     char path[4096], name[256], title[256];
     /* Figs. 13/14 (a) and (b): vertical and horizontal displacement, lift */
     {
-        lf_series sr[3] = {
+        cli_series sr[3] = {
             {c.t, c.z, ni, NULL, 0}, {c.t, c.x, ni, NULL, 0}, {c.t, c.lift, ni, NULL, 0}};
         const char *yl[3] = {"height z [m]", "horizontal distance x [m]", "wing lift L [N]"};
         const int first[3] = {0, 1, 2}, count[3] = {1, 1, 1};
         snprintf(name, sizeof name, "%s_displacement.svg", prefix);
         snprintf(title, sizeof title, "%s: displacements and lift", what);
-        lf_cli_path(o, name, path, sizeof path);
-        rc = lf_plot_panels(path, title, "time t [s]", 3, yl, sr, first, count, err, errlen);
+        cli_path(o, name, path, sizeof path);
+        rc = cli_plot_panels(path, title, "time t [s]", 3, yl, sr, first, count, err, errlen);
     }
     if (rc == 0) {
-        lf_series sr[2] = {{c.t, c.V, ni, NULL, 0}, {c.t, c.vz, ni, NULL, 0}};
+        cli_series sr[2] = {{c.t, c.V, ni, NULL, 0}, {c.t, c.vz, ni, NULL, 0}};
         const char *yl[2] = {"airspeed V [m/s]", "climb rate dz/dt [m/s]"};
         const int first[2] = {0, 1}, count[2] = {1, 1};
         snprintf(name, sizeof name, "%s_speed.svg", prefix);
         snprintf(title, sizeof title, "%s: airspeed and climb rate", what);
-        lf_cli_path(o, name, path, sizeof path);
-        rc = lf_plot_panels(path, title, "time t [s]", 2, yl, sr, first, count, err, errlen);
+        cli_path(o, name, path, sizeof path);
+        rc = cli_plot_panels(path, title, "time t [s]", 2, yl, sr, first, count, err, errlen);
     }
     /* the hand-over: stance plus the first part of the flight */
     size_t k = 0;
     while (k < n && s[k].phase == LF_PHASE_STANCE) {
         k++;
     }
-    if (rc == 0 && fo_has_handover(s, n)) {
+    if (rc == 0 && cli_fo_has_handover(s, n)) {
         double t_lo = s[k].t_s, t_hi = t_lo + fmax(0.1, 3.0 * t_lo);
         for (size_t i = k; i < n; i++) {
             if (s[i].frequency_hz > 0) {
@@ -149,21 +149,21 @@ int fo_figures(const lf_cli_opts *o, const char *prefix, const char *what,
             m++;
         }
         int nm = (int)m;
-        lf_series sr[3] = {{c.t, c.leg, nm, "leg (ground) force", 0},
+        cli_series sr[3] = {{c.t, c.leg, nm, "leg (ground) force", 0},
                            {c.t, c.aero, nm, "aerodynamic force (wings, tail, body)", 0},
                            {c.t, c.w, nm, "weight m g", 1}};
         const char *yl[2] = {"leg force, vertical [N]", "aero force, vertical [N]"};
         const int first[2] = {0, 1}, count[2] = {1, 2};
         snprintf(title, sizeof title, "%s: hand-over leg -> wings", what);
         snprintf(name, sizeof name, "%s_handover.svg", prefix);
-        lf_cli_path(o, name, path, sizeof path);
-        rc = lf_plot_panels(path, title, "time t [s]", 2, yl, sr, first, count, err, errlen);
+        cli_path(o, name, path, sizeof path);
+        rc = cli_plot_panels(path, title, "time t [s]", 2, yl, sr, first, count, err, errlen);
     }
     free(c.t);
     return rc;
 }
 
-int fo_has_handover(const lf_flight_sample *s, size_t n)
+int cli_fo_has_handover(const lf_flight_sample *s, size_t n)
 {
     size_t k = 0;
     while (k < n && s[k].phase == LF_PHASE_STANCE) {
@@ -172,59 +172,59 @@ int fo_has_handover(const lf_flight_sample *s, size_t n)
     return k > 0 && k < n;
 }
 
-static void num_or_null(lf_json *j, const char *key, int valid, double v)
+static void num_or_null(cli_json *j, const char *key, int valid, double v)
 {
     if (valid && isfinite(v)) {
-        lf_json_num(j, key, v);
+        cli_json_num(j, key, v);
     } else {
-        lf_json_null(j, key);
+        cli_json_null(j, key);
     }
 }
 
-void fo_json_flight(lf_json *j, const lf_pipeline_result *r)
+void cli_fo_json_flight(cli_json *j, const lf_pipeline_result *r)
 {
     const lf_flight_result *f = &r->flight;
-    lf_json_str(j, "outcome", lf_flight_outcome_name(f->outcome));
-    lf_json_str(j, "reason", f->reason);
-    lf_json_num(j, "event_time_s", f->event_time_s);
-    lf_json *st = lf_json_child(j, "steady");
-    lf_json_bool(st, "reached", f->steady.reached);
+    cli_json_str(j, "outcome", lf_flight_outcome_name(f->outcome));
+    cli_json_str(j, "reason", f->reason);
+    cli_json_num(j, "event_time_s", f->event_time_s);
+    cli_json *st = cli_json_child(j, "steady");
+    cli_json_bool(st, "reached", f->steady.reached);
     num_or_null(st, "speed_m_s", f->steady.reached, f->steady.speed_m_s);
     num_or_null(st, "climb_rate_m_s", f->steady.reached, f->steady.climb_rate_m_s);
     num_or_null(st, "horizontal_speed_m_s", f->steady.reached, f->steady.vx_m_s);
     num_or_null(st, "path_angle_deg", f->steady.reached, f->steady.path_angle_rad * RAD2DEG);
     num_or_null(st, "time_s", f->steady.reached, f->steady.time_s);
     if (r->leap_run) {
-        lf_json *l = lf_json_child(j, "leap");
-        lf_json_bool(l, "lifted_off", r->lifted_off);
+        cli_json *l = cli_json_child(j, "leap");
+        cli_json_bool(l, "lifted_off", r->lifted_off);
         num_or_null(l, "liftoff_time_s", r->lifted_off, r->liftoff_time_s);
         num_or_null(l, "liftoff_speed_m_s", r->lifted_off, r->liftoff_speed_m_s);
         num_or_null(l, "liftoff_angle_deg", r->lifted_off, r->liftoff_angle_rad * RAD2DEG);
         num_or_null(l, "liftoff_height_m", r->lifted_off, r->liftoff_z_m);
         num_or_null(l, "stance_time_s", r->lifted_off, r->stance_time_s);
-        lf_json_num(l, "peak_leg_force_N", r->peak_leg_force_N);
-        lf_json_num(l, "peak_aero_fz_stance_N", r->peak_aero_fz_N);
+        cli_json_num(l, "peak_leg_force_N", r->peak_leg_force_N);
+        cli_json_num(l, "peak_aero_fz_stance_N", r->peak_aero_fz_N);
     }
-    lf_json *h = lf_json_child(j, "handover");
-    lf_json_bool(h, "wings_carry_weight", f->carry_time_s >= 0);
+    cli_json *h = cli_json_child(j, "handover");
+    cli_json_bool(h, "wings_carry_weight", f->carry_time_s >= 0);
     num_or_null(h, "carry_time_s", f->carry_time_s >= 0, f->carry_time_s);
-    lf_json_num(h, "max_carry_fraction", f->max_carry_fraction);
-    lf_json_num(j, "max_height_m", f->max_z_m);
-    lf_json_num(j, "range_m", f->range_m);
-    lf_json_num(j, "flight_time_s", f->t_end_s - f->t0_s);
-    lf_json_num(j, "last_cycle_speed_m_s", f->last_speed_m_s);
-    lf_json_num(j, "last_cycle_climb_m_s", f->last_climb_m_s);
-    lf_json_num(j, "mass_kg", f->mass_kg);
-    lf_json_num(j, "inertia_kg_m2", f->inertia_kg_m2);
-    lf_json *e = lf_json_child(j, "energy");
-    lf_json_num(e, "initial_J", f->energy_initial_J);
-    lf_json_num(e, "final_J", f->energy_final_J);
-    lf_json_num(e, "work_aero_J", f->work_aero_J);
-    lf_json_num(e, "work_ground_J", f->work_ground_J);
-    lf_json_int(j, "touchdowns", f->touchdowns);
+    cli_json_num(h, "max_carry_fraction", f->max_carry_fraction);
+    cli_json_num(j, "max_height_m", f->max_z_m);
+    cli_json_num(j, "range_m", f->range_m);
+    cli_json_num(j, "flight_time_s", f->t_end_s - f->t0_s);
+    cli_json_num(j, "last_cycle_speed_m_s", f->last_speed_m_s);
+    cli_json_num(j, "last_cycle_climb_m_s", f->last_climb_m_s);
+    cli_json_num(j, "mass_kg", f->mass_kg);
+    cli_json_num(j, "inertia_kg_m2", f->inertia_kg_m2);
+    cli_json *e = cli_json_child(j, "energy");
+    cli_json_num(e, "initial_J", f->energy_initial_J);
+    cli_json_num(e, "final_J", f->energy_final_J);
+    cli_json_num(e, "work_aero_J", f->work_aero_J);
+    cli_json_num(e, "work_ground_J", f->work_ground_J);
+    cli_json_int(j, "touchdowns", f->touchdowns);
 }
 
-size_t fo_samples_capacity(const struct lf_model *m, double dt_s)
+size_t cli_fo_samples_capacity(const struct lf_model *m, double dt_s)
 {
     double dt = dt_s > 0 ? dt_s : m->flight.output_dt_s;
     size_t stance = m->flight.start == LF_START_LEAP ? lf_leap_samples_bound(&m->leap) : 0;

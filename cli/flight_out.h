@@ -14,30 +14,30 @@
 
 /* Parse argv when a command takes the common options only (--help/-h prints
  * @p usage). Returns -1 to go on, else the exit code to return. */
-int fo_parse_common(int argc, char **argv, lf_cli_opts *o, void (*usage)(FILE *));
+int cli_fo_parse_common(int argc, char **argv, cli_opts *o, void (*usage)(FILE *));
 
-/* The model: defaults, then --config FILE and every --set. Returns LF_EXIT_OK or
+/* The model: defaults, then --config FILE and every --set. Returns CLI_EXIT_OK or
  * the exit code (message printed). */
-int fo_load_model(const lf_cli_opts *o, struct lf_model *m, lf_config *cfg);
+int cli_fo_load_model(const cli_opts *o, struct lf_model *m, lf_config *cfg);
 
 /* Write the samples as DIR/NAME (CSV, SI units, one row per sample). 0 or -1. */
-int fo_write_csv(const lf_cli_opts *o, const char *name, const lf_flight_sample *s, size_t n);
+int cli_fo_write_csv(const cli_opts *o, const char *name, const lf_flight_sample *s, size_t n);
 
 /* Figures PREFIX_displacement.svg (height, distance, lift over time),
  * PREFIX_speed.svg (airspeed, climb rate) and, when the samples hold a
  * stance, PREFIX_handover.svg (leg and aerodynamic vertical force against the
  * weight around lift-off). @p what names the case in the titles. 0 or -1. */
-int fo_figures(const lf_cli_opts *o, const char *prefix, const char *what,
+int cli_fo_figures(const cli_opts *o, const char *prefix, const char *what,
                const lf_flight_sample *s, size_t n, double weight_N, char *err, size_t errlen);
 
 /* 1 when the samples hold a stance followed by flight (a hand-over figure is drawn). */
-int fo_has_handover(const lf_flight_sample *s, size_t n);
+int cli_fo_has_handover(const lf_flight_sample *s, size_t n);
 
 /* The flight's results into @p j: outcome, reason, steady {...}, leap {...},
  * handover {...}, extent and energy. */
-void fo_json_flight(lf_json *j, const lf_pipeline_result *r);
+void cli_fo_json_flight(cli_json *j, const lf_pipeline_result *r);
 
 /* Capacity of a sample buffer for a pipeline run of @p m. */
-size_t fo_samples_capacity(const struct lf_model *m, double dt_s);
+size_t cli_fo_samples_capacity(const struct lf_model *m, double dt_s);
 
 #endif

@@ -6,25 +6,25 @@
 
 #include <stdio.h>
 
-typedef struct lf_json lf_json; /* a JSON object or array node */
+typedef struct cli_json cli_json; /* a JSON object or array node */
 
-lf_json *lf_json_object(void); /* new root object */
-void lf_json_free(lf_json *j); /* free a root and all children */
-void lf_json_num(lf_json *obj, const char *key, double v);
-void lf_json_int(lf_json *obj, const char *key, long v);
-void lf_json_bool(lf_json *obj, const char *key, int v);
-void lf_json_str(lf_json *obj, const char *key, const char *s);
-void lf_json_null(lf_json *obj, const char *key);
-lf_json *lf_json_child(lf_json *obj, const char *key); /* new child object */
-lf_json *lf_json_array(lf_json *obj, const char *key); /* new child array */
-void lf_json_num_array(lf_json *obj, const char *key, const double *v, int n);
-void lf_json_push_num(lf_json *arr, double v); /* append to an array */
-void lf_json_push_str(lf_json *arr, const char *s);
-lf_json *lf_json_push_object(lf_json *arr); /* append a new object */
-lf_json *lf_json_push_array(lf_json *arr);  /* append a new array */
+cli_json *cli_json_object(void); /* new root object */
+void cli_json_free(cli_json *j); /* free a root and all children */
+void cli_json_num(cli_json *obj, const char *key, double v);
+void cli_json_int(cli_json *obj, const char *key, long v);
+void cli_json_bool(cli_json *obj, const char *key, int v);
+void cli_json_str(cli_json *obj, const char *key, const char *s);
+void cli_json_null(cli_json *obj, const char *key);
+cli_json *cli_json_child(cli_json *obj, const char *key); /* new child object */
+cli_json *cli_json_array(cli_json *obj, const char *key); /* new child array */
+void cli_json_num_array(cli_json *obj, const char *key, const double *v, int n);
+void cli_json_push_num(cli_json *arr, double v); /* append to an array */
+void cli_json_push_str(cli_json *arr, const char *s);
+cli_json *cli_json_push_object(cli_json *arr); /* append a new object */
+cli_json *cli_json_push_array(cli_json *arr);  /* append a new array */
 /* Print formatted JSON plus a newline. 0 on success. */
-int lf_json_print(const lf_json *j, FILE *out);
+int cli_json_print(const cli_json *j, FILE *out);
 /* Malloc'd compact text (caller frees with free()). */
-char *lf_json_to_string(const lf_json *j);
+char *cli_json_to_string(const cli_json *j);
 
 #endif

@@ -15,22 +15,22 @@ typedef struct command {
 } command;
 
 static const command k_commands[] = {
-    {"run", cmd_run,
+    {"run", cli_cmd_run,
      "the main job: leg design -> leap -> flight for the paper's cases, with report"},
-    {"synth", cmd_synth,
+    {"synth", cli_cmd_synth,
      "four-bar synthesis: function generation or three-position motion generation"},
-    {"linkage", cmd_linkage,
+    {"linkage", cli_cmd_linkage,
      "four-bar analysis: Grashof/Barker class, range, pose on both branches"},
-    {"leap", cmd_leap, "spring-driven stance, lift-off and leap trajectory"},
-    {"export", cmd_export, "export the leg and body (export mjcf: MuJoCo model)"},
-    {"aero", cmd_aero, "flapping wing by DeLaurier's Modified Strip Theory over a few cycles"},
-    {"size", cmd_size, "weight carried by a wing at a speed, or speed needed for a weight"},
-    {"fly", cmd_fly, "longitudinal flight from an initial state or from the leap"},
-    {"trim", cmd_trim, "periodic trim (shooting) and its Floquet stability"},
-    {"sweep", cmd_sweep, "design-space sweep over parameters (threads, MPI, resumable)"},
-    {"report", cmd_report,
+    {"leap", cli_cmd_leap, "spring-driven stance, lift-off and leap trajectory"},
+    {"export", cli_cmd_export, "export the leg and body (export mjcf: MuJoCo model)"},
+    {"aero", cli_cmd_aero, "flapping wing by DeLaurier's Modified Strip Theory over a few cycles"},
+    {"size", cli_cmd_size, "weight carried by a wing at a speed, or speed needed for a weight"},
+    {"fly", cli_cmd_fly, "longitudinal flight from an initial state or from the leap"},
+    {"trim", cli_cmd_trim, "periodic trim (shooting) and its Floquet stability"},
+    {"sweep", cli_cmd_sweep, "design-space sweep over parameters (threads, MPI, resumable)"},
+    {"report", cli_cmd_report,
      "self-contained HTML report with every figure and the paper beside ours"},
-    {"config", cmd_config,
+    {"config", cli_cmd_config,
      "print the effective configuration (config dump) or all keys (config keys)"},
 };
 static const int k_ncommands = (int)(sizeof k_commands / sizeof k_commands[0]);
@@ -64,34 +64,34 @@ int main(int argc, char **argv)
 {
     /* the one process-wide setting the CLI makes: a GSL error that cannot be
      * checked beforehand returns its code instead of aborting (linalg.h) */
-    lf_linalg_cli_init();
+    lfi_num_linalg_cli_init();
     if (argc < 2) {
         usage(stderr);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     const char *a = argv[1];
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
         usage(stdout);
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
     if (strcmp(a, "--version") == 0 || strcmp(a, "version") == 0) {
         if (argc > 2) {
             fprintf(stderr, "leapflap: error: %s takes no arguments (got '%s')\n", a, argv[2]);
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         printf("leapflap %s\n", lf_version());
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
     if (strcmp(a, "help") == 0) {
         if (argc < 3) {
             usage(stdout);
-            return LF_EXIT_OK;
+            return CLI_EXIT_OK;
         }
         const command *c = find(argv[2]);
         if (!c) {
             fprintf(stderr, "leapflap: error: unknown command '%s' (see leapflap --help)\n",
                     argv[2]);
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         char help[] = "--help";
         char *hargv[] = {argv[2], help, NULL};
@@ -100,7 +100,7 @@ int main(int argc, char **argv)
     const command *c = find(a);
     if (!c) {
         fprintf(stderr, "leapflap: error: unknown command '%s' (see leapflap --help)\n", a);
-        return LF_EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
     return c->fn(argc - 1, argv + 1);
 }

@@ -6,15 +6,15 @@
 #include <string.h>
 #include <unistd.h>
 
-struct lf_outfile {
+struct cli_outfile {
     FILE *fp;
     char path[4096];
     char tmp[4200];
 };
 
-lf_outfile *lf_out_open_path(const char *path)
+cli_outfile *cli_out_open_path(const char *path)
 {
-    lf_outfile *f = calloc(1, sizeof *f);
+    cli_outfile *f = calloc(1, sizeof *f);
     if (!f) {
         fprintf(stderr, "leapflap: error: out of memory opening %s\n", path);
         return NULL;
@@ -36,24 +36,24 @@ lf_outfile *lf_out_open_path(const char *path)
     return f;
 }
 
-lf_outfile *lf_out_open(const char *dir, const char *name)
+cli_outfile *cli_out_open(const char *dir, const char *name)
 {
     char path[4096];
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    return lf_out_open_path(path);
+    return cli_out_open_path(path);
 }
 
-FILE *lf_out_fp(lf_outfile *f)
+FILE *cli_out_fp(cli_outfile *f)
 {
     return f->fp;
 }
 
-const char *lf_out_path(const lf_outfile *f)
+const char *cli_out_path(const cli_outfile *f)
 {
     return f->path;
 }
 
-int lf_out_commit(lf_outfile *f)
+int cli_out_commit(cli_outfile *f)
 {
     /* the first failure's errno: a later successful call may change errno */
     int e = 0;
@@ -77,7 +77,7 @@ int lf_out_commit(lf_outfile *f)
     return e ? -1 : 0;
 }
 
-void lf_out_abort(lf_outfile *f)
+void cli_out_abort(cli_outfile *f)
 {
     if (!f) {
         return;

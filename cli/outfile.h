@@ -7,19 +7,19 @@
 
 #include <stdio.h>
 
-typedef struct lf_outfile lf_outfile;
+typedef struct cli_outfile cli_outfile;
 
 /* Open DIR/NAME for writing (through DIR/.NAME.tmp.PID). NULL on failure,
  * with a message printed naming the path and the reason. */
-lf_outfile *lf_out_open(const char *dir, const char *name);
+cli_outfile *cli_out_open(const char *dir, const char *name);
 /* Same with a full path. */
-lf_outfile *lf_out_open_path(const char *path);
-FILE *lf_out_fp(lf_outfile *f);
+cli_outfile *cli_out_open_path(const char *path);
+FILE *cli_out_fp(cli_outfile *f);
 /* The final path the file will have. */
-const char *lf_out_path(const lf_outfile *f);
+const char *cli_out_path(const cli_outfile *f);
 /* Flush, close and rename into place. 0 on success, -1 (message printed) on failure. */
-int lf_out_commit(lf_outfile *f);
+int cli_out_commit(cli_outfile *f);
 /* Close and delete the temporary file. */
-void lf_out_abort(lf_outfile *f);
+void cli_out_abort(cli_outfile *f);
 
 #endif

@@ -17,7 +17,7 @@
  * off anywhere), so PLplot draws into memory (open_memstream, handed over
  * with plsfile; the drivers close it in plend). Only a complete figure is
  * then written to the temporary file, every write, the flush and the close
- * checked (lf_plot_save), and renamed over the target; on any failure the
+ * checked (cli_plot_save), and renamed over the target; on any failure the
  * temporary file is removed and the target is left as it was. */
 #define _POSIX_C_SOURCE 200809L
 #include "plot.h"
@@ -107,7 +107,7 @@ typedef struct figure {
     char plmsg[1024];
 } figure;
 
-int lf_plot_save(FILE *fp, const void *data, size_t n)
+int cli_plot_save(FILE *fp, const void *data, size_t n)
 {
     int e = 0;
     errno = 0;
@@ -212,7 +212,7 @@ static int fig_end(figure *f, int ok, char *err, size_t errlen)
         ok = 0;
     }
     if (ok) {
-        if (lf_plot_save(f->out, f->data, f->len) != 0) {
+        if (cli_plot_save(f->out, f->data, f->len) != 0) {
             set_err(err, errlen, "figure %s: cannot write (%s)", f->path, strerror(errno));
             ok = 0;
         }
@@ -309,7 +309,7 @@ static void range_finish(range *r, double frac)
     r->hi += m;
 }
 
-static int check_series(const char *path, const lf_series *s, int ns, long *finite_points,
+static int check_series(const char *path, const cli_series *s, int ns, long *finite_points,
                         char *err, size_t errlen)
 {
     long nf = 0;
@@ -350,7 +350,7 @@ static PLINT line_style(int style)
 }
 
 /* Draw a series: lines split at non-finite points, markers at finite points. */
-static void draw_series(const lf_series *s, int colour)
+static void draw_series(const cli_series *s, int colour)
 {
     plcol0(colour);
     if (s->style != 3) {
@@ -391,7 +391,7 @@ static void draw_frame(const char *xopt, const char *yopt)
 
 /* Legend in the place (four corners, top and bottom centre) whose legend-sized
  * box holds the fewest data points; ties go to the top right. */
-static void draw_legend(const lf_series *s, int ns, int first_colour, double xlo, double xhi,
+static void draw_legend(const cli_series *s, int ns, int first_colour, double xlo, double xhi,
                         double ylo, double yhi)
 {
     int nl = 0;
@@ -477,8 +477,8 @@ static void draw_legend(const lf_series *s, int ns, int first_colour, double xlo
 /* ---- line plot --------------------------------------------------------------- */
 
 typedef struct lines_ctx {
-    const lf_axes *ax;
-    const lf_series *s;
+    const cli_axes *ax;
+    const cli_series *s;
     int ns;
     range xr, yr;
 } lines_ctx;
@@ -508,7 +508,7 @@ static void fill_equal_aspect(range *xr, range *yr, int x_free, int y_free)
 static void draw_lines(void *p)
 {
     lines_ctx *c = p;
-    const lf_axes *ax = c->ax;
+    const cli_axes *ax = c->ax;
     const double vx0 = 0.11, vx1 = 0.96, vy0 = 0.12, vy1 = 0.91;
     plvpor(vx0, vx1, vy0, vy1);
     if (ax->equal_aspect) /* widen the shorter range so the whole viewport is used */
@@ -523,7 +523,7 @@ static void draw_lines(void *p)
     draw_legend(c->s, c->ns, COL_SERIES, c->xr.lo, c->xr.hi, c->yr.lo, c->yr.hi);
 }
 
-static int axes_ranges(const char *path, const lf_axes *ax, range *xr, range *yr, char *err,
+static int axes_ranges(const char *path, const cli_axes *ax, range *xr, range *yr, char *err,
                        size_t errlen)
 {
     if (ax->have_xrange) {
@@ -547,10 +547,10 @@ static int axes_ranges(const char *path, const lf_axes *ax, range *xr, range *yr
     return 0;
 }
 
-int lf_plot_lines(const char *path, const lf_axes *ax, const lf_series *s, int ns, char *err,
+int cli_plot_lines(const char *path, const cli_axes *ax, const cli_series *s, int ns, char *err,
                   size_t errlen)
 {
-    static const lf_axes none;
+    static const cli_axes none;
     lines_ctx c = {ax ? ax : &none, s, ns, {0, 0, 0}, {0, 0, 0}};
     long nf = 0;
     if (check_series(path, s, ns, &nf, err, errlen) != 0)
@@ -581,7 +581,7 @@ typedef struct panels_ctx {
     const char *title, *xlabel;
     int np;
     const char *const *ylabels;
-    const lf_series *s;
+    const cli_series *s;
     const int *first, *count;
     range xr;
     range *yr;
@@ -604,15 +604,15 @@ static void draw_panels(void *p)
             draw_title(c->title);
         if (k == c->np - 1 && c->xlabel)
             plmtex("b", 3.0, 0.5, 0.5, c->xlabel);
-        const lf_series *s = c->s + c->first[k];
+        const cli_series *s = c->s + c->first[k];
         for (int i = 0; i < c->count[k]; i++)
             draw_series(&s[i], COL_SERIES + i % NSERIES_COL);
         draw_legend(s, c->count[k], COL_SERIES, c->xr.lo, c->xr.hi, c->yr[k].lo, c->yr[k].hi);
     }
 }
 
-int lf_plot_panels(const char *path, const char *title, const char *xlabel, int npanels,
-                   const char *const *ylabels, const lf_series *series, const int *first,
+int cli_plot_panels(const char *path, const char *title, const char *xlabel, int npanels,
+                   const char *const *ylabels, const cli_series *series, const int *first,
                    const int *count, char *err, size_t errlen)
 {
     if (npanels < 1 || npanels > 12) {
@@ -662,7 +662,7 @@ int lf_plot_panels(const char *path, const char *title, const char *xlabel, int 
 /* ---- map ------------------------------------------------------------------------ */
 
 typedef struct map_ctx {
-    const lf_axes *ax;
+    const cli_axes *ax;
     const char *zlabel;
     int nx, ny;
     PLFLT **a;
@@ -724,10 +724,10 @@ static int monotonic(const double *v, int n)
     return 1;
 }
 
-int lf_plot_map(const char *path, const lf_axes *ax, const char *zlabel, const double *x, int nx,
+int cli_plot_map(const char *path, const cli_axes *ax, const char *zlabel, const double *x, int nx,
                 const double *y, int ny, const double *z, char *err, size_t errlen)
 {
-    static const lf_axes none;
+    static const cli_axes none;
     if (!ax)
         ax = &none;
     if (!x || !y || !z || nx < 2 || ny < 2) {

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* lf_report_write: run every stage for the model, collect the sections and
+/* cli_report_write: run every stage for the model, collect the sections and
  * the reproduction table, and write one self-contained index.html (inline
  * SVG, CSS and JS; nothing is fetched from the network) plus
  * reproduction.csv and reproduction.md. */
@@ -103,69 +103,69 @@ static const char k_selfcheck_js[] =
     "else{check();}\n"
     "})();\n";
 
-static void put_config(lf_report *r)
+static void put_config(cli_report *r)
 {
     lf_model copy = *r->m;
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_bind(&copy, &cfg, &err) != LF_OK) {
-        rep_notice(r, "fail", "The configuration could not be listed: %s", err.msg);
+        cli_rep_notice(r, "fail", "The configuration could not be listed: %s", err.msg);
         return;
     }
     char *text = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&text, &len);
     if (!f) {
-        rep_notice(r, "fail", "The configuration could not be listed: out of memory");
+        cli_rep_notice(r, "fail", "The configuration could not be listed: out of memory");
         return;
     }
     lf_config_dump(&cfg, f);
     fclose(f);
-    rep_puts(&r->body,
+    cli_rep_puts(&r->body,
              "<details><summary>Show the effective configuration (INI, SI units, "
              "with each key's unit, range and meaning)</summary>\n<pre class=\"config\">");
-    rep_esc(&r->body, text ? text : "");
-    rep_puts(&r->body, "</pre></details>\n");
+    cli_rep_esc(&r->body, text ? text : "");
+    cli_rep_puts(&r->body, "</pre></details>\n");
     free(text);
 }
 
-static void page(lf_report *r, rep_buf *p)
+static void page(cli_report *r, cli_rep_buf *p)
 {
     const char *cfgname = r->o->config_path ? r->o->config_path : "(built-in defaults)";
-    rep_puts(p, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    cli_rep_puts(p, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                 "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
                 "<title>leapflap report: ");
-    rep_esc(p, cfgname);
-    rep_puts(p, "</title>\n<style>\n");
-    rep_puts(p, k_css);
-    rep_puts(p, "</style>\n</head>\n<body>\n<main>\n<header class=\"top\">\n"
+    cli_rep_esc(p, cfgname);
+    cli_rep_puts(p, "</title>\n<style>\n");
+    cli_rep_puts(p, k_css);
+    cli_rep_puts(p, "</style>\n</head>\n<body>\n<main>\n<header class=\"top\">\n"
                 "<h1>Leaping ornithopter <small>leapflap ");
-    rep_esc(p, lf_version());
-    rep_puts(p, " report</small></h1>\n<p class=\"meta\">Configuration: <code>");
-    rep_esc(p, cfgname);
-    rep_puts(p, "</code>");
+    cli_rep_esc(p, lf_version());
+    cli_rep_puts(p, " report</small></h1>\n<p class=\"meta\">Configuration: <code>");
+    cli_rep_esc(p, cfgname);
+    cli_rep_puts(p, "</code>");
     for (int k = 0; k < r->o->nsets; k++) {
-        rep_puts(p, " <code>--set ");
-        rep_esc(p, r->o->sets[k]);
-        rep_puts(p, "</code>");
+        cli_rep_puts(p, " <code>--set ");
+        cli_rep_esc(p, r->o->sets[k]);
+        cli_rep_puts(p, "</code>");
     }
-    rep_puts(p, ". The paper: <i>Autonomous ornithopter using leaping mechanism for "
+    cli_rep_puts(p, ". The paper: <i>Autonomous ornithopter using leaping mechanism for "
                 "launching</i> (a spring-driven four-bar leg, DeLaurier Modified Strip Theory "
                 "wings, longitudinal flight). SI units; angles in degrees where marked.</p>\n");
-    rep_puts(p, "</header>\n<nav class=\"toc\"><b>Contents</b><ul>\n"
+    cli_rep_puts(p, "</header>\n<nav class=\"toc\"><b>Contents</b><ul>\n"
                 "<li><a href=\"#reproduction\">1. Reproduction of the paper</a></li>\n");
     if (r->toc.s) {
-        rep_puts(p, r->toc.s);
+        cli_rep_puts(p, r->toc.s);
     }
-    rep_puts(p, "</ul></nav>\n");
+    cli_rep_puts(p, "</ul></nav>\n");
     if (r->stage_failed) {
-        rep_printf(p,
+        cli_rep_printf(p,
                    "<p class=\"notice fail\">%d stage(s) of the model failed for this "
                    "configuration; their sections say why.</p>\n",
                    r->stage_failed);
     }
-    rep_puts(p, "<section id=\"reproduction\">\n<h2>1. Reproduction of the paper</h2>\n"
+    cli_rep_puts(p, "<section id=\"reproduction\">\n<h2>1. Reproduction of the paper</h2>\n"
                 "<p class=\"intro\">Each number and figure the paper reports, our simulated "
                 "value beside it, the difference and a verdict: <b>reproduced</b> (within the "
                 "stated criterion), <b>differs</b> (computed, outside it; the note says why), "
@@ -173,146 +173,146 @@ static void page(lf_report *r, rep_buf *p)
                 "numbers or lacks the data needed; see <code>ERRATA.md</code>), or <b>not "
                 "computed</b> (our stage failed; the note says why). The same table is in "
                 "<code>reproduction.csv</code> and <code>reproduction.md</code>.</p>\n");
-    rep_repro_html(r, p);
-    rep_puts(p, "</section>\n");
+    cli_rep_repro_html(r, p);
+    cli_rep_puts(p, "</section>\n");
     if (r->body.s) {
-        rep_puts(p, r->body.s);
+        cli_rep_puts(p, r->body.s);
     }
-    rep_puts(p, "<footer><p>Made by <code>leapflap report</code>");
-    rep_puts(p, ". Figures drawn with PLplot (SVG), inlined; the page needs no network. "
+    cli_rep_puts(p, "<footer><p>Made by <code>leapflap report</code>");
+    cli_rep_puts(p, ". Figures drawn with PLplot (SVG), inlined; the page needs no network. "
                 "<span id=\"selfcheck\" data-status=\"pending\">page self-check: not run "
                 "(JavaScript off)</span></p></footer>\n</main>\n<script>\n");
-    rep_puts(p, k_selfcheck_js);
-    rep_puts(p, "</script>\n</body>\n</html>\n");
+    cli_rep_puts(p, k_selfcheck_js);
+    cli_rep_puts(p, "</script>\n</body>\n</html>\n");
 }
 
 /* ---- the temporary figure directory -------------------------------------------- */
 
-static int make_tmpdir(lf_report *r)
+static int make_tmpdir(cli_report *r)
 {
     snprintf(r->tmpdir, sizeof r->tmpdir, "%s/.report-figures.%ld", r->o->outdir, (long)getpid());
     if (mkdir(r->tmpdir, 0777) != 0 && errno != EEXIST) {
-        lf_cli_error(r->o->cmd, "cannot create %s: %s", r->tmpdir, strerror(errno));
+        cli_error(r->o->cmd, "cannot create %s: %s", r->tmpdir, strerror(errno));
         return -1;
     }
     return 0;
 }
 
-static void remove_tmpdir(lf_report *r)
+static void remove_tmpdir(cli_report *r)
 {
     rmdir(r->tmpdir); /* every figure file was unlinked after inlining */
 }
 
 /* ---- entry points -------------------------------------------------------------- */
 
-int lf_report_write_cases(const lf_cli_opts *o, const lf_model *m, const char *sweep_path,
-                          lf_json *parent, const lf_report_cases *cases)
+int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *sweep_path,
+                          cli_json *parent, const cli_report_cases *cases)
 {
-    lf_report r;
+    cli_report r;
     memset(&r, 0, sizeof r);
     r.o = o;
     r.m = m;
     r.cases = cases;
     r.nsection = 1; /* section 1 is the reproduction table, placed first */
     /* bad input is found before anything is computed or written */
-    if (sweep_path && rep_section_sweep(NULL, sweep_path) != 0) {
-        return LF_EXIT_USAGE;
+    if (sweep_path && cli_rep_section_sweep(NULL, sweep_path) != 0) {
+        return CLI_EXIT_USAGE;
     }
-    if (lf_cli_make_outdir(o) != 0) {
-        return LF_EXIT_USAGE;
+    if (cli_make_outdir(o) != 0) {
+        return CLI_EXIT_USAGE;
     }
     if (make_tmpdir(&r) != 0) {
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
-    int rc = LF_EXIT_OK;
+    int rc = CLI_EXIT_OK;
 
-    lf_cli_info(o, "report section: leap (computing)");
-    rep_leap_compute(&r);
-    lf_cli_info(o, "report section: leg synthesis");
-    rep_section_linkage(&r);
-    rep_section_leap(&r);
-    lf_cli_info(o, "report section: wing");
-    rep_section_wing(&r);
-    lf_cli_info(o, "report section: flights");
-    rep_section_flight(&r);
+    cli_info(o, "report section: leap (computing)");
+    cli_rep_leap_compute(&r);
+    cli_info(o, "report section: leg synthesis");
+    cli_rep_section_linkage(&r);
+    cli_rep_section_leap(&r);
+    cli_info(o, "report section: wing");
+    cli_rep_section_wing(&r);
+    cli_info(o, "report section: flights");
+    cli_rep_section_flight(&r);
     if (sweep_path) {
-        lf_cli_info(o, "report section: sweep maps from %s", sweep_path);
-        if (rep_section_sweep(&r, sweep_path) != 0) {
-            rc = LF_EXIT_USAGE; /* it changed since it was checked: write nothing */
+        cli_info(o, "report section: sweep maps from %s", sweep_path);
+        if (cli_rep_section_sweep(&r, sweep_path) != 0) {
+            rc = CLI_EXIT_USAGE; /* it changed since it was checked: write nothing */
         }
     }
-    rep_section_begin(&r, "configuration", "Configuration",
+    cli_rep_section_begin(&r, "configuration", "Configuration",
                       "Every parameter in effect for this report, as <code>leapflap config "
                       "dump</code> prints it; the file can be read back with "
                       "<code>--config</code>.");
     put_config(&r);
-    rep_section_end(&r);
+    cli_rep_section_end(&r);
 
-    rep_buf html = {0};
+    cli_rep_buf html = {0};
     page(&r, &html);
-    if (rc != LF_EXIT_OK) {
+    if (rc != CLI_EXIT_OK) {
         /* nothing written */
     } else if (html.failed || r.body.failed || r.toc.failed) {
-        lf_cli_error(o->cmd, "out of memory while composing the report");
-        rc = LF_EXIT_FAIL;
+        cli_error(o->cmd, "out of memory while composing the report");
+        rc = CLI_EXIT_FAIL;
     } else {
-        lf_outfile *of = lf_out_open(o->outdir, "index.html");
+        cli_outfile *of = cli_out_open(o->outdir, "index.html");
         if (!of) {
-            rc = LF_EXIT_FAIL;
+            rc = CLI_EXIT_FAIL;
         } else {
             errno = 0;
-            if (fwrite(html.s, 1, html.len, lf_out_fp(of)) != html.len) {
-                lf_cli_error(o->cmd, "writing %s failed: %s", lf_out_path(of),
+            if (fwrite(html.s, 1, html.len, cli_out_fp(of)) != html.len) {
+                cli_error(o->cmd, "writing %s failed: %s", cli_out_path(of),
                              strerror(errno ? errno : EIO));
-                lf_out_abort(of);
-                rc = LF_EXIT_FAIL;
-            } else if (lf_out_commit(of) != 0) {
-                rc = LF_EXIT_FAIL;
+                cli_out_abort(of);
+                rc = CLI_EXIT_FAIL;
+            } else if (cli_out_commit(of) != 0) {
+                rc = CLI_EXIT_FAIL;
             }
         }
     }
-    if (rc != LF_EXIT_USAGE &&
-        (rep_repro_write_csv(&r, o->outdir) != 0 || rep_repro_write_md(&r, o->outdir) != 0)) {
-        rc = LF_EXIT_FAIL;
+    if (rc != CLI_EXIT_USAGE &&
+        (cli_rep_repro_write_csv(&r, o->outdir) != 0 || cli_rep_repro_write_md(&r, o->outdir) != 0)) {
+        rc = CLI_EXIT_FAIL;
     }
     remove_tmpdir(&r);
-    if (rc == LF_EXIT_OK) {
-        lf_cli_info(o, "wrote %s/index.html (%d figures, %d rows in the reproduction table)",
+    if (rc == CLI_EXIT_OK) {
+        cli_info(o, "wrote %s/index.html (%d figures, %d rows in the reproduction table)",
                     o->outdir, r.nfig_ok, r.nrows);
     }
-    if (parent && rc != LF_EXIT_USAGE) {
-        lf_json *j = lf_json_child(parent, "report");
+    if (parent && rc != CLI_EXIT_USAGE) {
+        cli_json *j = cli_json_child(parent, "report");
         char path[4200];
-        lf_json_str(j, "index_html", lf_cli_path(o, "index.html", path, sizeof path));
-        lf_json_str(j, "reproduction_csv", lf_cli_path(o, "reproduction.csv", path, sizeof path));
-        lf_json_str(j, "reproduction_md", lf_cli_path(o, "reproduction.md", path, sizeof path));
-        lf_json_int(j, "figures", r.nfig_ok);
-        lf_json_int(j, "figures_failed", r.nfigs - r.nfig_ok);
-        lf_json_int(j, "stages_failed", r.stage_failed);
-        lf_json *figs = lf_json_array(j, "figure_ids");
+        cli_json_str(j, "index_html", cli_path(o, "index.html", path, sizeof path));
+        cli_json_str(j, "reproduction_csv", cli_path(o, "reproduction.csv", path, sizeof path));
+        cli_json_str(j, "reproduction_md", cli_path(o, "reproduction.md", path, sizeof path));
+        cli_json_int(j, "figures", r.nfig_ok);
+        cli_json_int(j, "figures_failed", r.nfigs - r.nfig_ok);
+        cli_json_int(j, "stages_failed", r.stage_failed);
+        cli_json *figs = cli_json_array(j, "figure_ids");
         for (int i = 0; i < r.nfigs; i++) {
             if (r.figs[i].ok) {
-                lf_json_push_str(figs, r.figs[i].id);
+                cli_json_push_str(figs, r.figs[i].id);
             }
         }
-        rep_repro_json(&r, j);
+        cli_rep_repro_json(&r, j);
     }
-    rep_buf_free(&html);
-    rep_buf_free(&r.body);
-    rep_buf_free(&r.toc);
-    rep_buf_free(&r.anim);
-    rep_leap_free(&r.leap);
+    cli_rep_buf_free(&html);
+    cli_rep_buf_free(&r.body);
+    cli_rep_buf_free(&r.toc);
+    cli_rep_buf_free(&r.anim);
+    cli_rep_leap_free(&r.leap);
     free(r.rows);
     return rc;
 }
 
-int lf_report_write_json(const lf_cli_opts *o, const lf_model *m, const char *sweep_path,
-                         lf_json *parent)
+int cli_report_write_json(const cli_opts *o, const lf_model *m, const char *sweep_path,
+                         cli_json *parent)
 {
-    return lf_report_write_cases(o, m, sweep_path, parent, NULL);
+    return cli_report_write_cases(o, m, sweep_path, parent, NULL);
 }
 
-int lf_report_write(const lf_cli_opts *o, const lf_model *m, const char *sweep_path)
+int cli_report_write(const cli_opts *o, const lf_model *m, const char *sweep_path)
 {
-    return lf_report_write_cases(o, m, sweep_path, NULL, NULL);
+    return cli_report_write_cases(o, m, sweep_path, NULL, NULL);
 }

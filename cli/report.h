@@ -7,7 +7,7 @@
  * given to --json.
  *
  * The first part of this header is what other commands call (`leapflap run`
- * calls lf_report_write after its own pipeline); the rest is the report's
+ * calls cli_report_write after its own pipeline); the rest is the report's
  * own machinery, shared by cli/report*.c only. */
 #ifndef LF_REPORT_H
 #define LF_REPORT_H
@@ -30,70 +30,70 @@
  * exit code: 0 when the report was written (even if some stage of the model
  * failed: a failure is a finding the report states in words), 1 when the
  * report could not be written, 2 for bad input (e.g. an unreadable sweep). */
-int lf_report_write(const lf_cli_opts *o, const lf_model *m, const char *sweep_path);
+int cli_report_write(const cli_opts *o, const lf_model *m, const char *sweep_path);
 
 /* The same, adding a "report" object (files written, figure count, the
  * reproduction table and its verdict counts) to @p parent when non-NULL. */
-int lf_report_write_json(const lf_cli_opts *o, const lf_model *m, const char *sweep_path,
-                         lf_json *parent);
+int cli_report_write_json(const cli_opts *o, const lf_model *m, const char *sweep_path,
+                         cli_json *parent);
 
 /* The paper's leap cases flown once (lf_paper_case_run), to be shared: `leapflap
  * run` flies them for its summary and hands them to the report, which then
  * draws them instead of flying them again. */
-typedef struct lf_report_case {
+typedef struct cli_report_case {
     lf_paper_case pc;       /* the case (lf_paper_cases) */
     int wanted;             /* lift-off speed > 0 */
     lf_model *m;            /* the case's model (sized spring, case drive); malloc'd */
     lf_paper_case_result r; /* what it gave; r.why when !r.ran */
     lf_flight_sample *s;    /* its time series (malloc'd), r.res.nsamples of them */
     size_t n;
-} lf_report_case;
-typedef struct lf_report_cases {
-    lf_report_case c[LF_PAPER_NCASES];
-} lf_report_cases;
+} cli_report_case;
+typedef struct cli_report_cases {
+    cli_report_case c[LF_PAPER_NCASES];
+} cli_report_cases;
 /* Fly case @p c->pc of @p base (with the other lift-off rotation too when
  * @p other_rotation). Failures are left in c->r.why; returns c->r.ran. */
-int lf_report_case_fly(const lf_model *base, int other_rotation, lf_report_case *c);
-void lf_report_case_free(lf_report_case *c);
-/* lf_report_write_json with the leap cases already flown (@p cases, from
- * lf_report_case_fly on the same model, or NULL: the report flies them). */
-int lf_report_write_cases(const lf_cli_opts *o, const lf_model *m, const char *sweep_path,
-                          lf_json *parent, const lf_report_cases *cases);
+int cli_report_case_fly(const lf_model *base, int other_rotation, cli_report_case *c);
+void cli_report_case_free(cli_report_case *c);
+/* cli_report_write_json with the leap cases already flown (@p cases, from
+ * cli_report_case_fly on the same model, or NULL: the report flies them). */
+int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *sweep_path,
+                          cli_json *parent, const cli_report_cases *cases);
 
 /* ---- internal to cli/report*.c ---------------------------------------------- */
 
 /* A growable text buffer. On allocation failure it stops growing and sets
  * failed; the writer then reports "out of memory" once. */
-typedef struct rep_buf {
+typedef struct cli_rep_buf {
     char *s;
     size_t len, cap;
     int failed;
-} rep_buf;
+} cli_rep_buf;
 
-void rep_buf_free(rep_buf *b);
-void rep_puts(rep_buf *b, const char *s);
-void rep_putn(rep_buf *b, const char *s, size_t n);
-void rep_printf(rep_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void cli_rep_buf_free(cli_rep_buf *b);
+void cli_rep_puts(cli_rep_buf *b, const char *s);
+void cli_rep_putn(cli_rep_buf *b, const char *s, size_t n);
+void cli_rep_printf(cli_rep_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Text with & < > " escaped for HTML element content and attribute values. */
-void rep_esc(rep_buf *b, const char *s);
+void cli_rep_esc(cli_rep_buf *b, const char *s);
 
 /* A number with @p sig significant digits, never "nan": non-finite gives "—". */
-const char *rep_num(char *buf, size_t n, double v, int sig);
+const char *cli_rep_num(char *buf, size_t n, double v, int sig);
 
 /* Verdict of one reproduction row. */
-typedef enum rep_verdict {
-    REP_REPRODUCED = 0, /* ours agrees with the paper within the row's criterion */
-    REP_DIFFERS = 1,    /* computed, outside the criterion; the note says why */
-    REP_CANNOT = 2,     /* the paper's value cannot be reproduced (inconsistent or missing data) */
-    REP_NOT_RUN = 3     /* our stage failed or is unavailable; the note says why */
-} rep_verdict;
+typedef enum cli_rep_verdict {
+    CLI_REP_REPRODUCED = 0, /* ours agrees with the paper within the row's criterion */
+    CLI_REP_DIFFERS = 1,    /* computed, outside the criterion; the note says why */
+    CLI_REP_CANNOT = 2,     /* the paper's value cannot be reproduced (inconsistent or missing data) */
+    CLI_REP_NOT_RUN = 3     /* our stage failed or is unavailable; the note says why */
+} cli_rep_verdict;
 
-#define REP_NVERDICTS 4
+#define CLI_REP_NVERDICTS 4
 
 /* One row of the reproduction table. Every text is complete prose; numbers
  * are kept beside their text for the CSV and JSON (NaN = none, written empty
  * or null, never as "nan"). */
-typedef struct rep_row {
+typedef struct cli_rep_row {
     char id[16];         /* "R01" ... in order of the paper */
     char source[64];     /* where the paper says it: "§6.1, Fig. 10(b)" */
     char what[200];      /* the quantity */
@@ -106,22 +106,22 @@ typedef struct rep_row {
     double diff_v;       /* ours - paper (NaN if none) */
     double rel_v;        /* (ours - paper) / |paper| (NaN if none) */
     char criterion[64];  /* what counts as reproduced, e.g. "within 5 %" */
-    rep_verdict verdict; /* computed */
+    cli_rep_verdict verdict; /* computed */
     char note[1400];     /* why it differs, ERRATA item, assumptions */
     char fig[40];        /* anchor of our figure that shows it ("" for none) */
-} rep_row;
+} cli_rep_row;
 
 /* A figure registered in the report. */
-typedef struct rep_fig {
+typedef struct cli_rep_fig {
     char id[40];
     int ok; /* 1 drawn and inlined, 0 failed (the page says why) */
-} rep_fig;
+} cli_rep_fig;
 
-#define REP_MAX_FIGS 64
+#define CLI_REP_MAX_FIGS 64
 
 /* The ballistic leap of the configured vehicle (wings off), computed once
  * and used by the leg, leap and animation sections. */
-typedef struct rep_leap {
+typedef struct cli_rep_leap {
     int ran;                     /* lf_leap_run returned LF_OK (whatever the outcome) */
     lf_leap_result res;          /* its result */
     lf_leap_sample *s;           /* its samples (malloc'd) */
@@ -129,18 +129,18 @@ typedef struct rep_leap {
     int have_chain;              /* chain built (poses can be drawn) */
     lf_leap_chain chain;         /* the vehicle as a mechanical chain */
     char why[LF_ERROR_MSG_SIZE]; /* why it did not run */
-} rep_leap;
+} cli_rep_leap;
 
 /* Everything the report carries while it is built. */
-typedef struct lf_report {
-    const lf_cli_opts *o;
+typedef struct cli_report {
+    const cli_opts *o;
     const lf_model *m;
-    rep_buf body;  /* the sections, in order */
-    rep_buf toc;   /* table of contents entries */
-    rep_buf anim;  /* the animation block (SVG + data + JS), placed in its own section */
-    rep_row *rows; /* the reproduction table */
+    cli_rep_buf body;  /* the sections, in order */
+    cli_rep_buf toc;   /* table of contents entries */
+    cli_rep_buf anim;  /* the animation block (SVG + data + JS), placed in its own section */
+    cli_rep_row *rows; /* the reproduction table */
     int nrows, caprows;
-    rep_fig figs[REP_MAX_FIGS];
+    cli_rep_fig figs[CLI_REP_MAX_FIGS];
     int nfigs, nfig_ok;
     int nsection;     /* sections written so far (for numbering) */
     char anchor[40];  /* id of the section being written */
@@ -148,88 +148,88 @@ typedef struct lf_report {
     int stage_failed; /* number of stages that failed (reported in the page) */
     char tmpdir[4096];
     char err[LF_ERROR_MSG_SIZE];
-    rep_leap leap;                /* the ballistic leap (rep_leap_compute) */
-    const lf_report_cases *cases; /* the leap cases already flown, or NULL */
-} lf_report;
+    cli_rep_leap leap;                /* the ballistic leap (cli_rep_leap_compute) */
+    const cli_report_cases *cases; /* the leap cases already flown, or NULL */
+} cli_report;
 
 /* Sections (each appends to r->body and r->rows; a stage failure is written
  * into the page and counted in r->stage_failed, never returned as an error). */
-void rep_section_begin(lf_report *r, const char *anchor, const char *title, const char *intro);
-void rep_section_end(lf_report *r);
+void cli_rep_section_begin(cli_report *r, const char *anchor, const char *title, const char *intro);
+void cli_rep_section_end(cli_report *r);
 /* A paragraph box stating that something failed or is not available. */
-void rep_notice(lf_report *r, const char *kind, const char *fmt, ...)
+void cli_rep_notice(cli_report *r, const char *kind, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
-void rep_leap_compute(lf_report *r); /* fills r->leap; call before the sections */
-void rep_leap_free(rep_leap *l);
-void rep_section_linkage(lf_report *r);
-void rep_section_leap(lf_report *r);
-void rep_section_wing(lf_report *r);
-void rep_section_flight(lf_report *r);
+void cli_rep_leap_compute(cli_report *r); /* fills r->leap; call before the sections */
+void cli_rep_leap_free(cli_rep_leap *l);
+void cli_rep_section_linkage(cli_report *r);
+void cli_rep_section_leap(cli_report *r);
+void cli_rep_section_wing(cli_report *r);
+void cli_rep_section_flight(cli_report *r);
 /* -1 on unreadable input; with r == NULL it only reads and checks the sweep (report.c does
  * this before anything is computed or written) */
-int rep_section_sweep(lf_report *r, const char *sweep_path);
+int cli_rep_section_sweep(cli_report *r, const char *sweep_path);
 
 /* Figures: drawn with cli/plot.h into a temporary SVG, inlined, deleted.
  * @p caption names what is shown with units. Return 0 on success, -1 when the
  * figure could not be drawn (the page then says why in its place). */
-int rep_fig_lines(lf_report *r, const char *id, const char *caption, const lf_axes *ax,
-                  const lf_series *s, int ns);
-int rep_fig_panels(lf_report *r, const char *id, const char *caption, const char *title,
+int cli_rep_fig_lines(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
+                  const cli_series *s, int ns);
+int cli_rep_fig_panels(cli_report *r, const char *id, const char *caption, const char *title,
                    const char *xlabel, int npanels, const char *const *ylabels,
-                   const lf_series *series, const int *first, const int *count);
-int rep_fig_map(lf_report *r, const char *id, const char *caption, const lf_axes *ax,
+                   const cli_series *series, const int *first, const int *count);
+int cli_rep_fig_map(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
                 const char *zlabel, const double *x, int nx, const double *y, int ny,
                 const double *z);
 /* Open / close a row of figures side by side (two per row on wide screens). */
-void rep_figs_begin(lf_report *r);
-void rep_figs_end(lf_report *r);
+void cli_rep_figs_begin(cli_report *r);
+void cli_rep_figs_end(cli_report *r);
 /* A strip of key numbers ("value" big, "label" small below). */
-void rep_kv_begin(lf_report *r);
-void rep_kv(lf_report *r, const char *label, const char *fmt, ...)
+void cli_rep_kv_begin(cli_report *r);
+void cli_rep_kv(cli_report *r, const char *label, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-void rep_kv_end(lf_report *r);
+void cli_rep_kv_end(cli_report *r);
 
 /* Read an SVG file and append it to @p b as inline SVG (XML prolog and
  * DOCTYPE dropped, fixed size replaced by a responsive width, ids made
  * unique with @p idprefix). 0 on success, -1 with a message in err. */
-int rep_inline_svg(rep_buf *b, const char *path, const char *idprefix, char *err, size_t errlen);
+int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err, size_t errlen);
 
 /* Reproduction rows. */
-rep_row *rep_row_add(lf_report *r, const char *source, const char *what, const char *unit);
+cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit);
 /* Compare ours with the paper's number: fills paper/ours/diff texts and the
  * verdict (reproduced when |ours - paper| <= rtol |paper|; otherwise
- * @p otherwise, REP_DIFFERS or REP_CANNOT). A non-finite @p ours gives
- * REP_NOT_RUN. @p sig: significant digits shown. */
-void rep_row_compare(rep_row *row, double paper, double ours, double rtol, int sig,
-                     rep_verdict otherwise);
-void rep_row_note(rep_row *row, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+ * @p otherwise, CLI_REP_DIFFERS or CLI_REP_CANNOT). A non-finite @p ours gives
+ * CLI_REP_NOT_RUN. @p sig: significant digits shown. */
+void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
+                     cli_rep_verdict otherwise);
+void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* A row for a result the paper only plots: verdict "cannot be reproduced",
  * ours shown in figure @p fig and summarised by @p ours. */
-rep_row *rep_row_plotted(lf_report *r, const char *source, const char *what, const char *fig,
+cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what, const char *fig,
                          const char *ours);
-const char *rep_verdict_name(rep_verdict v);
+const char *cli_rep_verdict_name(cli_rep_verdict v);
 
 /* Render the table as HTML into r->body, and write CSV / Markdown files. */
-void rep_repro_html(lf_report *r, rep_buf *b);
-int rep_repro_write_csv(const lf_report *r, const char *dir);
-int rep_repro_write_md(const lf_report *r, const char *dir);
-void rep_repro_json(const lf_report *r, lf_json *obj);
+void cli_rep_repro_html(cli_report *r, cli_rep_buf *b);
+int cli_rep_repro_write_csv(const cli_report *r, const char *dir);
+int cli_rep_repro_write_md(const cli_report *r, const char *dir);
+void cli_rep_repro_json(const cli_report *r, cli_json *obj);
 
 /* The animation of the leap and the first wing beats: one frame per instant,
  * all in world coordinates (x forward, z up, metres). */
-#define REP_ANIM_NPTS 7 /* leg polyline: toe, heel, O2, A, B, O4, O2 */
-typedef struct rep_anim_frame {
+#define CLI_REP_ANIM_NPTS 7 /* leg polyline: toe, heel, O2, A, B, O4, O2 */
+typedef struct cli_rep_anim_frame {
     double t_s;
     double x_m, z_m, pitch_rad;    /* body CoM and pitch */
-    double leg_x_m[REP_ANIM_NPTS]; /* the leg, world */
-    double leg_z_m[REP_ANIM_NPTS];
+    double leg_x_m[CLI_REP_ANIM_NPTS]; /* the leg, world */
+    double leg_z_m[CLI_REP_ANIM_NPTS];
     double beta_rad; /* flapping angle (0 while the wings are held) */
     int phase;       /* 0 stance, 1 air */
-} rep_anim_frame;
+} cli_rep_anim_frame;
 
 /* Append the animation section (inline SVG, frame data, a few lines of JS). */
-void rep_anim_write(lf_report *r, const rep_anim_frame *f, int n, double span_m,
+void cli_rep_anim_write(cli_report *r, const cli_rep_anim_frame *f, int n, double span_m,
                     double root_chord_m, double hinge_x_m, double hinge_z_m, const char *caption);
 
 #endif

@@ -96,47 +96,47 @@ static const char k_anim_js[] =
     "draw(0);document.getElementById('anim').setAttribute('data-frames',String(n));\n"
     "window.requestAnimationFrame(tick);})();\n";
 
-static void put_array(rep_buf *b, const char *name, const rep_anim_frame *f, int n, int what)
+static void put_array(cli_rep_buf *b, const char *name, const cli_rep_anim_frame *f, int n, int what)
 {
-    rep_printf(b, "%s:[", name);
+    cli_rep_printf(b, "%s:[", name);
     for (int i = 0; i < n; i++) {
         double v = what == 0   ? f[i].t_s
                    : what == 1 ? f[i].x_m
                    : what == 2 ? f[i].z_m
                    : what == 3 ? f[i].pitch_rad
                                : f[i].beta_rad;
-        rep_printf(b, "%s%.6g", i ? "," : "", isfinite(v) ? v : 0.0);
+        cli_rep_printf(b, "%s%.6g", i ? "," : "", isfinite(v) ? v : 0.0);
     }
-    rep_puts(b, "],\n");
+    cli_rep_puts(b, "],\n");
 }
 
-static void put_leg(rep_buf *b, const char *name, const rep_anim_frame *f, int n, int zaxis)
+static void put_leg(cli_rep_buf *b, const char *name, const cli_rep_anim_frame *f, int n, int zaxis)
 {
-    rep_printf(b, "%s:[", name);
+    cli_rep_printf(b, "%s:[", name);
     for (int i = 0; i < n; i++) {
-        rep_puts(b, i ? ",[" : "[");
-        for (int k = 0; k < REP_ANIM_NPTS; k++) {
+        cli_rep_puts(b, i ? ",[" : "[");
+        for (int k = 0; k < CLI_REP_ANIM_NPTS; k++) {
             double v = zaxis ? f[i].leg_z_m[k] : f[i].leg_x_m[k];
-            rep_printf(b, "%s%.6g", k ? "," : "", isfinite(v) ? v : 0.0);
+            cli_rep_printf(b, "%s%.6g", k ? "," : "", isfinite(v) ? v : 0.0);
         }
-        rep_puts(b, "]");
+        cli_rep_puts(b, "]");
     }
-    rep_puts(b, "],\n");
+    cli_rep_puts(b, "],\n");
 }
 
-void rep_anim_write(lf_report *r, const rep_anim_frame *f, int n, double span_m,
+void cli_rep_anim_write(cli_report *r, const cli_rep_anim_frame *f, int n, double span_m,
                     double root_chord_m, double hinge_x_m, double hinge_z_m, const char *caption)
 {
     if (n < 1) {
-        rep_notice(r, "fail", "No animation frames.");
+        cli_rep_notice(r, "fail", "No animation frames.");
         return;
     }
-    rep_buf *b = &r->body;
-    rep_puts(b, "<figure class=\"animfig\">\n");
-    rep_puts(b, k_anim_svg);
-    rep_puts(b, "<figcaption>");
-    rep_esc(b, caption);
-    rep_puts(b, "</figcaption>\n</figure>\n<script>\nwindow.LF_ANIM={\n");
+    cli_rep_buf *b = &r->body;
+    cli_rep_puts(b, "<figure class=\"animfig\">\n");
+    cli_rep_puts(b, k_anim_svg);
+    cli_rep_puts(b, "<figcaption>");
+    cli_rep_esc(b, caption);
+    cli_rep_puts(b, "</figcaption>\n</figure>\n<script>\nwindow.LF_ANIM={\n");
     put_array(b, "t", f, n, 0);
     put_array(b, "x", f, n, 1);
     put_array(b, "z", f, n, 2);
@@ -144,13 +144,13 @@ void rep_anim_write(lf_report *r, const rep_anim_frame *f, int n, double span_m,
     put_array(b, "b", f, n, 4);
     put_leg(b, "lx", f, n, 0);
     put_leg(b, "lz", f, n, 1);
-    rep_puts(b, "ph:[");
+    cli_rep_puts(b, "ph:[");
     for (int i = 0; i < n; i++) {
-        rep_printf(b, "%s%d", i ? "," : "", f[i].phase);
+        cli_rep_printf(b, "%s%d", i ? "," : "", f[i].phase);
     }
     /* hinge in body axes: x forward, FRD z down */
-    rep_printf(b, "],\nspan:%.6g,chord:%.6g,hx:%.6g,hz:%.6g};\n", span_m, root_chord_m, hinge_x_m,
+    cli_rep_printf(b, "],\nspan:%.6g,chord:%.6g,hx:%.6g,hz:%.6g};\n", span_m, root_chord_m, hinge_x_m,
                hinge_z_m);
-    rep_puts(b, k_anim_js);
-    rep_puts(b, "</script>\n");
+    cli_rep_puts(b, k_anim_js);
+    cli_rep_puts(b, "</script>\n");
 }

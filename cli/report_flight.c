@@ -8,7 +8,7 @@
  * (lf_paper_cases, lf_paper_case_run): for each leap case the spring is sized
  * for the case's lift-off speed, the wings flap at the case's frequency and
  * theta_a, and the whole pipeline leap -> flight runs. `leapflap run` flies
- * them itself and hands them over (lf_report_write_cases); otherwise they are
+ * them itself and hands them over (cli_report_write_cases); otherwise they are
  * flown here. */
 #include <math.h>
 #include <stdlib.h>
@@ -26,7 +26,7 @@
 
 enum { CASE1 = LF_PAPER_CASE1, CASE1B = LF_PAPER_CASE1B, CASE2 = LF_PAPER_CASE2, NCASES = 3 };
 
-/* One leap case as the section draws it (a view of an lf_report_case). */
+/* One leap case as the section draws it (a view of an cli_report_case). */
 typedef struct fcase {
     const char *id;    /* figure ids: flight-<id>-... */
     const char *label; /* legend text */
@@ -48,7 +48,7 @@ typedef struct fcase {
     char differ[256];                        /* ... in words */
 } fcase;
 
-int lf_report_case_fly(const lf_model *base, int other_rotation, lf_report_case *c)
+int cli_report_case_fly(const lf_model *base, int other_rotation, cli_report_case *c)
 {
     memset(&c->r, 0, sizeof c->r);
     c->m = malloc(sizeof *c->m);
@@ -66,7 +66,7 @@ int lf_report_case_fly(const lf_model *base, int other_rotation, lf_report_case 
     return c->r.ran;
 }
 
-void lf_report_case_free(lf_report_case *c)
+void cli_report_case_free(cli_report_case *c)
 {
     free(c->m);
     free(c->s);
@@ -83,38 +83,38 @@ static void case_outcome(const fcase *c, double *speed, double *climb, int *stea
 
 /* A case flown with other inputs than the paper's (a [run] key moved) is not the paper's
  * case: no agreement or disagreement is claimed, whatever the numbers. */
-static void inputs_note(rep_row *w, const fcase *c)
+static void inputs_note(cli_rep_row *w, const fcase *c)
 {
     if (c->ndiff) {
-        w->verdict = REP_NOT_RUN;
-        rep_row_note(w,
+        w->verdict = CLI_REP_NOT_RUN;
+        cli_rep_row_note(w,
                      "Not the paper's case: the inputs differ (%s), so the paper's value is "
                      "not compared.",
                      c->differ);
     }
 }
 
-static void outcome_note(rep_row *w, const fcase *c)
+static void outcome_note(cli_rep_row *w, const fcase *c)
 {
     if (!c->ran) {
-        rep_row_note(w, "%.500s", c->why);
+        cli_rep_row_note(w, "%.500s", c->why);
         return;
     }
     const lf_flight_result *f = &c->res.flight;
     char a[32], b[32];
-    rep_row_note(w, "Lift-off at %s m/s (spring sized to k = %s N·m/rad); outcome: %s.",
-                 rep_num(a, sizeof a, c->res.liftoff_speed_m_s, 3),
-                 rep_num(b, sizeof b, c->sz.value, 3), f->reason);
+    cli_rep_row_note(w, "Lift-off at %s m/s (spring sized to k = %s N·m/rad); outcome: %s.",
+                 cli_rep_num(a, sizeof a, c->res.liftoff_speed_m_s, 3),
+                 cli_rep_num(b, sizeof b, c->sz.value, 3), f->reason);
     if (f->outcome == LF_OUT_TIME_LIMIT) {
-        rep_row_note(w, "No steady state: the value is the mean over the last flap cycle.");
+        cli_rep_row_note(w, "No steady state: the value is the mean over the last flap cycle.");
     }
     if (c->wing_ok && c->res.mass_kg > 0) {
         double wt = c->res.mass_kg * LF_G0;
-        rep_row_note(w,
+        cli_rep_row_note(w,
                      "Why, in the model's numbers: the wings alone at the paper's U = %s m/s, "
                      "f = %s Hz, theta_a = %.1f° give a cycle-mean lift of %.3f N, %.0f %% of "
                      "the %.3f N weight, and a mean thrust of %.3f N.",
-                     rep_num(a, sizeof a, c->paper_speed_m_s, 3), rep_num(b, sizeof b, c->hz, 3),
+                     cli_rep_num(a, sizeof a, c->paper_speed_m_s, 3), cli_rep_num(b, sizeof b, c->hz, 3),
                      c->theta_a_rad * DEG, c->wing.mean_lift_N, 100.0 * c->wing.mean_lift_N / wt,
                      wt, c->wing.mean_thrust_N);
     }
@@ -123,11 +123,11 @@ static void outcome_note(rep_row *w, const fcase *c)
 /* What the paper's own numbers say about a steady flight at airspeed V with
  * climb rate w: its eq. (11) lift at V (C_L 0.873, rho 1.25, S 0.0121) against
  * its weight 0.660 N, and the thrust a steady climb needs, W sin(gamma). */
-static void paper_arithmetic_note(rep_row *w, double V, double climb)
+static void paper_arithmetic_note(cli_rep_row *w, double V, double climb)
 {
     const double W = 0.660, L = 0.5 * 1.25 * V * V * 0.0121 * 0.873;
     double gamma = asin(climb / V);
-    rep_row_note(w,
+    cli_rep_row_note(w,
                  "By the paper's own numbers: its eq. (11) gives a lift of %.3f N at %.1f m/s "
                  "(%.0f %% of its 0.660 N weight), and a steady climb at %.1f m/s (path angle "
                  "%.0f°) needs a thrust of at least W sin(gamma) = %.2f N beyond the drag.",
@@ -136,9 +136,9 @@ static void paper_arithmetic_note(rep_row *w, double V, double climb)
 
 /* Compare a flight outcome; a case that ran but did not fly on is "differs"
  * with the outcome in words (never a made-up number). */
-static void flight_compare(rep_row *w, const fcase *c, double paper, double ours)
+static void flight_compare(cli_rep_row *w, const fcase *c, double paper, double ours)
 {
-    rep_row_compare(w, paper, ours, FLIGHT_RTOL, 3, REP_DIFFERS);
+    cli_rep_row_compare(w, paper, ours, FLIGHT_RTOL, 3, CLI_REP_DIFFERS);
     if (c->ran && !isfinite(ours)) {
         const lf_flight_result *f = &c->res.flight;
         if (c->res.lifted_off && f->outcome == LF_OUT_TIME_LIMIT) {
@@ -146,29 +146,29 @@ static void flight_compare(rep_row *w, const fcase *c, double paper, double ours
              * mean to compare, which says nothing about the flight */
             snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
                      f->event_time_s);
-            w->verdict = REP_NOT_RUN;
-            rep_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
+            w->verdict = CLI_REP_NOT_RUN;
+            cli_rep_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
                             "lengthen [run] t_end_s.");
             return;
         }
         snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
                  lf_flight_outcome_name(f->outcome), f->event_time_s);
-        w->verdict = REP_DIFFERS;
+        w->verdict = CLI_REP_DIFFERS;
     }
 }
 
-static void case_rows(lf_report *r, const fcase *cs)
+static void case_rows(cli_report *r, const fcase *cs)
 {
     const fcase *c1 = &cs[CASE1], *c1b = &cs[CASE1B], *c2 = &cs[CASE2];
     double sp, cl;
     int st;
-    rep_row *w;
+    cli_rep_row *w;
     const char *why_model =
         "The paper gives neither the tail, the body drag, the wing's hinge position nor the "
         "flapping amplitude, so the outcome depends on assumed parameters (docs/flight.md).";
     if (c1->wanted) {
         case_outcome(c1, &sp, &cl, &st);
-        w = rep_row_add(r, "§6.2, Fig. 13(a)",
+        w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
                         "flight speed after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
         if (w) {
             flight_compare(w, c1, c1->paper_speed_m_s, sp);
@@ -176,9 +176,9 @@ static void case_rows(lf_report *r, const fcase *cs)
             outcome_note(w, c1);
             inputs_note(w, c1);
             paper_arithmetic_note(w, c1->paper_speed_m_s, c1->paper_climb_m_s);
-            rep_row_note(w, "%s", why_model);
+            cli_rep_row_note(w, "%s", why_model);
         }
-        w = rep_row_add(r, "§6.2, Fig. 13(a)",
+        w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
                         "climb rate after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
         if (w) {
             flight_compare(w, c1, c1->paper_climb_m_s, cl);
@@ -186,7 +186,7 @@ static void case_rows(lf_report *r, const fcase *cs)
             outcome_note(w, c1);
             inputs_note(w, c1);
         }
-        w = rep_row_add(r, "§6.2, Fig. 13(a)",
+        w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
                         "\"a constant increase in height and distance\" (1 Hz, 8.8 m/s leap)", "");
         if (w) {
             snprintf(w->paper, sizeof w->paper, "height and distance keep increasing");
@@ -194,21 +194,21 @@ static void case_rows(lf_report *r, const fcase *cs)
                 const lf_flight_result *f = &c1->res.flight;
                 int climbing =
                     cl > 0 && (f->outcome == LF_OUT_STEADY || f->outcome == LF_OUT_TIME_LIMIT);
-                w->verdict = climbing ? REP_REPRODUCED : REP_DIFFERS;
+                w->verdict = climbing ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
                 if (isfinite(cl)) {
                     snprintf(w->ours, sizeof w->ours, "%s at t = %.2f s; climb %.2f m/s at the end",
                              lf_flight_outcome_name(f->outcome), f->event_time_s, cl);
                 } else if (f->outcome == LF_OUT_TIME_LIMIT) {
                     snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
                              f->event_time_s);
-                    w->verdict = REP_NOT_RUN;
+                    w->verdict = CLI_REP_NOT_RUN;
                 } else {
                     snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
                              lf_flight_outcome_name(f->outcome), f->event_time_s);
                 }
             } else {
                 snprintf(w->ours, sizeof w->ours, "not computed");
-                w->verdict = REP_NOT_RUN;
+                w->verdict = CLI_REP_NOT_RUN;
             }
             snprintf(w->criterion, sizeof w->criterion, "airborne and climbing at the end");
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
@@ -218,24 +218,24 @@ static void case_rows(lf_report *r, const fcase *cs)
         {
             char fig[40];
             snprintf(fig, sizeof fig, "flight-%s-lift", c1->id);
-            rep_row_plotted(r, "§6.2, Fig. 13(b)",
+            cli_rep_row_plotted(r, "§6.2, Fig. 13(b)",
                             "lift at 1 Hz: \"limited fluctuation in amplitude due to low theta_a\"",
                             fig, "lift over time in the figure");
         }
     }
     if (c1b->wanted) {
         case_outcome(c1b, &sp, &cl, &st);
-        w = rep_row_add(r, "Fig. 13 caption", "flight speed after a 10 m/s leap, 1 Hz (caption)",
+        w = cli_rep_row_add(r, "Fig. 13 caption", "flight speed after a 10 m/s leap, 1 Hz (caption)",
                         "m/s");
         if (w) {
             flight_compare(w, c1b, c1b->paper_speed_m_s, sp);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1b->id);
-            rep_row_note(w, "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
+            cli_rep_row_note(w, "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
                             "8.8 m/s; we run both, the paper's outcome is stated for the text's.");
             outcome_note(w, c1b);
             inputs_note(w, c1b);
         }
-        w = rep_row_add(r, "Fig. 13 caption", "climb rate after a 10 m/s leap, 1 Hz (caption)",
+        w = cli_rep_row_add(r, "Fig. 13 caption", "climb rate after a 10 m/s leap, 1 Hz (caption)",
                         "m/s");
         if (w) {
             flight_compare(w, c1b, c1b->paper_climb_m_s, cl);
@@ -246,7 +246,7 @@ static void case_rows(lf_report *r, const fcase *cs)
     }
     if (c2->wanted) {
         case_outcome(c2, &sp, &cl, &st);
-        w = rep_row_add(r, "§6.2, Fig. 14(a)", "steady flight speed after a 9.2 m/s leap, 5 Hz",
+        w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "steady flight speed after a 9.2 m/s leap, 5 Hz",
                         "m/s");
         if (w) {
             flight_compare(w, c2, c2->paper_speed_m_s, sp);
@@ -254,9 +254,9 @@ static void case_rows(lf_report *r, const fcase *cs)
             outcome_note(w, c2);
             inputs_note(w, c2);
             paper_arithmetic_note(w, c2->paper_speed_m_s, c2->paper_climb_m_s);
-            rep_row_note(w, "%s", why_model);
+            cli_rep_row_note(w, "%s", why_model);
         }
-        w = rep_row_add(r, "§6.2, Fig. 14(a)", "steady climb rate after a 9.2 m/s leap, 5 Hz",
+        w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "steady climb rate after a 9.2 m/s leap, 5 Hz",
                         "m/s");
         if (w) {
             flight_compare(w, c2, c2->paper_climb_m_s, cl);
@@ -264,17 +264,17 @@ static void case_rows(lf_report *r, const fcase *cs)
             outcome_note(w, c2);
             inputs_note(w, c2);
         }
-        w = rep_row_add(r, "§6.2, Fig. 14(a)", "a steady state is reached (5 Hz, 9.2 m/s leap)",
+        w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "a steady state is reached (5 Hz, 9.2 m/s leap)",
                         "");
         if (w) {
             snprintf(w->paper, sizeof w->paper, "steady flight");
             if (c2->ran) {
                 const lf_flight_result *f = &c2->res.flight;
                 snprintf(w->ours, sizeof w->ours, "%s", lf_flight_outcome_name(f->outcome));
-                w->verdict = f->steady.reached ? REP_REPRODUCED : REP_DIFFERS;
+                w->verdict = f->steady.reached ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
             } else {
                 snprintf(w->ours, sizeof w->ours, "not computed");
-                w->verdict = REP_NOT_RUN;
+                w->verdict = CLI_REP_NOT_RUN;
             }
             snprintf(w->criterion, sizeof w->criterion, "steady-state criterion of docs/flight.md");
             outcome_note(w, c2);
@@ -283,19 +283,19 @@ static void case_rows(lf_report *r, const fcase *cs)
         {
             char fig[40];
             snprintf(fig, sizeof fig, "flight-%s-lift", c2->id);
-            rep_row_plotted(r, "§6.2, Fig. 14(b)", "lift at 5 Hz after a 9.2 m/s leap", fig,
+            cli_rep_row_plotted(r, "§6.2, Fig. 14(b)", "lift at 5 Hz after a 9.2 m/s leap", fig,
                             "lift over time in the figure");
         }
     }
-    w = rep_row_add(r, "abstract; ERRATA #14",
+    w = cli_rep_row_add(r, "abstract; ERRATA #14",
                     "abstract's cases: 45°, 12 m/s leap against 5 Hz with an 11 m/s leap", "");
     if (w) {
         snprintf(w->paper, sizeof w->paper,
                  "\"attains a steady-state flight which almost equals "
                  "its initial velocity\"");
         snprintf(w->ours, sizeof w->ours, "not run (the text's cases are run instead)");
-        w->verdict = REP_CANNOT;
-        rep_row_note(w, "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
+        w->verdict = CLI_REP_CANNOT;
+        cli_rep_row_note(w, "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
                         "text (8.8 m/s at 1 Hz, 9.2 m/s at 5 Hz), which is where outcomes are "
                         "reported; run them with --set run.case2_liftoff_m_s=11 if wanted.");
     }
@@ -350,9 +350,9 @@ static void noleap_run(const lf_model *base, noleap *nl)
     free(m);
 }
 
-static void noleap_row(lf_report *r, const noleap *nl)
+static void noleap_row(cli_report *r, const noleap *nl)
 {
-    rep_row *w = rep_row_add(r, "§6.1", "wings flapping, no leap: lift-off at some frequency?", "");
+    cli_rep_row *w = cli_rep_row_add(r, "§6.1", "wings flapping, no leap: lift-off at some frequency?", "");
     if (!w) {
         return;
     }
@@ -360,8 +360,8 @@ static void noleap_row(lf_report *r, const noleap *nl)
     snprintf(w->fig, sizeof w->fig, "flight-noleap");
     if (!nl->ran) {
         snprintf(w->ours, sizeof w->ours, "not computed");
-        w->verdict = REP_NOT_RUN;
-        rep_row_note(w, "%.500s", nl->why);
+        w->verdict = CLI_REP_NOT_RUN;
+        cli_rep_row_note(w, "%.500s", nl->why);
         return;
     }
     double cmax = 0;
@@ -372,21 +372,21 @@ static void noleap_row(lf_report *r, const noleap *nl)
              nl->n, nl->f[0], nl->f[nl->n - 1]);
     w->ours_v = nl->lifted;
     snprintf(w->criterion, sizeof w->criterion, "no frequency lifts off");
-    w->verdict = nl->lifted == 0 ? REP_REPRODUCED : REP_DIFFERS;
-    rep_row_note(w,
+    w->verdict = nl->lifted == 0 ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+    cli_rep_row_note(w,
                  "Vehicle at rest on the ground, wings flapping from t = 0; the largest "
                  "cycle-mean vertical aerodynamic force was %.2f of the weight. The paper ran "
                  "up to 18 Hz (its sweep range).",
                  cmax);
     if (nl->why[0]) {
-        rep_row_note(w, "Stopped early: %.300s", nl->why);
+        cli_rep_row_note(w, "Stopped early: %.300s", nl->why);
     }
 }
 
-static void sweep_range_row(lf_report *r)
+static void sweep_range_row(cli_report *r)
 {
-    rep_row *w =
-        rep_row_add(r, "§6.2", "design space swept: f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°", "");
+    cli_rep_row *w =
+        cli_rep_row_add(r, "§6.2", "design space swept: f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°", "");
     if (!w) {
         return;
     }
@@ -397,7 +397,7 @@ static void sweep_range_row(lf_report *r)
     snprintf(w->paper, sizeof w->paper, "f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°");
     if (lf_model_bind(&copy, &cfg, &err) != LF_OK) {
         snprintf(w->ours, sizeof w->ours, "not computed");
-        rep_row_note(w, "%.500s", err.msg);
+        cli_rep_row_note(w, "%.500s", err.msg);
         return;
     }
     static const char *const keys[3][2] = {
@@ -417,8 +417,8 @@ static void sweep_range_row(lf_report *r)
     }
     snprintf(w->ours, sizeof w->ours, "accepted: %s, %s, %s %s", txt[0], txt[1], txt[2], "rad");
     snprintf(w->criterion, sizeof w->criterion, "the ranges are valid inputs");
-    w->verdict = okc ? REP_REPRODUCED : REP_DIFFERS;
-    rep_row_note(w, "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
+    w->verdict = okc ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+    cli_rep_row_note(w, "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
                     "flight.speed0_m_s=0.05:20:100 --vary wing.theta_a_deg=0:10:11` runs the "
                     "paper's full grid (docs/sweep.md); give its output to `report --sweep` for "
                     "maps.");
@@ -426,11 +426,11 @@ static void sweep_range_row(lf_report *r)
 
 /* ---- figures -------------------------------------------------------------------- */
 
-static void case_figures(lf_report *r, const fcase *c)
+static void case_figures(cli_report *r, const fcase *c)
 {
     int n = (int)c->n;
     if (n < 2) {
-        rep_notice(r, "fail", "%s: no samples to draw.", c->label);
+        cli_rep_notice(r, "fail", "%s: no samples to draw.", c->label);
         return;
     }
     double *b = malloc((size_t)n * 4 * sizeof *b);
@@ -449,8 +449,8 @@ static void case_figures(lf_report *r, const fcase *c)
     char cap[700], title[160];
     const lf_flight_result *f = &c->res.flight;
     {
-        lf_series s[2] = {{t, x, n, "horizontal distance x", 0}, {t, z, n, "height z", 0}};
-        lf_axes ax = {0};
+        cli_series s[2] = {{t, x, n, "horizontal distance x", 0}, {t, z, n, "height z", 0}};
+        cli_axes ax = {0};
         snprintf(title, sizeof title, "Displacements, %s (paper %s a)", c->label, c->paper_fig);
         ax.title = title;
         ax.xlabel = "time t [s]";
@@ -461,11 +461,11 @@ static void case_figures(lf_report *r, const fcase *c)
                  c->label, c->res.liftoff_time_s, f->reason);
         char id[40];
         snprintf(id, sizeof id, "flight-%s-displacement", c->id);
-        rep_fig_lines(r, id, cap, &ax, s, 2);
+        cli_rep_fig_lines(r, id, cap, &ax, s, 2);
     }
     {
-        lf_series s[2] = {{t, lift, n, "lift of the wings", 0}, {wtx, wty, 2, "weight", 2}};
-        lf_axes ax = {0};
+        cli_series s[2] = {{t, lift, n, "lift of the wings", 0}, {wtx, wty, 2, "weight", 2}};
+        cli_axes ax = {0};
         snprintf(title, sizeof title, "Lift, %s (paper %s b)", c->label, c->paper_fig);
         ax.title = title;
         ax.xlabel = "time t [s]";
@@ -477,15 +477,15 @@ static void case_figures(lf_report *r, const fcase *c)
                  c->label, wt);
         char id[40];
         snprintf(id, sizeof id, "flight-%s-lift", c->id);
-        rep_fig_lines(r, id, cap, &ax, s, 2);
+        cli_rep_fig_lines(r, id, cap, &ax, s, 2);
     }
     free(b);
 }
 
 /* Airspeed and climb rate of all cases, two panels. */
-static void speeds_figure(lf_report *r, const fcase *cs)
+static void speeds_figure(cli_report *r, const fcase *cs)
 {
-    lf_series s[2 * NCASES];
+    cli_series s[2 * NCASES];
     double *mem[NCASES] = {0};
     int nser = 0, k = 0;
     for (int c = 0; c < NCASES; c++) {
@@ -503,7 +503,7 @@ static void speeds_figure(lf_report *r, const fcase *cs)
             v[i] = cs[c].s[i].airspeed_m_s;
             w[i] = cs[c].s[i].vz_m_s;
         }
-        s[k] = (lf_series){t, v, n, cs[c].label, c == CASE1B ? 1 : 0};
+        s[k] = (cli_series){t, v, n, cs[c].label, c == CASE1B ? 1 : 0};
         k++;
     }
     int nv = k;
@@ -512,13 +512,13 @@ static void speeds_figure(lf_report *r, const fcase *cs)
             continue;
         }
         int n = (int)cs[c].n;
-        s[k++] = (lf_series){mem[c], mem[c] + 2 * n, n, NULL, c == CASE1B ? 1 : 0};
+        s[k++] = (cli_series){mem[c], mem[c] + 2 * n, n, NULL, c == CASE1B ? 1 : 0};
     }
     nser = k;
     if (nv > 0) {
         const char *yl[2] = {"airspeed [m/s]", "climb rate [m/s]"};
         int first[2] = {0, nv}, count[2] = {nv, nser - nv};
-        rep_fig_panels(r, "flight-speeds",
+        cli_rep_fig_panels(r, "flight-speeds",
                        "Airspeed and climb rate (vertical speed of the CG) over time for the "
                        "paper's leap cases; the paper reports 7.8 m/s and 4.8 m/s climb at 1 Hz, "
                        "8.2 m/s and 4.5 m/s climb at 5 Hz.",
@@ -534,10 +534,10 @@ static void speeds_figure(lf_report *r, const fcase *cs)
  * force and vertical aerodynamic force in vehicle weights over time in ms;
  * (2) after lift-off, the vertical aerodynamic force against the weight for
  * three flap periods (at least a second). One panel per case. */
-static void handover_figures(lf_report *r, const fcase *cs)
+static void handover_figures(cli_report *r, const fcase *cs)
 {
     for (int fig = 0; fig < 2; fig++) {
-        lf_series s[3 * NCASES];
+        cli_series s[3 * NCASES];
         double *mem[NCASES] = {0};
         const char *yl[NCASES];
         int first[NCASES], count[NCASES], np = 0, k = 0;
@@ -577,17 +577,17 @@ static void handover_figures(lf_report *r, const fcase *cs)
             wl[2] = wl[3] = 1.0;
             first[np] = k;
             if (fig == 0) {
-                s[k++] = (lf_series){t, leg, n, np == 0 ? "leg (ground) force, vertical" : NULL, 0};
+                s[k++] = (cli_series){t, leg, n, np == 0 ? "leg (ground) force, vertical" : NULL, 0};
             }
-            s[k++] = (lf_series){t, aero, n, np == 0 ? "aerodynamic force, vertical" : NULL, 0};
-            s[k++] = (lf_series){wl, wl + 2, 2, np == 0 ? "weight" : NULL, 2};
+            s[k++] = (cli_series){t, aero, n, np == 0 ? "aerodynamic force, vertical" : NULL, 0};
+            s[k++] = (cli_series){wl, wl + 2, 2, np == 0 ? "weight" : NULL, 2};
             count[np] = fig == 0 ? 3 : 2;
             snprintf(ylab[np], sizeof ylab[np], "%.3g Hz: force/weight", q->hz);
             yl[np] = ylab[np];
             np++;
         }
         if (np > 0 && fig == 0) {
-            rep_fig_panels(r, "flight-handover",
+            cli_rep_fig_panels(r, "flight-handover",
                            "The hand-over, stance: the vertical force of the leg on the vehicle "
                            "(the ground reaction through the leg) and the vertical aerodynamic "
                            "force of wings, tail and body, in vehicle weights, from the crouch "
@@ -612,7 +612,7 @@ static void handover_figures(lf_report *r, const fcase *cs)
                         ct >= 0 ? (snprintf(a, sizeof a, "at t = %.2f s", ct), a) : "never");
                 }
             }
-            rep_fig_panels(r, "flight-carry", cap, "Hand-over: the wings after lift-off",
+            cli_rep_fig_panels(r, "flight-carry", cap, "Hand-over: the wings after lift-off",
                            "time t [s]", np, yl, s, first, count);
         }
         for (int c = 0; c < NCASES; c++) {
@@ -621,19 +621,19 @@ static void handover_figures(lf_report *r, const fcase *cs)
     }
 }
 
-static void noleap_figure(lf_report *r, const noleap *nl)
+static void noleap_figure(cli_report *r, const noleap *nl)
 {
     if (!nl->ran || nl->n < 1) {
         return;
     }
     double one_x[2] = {nl->f[0], nl->f[nl->n - 1]}, one_y[2] = {1.0, 1.0};
-    lf_series s[3] = {
+    cli_series s[3] = {
         {nl->f, nl->carry, nl->n, "largest cycle-mean vertical aero force / weight", 4},
         {one_x, one_y, 2, "weight (lift-off needs > 1)", 2},
         {nl->f, nl->height, nl->n, NULL, 4}};
     const char *yl[2] = {"aero force / weight [1]", "highest CG rise [m]"};
     int first[2] = {0, 2}, count[2] = {2, 1};
-    rep_fig_panels(r, "flight-noleap",
+    cli_rep_fig_panels(r, "flight-noleap",
                    "Wings flapping with the vehicle at rest on the ground and no leap: the "
                    "largest cycle-mean vertical aerodynamic force as a fraction of the weight, "
                    "and the highest rise of the CG, against the flapping frequency.",
@@ -651,20 +651,20 @@ static void rotate(double a, double x, double z, double *ox, double *oz)
 /* Frames of case @p c: the stance drawn from the leap stage (crank angle over
  * time, the leg at each instant), then the rigid vehicle with the locked leg
  * and the flapping wings for a few beats. */
-static void animation(lf_report *r, const fcase *c)
+static void animation(cli_report *r, const fcase *c)
 {
     const lf_model *m = c->m;
     lf_leap_chain chain;
     lf_error err;
     lf_error_clear(&err);
     if (lf_leap_chain_build(&m->leg, &m->body, &m->spring, &m->leap, &chain, &err) != LF_OK) {
-        rep_notice(r, "fail", "No animation: %s", err.msg);
+        cli_rep_notice(r, "fail", "No animation: %s", err.msg);
         return;
     }
     size_t cap = lf_leap_samples_bound(&m->leap);
     lf_leap_sample *ls = calloc(cap ? cap : 1, sizeof *ls);
     int maxf = 900;
-    rep_anim_frame *fr = calloc((size_t)maxf, sizeof *fr);
+    cli_rep_anim_frame *fr = calloc((size_t)maxf, sizeof *fr);
     if (!ls || !fr) {
         free(ls);
         free(fr);
@@ -689,13 +689,13 @@ static void animation(lf_report *r, const fcase *c)
                 lf_leap_chain_pose(&chain, q->crank_rad, q->foot_rad, &p, NULL) != LF_OK) {
                 continue;
             }
-            rep_anim_frame *f = &fr[nf++];
+            cli_rep_anim_frame *f = &fr[nf++];
             f->t_s = q->t_s;
             f->x_m = q->x_m;
             f->z_m = q->z_m;
             f->pitch_rad = q->pitch_rad;
-            const double *pts[REP_ANIM_NPTS] = {p.toe, p.heel, p.o2, p.a, p.b, p.o4, p.o2};
-            for (int k = 0; k < REP_ANIM_NPTS; k++) {
+            const double *pts[CLI_REP_ANIM_NPTS] = {p.toe, p.heel, p.o2, p.a, p.b, p.o4, p.o2};
+            for (int k = 0; k < CLI_REP_ANIM_NPTS; k++) {
                 f->leg_x_m[k] = pts[k][0];
                 f->leg_z_m[k] = pts[k][1];
             }
@@ -704,11 +704,11 @@ static void animation(lf_report *r, const fcase *c)
         }
         /* the locked leg in the body frame at lift-off */
         lf_leap_pose p;
-        double off_x[REP_ANIM_NPTS], off_z[REP_ANIM_NPTS], bdx = 0, bdz = 0;
+        double off_x[CLI_REP_ANIM_NPTS], off_z[CLI_REP_ANIM_NPTS], bdx = 0, bdz = 0;
         int have = lf_leap_chain_pose(&chain, lr.crank_rad, lr.foot_rad, &p, NULL) == LF_OK;
         if (have) {
-            const double *pts[REP_ANIM_NPTS] = {p.toe, p.heel, p.o2, p.a, p.b, p.o4, p.o2};
-            for (int k = 0; k < REP_ANIM_NPTS; k++) {
+            const double *pts[CLI_REP_ANIM_NPTS] = {p.toe, p.heel, p.o2, p.a, p.b, p.o4, p.o2};
+            for (int k = 0; k < CLI_REP_ANIM_NPTS; k++) {
                 rotate(-p.pitch_rad, pts[k][0] - p.com[0], pts[k][1] - p.com[1], &off_x[k],
                        &off_z[k]);
             }
@@ -730,14 +730,14 @@ static void animation(lf_report *r, const fcase *c)
                 break;
             }
             next = q->t_s + dt;
-            rep_anim_frame *f = &fr[nf++];
+            cli_rep_anim_frame *f = &fr[nf++];
             f->t_s = q->t_s;
             double ox, oz;
             rotate(q->pitch_rad, bdx, bdz, &ox, &oz);
             f->x_m = q->x_m + ox;
             f->z_m = q->z_m + oz;
             f->pitch_rad = q->pitch_rad;
-            for (int k = 0; k < REP_ANIM_NPTS; k++) {
+            for (int k = 0; k < CLI_REP_ANIM_NPTS; k++) {
                 double lx = have ? off_x[k] : 0.0, lz = have ? off_z[k] : 0.0;
                 rotate(q->pitch_rad, lx, lz, &ox, &oz);
                 f->leg_x_m[k] = q->x_m + ox;
@@ -761,9 +761,9 @@ static void animation(lf_report *r, const fcase *c)
                  "%.2f s of flight. Side view following the vehicle (ground ticks every 0.1 m) "
                  "and, right, a front view of the wings.",
                  c->label, t_lo, c->hz, t_stop - t_lo);
-        rep_anim_write(r, fr, nf, span, chord, m->flight.hinge_x_m, m->flight.hinge_z_m, caption);
+        cli_rep_anim_write(r, fr, nf, span, chord, m->flight.hinge_x_m, m->flight.hinge_z_m, caption);
     } else {
-        rep_notice(r, "fail", "No animation: the leap of %s did not lift off (%s).", c->label,
+        cli_rep_notice(r, "fail", "No animation: the leap of %s did not lift off (%s).", c->label,
                    err.msg[0] ? err.msg : lr.reason);
     }
     free(ls);
@@ -772,7 +772,7 @@ static void animation(lf_report *r, const fcase *c)
 
 /* ---- the section ----------------------------------------------------------------- */
 
-void rep_section_flight(lf_report *r)
+void cli_rep_section_flight(cli_report *r)
 {
     const lf_model *m = r->m;
     const lf_run_def *rn = &m->run;
@@ -780,9 +780,9 @@ void rep_section_flight(lf_report *r)
     lf_paper_case pcs[NCASES];
     lf_paper_cases(rn, pcs);
     char lab[NCASES][64];
-    lf_report_cases own;
+    cli_report_cases own;
     memset(&own, 0, sizeof own);
-    const lf_report_cases *src = r->cases ? r->cases : &own;
+    const cli_report_cases *src = r->cases ? r->cases : &own;
     fcase cs[NCASES];
     memset(cs, 0, sizeof cs);
     for (int c = 0; c < NCASES; c++) {
@@ -792,11 +792,11 @@ void rep_section_flight(lf_report *r)
             own.c[c].pc = pcs[c];
             own.c[c].wanted = pcs[c].liftoff_m_s > 0;
             if (own.c[c].wanted) {
-                lf_cli_info(r->o, "report section: flight %s", lab[c]);
-                lf_report_case_fly(m, 0, &own.c[c]);
+                cli_info(r->o, "report section: flight %s", lab[c]);
+                cli_report_case_fly(m, 0, &own.c[c]);
             }
         }
-        const lf_report_case *q = &src->c[c];
+        const cli_report_case *q = &src->c[c];
         fcase *f = &cs[c];
         f->id = q->pc.id;
         f->label = lab[c];
@@ -817,16 +817,16 @@ void rep_section_flight(lf_report *r)
         f->n = q->n;
         f->wing_ok = q->r.wing_ok;
         f->wing = q->r.wing;
-        f->ndiff = fl_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
+        f->ndiff = lfi_flight_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
     }
     noleap nl;
     memset(&nl, 0, sizeof nl);
     if (rn->no_leap) {
-        lf_cli_info(r->o, "report section: wings on, no leap (%d frequencies)", rn->no_leap_count);
+        cli_info(r->o, "report section: wings on, no leap (%d frequencies)", rn->no_leap_count);
         noleap_run(m, &nl);
     }
 
-    rep_section_begin(
+    cli_rep_section_begin(
         r, "flight", "The flights (paper Figs. 13 and 14)",
         "Longitudinal flight of body, wings and tail after lift-off; the leap's lift-off state "
         "seeds the flight. For each of the paper's leap cases the spring is sized for the "
@@ -839,7 +839,7 @@ void rep_section_flight(lf_report *r)
     }
     sweep_range_row(r);
 
-    rep_puts(&r->body, "<div class=\"tablewrap\"><table><thead><tr><th>case</th><th>lift-off "
+    cli_rep_puts(&r->body, "<div class=\"tablewrap\"><table><thead><tr><th>case</th><th>lift-off "
                        "speed</th><th>spring k</th><th>outcome</th><th>speed</th><th>climb "
                        "rate</th><th>range</th><th>highest CG</th></tr></thead><tbody>\n");
     for (int c = 0; c < NCASES; c++) {
@@ -847,12 +847,12 @@ void rep_section_flight(lf_report *r)
         if (!q->wanted) {
             continue;
         }
-        rep_puts(&r->body, "<tr><td>");
-        rep_esc(&r->body, q->label);
+        cli_rep_puts(&r->body, "<tr><td>");
+        cli_rep_esc(&r->body, q->label);
         if (!q->ran) {
-            rep_puts(&r->body, "</td><td colspan=\"7\">not computed: ");
-            rep_esc(&r->body, q->why);
-            rep_puts(&r->body, "</td></tr>\n");
+            cli_rep_puts(&r->body, "</td><td colspan=\"7\">not computed: ");
+            cli_rep_esc(&r->body, q->why);
+            cli_rep_puts(&r->body, "</td></tr>\n");
             r->stage_failed++;
             continue;
         }
@@ -860,39 +860,39 @@ void rep_section_flight(lf_report *r)
         int st;
         case_outcome(q, &sp, &cl, &st);
         char a[32], b[32];
-        rep_printf(&r->body,
+        cli_rep_printf(&r->body,
                    "</td><td>%.2f m/s</td><td>%.3g N·m/rad</td><td>%s</td><td>%s m/s%s</td>"
                    "<td>%s m/s</td><td>%.1f m</td><td>%.2f m</td></tr>\n",
                    q->res.liftoff_speed_m_s, q->sz.value,
-                   lf_flight_outcome_name(q->res.flight.outcome), rep_num(a, sizeof a, sp, 3),
-                   st ? " (steady)" : " (last cycle)", rep_num(b, sizeof b, cl, 3),
+                   lf_flight_outcome_name(q->res.flight.outcome), cli_rep_num(a, sizeof a, sp, 3),
+                   st ? " (steady)" : " (last cycle)", cli_rep_num(b, sizeof b, cl, 3),
                    q->res.flight.range_m, q->res.flight.max_z_m);
     }
-    rep_puts(&r->body, "</tbody></table></div>\n");
+    cli_rep_puts(&r->body, "</tbody></table></div>\n");
     for (int c = 0; c < NCASES; c++) {
         if (cs[c].wanted && cs[c].ran) {
-            rep_printf(&r->body, "<h3>%s</h3>\n", cs[c].label);
-            rep_puts(&r->body, "<p>");
-            rep_esc(&r->body, cs[c].res.flight.reason);
-            rep_puts(&r->body, "</p>\n");
-            rep_figs_begin(r);
+            cli_rep_printf(&r->body, "<h3>%s</h3>\n", cs[c].label);
+            cli_rep_puts(&r->body, "<p>");
+            cli_rep_esc(&r->body, cs[c].res.flight.reason);
+            cli_rep_puts(&r->body, "</p>\n");
+            cli_rep_figs_begin(r);
             case_figures(r, &cs[c]);
-            rep_figs_end(r);
+            cli_rep_figs_end(r);
         }
     }
-    rep_puts(&r->body, "<h3>All cases: speeds and the hand-over of forces</h3>\n");
-    rep_figs_begin(r);
+    cli_rep_puts(&r->body, "<h3>All cases: speeds and the hand-over of forces</h3>\n");
+    cli_rep_figs_begin(r);
     speeds_figure(r, cs);
     handover_figures(r, cs);
     if (rn->no_leap) {
         if (nl.ran) {
             noleap_figure(r, &nl);
         } else {
-            rep_notice(r, "fail", "Wings on, no leap: not computed (%s).", nl.why);
+            cli_rep_notice(r, "fail", "Wings on, no leap: not computed (%s).", nl.why);
         }
     }
-    rep_figs_end(r);
-    rep_section_end(r);
+    cli_rep_figs_end(r);
+    cli_rep_section_end(r);
 
     /* the animation: the 5 Hz case if it flew, else the first that did */
     const fcase *an = NULL;
@@ -902,14 +902,14 @@ void rep_section_flight(lf_report *r)
             an = &cs[order[k]];
         }
     }
-    rep_section_begin(r, "animation", "Animation: the leap and the first wing beats", "");
+    cli_rep_section_begin(r, "animation", "Animation: the leap and the first wing beats", "");
     if (an) {
         animation(r, an);
     } else {
-        rep_notice(r, "fail", "No leap case lifted off, so there is nothing to animate.");
+        cli_rep_notice(r, "fail", "No leap case lifted off, so there is nothing to animate.");
     }
-    rep_section_end(r);
+    cli_rep_section_end(r);
     for (int c = 0; c < NCASES; c++) {
-        lf_report_case_free(&own.c[c]);
+        cli_report_case_free(&own.c[c]);
     }
 }

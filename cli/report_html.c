@@ -12,7 +12,7 @@
 
 /* ---- buffer ------------------------------------------------------------------- */
 
-static int grow(rep_buf *b, size_t need)
+static int grow(cli_rep_buf *b, size_t need)
 {
     if (b->failed) {
         return -1;
@@ -34,13 +34,13 @@ static int grow(rep_buf *b, size_t need)
     return 0;
 }
 
-void rep_buf_free(rep_buf *b)
+void cli_rep_buf_free(cli_rep_buf *b)
 {
     free(b->s);
     memset(b, 0, sizeof *b);
 }
 
-void rep_putn(rep_buf *b, const char *s, size_t n)
+void cli_rep_putn(cli_rep_buf *b, const char *s, size_t n)
 {
     if (grow(b, n) != 0) {
         return;
@@ -50,12 +50,12 @@ void rep_putn(rep_buf *b, const char *s, size_t n)
     b->s[b->len] = '\0';
 }
 
-void rep_puts(rep_buf *b, const char *s)
+void cli_rep_puts(cli_rep_buf *b, const char *s)
 {
-    rep_putn(b, s, strlen(s));
+    cli_rep_putn(b, s, strlen(s));
 }
 
-void rep_printf(rep_buf *b, const char *fmt, ...)
+void cli_rep_printf(cli_rep_buf *b, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -70,20 +70,20 @@ void rep_printf(rep_buf *b, const char *fmt, ...)
     va_end(aq);
 }
 
-void rep_esc(rep_buf *b, const char *s)
+void cli_rep_esc(cli_rep_buf *b, const char *s)
 {
     for (const char *p = s; p && *p; p++) {
         switch (*p) {
-        case '&': rep_puts(b, "&amp;"); break;
-        case '<': rep_puts(b, "&lt;"); break;
-        case '>': rep_puts(b, "&gt;"); break;
-        case '"': rep_puts(b, "&quot;"); break;
-        default: rep_putn(b, p, 1); break;
+        case '&': cli_rep_puts(b, "&amp;"); break;
+        case '<': cli_rep_puts(b, "&lt;"); break;
+        case '>': cli_rep_puts(b, "&gt;"); break;
+        case '"': cli_rep_puts(b, "&quot;"); break;
+        default: cli_rep_putn(b, p, 1); break;
         }
     }
 }
 
-const char *rep_num(char *buf, size_t n, double v, int sig)
+const char *cli_rep_num(char *buf, size_t n, double v, int sig)
 {
     if (!isfinite(v)) {
         snprintf(buf, n, "\u2014");
@@ -95,49 +95,49 @@ const char *rep_num(char *buf, size_t n, double v, int sig)
 
 /* ---- sections ------------------------------------------------------------------ */
 
-void rep_section_begin(lf_report *r, const char *anchor, const char *title, const char *intro)
+void cli_rep_section_begin(cli_report *r, const char *anchor, const char *title, const char *intro)
 {
     r->nsection++;
     snprintf(r->anchor, sizeof r->anchor, "%s", anchor);
     r->ngroups = 0;
-    rep_printf(&r->toc, "<li><a href=\"#%s\">%d. ", anchor, r->nsection);
-    rep_esc(&r->toc, title);
-    rep_puts(&r->toc, "</a></li>\n");
-    rep_printf(&r->body, "<section id=\"%s\">\n<h2>%d. ", anchor, r->nsection);
-    rep_esc(&r->body, title);
-    rep_puts(&r->body, "</h2>\n");
+    cli_rep_printf(&r->toc, "<li><a href=\"#%s\">%d. ", anchor, r->nsection);
+    cli_rep_esc(&r->toc, title);
+    cli_rep_puts(&r->toc, "</a></li>\n");
+    cli_rep_printf(&r->body, "<section id=\"%s\">\n<h2>%d. ", anchor, r->nsection);
+    cli_rep_esc(&r->body, title);
+    cli_rep_puts(&r->body, "</h2>\n");
     if (intro && *intro) {
-        rep_puts(&r->body, "<p class=\"intro\">");
-        rep_puts(&r->body, intro); /* trusted HTML written by the report itself */
-        rep_puts(&r->body, "</p>\n");
+        cli_rep_puts(&r->body, "<p class=\"intro\">");
+        cli_rep_puts(&r->body, intro); /* trusted HTML written by the report itself */
+        cli_rep_puts(&r->body, "</p>\n");
     }
 }
 
-void rep_section_end(lf_report *r)
+void cli_rep_section_end(cli_report *r)
 {
-    rep_puts(&r->body, "</section>\n");
+    cli_rep_puts(&r->body, "</section>\n");
 }
 
-void rep_notice(lf_report *r, const char *kind, const char *fmt, ...)
+void cli_rep_notice(cli_report *r, const char *kind, const char *fmt, ...)
 {
     char msg[2048];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    rep_printf(&r->body, "<p class=\"notice %s\">", kind);
-    rep_esc(&r->body, msg);
-    rep_puts(&r->body, "</p>\n");
+    cli_rep_printf(&r->body, "<p class=\"notice %s\">", kind);
+    cli_rep_esc(&r->body, msg);
+    cli_rep_puts(&r->body, "</p>\n");
 }
 
-void rep_figs_begin(lf_report *r)
+void cli_rep_figs_begin(cli_report *r)
 {
-    rep_printf(&r->body, "<div class=\"figs\" id=\"figs-%s-%d\">\n", r->anchor, ++r->ngroups);
+    cli_rep_printf(&r->body, "<div class=\"figs\" id=\"figs-%s-%d\">\n", r->anchor, ++r->ngroups);
 }
 
-void rep_figs_end(lf_report *r)
+void cli_rep_figs_end(cli_report *r)
 {
-    rep_puts(&r->body, "</div>\n");
+    cli_rep_puts(&r->body, "</div>\n");
 }
 
 /* ---- inline SVG ---------------------------------------------------------------- */
@@ -149,18 +149,18 @@ static char *slurp(const char *path, size_t *len, char *err, size_t errlen)
         snprintf(err, errlen, "cannot read %s: %s", path, strerror(errno));
         return NULL;
     }
-    rep_buf b = {0};
+    cli_rep_buf b = {0};
     char chunk[65536];
     size_t n;
     while ((n = fread(chunk, 1, sizeof chunk, f)) > 0) {
-        rep_putn(&b, chunk, n);
+        cli_rep_putn(&b, chunk, n);
     }
     int bad = ferror(f);
     fclose(f);
     if (bad || b.failed || !b.s) {
         snprintf(err, errlen, "cannot read %s: %s", path,
                  b.failed ? "out of memory" : (bad ? "read error" : "empty file"));
-        rep_buf_free(&b);
+        cli_rep_buf_free(&b);
         return NULL;
     }
     *len = b.len;
@@ -169,11 +169,11 @@ static char *slurp(const char *path, size_t *len, char *err, size_t errlen)
 
 /* Copy the attribute list of the root <svg ...> tag without width/height,
  * then add our own class and a responsive size. */
-static void put_root_tag(rep_buf *b, const char *tag, size_t n)
+static void put_root_tag(cli_rep_buf *b, const char *tag, size_t n)
 {
     /* tag points at "<svg", n bytes up to and including '>' */
     size_t i = 4;
-    rep_puts(b, "<svg class=\"plot\" preserveAspectRatio=\"xMidYMid meet\"");
+    cli_rep_puts(b, "<svg class=\"plot\" preserveAspectRatio=\"xMidYMid meet\"");
     while (i < n) {
         /* skip white space */
         while (i < n && (tag[i] == ' ' || tag[i] == '\n' || tag[i] == '\t' || tag[i] == '\r')) {
@@ -206,19 +206,19 @@ static void put_root_tag(rep_buf *b, const char *tag, size_t n)
             (nl == 5 && strncmp(tag + name0, "class", 5) == 0)) {
             continue;
         }
-        rep_puts(b, " ");
-        rep_putn(b, tag + name0, nl);
-        rep_puts(b, "=\"");
-        rep_putn(b, tag + val0, val1 - val0);
-        rep_puts(b, "\"");
+        cli_rep_puts(b, " ");
+        cli_rep_putn(b, tag + name0, nl);
+        cli_rep_puts(b, "=\"");
+        cli_rep_putn(b, tag + val0, val1 - val0);
+        cli_rep_puts(b, "\"");
     }
-    rep_puts(b, ">");
+    cli_rep_puts(b, ">");
 }
 
 /* Append @p s[0..n) with runs of white space between tags collapsed, and
  * id="x" / url(#x) / href="#x" references prefixed so several inline SVGs
  * in one page never share an id. */
-static void put_body(rep_buf *b, const char *s, size_t n, const char *idprefix)
+static void put_body(cli_rep_buf *b, const char *s, size_t n, const char *idprefix)
 {
     size_t i = 0;
     while (i < n) {
@@ -228,34 +228,34 @@ static void put_body(rep_buf *b, const char *s, size_t n, const char *idprefix)
             while (i < n && (s[i] == '\n' || s[i] == '\r' || s[i] == '\t' || s[i] == ' ')) {
                 i++;
             }
-            rep_putn(b, " ", 1);
+            cli_rep_putn(b, " ", 1);
             continue;
         }
         if (c == 'i' && i + 4 <= n && strncmp(s + i, "id=\"", 4) == 0 &&
             (i == 0 || s[i - 1] == ' ' || s[i - 1] == '\n')) {
-            rep_puts(b, "id=\"");
-            rep_puts(b, idprefix);
+            cli_rep_puts(b, "id=\"");
+            cli_rep_puts(b, idprefix);
             i += 4;
             continue;
         }
         if (c == 'u' && i + 5 <= n && strncmp(s + i, "url(#", 5) == 0) {
-            rep_puts(b, "url(#");
-            rep_puts(b, idprefix);
+            cli_rep_puts(b, "url(#");
+            cli_rep_puts(b, idprefix);
             i += 5;
             continue;
         }
         if (c == 'h' && i + 7 <= n && strncmp(s + i, "href=\"#", 7) == 0) {
-            rep_puts(b, "href=\"#");
-            rep_puts(b, idprefix);
+            cli_rep_puts(b, "href=\"#");
+            cli_rep_puts(b, idprefix);
             i += 7;
             continue;
         }
-        rep_putn(b, s + i, 1);
+        cli_rep_putn(b, s + i, 1);
         i++;
     }
 }
 
-int rep_inline_svg(rep_buf *b, const char *path, const char *idprefix, char *err, size_t errlen)
+int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err, size_t errlen)
 {
     size_t len = 0;
     char *s = slurp(path, &len, err, errlen);
@@ -275,19 +275,19 @@ int rep_inline_svg(rep_buf *b, const char *path, const char *idprefix, char *err
     }
     put_root_tag(b, root, (size_t)(end - root) + 1);
     put_body(b, end + 1, (size_t)(close - end - 1), idprefix);
-    rep_puts(b, "</svg>");
+    cli_rep_puts(b, "</svg>");
     free(s);
     return b->failed ? -1 : 0;
 }
 
 /* ---- figures ------------------------------------------------------------------- */
 
-static rep_fig *fig_new(lf_report *r, const char *id, char *path, size_t n)
+static cli_rep_fig *fig_new(cli_report *r, const char *id, char *path, size_t n)
 {
-    if (r->nfigs >= REP_MAX_FIGS) {
+    if (r->nfigs >= CLI_REP_MAX_FIGS) {
         return NULL;
     }
-    rep_fig *f = &r->figs[r->nfigs++];
+    cli_rep_fig *f = &r->figs[r->nfigs++];
     snprintf(f->id, sizeof f->id, "%s", id);
     f->ok = 0;
     snprintf(path, n, "%s/fig-%s.svg", r->tmpdir, id);
@@ -295,17 +295,17 @@ static rep_fig *fig_new(lf_report *r, const char *id, char *path, size_t n)
 }
 
 /* Wrap the drawn file (or the failure) into a <figure>. */
-static int fig_finish(lf_report *r, rep_fig *f, const char *path, const char *caption, int rc,
+static int fig_finish(cli_report *r, cli_rep_fig *f, const char *path, const char *caption, int rc,
                       const char *plot_err)
 {
-    rep_buf *b = &r->body;
-    rep_printf(b, "<figure class=\"fig\" id=\"fig-%s\" data-fig=\"%s\">\n", f->id, f->id);
+    cli_rep_buf *b = &r->body;
+    cli_rep_printf(b, "<figure class=\"fig\" id=\"fig-%s\" data-fig=\"%s\">\n", f->id, f->id);
     char err[600] = "";
     if (rc == 0) {
         char prefix[48];
         snprintf(prefix, sizeof prefix, "%s-", f->id);
         size_t mark = b->len;
-        if (rep_inline_svg(b, path, prefix, err, sizeof err) == 0) {
+        if (cli_rep_inline_svg(b, path, prefix, err, sizeof err) == 0) {
             f->ok = 1;
             r->nfig_ok++;
         } else if (b->len > mark) {
@@ -316,78 +316,78 @@ static int fig_finish(lf_report *r, rep_fig *f, const char *path, const char *ca
         snprintf(err, sizeof err, "%s", plot_err && *plot_err ? plot_err : "plotting failed");
     }
     if (!f->ok) {
-        rep_puts(b, "<p class=\"notice fail\">This figure could not be drawn: ");
-        rep_esc(b, err);
-        rep_puts(b, "</p>\n");
+        cli_rep_puts(b, "<p class=\"notice fail\">This figure could not be drawn: ");
+        cli_rep_esc(b, err);
+        cli_rep_puts(b, "</p>\n");
     }
-    rep_puts(b, "\n<figcaption>");
-    rep_esc(b, caption);
-    rep_puts(b, "</figcaption>\n</figure>\n");
+    cli_rep_puts(b, "\n<figcaption>");
+    cli_rep_esc(b, caption);
+    cli_rep_puts(b, "</figcaption>\n</figure>\n");
     unlink(path);
     return f->ok ? 0 : -1;
 }
 
-int rep_fig_lines(lf_report *r, const char *id, const char *caption, const lf_axes *ax,
-                  const lf_series *s, int ns)
+int cli_rep_fig_lines(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
+                  const cli_series *s, int ns)
 {
     char path[4200], perr[512] = "";
-    rep_fig *f = fig_new(r, id, path, sizeof path);
+    cli_rep_fig *f = fig_new(r, id, path, sizeof path);
     if (!f) {
         return -1;
     }
-    int rc = lf_plot_lines(path, ax, s, ns, perr, sizeof perr);
+    int rc = cli_plot_lines(path, ax, s, ns, perr, sizeof perr);
     return fig_finish(r, f, path, caption, rc, perr);
 }
 
-int rep_fig_panels(lf_report *r, const char *id, const char *caption, const char *title,
+int cli_rep_fig_panels(cli_report *r, const char *id, const char *caption, const char *title,
                    const char *xlabel, int npanels, const char *const *ylabels,
-                   const lf_series *series, const int *first, const int *count)
+                   const cli_series *series, const int *first, const int *count)
 {
     char path[4200], perr[512] = "";
-    rep_fig *f = fig_new(r, id, path, sizeof path);
+    cli_rep_fig *f = fig_new(r, id, path, sizeof path);
     if (!f) {
         return -1;
     }
-    int rc = lf_plot_panels(path, title, xlabel, npanels, ylabels, series, first, count, perr,
+    int rc = cli_plot_panels(path, title, xlabel, npanels, ylabels, series, first, count, perr,
                             sizeof perr);
     return fig_finish(r, f, path, caption, rc, perr);
 }
 
-int rep_fig_map(lf_report *r, const char *id, const char *caption, const lf_axes *ax,
+int cli_rep_fig_map(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
                 const char *zlabel, const double *x, int nx, const double *y, int ny,
                 const double *z)
 {
     char path[4200], perr[512] = "";
-    rep_fig *f = fig_new(r, id, path, sizeof path);
+    cli_rep_fig *f = fig_new(r, id, path, sizeof path);
     if (!f) {
         return -1;
     }
-    int rc = lf_plot_map(path, ax, zlabel, x, nx, y, ny, z, perr, sizeof perr);
+    int rc = cli_plot_map(path, ax, zlabel, x, nx, y, ny, z, perr, sizeof perr);
     return fig_finish(r, f, path, caption, rc, perr);
 }
 
 /* ---- key figures --------------------------------------------------------------- */
 
-void rep_kv_begin(lf_report *r)
+void cli_rep_kv_begin(cli_report *r)
 {
-    rep_puts(&r->body, "<div class=\"kv\">\n");
+    cli_rep_puts(&r->body, "<div class=\"kv\">\n");
 }
 
-void rep_kv(lf_report *r, const char *label, const char *fmt, ...)
+void cli_rep_kv(cli_report *r, const char *label, const char *fmt, ...)
 {
     char val[256];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(val, sizeof val, fmt, ap);
     va_end(ap);
-    rep_puts(&r->body, "<div><b>");
-    rep_esc(&r->body, val);
-    rep_puts(&r->body, "</b>");
-    rep_esc(&r->body, label);
-    rep_puts(&r->body, "</div>\n");
+    cli_rep_puts(&r->body, "<div><b>");
+    cli_rep_esc(&r->body, val);
+    cli_rep_puts(&r->body, "</b>");
+    cli_rep_esc(&r->body, label);
+    cli_rep_puts(&r->body, "</div>\n");
 }
 
-void rep_kv_end(lf_report *r)
+void cli_rep_kv_end(cli_report *r)
 {
-    rep_puts(&r->body, "</div>\n");
+    cli_rep_puts(&r->body, "</div>\n");
 }

@@ -35,17 +35,17 @@
 #define RTOL_ARITH 0.01
 #define RTOL_MODEL 0.10
 
-void rep_leap_free(rep_leap *l)
+void cli_rep_leap_free(cli_rep_leap *l)
 {
     free(l->s);
     l->s = NULL;
     l->n = 0;
 }
 
-void rep_leap_compute(lf_report *r)
+void cli_rep_leap_compute(cli_report *r)
 {
     const lf_model *m = r->m;
-    rep_leap *L = &r->leap;
+    cli_rep_leap *L = &r->leap;
     memset(L, 0, sizeof *L);
     lf_error err;
     lf_error_clear(&err);
@@ -76,7 +76,7 @@ void rep_leap_compute(lf_report *r)
 }
 
 /* R^2 of a least-squares line through the stance speed: 1 for constant acceleration. */
-static double stance_linearity(const rep_leap *L)
+static double stance_linearity(const cli_rep_leap *L)
 {
     double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
     int n = 0;
@@ -102,7 +102,7 @@ static double stance_linearity(const rep_leap *L)
     return cxy * cxy / (cxx * cyy);
 }
 
-static double max_kinetic(const rep_leap *L)
+static double max_kinetic(const cli_rep_leap *L)
 {
     double k = NAN;
     for (size_t i = 0; i < L->n; i++) {
@@ -113,10 +113,10 @@ static double max_kinetic(const rep_leap *L)
     return k;
 }
 
-static void leap_rows(lf_report *r)
+static void leap_rows(cli_report *r)
 {
     const lf_model *m = r->m;
-    const rep_leap *L = &r->leap;
+    const cli_rep_leap *L = &r->leap;
     const lf_leap_result *res = &L->res;
     int ok = L->ran;
     int lifted = ok && res->lifted_off;
@@ -125,65 +125,65 @@ static void leap_rows(lf_report *r)
 
     /* ---- masses (Table 1, abstract) ---- */
     double mass = ok ? res->mass_kg : NAN;
-    rep_row *w = rep_row_add(r, "Table 1", "vehicle mass: body 55 g + leg 11 g", "g");
+    cli_rep_row *w = cli_rep_row_add(r, "Table 1", "vehicle mass: body 55 g + leg 11 g", "g");
     if (w) {
-        rep_row_compare(w, 1e3 * (PAPER_BODY_KG + PAPER_LEG_KG), 1e3 * mass, RTOL_ARITH, 4,
-                        REP_DIFFERS);
-        rep_row_note(w,
+        cli_rep_row_compare(w, 1e3 * (PAPER_BODY_KG + PAPER_LEG_KG), 1e3 * mass, RTOL_ARITH, 4,
+                        CLI_REP_DIFFERS);
+        cli_rep_row_note(w,
                      "ERRATA #5: the 66 g of Table 1 is the model's mass. Ours: body %s g "
                      "([body] mass_kg) + %g leg(s) of %s g (hollow carbon-fibre tubes and "
                      "joint masses, [leg]).",
-                     rep_num(a, sizeof a, 1e3 * m->body.mass_kg, 4), legs,
-                     rep_num(b, sizeof b, 1e3 * (mass - m->body.mass_kg) / legs, 3));
+                     cli_rep_num(a, sizeof a, 1e3 * m->body.mass_kg, 4), legs,
+                     cli_rep_num(b, sizeof b, 1e3 * (mass - m->body.mass_kg) / legs, 3));
     }
-    w = rep_row_add(r, "Table 1; §6.1", "leg mass (\"the model weighs about 11 grams\")", "g");
+    w = cli_rep_row_add(r, "Table 1; §6.1", "leg mass (\"the model weighs about 11 grams\")", "g");
     if (w) {
-        rep_row_compare(w, 1e3 * PAPER_LEG_KG, 1e3 * (mass - m->body.mass_kg), 0.05, 3,
-                        REP_DIFFERS);
-        rep_row_note(w, "Leg links as hollow carbon-fibre tubes with joint masses "
+        cli_rep_row_compare(w, 1e3 * PAPER_LEG_KG, 1e3 * (mass - m->body.mass_kg), 0.05, 3,
+                        CLI_REP_DIFFERS);
+        cli_rep_row_note(w, "Leg links as hollow carbon-fibre tubes with joint masses "
                         "(docs/linkage.md); the paper gives no tube sizes.");
     }
-    w = rep_row_add(r, "abstract", "vehicle mass (\"the 30-gram flapping-wing aerial vehicle\")",
+    w = cli_rep_row_add(r, "abstract", "vehicle mass (\"the 30-gram flapping-wing aerial vehicle\")",
                     "g");
     if (w) {
-        rep_row_compare(w, 1e3 * PAPER_ABSTRACT_KG, 1e3 * mass, 0.05, 4, REP_CANNOT);
-        rep_row_note(w, "ERRATA #5: the abstract's 30 g contradicts Table 1 (55 g + 11 g = 66 g); "
+        cli_rep_row_compare(w, 1e3 * PAPER_ABSTRACT_KG, 1e3 * mass, 0.05, 4, CLI_REP_CANNOT);
+        cli_rep_row_note(w, "ERRATA #5: the abstract's 30 g contradicts Table 1 (55 g + 11 g = 66 g); "
                         "we model Table 1.");
     }
-    w = rep_row_add(r, "Table 1", "total weight", "N");
+    w = cli_rep_row_add(r, "Table 1", "total weight", "N");
     if (w) {
-        rep_row_compare(w, PAPER_WEIGHT_N, mass * LF_G0, RTOL_ARITH, 4, REP_DIFFERS);
-        rep_row_note(w, "ERRATA #5: 0.660 N corresponds to 67.3 g, not the 66 g of the same "
+        cli_rep_row_compare(w, PAPER_WEIGHT_N, mass * LF_G0, RTOL_ARITH, 4, CLI_REP_DIFFERS);
+        cli_rep_row_note(w, "ERRATA #5: 0.660 N corresponds to 67.3 g, not the 66 g of the same "
                         "table (g = 9.81 m/s²); the weight follows from the mass here.");
     }
 
     /* ---- the spring (§6.1, ERRATA #4) ---- */
     const lf_leap_sample *s0 = (ok && L->n > 0) ? &L->s[0] : NULL;
-    w = rep_row_add(r, "§6.1", "spring maximum twist theta_max", "rad");
+    w = cli_rep_row_add(r, "§6.1", "spring maximum twist theta_max", "rad");
     if (w) {
         double wind = s0 ? s0->twist_rad : NAN;
-        rep_row_compare(w, PAPER_THETA_MAX_RAD, wind, 0.005, 3, REP_CANNOT);
-        rep_row_note(w, "ERRATA #4: the printed 2.6 rad contradicts the paper's own 4.32 N·m "
+        cli_rep_row_compare(w, PAPER_THETA_MAX_RAD, wind, 0.005, 3, CLI_REP_CANNOT);
+        cli_rep_row_note(w, "ERRATA #4: the printed 2.6 rad contradicts the paper's own 4.32 N·m "
                         "and 5.832 J, which both follow from 2.7 rad with k = 1.6 N·m/rad; 2.7 "
                         "is the default ([spring] windup_rad; --set spring.windup_rad=2.6 runs "
                         "the printed value).");
     }
-    w = rep_row_add(r, "§6.1", "spring preload torque at the crouch", "N*m");
+    w = cli_rep_row_add(r, "§6.1", "spring preload torque at the crouch", "N*m");
     if (w) {
-        rep_row_compare(w, PAPER_PRELOAD_NM, s0 ? s0->spring_torque_Nm / legs : NAN, RTOL_ARITH, 4,
-                        REP_DIFFERS);
-        rep_row_note(w, "k x twist at the crouch, per leg. 1.6 x 2.6 = 4.16 N·m; 1.6 x 2.7 = "
+        cli_rep_row_compare(w, PAPER_PRELOAD_NM, s0 ? s0->spring_torque_Nm / legs : NAN, RTOL_ARITH, 4,
+                        CLI_REP_DIFFERS);
+        cli_rep_row_note(w, "k x twist at the crouch, per leg. 1.6 x 2.6 = 4.16 N·m; 1.6 x 2.7 = "
                         "4.32 N·m (ERRATA #4).");
     }
-    w = rep_row_add(r, "§6.1", "elastic energy stored in the spring", "J");
+    w = cli_rep_row_add(r, "§6.1", "elastic energy stored in the spring", "J");
     if (w) {
-        rep_row_compare(w, PAPER_SPRING_J, ok ? res->spring_initial_J / legs : NAN, RTOL_ARITH, 4,
-                        REP_DIFFERS);
-        rep_row_note(w, "The printed formula E = ½k(theta_max) lacks the square (ERRATA #4): "
+        cli_rep_row_compare(w, PAPER_SPRING_J, ok ? res->spring_initial_J / legs : NAN, RTOL_ARITH, 4,
+                        CLI_REP_DIFFERS);
+        cli_rep_row_note(w, "The printed formula E = ½k(theta_max) lacks the square (ERRATA #4): "
                         "½ 1.6 2.6² = 5.408 J, ½ 1.6 2.7² = 5.832 J. Per leg.");
     }
     /* spring sizing for the paper's design lift-off speed */
-    w = rep_row_add(r, "§6.1", "stiffness that gives the 10 m/s design lift-off speed", "N*m/rad");
+    w = cli_rep_row_add(r, "§6.1", "stiffness that gives the 10 m/s design lift-off speed", "N*m/rad");
     if (w) {
         lf_leap_def ld = m->leap;
         ld.size_param = LF_SIZE_STIFFNESS;
@@ -195,15 +195,15 @@ static void leap_rows(lf_report *r)
         lf_status st = lf_leap_size_spring(&m->leg, &m->body, &m->spring, &ld,
                                            PAPER_DESIGN_SPEED_M_S, &sized, &sz, &err);
         if (st == LF_OK && sz.found) {
-            rep_row_compare(w, PAPER_K_NM_RAD, sz.value, RTOL_MODEL, 3, REP_DIFFERS);
-            rep_row_note(w,
+            cli_rep_row_compare(w, PAPER_K_NM_RAD, sz.value, RTOL_MODEL, 3, CLI_REP_DIFFERS);
+            cli_rep_row_note(w,
                          "Our spring sizing (Brent's method on the lift-off speed, windup "
                          "%s rad kept) gives %s m/s with this stiffness.",
-                         rep_num(a, sizeof a, s0 ? s0->twist_rad : m->spring.windup_rad, 3),
-                         rep_num(b, sizeof b, sz.speed_m_s, 4));
+                         cli_rep_num(a, sizeof a, s0 ? s0->twist_rad : m->spring.windup_rad, 3),
+                         cli_rep_num(b, sizeof b, sz.speed_m_s, 4));
         } else {
-            rep_row_compare(w, PAPER_K_NM_RAD, NAN, RTOL_MODEL, 3, REP_DIFFERS);
-            rep_row_note(w, "Sizing failed: %.300s", sz.reason[0] ? sz.reason : err.msg);
+            cli_rep_row_compare(w, PAPER_K_NM_RAD, NAN, RTOL_MODEL, 3, CLI_REP_DIFFERS);
+            cli_rep_row_note(w, "Sizing failed: %.300s", sz.reason[0] ? sz.reason : err.msg);
         }
     }
 
@@ -212,92 +212,92 @@ static void leap_rows(lf_report *r)
     if (lifted) {
         peak_v = fmax(res->peak_speed_m_s, res->liftoff_speed_m_s);
     }
-    w = rep_row_add(r, "§6.1, Fig. 10(b)", "peak launch velocity (wings off)", "m/s");
+    w = cli_rep_row_add(r, "§6.1, Fig. 10(b)", "peak launch velocity (wings off)", "m/s");
     if (w) {
-        rep_row_compare(w, PAPER_PEAK_SPEED_M_S, peak_v, RTOL_MODEL, 3, REP_DIFFERS);
+        cli_rep_row_compare(w, PAPER_PEAK_SPEED_M_S, peak_v, RTOL_MODEL, 3, CLI_REP_DIFFERS);
         snprintf(w->fig, sizeof w->fig, "leap-speed");
         if (lifted) {
-            rep_row_note(w,
+            cli_rep_row_note(w,
                          "Of the %s J stored, the spring releases %s J before lift-off (%s at "
                          "crank %.1f° of a stroke from %.1f° towards the stop at %.1f°); %s %% "
                          "of that reaches the vehicle as kinetic energy. ERRATA #6: 5.832 J "
                          "into 66 g with no losses gives at most 13.3 m/s; 12.2 m/s needs 84 %%.",
-                         rep_num(a, sizeof a, res->spring_initial_J, 4),
-                         rep_num(b, sizeof b, res->spring_energy_J, 3),
+                         cli_rep_num(a, sizeof a, res->spring_initial_J, 4),
+                         cli_rep_num(b, sizeof b, res->spring_energy_J, 3),
                          res->cause == LF_LIFTOFF_STOP ? "the leg reaches its stop"
                                                        : "the ground force vanishes",
                          res->crank_rad * DEG, m->leap.crouch_rad * DEG, res->stop_rad * DEG,
-                         rep_num(c, sizeof c, 100.0 * res->energy_efficiency, 3));
+                         cli_rep_num(c, sizeof c, 100.0 * res->energy_efficiency, 3));
         } else {
-            rep_row_note(w, "%.400s", ok ? res->reason : L->why);
+            cli_rep_row_note(w, "%.400s", ok ? res->reason : L->why);
         }
     }
-    w = rep_row_add(r, "§6.1", "leap angle (direction of the lift-off velocity)", "deg");
+    w = cli_rep_row_add(r, "§6.1", "leap angle (direction of the lift-off velocity)", "deg");
     if (w) {
-        rep_row_compare(w, PAPER_LEAP_ANGLE_DEG, lifted ? res->liftoff_angle_rad * DEG : NAN,
-                        RTOL_MODEL, 3, REP_DIFFERS);
-        rep_row_note(w, "Set by the foot inclination [leap] foot_angle_rad and the leg's "
+        cli_rep_row_compare(w, PAPER_LEAP_ANGLE_DEG, lifted ? res->liftoff_angle_rad * DEG : NAN,
+                        RTOL_MODEL, 3, CLI_REP_DIFFERS);
+        cli_rep_row_note(w, "Set by the foot inclination [leap] foot_angle_rad and the leg's "
                         "geometry; the paper does not give its leg pose.");
     }
-    w = rep_row_add(r, "§6.1, Fig. 10(b)", "time to reach the peak velocity", "s");
+    w = cli_rep_row_add(r, "§6.1, Fig. 10(b)", "time to reach the peak velocity", "s");
     if (w) {
-        rep_row_compare(w, PAPER_PEAK_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL, 3,
-                        REP_CANNOT);
-        rep_row_note(w, "Ours is the stance time, from the crouch to lift-off, out of the "
+        cli_rep_row_compare(w, PAPER_PEAK_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL, 3,
+                        CLI_REP_CANNOT);
+        cli_rep_row_note(w, "Ours is the stance time, from the crouch to lift-off, out of the "
                         "dynamics. ERRATA #9: 12.2 m/s in 0.25 s is 48.8 m/s² (about 5 g); the "
                         "same paragraph calls the leap 5 ms, so the two cannot both hold.");
     }
-    w = rep_row_add(r, "§6.1", "\"time of leaping, which is five milliseconds\"", "s");
+    w = cli_rep_row_add(r, "§6.1", "\"time of leaping, which is five milliseconds\"", "s");
     if (w) {
-        rep_row_compare(w, PAPER_LEAP_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL, 3,
-                        REP_CANNOT);
-        rep_row_note(w, "ERRATA #9: 12.2 m/s in 5 ms would be about 250 g; the stance time "
+        cli_rep_row_compare(w, PAPER_LEAP_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL, 3,
+                        CLI_REP_CANNOT);
+        cli_rep_row_note(w, "ERRATA #9: 12.2 m/s in 5 ms would be about 250 g; the stance time "
                         "comes out of the dynamics, it is not set.");
     }
-    w = rep_row_add(r, "§6.1, Fig. 10(a)", "maximum height of the ballistic leap", "m");
+    w = cli_rep_row_add(r, "§6.1, Fig. 10(a)", "maximum height of the ballistic leap", "m");
     if (w) {
-        rep_row_compare(w, PAPER_APEX_M, lifted && res->apex_reached ? res->apex_height_m : NAN,
-                        RTOL_MODEL, 3, REP_CANNOT);
+        cli_rep_row_compare(w, PAPER_APEX_M, lifted && res->apex_reached ? res->apex_height_m : NAN,
+                        RTOL_MODEL, 3, CLI_REP_CANNOT);
         snprintf(w->fig, sizeof w->fig, "leap-height");
         double v45 = PAPER_PEAK_SPEED_M_S * sin(45.0 / DEG);
-        rep_row_note(w,
+        cli_rep_row_note(w,
                      "ERRATA #8: 12.2 m/s at 45° rises %s m; 0.86 m needs 5.8 m/s. The "
                      "paper's apex contradicts its own lift-off velocity.",
-                     rep_num(a, sizeof a, v45 * v45 / (2.0 * LF_G0), 3));
+                     cli_rep_num(a, sizeof a, v45 * v45 / (2.0 * LF_G0), 3));
     }
-    w = rep_row_add(r, "§6.1, Fig. 10(c)", "peak kinetic energy", "J");
+    w = cli_rep_row_add(r, "§6.1, Fig. 10(c)", "peak kinetic energy", "J");
     if (w) {
-        rep_row_compare(w, PAPER_PEAK_KE_J, lifted ? max_kinetic(L) : NAN, RTOL_MODEL, 4,
-                        REP_CANNOT);
+        cli_rep_row_compare(w, PAPER_PEAK_KE_J, lifted ? max_kinetic(L) : NAN, RTOL_MODEL, 4,
+                        CLI_REP_CANNOT);
         snprintf(w->fig, sizeof w->fig, "leap-energy");
-        rep_row_note(w, "ERRATA #7: ½ 0.066 12.2² = 4.91 J; 0.8186 J corresponds to 4.98 m/s "
+        cli_rep_row_note(w, "ERRATA #7: ½ 0.066 12.2² = 4.91 J; 0.8186 J corresponds to 4.98 m/s "
                         "for 66 g. The kinetic-energy and velocity figures cannot both hold.");
     }
-    w = rep_row_add(r, "§6.1, Fig. 10(b)",
+    w = cli_rep_row_add(r, "§6.1, Fig. 10(b)",
                     "\"sharp linear growth\" of the launch velocity (constant acceleration): R² "
                     "of a straight line through the stance speed",
                     "1");
     if (w) {
         snprintf(w->paper, sizeof w->paper, "linear (R² = 1)");
-        rep_row_compare(w, 1.0, lifted ? stance_linearity(L) : NAN, 0.02, 4, REP_DIFFERS);
+        cli_rep_row_compare(w, 1.0, lifted ? stance_linearity(L) : NAN, 0.02, 4, CLI_REP_DIFFERS);
         snprintf(w->criterion, sizeof w->criterion, "R² >= 0.98");
         snprintf(w->fig, sizeof w->fig, "leap-stance");
-        rep_row_note(w, "A torsion spring through a four-bar gives a torque that falls as it "
+        cli_rep_row_note(w, "A torsion spring through a four-bar gives a torque that falls as it "
                         "unwinds and a leverage that changes with the pose; the acceleration is "
                         "constant only if the two compensate.");
     }
-    w = rep_row_add(r, "§2 (pigeon [11])", "peak ground reaction in body weights", "1");
+    w = cli_rep_row_add(r, "§2 (pigeon [11])", "peak ground reaction in body weights", "1");
     if (w) {
         snprintf(w->paper, sizeof w->paper, "about 4 body weights (bird)");
-        rep_row_compare(w, PAPER_GRF_BW, lifted ? res->peak_grf_bw : NAN, 0.25, 3, REP_DIFFERS);
+        cli_rep_row_compare(w, PAPER_GRF_BW, lifted ? res->peak_grf_bw : NAN, 0.25, 3, CLI_REP_DIFFERS);
         snprintf(w->fig, sizeof w->fig, "leap-stance");
-        rep_row_note(w,
+        cli_rep_row_note(w,
                      "A measurement on rock pigeons the paper cites, not a result for its "
                      "vehicle. The spring-driven leg throws the vehicle to %s m/s in %s ms, a "
                      "mean acceleration of %s g: far harder than a bird's push.",
-                     rep_num(a, sizeof a, lifted ? res->liftoff_speed_m_s : NAN, 3),
-                     rep_num(b, sizeof b, lifted ? 1e3 * res->stance_time_s : NAN, 3),
-                     rep_num(c, sizeof c,
+                     cli_rep_num(a, sizeof a, lifted ? res->liftoff_speed_m_s : NAN, 3),
+                     cli_rep_num(b, sizeof b, lifted ? 1e3 * res->stance_time_s : NAN, 3),
+                     cli_rep_num(c, sizeof c,
                              lifted ? res->liftoff_speed_m_s / res->stance_time_s / LF_G0 : NAN,
                              3));
     }
@@ -305,7 +305,7 @@ static void leap_rows(lf_report *r)
 
 /* ---- figures ----------------------------------------------------------------- */
 
-static int stance_end(const rep_leap *L)
+static int stance_end(const cli_rep_leap *L)
 {
     int k = 0;
     for (size_t i = 0; i < L->n; i++) {
@@ -316,15 +316,15 @@ static int stance_end(const rep_leap *L)
     return k;
 }
 
-static void leap_figures(lf_report *r)
+static void leap_figures(cli_report *r)
 {
-    const rep_leap *L = &r->leap;
+    const cli_rep_leap *L = &r->leap;
     const lf_leap_result *res = &L->res;
     int n = (int)L->n;
     double *buf = malloc((size_t)n * 12 * sizeof *buf);
     if (!buf || n < 2) {
         free(buf);
-        rep_notice(r, "fail", "No leap samples to draw.");
+        cli_rep_notice(r, "fail", "No leap samples to draw.");
         return;
     }
     double *t = buf, *z = buf + n, *x = buf + 2 * n, *v = buf + 3 * n, *ke = buf + 4 * n;
@@ -350,15 +350,15 @@ static void leap_figures(lf_report *r)
     double ref_t[2] = {t[0], t_end};
     char cap[600];
 
-    rep_figs_begin(r);
+    cli_rep_figs_begin(r);
     /* Fig. 10(a): height */
     {
         double apex_x[1] = {res->apex_time_s}, apex_y[1] = {res->apex_height_m};
         double paper_y[2] = {PAPER_APEX_M, PAPER_APEX_M};
-        lf_series s[3] = {{t, z, n, "height of the vehicle CG", 0},
+        cli_series s[3] = {{t, z, n, "height of the vehicle CG", 0},
                           {ref_t, paper_y, 2, "paper: maximum height 0.86 m", 2},
                           {apex_x, apex_y, res->apex_reached ? 1 : 0, "apex (event)", 3}};
-        lf_axes ax = {0};
+        cli_axes ax = {0};
         ax.title = "Leap height (paper Fig. 10 a)";
         ax.xlabel = "time t [s]";
         ax.ylabel = "height z [m]";
@@ -367,12 +367,12 @@ static void leap_figures(lf_report *r)
                  "after lift-off at t = %.4f s); apex %.3f m at %.3f s. Dotted: the paper's "
                  "0.86 m.",
                  res->t_s, res->apex_height_m, res->apex_time_s);
-        rep_fig_lines(r, "leap-height", cap, &ax, s, res->apex_reached ? 3 : 2);
+        cli_rep_fig_lines(r, "leap-height", cap, &ax, s, res->apex_reached ? 3 : 2);
     }
     /* trajectory */
     {
-        lf_series s[1] = {{x, z, n, "vehicle CG", 0}};
-        lf_axes ax = {0};
+        cli_series s[1] = {{x, z, n, "vehicle CG", 0}};
+        cli_axes ax = {0};
         ax.title = "Leap trajectory";
         ax.xlabel = "horizontal distance x [m]";
         ax.ylabel = "height z [m]";
@@ -381,18 +381,18 @@ static void leap_figures(lf_report *r)
                  "Path of the vehicle's centre of gravity in the vertical plane, same scale on "
                  "both axes; range %.3f m.",
                  res->range_m);
-        rep_fig_lines(r, "leap-trajectory", cap, &ax, s, 1);
+        cli_rep_fig_lines(r, "leap-trajectory", cap, &ax, s, 1);
     }
     /* Fig. 10(b): speed */
     {
         double paper_y[2] = {PAPER_PEAK_SPEED_M_S, PAPER_PEAK_SPEED_M_S};
         double vl[2] = {0.0, res->liftoff_speed_m_s};
         double ppx[1] = {PAPER_PEAK_TIME_S}, ppy[1] = {PAPER_PEAK_SPEED_M_S};
-        lf_series s[4] = {{t, v, n, "speed of the vehicle CG", 0},
+        cli_series s[4] = {{t, v, n, "speed of the vehicle CG", 0},
                           {ref_t, paper_y, 2, "paper: peak 12.2 m/s", 2},
                           {ppx, ppy, 1, "paper: peak reached at 0.25 s", 3},
                           {tl, vl, 2, "lift-off", 1}};
-        lf_axes ax = {0};
+        cli_axes ax = {0};
         ax.title = "Launch velocity (paper Fig. 10 b)";
         ax.xlabel = "time t [s]";
         ax.ylabel = "speed [m/s]";
@@ -401,17 +401,17 @@ static void leap_figures(lf_report *r)
                  "(%.1f ms) to %.2f m/s at lift-off and decays under gravity after. Dotted and "
                  "marker: the paper's 12.2 m/s reached at 0.25 s.",
                  1e3 * res->stance_time_s, res->liftoff_speed_m_s);
-        rep_fig_lines(r, "leap-speed", cap, &ax, s, 4);
+        cli_rep_fig_lines(r, "leap-speed", cap, &ax, s, 4);
     }
     /* Fig. 10(c): energies */
     {
         double paper_y[2] = {PAPER_PEAK_KE_J, PAPER_PEAK_KE_J};
-        lf_series s[5] = {{t, ke, n, "kinetic", 0},
+        cli_series s[5] = {{t, ke, n, "kinetic", 0},
                           {t, se, n, "spring", 1},
                           {t, ge, n, "gravitational (from the crouch)", 0},
                           {t, te, n, "total", 1},
                           {ref_t, paper_y, 2, "paper: peak kinetic 0.8186 J", 2}};
-        lf_axes ax = {0};
+        cli_axes ax = {0};
         ax.title = "Energies (paper Fig. 10 c)";
         ax.xlabel = "time t [s]";
         ax.ylabel = "energy [J]";
@@ -421,7 +421,7 @@ static void leap_figures(lf_report *r)
                  "moving leg links stop relative to the body). Dotted: the paper's peak "
                  "kinetic energy.",
                  res->lock_loss_J);
-        rep_fig_lines(r, "leap-energy", cap, &ax, s, 5);
+        cli_rep_fig_lines(r, "leap-energy", cap, &ax, s, 5);
     }
     /* the stance: ground reaction, speed, spring torque, transmission angle */
     {
@@ -435,7 +435,7 @@ static void leap_figures(lf_report *r)
                 tms[i] = 1e3 * t[i];
             }
             double bw_x[2] = {tms[0], tms[ns - 1]}, bw_y[2] = {PAPER_GRF_BW, PAPER_GRF_BW};
-            lf_series s[6] = {{tms, gn, ns, "normal", 0},
+            cli_series s[6] = {{tms, gn, ns, "normal", 0},
                               {tms, gt, ns, "tangential", 1},
                               {bw_x, bw_y, 2, "pigeon: about 4 body weights", 2},
                               {tms, v, ns, "speed of the vehicle CG", 0},
@@ -452,20 +452,20 @@ static void leap_figures(lf_report *r)
                      res->cause == LF_LIFTOFF_STOP ? "the leg reaches its stop"
                                                    : "the normal force reaches zero",
                      res->peak_grf_bw);
-            rep_fig_panels(r, "leap-stance", cap, "The stance: ground reaction and leg",
+            cli_rep_fig_panels(r, "leap-stance", cap, "The stance: ground reaction and leg",
                            "time t [ms]", 4, yl, s, first, count);
             free(tms);
         }
     }
-    rep_figs_end(r);
+    cli_rep_figs_end(r);
     free(buf);
 }
 
-void rep_section_leap(lf_report *r)
+void cli_rep_section_leap(cli_report *r)
 {
-    const rep_leap *L = &r->leap;
+    const cli_rep_leap *L = &r->leap;
     const lf_leap_result *res = &L->res;
-    rep_section_begin(
+    cli_rep_section_begin(
         r, "leap", "The leap (wings off)",
         "The torsion spring drives the leg from the crouch; the foot stands on the ground and "
         "the body rides on the coupler (one degree of freedom, Lagrange's equation with the "
@@ -475,41 +475,41 @@ void rep_section_leap(lf_report *r)
         "(a) height, (b) velocity and (c) kinetic energy, and the ground reaction.");
     leap_rows(r);
     if (!L->ran) {
-        rep_notice(r, "fail", "The leap could not be simulated: %s", L->why);
+        cli_rep_notice(r, "fail", "The leap could not be simulated: %s", L->why);
         r->stage_failed++;
-        rep_section_end(r);
+        cli_rep_section_end(r);
         return;
     }
     char a[32];
-    rep_kv_begin(r);
+    cli_rep_kv_begin(r);
     if (res->lifted_off) {
-        rep_kv(r, "lift-off speed", "%.2f m/s", res->liftoff_speed_m_s);
-        rep_kv(r, "lift-off angle", "%.1f deg", res->liftoff_angle_rad * DEG);
-        rep_kv(r, "stance time", "%.1f ms", 1e3 * res->stance_time_s);
-        rep_kv(r, "apex height (CG)", "%s m", rep_num(a, sizeof a, res->apex_height_m, 3));
-        rep_kv(r, "peak ground reaction", "%.1f body weights", res->peak_grf_bw);
-        rep_kv(r, "spring energy to kinetic", "%.0f %%", 100.0 * res->energy_efficiency);
+        cli_rep_kv(r, "lift-off speed", "%.2f m/s", res->liftoff_speed_m_s);
+        cli_rep_kv(r, "lift-off angle", "%.1f deg", res->liftoff_angle_rad * DEG);
+        cli_rep_kv(r, "stance time", "%.1f ms", 1e3 * res->stance_time_s);
+        cli_rep_kv(r, "apex height (CG)", "%s m", cli_rep_num(a, sizeof a, res->apex_height_m, 3));
+        cli_rep_kv(r, "peak ground reaction", "%.1f body weights", res->peak_grf_bw);
+        cli_rep_kv(r, "spring energy to kinetic", "%.0f %%", 100.0 * res->energy_efficiency);
     } else {
-        rep_kv(r, "outcome", "no lift-off");
+        cli_rep_kv(r, "outcome", "no lift-off");
     }
-    rep_kv(r, "vehicle mass", "%.1f g", 1e3 * res->mass_kg);
-    rep_kv_end(r);
-    rep_puts(&r->body, "<p>");
-    rep_esc(&r->body, res->reason);
+    cli_rep_kv(r, "vehicle mass", "%.1f g", 1e3 * res->mass_kg);
+    cli_rep_kv_end(r);
+    cli_rep_puts(&r->body, "<p>");
+    cli_rep_esc(&r->body, res->reason);
     if (res->note[0]) {
         size_t k = strlen(res->reason);
-        rep_puts(&r->body, k && res->reason[k - 1] == '.' ? " " : ". ");
+        cli_rep_puts(&r->body, k && res->reason[k - 1] == '.' ? " " : ". ");
         char first[2] = {(char)toupper((unsigned char)res->note[0]), '\0'};
-        rep_esc(&r->body, first);
-        rep_esc(&r->body, res->note + 1);
+        cli_rep_esc(&r->body, first);
+        cli_rep_esc(&r->body, res->note + 1);
         k = strlen(res->note);
-        rep_puts(&r->body, k && res->note[k - 1] == '.' ? "" : ".");
+        cli_rep_puts(&r->body, k && res->note[k - 1] == '.' ? "" : ".");
     }
     if (res->slipped) {
-        rep_printf(&r->body, " The foot would slip from t = %.4f s (|F_t|/N up to %.2f).",
+        cli_rep_printf(&r->body, " The foot would slip from t = %.4f s (|F_t|/N up to %.2f).",
                    res->slip_time_s, res->max_friction_ratio);
     }
-    rep_puts(&r->body, "</p>\n");
+    cli_rep_puts(&r->body, "</p>\n");
     leap_figures(r);
-    rep_section_end(r);
+    cli_rep_section_end(r);
 }

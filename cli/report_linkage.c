@@ -25,7 +25,7 @@ typedef struct stroke {
     int from_leap;
 } stroke;
 
-static int find_stroke(const lf_report *r, const lf_fourbar *fb, stroke *s, char *why, size_t n)
+static int find_stroke(const cli_report *r, const lf_fourbar *fb, stroke *s, char *why, size_t n)
 {
     lf_fourbar_range rg;
     lf_error err;
@@ -45,7 +45,7 @@ static int find_stroke(const lf_report *r, const lf_fourbar *fb, stroke *s, char
     }
     s->from_rad = lo;
     s->to_rad = hi;
-    const rep_leap *L = &r->leap;
+    const cli_rep_leap *L = &r->leap;
     if (L->have_chain) {
         double c = r->m->leap.crouch_rad;
         double e =
@@ -95,46 +95,46 @@ static void describe_class(const lf_fourbar *fb, double rtol, char *txt, size_t 
              c.grashof_margin_m, c.barker_code, c.barker_type);
 }
 
-static void linkage_rows(lf_report *r)
+static void linkage_rows(cli_report *r)
 {
     char txt[160];
     double margin;
     int grashof;
 
-    rep_row *w = rep_row_add(r, "§3.2.2, eq. (1)", "Freudenstein's equation constants", "");
+    cli_rep_row *w = cli_rep_row_add(r, "§3.2.2, eq. (1)", "Freudenstein's equation constants", "");
     if (w) {
         lf_freudenstein_k k;
         lf_fourbar_k(&k_analytical, &k);
         snprintf(w->paper, sizeof w->paper, "K1 = da, K2 = dc, K3 = 2ac(a²-b²+c²+d²)");
         snprintf(w->ours, sizeof w->ours, "K1 = d/a = %.4f, K2 = d/c = %.4f, K3 = %.4f", k.K1, k.K2,
                  k.K3);
-        w->verdict = REP_CANNOT;
-        rep_row_note(w, "ERRATA #1: with the printed products eqs. (2)-(4) do not yield link "
+        w->verdict = CLI_REP_CANNOT;
+        cli_rep_row_note(w, "ERRATA #1: with the printed products eqs. (2)-(4) do not yield link "
                         "lengths; we implement the standard (Norton) form K1 = d/a, K2 = d/c, "
                         "K3 = (a²-b²+c²+d²)/(2ac), shown here for the analytical linkage.");
     }
 
-    w = rep_row_add(r, "§3.2.1", "graphical linkage 35/30.10/53.11/48.01 mm: Grashof class", "mm");
+    w = cli_rep_row_add(r, "§3.2.1", "graphical linkage 35/30.10/53.11/48.01 mm: Grashof class", "mm");
     if (w) {
         describe_class(&k_graphical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
         snprintf(w->paper, sizeof w->paper, "Grashof type III");
         snprintf(w->ours, sizeof w->ours, "%s", txt);
         w->ours_v = margin;
-        w->verdict = grashof == 1 ? REP_REPRODUCED : (grashof == 0 ? REP_CANNOT : REP_NOT_RUN);
-        rep_row_note(w, "ERRATA #2: s+l = 83.21 mm > p+q = 83.01 mm, so the printed lengths form a "
+        w->verdict = grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_CANNOT : CLI_REP_NOT_RUN);
+        cli_rep_row_note(w, "ERRATA #2: s+l = 83.21 mm > p+q = 83.01 mm, so the printed lengths form a "
                         "non-Grashof triple rocker; the label \"Grashof type III\" contradicts "
                         "them. We classify by computation, never by label.");
     }
 
-    w = rep_row_add(r, "§3.2.2", "analytical linkage 35.0/30.08/53.06/48.15 mm: Grashof class",
+    w = cli_rep_row_add(r, "§3.2.2", "analytical linkage 35.0/30.08/53.06/48.15 mm: Grashof class",
                     "mm");
     if (w) {
         describe_class(&k_analytical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
         snprintf(w->paper, sizeof w->paper, "verifies the graphical linkage (Grashof type III)");
         snprintf(w->ours, sizeof w->ours, "%s", txt);
         w->ours_v = margin;
-        w->verdict = grashof == 1 ? REP_REPRODUCED : (grashof == 0 ? REP_DIFFERS : REP_NOT_RUN);
-        rep_row_note(w, "ERRATA #3: s+l = 83.14 mm < p+q = 83.15 mm, Grashof by 0.01 mm, "
+        w->verdict = grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_DIFFERS : CLI_REP_NOT_RUN);
+        cli_rep_row_note(w, "ERRATA #3: s+l = 83.14 mm < p+q = 83.15 mm, Grashof by 0.01 mm, "
                         "practically a change-point linkage; the two printed sets differ by up "
                         "to 0.14 mm (rocker) and straddle the Grashof boundary.");
     }
@@ -166,7 +166,7 @@ static void pose_series(const lf_fourbar *fb, lf_branch br, double th2, double *
 
 /* The leg standing on the ground at the three poses, world frame (x forward,
  * z up), from the leap stage's placement of the foot. */
-static void world_poses(lf_report *r, const stroke *st)
+static void world_poses(cli_report *r, const stroke *st)
 {
     const lf_leap_chain *c = &r->leap.chain;
     double px[3][7], pz[3][7], bx[3], bz[3];
@@ -209,20 +209,20 @@ static void world_poses(lf_report *r, const stroke *st)
     double pad = 0.08 * (xmax - xmin + 1.0);
     double gx[2] = {xmin - pad, xmax + pad}, gz[2] = {0.0, 0.0};
     char lab[3][64];
-    lf_series s[6];
+    cli_series s[6];
     int ns = 0;
     for (int p = 0; p < 3; p++) {
         snprintf(lab[p], sizeof lab[p], "%s", st->pose_name[p]);
-        s[ns++] = (lf_series){px[p], pz[p], 7, lab[p], 4};
+        s[ns++] = (cli_series){px[p], pz[p], 7, lab[p], 4};
     }
     if (nc > 1) {
-        s[ns++] = (lf_series){cx, cz, nc, "path of the body CoM", 1};
+        s[ns++] = (cli_series){cx, cz, nc, "path of the body CoM", 1};
     }
     if (nb > 0) {
-        s[ns++] = (lf_series){bx, bz, nb, "body CoM", 3};
+        s[ns++] = (cli_series){bx, bz, nb, "body CoM", 3};
     }
-    s[ns++] = (lf_series){gx, gz, 2, "ground", 0};
-    lf_axes ax = {0};
+    s[ns++] = (cli_series){gx, gz, 2, "ground", 0};
+    cli_axes ax = {0};
     ax.title = "The leg on the ground: crouch, mid-stroke, lift-off";
     ax.xlabel = "x [mm] (forward)";
     ax.ylabel = "height z [mm]";
@@ -234,14 +234,14 @@ static void world_poses(lf_report *r, const stroke *st)
              "centre of mass over the stroke; foot line inclined %.1f deg, in mm.",
              st->pose_rad[0] * DEG, st->pose_name[2], st->pose_rad[2] * DEG,
              r->m->leap.foot_angle_rad * DEG);
-    rep_fig_lines(r, "linkage-poses", cap, &ax, s, ns);
+    cli_rep_fig_lines(r, "linkage-poses", cap, &ax, s, ns);
 }
 
 /* The analytical synthesis of §3.2.2 done with the corrected Freudenstein
  * equation and with three-position motion generation, through the three
  * poses of the configured leg (the paper does not print its precision
  * positions): a table in the page and one row of the reproduction table. */
-static void synthesis(lf_report *r, const lf_fourbar *fb, lf_branch br, const stroke *st, double cp,
+static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const stroke *st, double cp,
                       double cd)
 {
     double th2[3], th4[3];
@@ -251,7 +251,7 @@ static void synthesis(lf_report *r, const lf_fourbar *fb, lf_branch br, const st
         lf_point_kin pt;
         if (lf_fourbar_position(fb, br, st->pose_rad[p], &k, NULL) != LF_OK ||
             lf_fourbar_link_point(fb, &k, LF_COUPLER, cp, cd, &pt, NULL) != LF_OK) {
-            rep_notice(r, "fail", "The %s pose cannot be assembled; no synthesis.",
+            cli_rep_notice(r, "fail", "The %s pose cannot be assembled; no synthesis.",
                        st->pose_name[p]);
             return;
         }
@@ -267,15 +267,15 @@ static void synthesis(lf_report *r, const lf_fourbar *fb, lf_branch br, const st
     const double fixed[2][2] = {{0.0, 0.0}, {fb->ground_m, 0.0}};
     int okf = lf_fgen_synth(th2, th4, 3, fb->ground_m, LF_FGEN_NORTON, &fg, &e1) == LF_OK;
     int okm = lf_mgen_inversion(poses, fixed, &mg, &e2) == LF_OK;
-    rep_puts(&r->body, "<h3>Synthesis through the three poses</h3>\n<div class=\"tablewrap\">"
+    cli_rep_puts(&r->body, "<h3>Synthesis through the three poses</h3>\n<div class=\"tablewrap\">"
                        "<table><thead><tr><th>method</th><th>precision positions</th>"
                        "<th>ground d</th><th>crank a</th><th>coupler b</th><th>rocker c</th>"
                        "<th>check</th></tr></thead><tbody>\n");
-    rep_printf(&r->body,
+    cli_rep_printf(&r->body,
                "<tr><td>paper §3.2.2 (analytical)</td><td>not printed</td><td>35.00 mm</td>"
                "<td>30.08 mm</td><td>53.06 mm</td><td>48.15 mm</td><td></td></tr>\n");
     if (okf) {
-        rep_printf(&r->body,
+        cli_rep_printf(&r->body,
                    "<tr><td>Freudenstein function generation, K1 = d/a, K2 = d/c, K3 = "
                    "(a²-b²+c²+d²)/(2ac)</td><td>(theta2, theta4) = (%.2f, %.2f), (%.2f, %.2f), "
                    "(%.2f, %.2f) deg</td><td>%.2f mm</td><td>%.3f mm</td><td>%.3f mm</td>"
@@ -284,12 +284,12 @@ static void synthesis(lf_report *r, const lf_fourbar *fb, lf_branch br, const st
                    th4[2] * DEG, 1e3 * fg.fb.ground_m, 1e3 * fg.fb.crank_m, 1e3 * fg.fb.coupler_m,
                    1e3 * fg.fb.rocker_m, fg.K1, fg.K2, fg.K3);
     } else {
-        rep_puts(&r->body, "<tr><td>Freudenstein function generation</td><td colspan=\"6\">");
-        rep_esc(&r->body, e1.msg);
-        rep_puts(&r->body, "</td></tr>\n");
+        cli_rep_puts(&r->body, "<tr><td>Freudenstein function generation</td><td colspan=\"6\">");
+        cli_rep_esc(&r->body, e1.msg);
+        cli_rep_puts(&r->body, "</td></tr>\n");
     }
     if (okm) {
-        rep_printf(&r->body,
+        cli_rep_printf(&r->body,
                    "<tr><td>three-position motion generation (inversion, fixed pivots O2, O4)"
                    "</td><td>body CoM (x, y) and coupler angle at the three poses</td>"
                    "<td>%.2f mm</td><td>%.3f mm</td><td>%.3f mm</td><td>%.3f mm</td>"
@@ -297,20 +297,20 @@ static void synthesis(lf_report *r, const lf_fourbar *fb, lf_branch br, const st
                    1e3 * mg.fb.ground_m, 1e3 * mg.fb.crank_m, 1e3 * mg.fb.coupler_m,
                    1e3 * mg.fb.rocker_m, 1e3 * mg.pose_error_m);
     } else {
-        rep_puts(&r->body, "<tr><td>three-position motion generation</td><td colspan=\"6\">");
-        rep_esc(&r->body, e2.msg);
-        rep_puts(&r->body, "</td></tr>\n");
+        cli_rep_puts(&r->body, "<tr><td>three-position motion generation</td><td colspan=\"6\">");
+        cli_rep_esc(&r->body, e2.msg);
+        cli_rep_puts(&r->body, "</td></tr>\n");
     }
-    rep_puts(&r->body, "</tbody></table></div>\n");
+    cli_rep_puts(&r->body, "</tbody></table></div>\n");
 
-    rep_row *w = rep_row_add(r, "§3.2.2", "analytical synthesis: crank / coupler / rocker", "mm");
+    cli_rep_row *w = cli_rep_row_add(r, "§3.2.2", "analytical synthesis: crank / coupler / rocker", "mm");
     if (!w) {
         return;
     }
     snprintf(w->paper, sizeof w->paper, "30.08 / 53.06 / 48.15 mm");
     if (!okf) {
         snprintf(w->ours, sizeof w->ours, "not computed");
-        rep_row_note(w, "%.500s", e1.msg);
+        cli_rep_row_note(w, "%.500s", e1.msg);
         return;
     }
     static const double paper[3] = {30.08, 53.06, 48.15};
@@ -323,8 +323,8 @@ static void synthesis(lf_report *r, const lf_fourbar *fb, lf_branch br, const st
     snprintf(w->diff, sizeof w->diff, "largest %.3f mm", dmax);
     w->diff_v = dmax;
     snprintf(w->criterion, sizeof w->criterion, "each within 0.05 mm");
-    w->verdict = dmax <= 0.05 ? REP_REPRODUCED : REP_DIFFERS;
-    rep_row_note(w,
+    w->verdict = dmax <= 0.05 ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+    cli_rep_row_note(w,
                  "Function generation with the corrected Freudenstein equation through the "
                  "(theta2, theta4) pairs of the configured leg's crouch, mid-stroke and "
                  "lift-off poses (ground d = %.2f mm). The paper does not print its precision "
@@ -333,10 +333,10 @@ static void synthesis(lf_report *r, const lf_fourbar *fb, lf_branch br, const st
                  1e3 * fb->ground_m);
 }
 
-void rep_section_linkage(lf_report *r)
+void cli_rep_section_linkage(cli_report *r)
 {
     const lf_leg_def *leg = &r->m->leg;
-    rep_section_begin(
+    cli_rep_section_begin(
         r, "linkage", "Leg synthesis: the four-bar",
         "The leg is a planar four-bar (Norton's convention: ground O2&rarr;O4 along +x, crank "
         "O2&rarr;A, coupler A&rarr;B, rocker O4&rarr;B, angles counter-clockwise from the ground "
@@ -350,34 +350,34 @@ void rep_section_linkage(lf_report *r)
     lf_error_clear(&err);
     lf_fourbar_class cls;
     if (lf_fourbar_classify(&fb, leg->grashof_rtol, &cls, &err) != LF_OK) {
-        rep_notice(r, "fail", "The configured leg cannot be analysed: %s", err.msg);
+        cli_rep_notice(r, "fail", "The configured leg cannot be analysed: %s", err.msg);
         r->stage_failed++;
-        rep_section_end(r);
+        cli_rep_section_end(r);
         return;
     }
     lf_leg_mass lm;
     int have_mass = lf_leg_masses(leg, &lm, &err) == LF_OK;
-    rep_kv_begin(r);
-    rep_kv(r, "ground / crank / coupler / rocker", "%.2f / %.2f / %.2f / %.2f mm",
+    cli_rep_kv_begin(r);
+    cli_rep_kv(r, "ground / crank / coupler / rocker", "%.2f / %.2f / %.2f / %.2f mm",
            1e3 * fb.ground_m, 1e3 * fb.crank_m, 1e3 * fb.coupler_m, 1e3 * fb.rocker_m);
-    rep_kv(r, cls.name ? cls.name : "class", "%s (type %d)", cls.barker_code, cls.barker_type);
-    rep_kv(r, "Grashof margin s+l-(p+q)", "%+.3f mm", 1e3 * cls.grashof_margin_m);
+    cli_rep_kv(r, cls.name ? cls.name : "class", "%s (type %d)", cls.barker_code, cls.barker_type);
+    cli_rep_kv(r, "Grashof margin s+l-(p+q)", "%+.3f mm", 1e3 * cls.grashof_margin_m);
     if (have_mass) {
-        rep_kv(r, "mass of one leg (tubes + joints)", "%.2f g", 1e3 * lm.total_kg);
+        cli_rep_kv(r, "mass of one leg (tubes + joints)", "%.2f g", 1e3 * lm.total_kg);
     }
-    rep_kv_end(r);
+    cli_rep_kv_end(r);
 
     stroke st;
     char why[LF_ERROR_MSG_SIZE];
     if (find_stroke(r, &fb, &st, why, sizeof why) != 0) {
-        rep_notice(r, "fail", "No stroke to draw: %s", why);
+        cli_rep_notice(r, "fail", "No stroke to draw: %s", why);
         r->stage_failed++;
-        rep_section_end(r);
+        cli_rep_section_end(r);
         return;
     }
     lf_branch br = leg->branch == 1 ? LF_BRANCH_CROSSED : LF_BRANCH_OPEN;
     if (!st.from_leap) {
-        rep_notice(r, "info",
+        cli_rep_notice(r, "info",
                    "The leap stage could not place the leg (%s); the poses below are spread "
                    "over the assemblable range instead of the crouch and lift-off.",
                    r->leap.why[0] ? r->leap.why : "no chain");
@@ -389,7 +389,7 @@ void rep_section_linkage(lf_report *r)
     if (st.from_leap) {
         synthesis(r, &fb, br, &st, cp, cd);
     }
-    rep_figs_begin(r);
+    cli_rep_figs_begin(r);
     if (st.from_leap) {
         world_poses(r, &st);
     }
@@ -417,25 +417,25 @@ void rep_section_linkage(lf_report *r)
         sy[i] *= 1e3;
     }
     char lab[3][64];
-    lf_series s[5];
+    cli_series s[5];
     int ns = 0;
     for (int p = 0; p < 3; p++) {
         snprintf(lab[p], sizeof lab[p], "%s, crank %.1f deg", st.pose_name[p],
                  st.pose_rad[p] * DEG);
-        s[ns++] = (lf_series){px[p], py[p], 5, lab[p], 4};
+        s[ns++] = (cli_series){px[p], py[p], 5, lab[p], 4};
     }
     if (nc > 1) {
-        s[ns++] = (lf_series){cx, cy, nc, "coupler curve of the body CoM (full range)", 2};
+        s[ns++] = (cli_series){cx, cy, nc, "coupler curve of the body CoM (full range)", 2};
     }
     if (nsx > 1) {
-        s[ns++] = (lf_series){sx, sy, nsx, "body CoM over the stroke", 0};
+        s[ns++] = (cli_series){sx, sy, nsx, "body CoM over the stroke", 0};
     }
-    lf_axes ax = {0};
+    cli_axes ax = {0};
     ax.title = "Leg four-bar in the frame of the foot";
     ax.xlabel = "x [mm] (along the foot link O2-O4)";
     ax.ylabel = "y [mm]";
     ax.equal_aspect = 1;
-    rep_fig_lines(r, "linkage-coupler",
+    cli_rep_fig_lines(r, "linkage-coupler",
                   "The four-bar in the frame of its ground link (the foot; O2 at the origin, O4 "
                   "on +x) at the three poses, with the coupler curve traced by the body's "
                   "centre of mass (dotted: the whole assemblable range; solid: the stroke from "
@@ -465,16 +465,16 @@ void rep_section_linkage(lf_report *r)
             nmark++;
         }
     }
-    lf_series m[3];
+    cli_series m[3];
     int nm = 0;
     if (nmu > 1) {
-        m[nm++] = (lf_series){thd, mu, nmu, "transmission angle", 0};
+        m[nm++] = (cli_series){thd, mu, nmu, "transmission angle", 0};
     }
     if (nmark > 0) {
-        m[nm++] = (lf_series){mark_x, mark_y, nmark, "the three poses", 3};
+        m[nm++] = (cli_series){mark_x, mark_y, nmark, "the three poses", 3};
     }
-    m[nm++] = (lf_series){guide_x, guide_y, 2, "40 deg (usual lower limit)", 2};
-    lf_axes ax2 = {0};
+    m[nm++] = (cli_series){guide_x, guide_y, 2, "40 deg (usual lower limit)", 2};
+    cli_axes ax2 = {0};
     ax2.title = "Transmission angle over the stroke";
     ax2.xlabel = "crank angle theta2 [deg]";
     ax2.ylabel = "transmission angle mu [deg]";
@@ -487,12 +487,12 @@ void rep_section_linkage(lf_report *r)
     ax2.have_xrange = 1;
     ax2.xmin = lo - pad;
     ax2.xmax = hi + pad;
-    rep_fig_lines(r, "linkage-transmission",
+    cli_rep_fig_lines(r, "linkage-transmission",
                   "Transmission angle mu (coupler against rocker, folded into 0-90 deg; the same "
                   "on both assembly branches) over the stroke of the crank from the crouch to "
                   "lift-off, with the three poses marked; near 0 the leg is at a toggle and "
                   "transmits no torque.",
                   &ax2, m, nm);
-    rep_figs_end(r);
-    rep_section_end(r);
+    cli_rep_figs_end(r);
+    cli_rep_section_end(r);
 }

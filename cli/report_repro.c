@@ -9,54 +9,54 @@
 #include "outfile.h"
 #include "report.h"
 
-static const char *const k_verdict_name[REP_NVERDICTS] = {"reproduced", "differs",
+static const char *const k_verdict_name[CLI_REP_NVERDICTS] = {"reproduced", "differs",
                                                           "cannot be reproduced", "not computed"};
-static const char *const k_verdict_class[REP_NVERDICTS] = {"ok", "diff", "cannot", "notrun"};
+static const char *const k_verdict_class[CLI_REP_NVERDICTS] = {"ok", "diff", "cannot", "notrun"};
 
-const char *rep_verdict_name(rep_verdict v)
+const char *cli_rep_verdict_name(cli_rep_verdict v)
 {
-    return (v >= 0 && v < REP_NVERDICTS) ? k_verdict_name[v] : "?";
+    return (v >= 0 && v < CLI_REP_NVERDICTS) ? k_verdict_name[v] : "?";
 }
 
-rep_row *rep_row_add(lf_report *r, const char *source, const char *what, const char *unit)
+cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit)
 {
     if (r->nrows == r->caprows) {
         int cap = r->caprows ? 2 * r->caprows : 32;
-        rep_row *rows = realloc(r->rows, (size_t)cap * sizeof *rows);
+        cli_rep_row *rows = realloc(r->rows, (size_t)cap * sizeof *rows);
         if (!rows) {
             return NULL;
         }
         r->rows = rows;
         r->caprows = cap;
     }
-    rep_row *row = &r->rows[r->nrows++];
+    cli_rep_row *row = &r->rows[r->nrows++];
     memset(row, 0, sizeof *row);
     snprintf(row->id, sizeof row->id, "R%02d", r->nrows);
     snprintf(row->source, sizeof row->source, "%s", source);
     snprintf(row->what, sizeof row->what, "%s", what);
     snprintf(row->unit, sizeof row->unit, "%s", unit ? unit : "");
     row->paper_v = row->ours_v = row->diff_v = row->rel_v = NAN;
-    row->verdict = REP_NOT_RUN;
+    row->verdict = CLI_REP_NOT_RUN;
     return row;
 }
 
-rep_row *rep_row_plotted(lf_report *r, const char *source, const char *what, const char *fig,
+cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what, const char *fig,
                          const char *ours)
 {
-    rep_row *w = rep_row_add(r, source, what, "");
+    cli_rep_row *w = cli_rep_row_add(r, source, what, "");
     if (w) {
         snprintf(w->paper, sizeof w->paper, "plotted only (no values in the text)");
         snprintf(w->ours, sizeof w->ours, "%s", ours);
         snprintf(w->fig, sizeof w->fig, "%s", fig);
-        w->verdict = REP_CANNOT;
-        rep_row_note(w, "The figure's values are not in the paper's text and its image is not "
+        w->verdict = CLI_REP_CANNOT;
+        cli_rep_row_note(w, "The figure's values are not in the paper's text and its image is not "
                         "available, so only what the text says about it can be compared; ours is "
                         "in the figure.");
     }
     return w;
 }
 
-void rep_row_note(rep_row *row, const char *fmt, ...)
+void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...)
 {
     size_t used = strlen(row->note);
     if (used + 2 >= sizeof row->note) {
@@ -72,14 +72,14 @@ void rep_row_note(rep_row *row, const char *fmt, ...)
     va_end(ap);
 }
 
-void rep_row_compare(rep_row *row, double paper, double ours, double rtol, int sig,
-                     rep_verdict otherwise)
+void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
+                     cli_rep_verdict otherwise)
 {
     char a[48], b[48];
     const char *u = row->unit[0] && strcmp(row->unit, "1") != 0 ? row->unit : "";
     row->paper_v = paper;
     if (!row->paper[0]) {
-        snprintf(row->paper, sizeof row->paper, "%s%s%s", rep_num(a, sizeof a, paper, sig),
+        snprintf(row->paper, sizeof row->paper, "%s%s%s", cli_rep_num(a, sizeof a, paper, sig),
                  *u ? " " : "", u);
     }
     snprintf(row->criterion, sizeof row->criterion, "reproduced if within %g %%", 100.0 * rtol);
@@ -88,42 +88,42 @@ void rep_row_compare(rep_row *row, double paper, double ours, double rtol, int s
         if (!row->ours[0]) {
             snprintf(row->ours, sizeof row->ours, "not computed");
         }
-        row->verdict = REP_NOT_RUN;
+        row->verdict = CLI_REP_NOT_RUN;
         return;
     }
     row->ours_v = ours;
     if (!row->ours[0]) {
-        snprintf(row->ours, sizeof row->ours, "%s%s%s", rep_num(b, sizeof b, ours, sig),
+        snprintf(row->ours, sizeof row->ours, "%s%s%s", cli_rep_num(b, sizeof b, ours, sig),
                  *u ? " " : "", u);
     }
     row->diff_v = ours - paper;
     row->rel_v = paper != 0.0 ? (ours - paper) / fabs(paper) : NAN;
     if (isfinite(row->rel_v)) {
         snprintf(row->diff, sizeof row->diff, "%s%s%s%s (%+.1f %%)", row->diff_v >= 0 ? "+" : "",
-                 rep_num(a, sizeof a, row->diff_v, 3), *u ? " " : "", u, 100.0 * row->rel_v);
+                 cli_rep_num(a, sizeof a, row->diff_v, 3), *u ? " " : "", u, 100.0 * row->rel_v);
     } else {
         snprintf(row->diff, sizeof row->diff, "%s%s%s%s", row->diff_v >= 0 ? "+" : "",
-                 rep_num(a, sizeof a, row->diff_v, 3), *u ? " " : "", u);
+                 cli_rep_num(a, sizeof a, row->diff_v, 3), *u ? " " : "", u);
     }
     double tol = rtol * fabs(paper);
-    row->verdict = fabs(row->diff_v) <= tol ? REP_REPRODUCED : otherwise;
+    row->verdict = fabs(row->diff_v) <= tol ? CLI_REP_REPRODUCED : otherwise;
 }
 
 /* ---- HTML ---------------------------------------------------------------------- */
 
-void rep_repro_html(lf_report *r, rep_buf *b)
+void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
 {
-    int count[REP_NVERDICTS] = {0};
+    int count[CLI_REP_NVERDICTS] = {0};
     for (int i = 0; i < r->nrows; i++) {
         count[r->rows[i].verdict]++;
     }
-    rep_puts(b, "<p class=\"tally\">");
-    for (int v = 0; v < REP_NVERDICTS; v++) {
-        rep_printf(b, "<span class=\"badge %s\">%d %s</span> ", k_verdict_class[v], count[v],
+    cli_rep_puts(b, "<p class=\"tally\">");
+    for (int v = 0; v < CLI_REP_NVERDICTS; v++) {
+        cli_rep_printf(b, "<span class=\"badge %s\">%d %s</span> ", k_verdict_class[v], count[v],
                    k_verdict_name[v]);
     }
-    rep_printf(b, "of %d results the paper reports.</p>\n", r->nrows);
-    rep_puts(b, "<div class=\"tablewrap\"><table class=\"repro\" id=\"repro-table\">\n"
+    cli_rep_printf(b, "of %d results the paper reports.</p>\n", r->nrows);
+    cli_rep_puts(b, "<div class=\"tablewrap\"><table class=\"repro\" id=\"repro-table\">\n"
                 "<colgroup><col style=\"width:3.5%\"><col style=\"width:7.5%\">"
                 "<col style=\"width:16%\"><col style=\"width:12.5%\"><col style=\"width:15%\">"
                 "<col style=\"width:9%\"><col style=\"width:11.5%\"><col style=\"width:25%\">"
@@ -131,32 +131,32 @@ void rep_repro_html(lf_report *r, rep_buf *b)
                 "<th>ours</th><th>difference</th><th>verdict</th><th>why / note</th></tr>"
                 "</thead>\n<tbody>\n");
     for (int i = 0; i < r->nrows; i++) {
-        const rep_row *w = &r->rows[i];
-        rep_printf(b, "<tr class=\"%s\"><td>%s</td><td>", k_verdict_class[w->verdict], w->id);
-        rep_esc(b, w->source);
-        rep_puts(b, "</td><td>");
-        rep_esc(b, w->what);
+        const cli_rep_row *w = &r->rows[i];
+        cli_rep_printf(b, "<tr class=\"%s\"><td>%s</td><td>", k_verdict_class[w->verdict], w->id);
+        cli_rep_esc(b, w->source);
+        cli_rep_puts(b, "</td><td>");
+        cli_rep_esc(b, w->what);
         if (w->fig[0]) {
-            rep_printf(b, " <a class=\"figlink\" href=\"#fig-%s\">[figure]</a>", w->fig);
+            cli_rep_printf(b, " <a class=\"figlink\" href=\"#fig-%s\">[figure]</a>", w->fig);
         }
-        rep_puts(b, "</td><td class=\"num\">");
-        rep_esc(b, w->paper);
-        rep_puts(b, "</td><td class=\"num\">");
-        rep_esc(b, w->ours);
-        rep_puts(b, "</td><td class=\"num\">");
-        rep_esc(b, w->diff);
-        rep_printf(b, "</td><td><span class=\"badge %s\">%s</span>", k_verdict_class[w->verdict],
+        cli_rep_puts(b, "</td><td class=\"num\">");
+        cli_rep_esc(b, w->paper);
+        cli_rep_puts(b, "</td><td class=\"num\">");
+        cli_rep_esc(b, w->ours);
+        cli_rep_puts(b, "</td><td class=\"num\">");
+        cli_rep_esc(b, w->diff);
+        cli_rep_printf(b, "</td><td><span class=\"badge %s\">%s</span>", k_verdict_class[w->verdict],
                    k_verdict_name[w->verdict]);
         if (w->criterion[0]) {
-            rep_puts(b, "<br><small>");
-            rep_esc(b, w->criterion);
-            rep_puts(b, "</small>");
+            cli_rep_puts(b, "<br><small>");
+            cli_rep_esc(b, w->criterion);
+            cli_rep_puts(b, "</small>");
         }
-        rep_puts(b, "</td><td class=\"note\">");
-        rep_esc(b, w->note);
-        rep_puts(b, "</td></tr>\n");
+        cli_rep_puts(b, "</td><td class=\"note\">");
+        cli_rep_esc(b, w->note);
+        cli_rep_puts(b, "</td></tr>\n");
     }
-    rep_puts(b, "</tbody></table></div>\n");
+    cli_rep_puts(b, "</tbody></table></div>\n");
 }
 
 /* ---- CSV ----------------------------------------------------------------------- */
@@ -180,17 +180,17 @@ static void csv_num(FILE *f, double v)
     }
 }
 
-int rep_repro_write_csv(const lf_report *r, const char *dir)
+int cli_rep_repro_write_csv(const cli_report *r, const char *dir)
 {
-    lf_outfile *of = lf_out_open(dir, "reproduction.csv");
+    cli_outfile *of = cli_out_open(dir, "reproduction.csv");
     if (!of) {
         return -1;
     }
-    FILE *f = lf_out_fp(of);
+    FILE *f = cli_out_fp(of);
     fprintf(f, "id,source,quantity,unit,paper,paper_value,ours,ours_value,difference,"
                "relative_difference,criterion,verdict,note,figure\n");
     for (int i = 0; i < r->nrows; i++) {
-        const rep_row *w = &r->rows[i];
+        const cli_rep_row *w = &r->rows[i];
         fprintf(f, "%s,", w->id);
         csv_text(f, w->source);
         fputc(',', f);
@@ -219,7 +219,7 @@ int rep_repro_write_csv(const lf_report *r, const char *dir)
         csv_text(f, w->fig);
         fputc('\n', f);
     }
-    return lf_out_commit(of);
+    return cli_out_commit(of);
 }
 
 /* ---- Markdown ------------------------------------------------------------------ */
@@ -237,24 +237,24 @@ static void md_text(FILE *f, const char *s)
     }
 }
 
-int rep_repro_write_md(const lf_report *r, const char *dir)
+int cli_rep_repro_write_md(const cli_report *r, const char *dir)
 {
-    lf_outfile *of = lf_out_open(dir, "reproduction.md");
+    cli_outfile *of = cli_out_open(dir, "reproduction.md");
     if (!of) {
         return -1;
     }
-    FILE *f = lf_out_fp(of);
-    int count[REP_NVERDICTS] = {0};
+    FILE *f = cli_out_fp(of);
+    int count[CLI_REP_NVERDICTS] = {0};
     for (int i = 0; i < r->nrows; i++) {
         count[r->rows[i].verdict]++;
     }
     fprintf(f, "%d rows: %d reproduced, %d differ, %d cannot be reproduced, %d not computed.\n\n",
-            r->nrows, count[REP_REPRODUCED], count[REP_DIFFERS], count[REP_CANNOT],
-            count[REP_NOT_RUN]);
+            r->nrows, count[CLI_REP_REPRODUCED], count[CLI_REP_DIFFERS], count[CLI_REP_CANNOT],
+            count[CLI_REP_NOT_RUN]);
     fprintf(f, "| # | where | quantity | paper | ours | difference | verdict | why / note |\n"
                "|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < r->nrows; i++) {
-        const rep_row *w = &r->rows[i];
+        const cli_rep_row *w = &r->rows[i];
         fprintf(f, "| %s | ", w->id);
         md_text(f, w->source);
         fputs(" | ", f);
@@ -275,41 +275,41 @@ int rep_repro_write_md(const lf_report *r, const char *dir)
         md_text(f, w->note);
         fputs(" |\n", f);
     }
-    return lf_out_commit(of);
+    return cli_out_commit(of);
 }
 
 /* ---- JSON ---------------------------------------------------------------------- */
 
-void rep_repro_json(const lf_report *r, lf_json *obj)
+void cli_rep_repro_json(const cli_report *r, cli_json *obj)
 {
-    int count[REP_NVERDICTS] = {0};
-    lf_json *arr = lf_json_array(obj, "reproduction");
+    int count[CLI_REP_NVERDICTS] = {0};
+    cli_json *arr = cli_json_array(obj, "reproduction");
     for (int i = 0; i < r->nrows; i++) {
-        const rep_row *w = &r->rows[i];
+        const cli_rep_row *w = &r->rows[i];
         count[w->verdict]++;
-        lf_json *o = lf_json_push_object(arr);
-        lf_json_str(o, "id", w->id);
-        lf_json_str(o, "source", w->source);
-        lf_json_str(o, "quantity", w->what);
-        lf_json_str(o, "unit", w->unit);
-        lf_json_str(o, "paper", w->paper);
-        lf_json_num(o, "paper_value", w->paper_v);
-        lf_json_str(o, "ours", w->ours);
-        lf_json_num(o, "ours_value", w->ours_v);
-        lf_json_num(o, "difference", w->diff_v);
-        lf_json_num(o, "relative_difference", w->rel_v);
-        lf_json_str(o, "criterion", w->criterion);
-        lf_json_str(o, "verdict", k_verdict_name[w->verdict]);
-        lf_json_str(o, "note", w->note);
+        cli_json *o = cli_json_push_object(arr);
+        cli_json_str(o, "id", w->id);
+        cli_json_str(o, "source", w->source);
+        cli_json_str(o, "quantity", w->what);
+        cli_json_str(o, "unit", w->unit);
+        cli_json_str(o, "paper", w->paper);
+        cli_json_num(o, "paper_value", w->paper_v);
+        cli_json_str(o, "ours", w->ours);
+        cli_json_num(o, "ours_value", w->ours_v);
+        cli_json_num(o, "difference", w->diff_v);
+        cli_json_num(o, "relative_difference", w->rel_v);
+        cli_json_str(o, "criterion", w->criterion);
+        cli_json_str(o, "verdict", k_verdict_name[w->verdict]);
+        cli_json_str(o, "note", w->note);
         if (w->fig[0]) {
-            lf_json_str(o, "figure", w->fig);
+            cli_json_str(o, "figure", w->fig);
         } else {
-            lf_json_null(o, "figure");
+            cli_json_null(o, "figure");
         }
     }
-    lf_json *c = lf_json_child(obj, "verdicts");
-    lf_json_int(c, "reproduced", count[REP_REPRODUCED]);
-    lf_json_int(c, "differs", count[REP_DIFFERS]);
-    lf_json_int(c, "cannot_be_reproduced", count[REP_CANNOT]);
-    lf_json_int(c, "not_computed", count[REP_NOT_RUN]);
+    cli_json *c = cli_json_child(obj, "verdicts");
+    cli_json_int(c, "reproduced", count[CLI_REP_REPRODUCED]);
+    cli_json_int(c, "differs", count[CLI_REP_DIFFERS]);
+    cli_json_int(c, "cannot_be_reproduced", count[CLI_REP_CANNOT]);
+    cli_json_int(c, "not_computed", count[CLI_REP_NOT_RUN]);
 }

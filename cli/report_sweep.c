@@ -307,12 +307,12 @@ static int index_of(const double *d, int n, double x)
     return -1;
 }
 
-static void maps(lf_report *r, const sweep_csv *c)
+static void maps(cli_report *r, const sweep_csv *c)
 {
     int ax0 = 1, ax1 = 2, nx, ny;
     double *xs = distinct(c, ax0, &nx), *ys = distinct(c, ax1, &ny);
     if (!xs || !ys || nx < 2 || ny < 2 || (long)nx * ny > c->nrows) {
-        rep_notice(r, "info", "The first two axes do not form a grid of at least 2 x 2 values.");
+        cli_rep_notice(r, "info", "The first two axes do not form a grid of at least 2 x 2 values.");
         free(xs);
         free(ys);
         return;
@@ -338,7 +338,7 @@ static void maps(lf_report *r, const sweep_csv *c)
         free(ys);
         return;
     }
-    rep_figs_begin(r);
+    cli_rep_figs_begin(r);
     int nmaps = 0;
     for (int k = 0; k < c->nmetrics && nmaps < MAX_MAPS; k++) {
         int col = c->status_col + 1 + k;
@@ -364,7 +364,7 @@ static void maps(lf_report *r, const sweep_csv *c)
         char id[40], cap[900], title[200];
         snprintf(id, sizeof id, "sweep-map-%d", nmaps + 1);
         snprintf(title, sizeof title, "%s", c->name[col]);
-        lf_axes ax = {0};
+        cli_axes ax = {0};
         ax.title = title;
         ax.xlabel = c->name[ax0];
         ax.ylabel = c->name[ax1];
@@ -373,12 +373,12 @@ static void maps(lf_report *r, const sweep_csv *c)
                  "case failed or the metric does not exist there, e.g. no steady state)%s%s.",
                  c->name[col], c->name[ax0], nx, c->name[ax1], ny, filled, nx * ny,
                  hl ? "; held: " : "", held);
-        rep_fig_map(r, id, cap, &ax, c->name[col], xs, nx, ys, ny, z);
+        cli_rep_fig_map(r, id, cap, &ax, c->name[col], xs, nx, ys, ny, z);
         nmaps++;
     }
-    rep_figs_end(r);
+    cli_rep_figs_end(r);
     if (nmaps == 0) {
-        rep_notice(r, "info",
+        cli_rep_notice(r, "info",
                    "No metric of the sweep has a value on the grid of its first two "
                    "axes.");
     }
@@ -388,14 +388,14 @@ static void maps(lf_report *r, const sweep_csv *c)
 }
 
 /* One axis, or scattered cases: each metric against each axis (markers). */
-static void scatter(lf_report *r, const sweep_csv *c, int lines)
+static void scatter(cli_report *r, const sweep_csv *c, int lines)
 {
     double *x = malloc((size_t)(c->nrows ? c->nrows : 1) * 2 * sizeof *x);
     if (!x) {
         return;
     }
     double *y = x + c->nrows;
-    rep_figs_begin(r);
+    cli_rep_figs_begin(r);
     int nfig = 0;
     for (int a = 0; a < c->naxes && nfig < MAX_MAPS; a++) {
         for (int k = 0; k < c->nmetrics && nfig < MAX_MAPS; k++) {
@@ -414,55 +414,55 @@ static void scatter(lf_report *r, const sweep_csv *c, int lines)
             }
             char id[40], cap[600];
             snprintf(id, sizeof id, "sweep-plot-%d", nfig + 1);
-            lf_series s = {x, y, n, NULL, lines ? 4 : 3};
-            lf_axes ax = {0};
+            cli_series s = {x, y, n, NULL, lines ? 4 : 3};
+            cli_axes ax = {0};
             ax.title = c->name[col];
             ax.xlabel = c->name[1 + a];
             ax.ylabel = c->name[col];
             snprintf(cap, sizeof cap, "%s against %s, %d cases%s.", c->name[col], c->name[1 + a], n,
                      lines ? "" : " (each marker one case)");
-            rep_fig_lines(r, id, cap, &ax, &s, 1);
+            cli_rep_fig_lines(r, id, cap, &ax, &s, 1);
             nfig++;
         }
     }
-    rep_figs_end(r);
+    cli_rep_figs_end(r);
     free(x);
 }
 
 /* With r == NULL: only read and check the sweep (the report calls this
  * before it computes or writes anything), printing what is wrong. */
-int rep_section_sweep(lf_report *r, const char *sweep_path)
+int cli_rep_section_sweep(cli_report *r, const char *sweep_path)
 {
     char path[4200], err[900];
     sweep_csv c;
     if (sweep_load(sweep_path, path, sizeof path, &c, err, sizeof err) != 0) {
-        lf_cli_error(r ? r->o->cmd : "report", "%s", err);
+        cli_error(r ? r->o->cmd : "report", "%s", err);
         return -1;
     }
     if (!r) {
         csv_free(&c);
         return 0;
     }
-    rep_section_begin(r, "sweep", "Sweep maps",
+    cli_rep_section_begin(r, "sweep", "Sweep maps",
                       "Outcomes of a design-space sweep (<code>leapflap sweep</code>), one cell "
                       "or marker per case.");
-    rep_kv_begin(r);
-    rep_kv(r, "cases", "%ld", c.nrows);
-    rep_kv(r, "failed cases", "%ld", c.nfail);
-    rep_kv(r, "axes", "%d", c.naxes);
-    rep_kv(r, "metrics", "%d", c.nmetrics);
-    rep_kv_end(r);
-    rep_puts(&r->body, "<p>File: <code>");
-    rep_esc(&r->body, path);
-    rep_puts(&r->body, "</code>. Axes:");
+    cli_rep_kv_begin(r);
+    cli_rep_kv(r, "cases", "%ld", c.nrows);
+    cli_rep_kv(r, "failed cases", "%ld", c.nfail);
+    cli_rep_kv(r, "axes", "%d", c.naxes);
+    cli_rep_kv(r, "metrics", "%d", c.nmetrics);
+    cli_rep_kv_end(r);
+    cli_rep_puts(&r->body, "<p>File: <code>");
+    cli_rep_esc(&r->body, path);
+    cli_rep_puts(&r->body, "</code>. Axes:");
     for (int a = 0; a < c.naxes; a++) {
-        rep_puts(&r->body, a ? ", <code>" : " <code>");
-        rep_esc(&r->body, c.name[1 + a]);
-        rep_puts(&r->body, "</code>");
+        cli_rep_puts(&r->body, a ? ", <code>" : " <code>");
+        cli_rep_esc(&r->body, c.name[1 + a]);
+        cli_rep_puts(&r->body, "</code>");
     }
-    rep_puts(&r->body, ".</p>\n");
+    cli_rep_puts(&r->body, ".</p>\n");
     if (c.nfail > 0 && c.first_fail[0]) {
-        rep_notice(r, "info", "%ld case(s) failed; the first: %s", c.nfail, c.first_fail);
+        cli_rep_notice(r, "info", "%ld case(s) failed; the first: %s", c.nfail, c.first_fail);
     }
     int gridded = 0;
     if (c.naxes >= 2) {
@@ -481,6 +481,6 @@ int rep_section_sweep(lf_report *r, const char *sweep_path)
         scatter(r, &c, c.naxes == 1);
     }
     csv_free(&c);
-    rep_section_end(r);
+    cli_rep_section_end(r);
     return 0;
 }

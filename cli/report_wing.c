@@ -126,14 +126,14 @@ static void stroke_attachment(const wing_run *wr, double *down, double *up)
     *up = nu ? su / nu : NAN;
 }
 
-static void wing_rows(lf_report *r, const wing_run *wr, int ok, const char *why)
+static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why)
 {
     const lf_model *m = r->m;
     char a[48], b[48], c[48], d[48];
-    rep_row *w;
+    cli_rep_row *w;
 
     /* §5: weight from the lift equation */
-    w = rep_row_add(r, "§5, eq. (11)", "weight carried, L = ½ C_L rho V² S", "N");
+    w = cli_rep_row_add(r, "§5, eq. (11)", "weight carried, L = ½ C_L rho V² S", "N");
     if (w) {
         double wt = NAN;
         lf_error err;
@@ -144,67 +144,67 @@ static void wing_rows(lf_report *r, const wing_run *wr, int ok, const char *why)
                            area, &wt, &err) != LF_OK) {
             wt = NAN;
         }
-        rep_row_compare(w, PAPER_WEIGHT_N, wt, 0.01, 4, REP_DIFFERS);
-        rep_row_note(w,
+        cli_rep_row_compare(w, PAPER_WEIGHT_N, wt, 0.01, 4, CLI_REP_DIFFERS);
+        cli_rep_row_note(w,
                      "With the configured C_L = %s ([size] lift_coefficient), rho = %s kg/m³, "
                      "V = %s m/s and S = %s m² (paper: 0.873, 1.25, 10, 0.0121).",
-                     rep_num(a, sizeof a, m->size.lift_coefficient, 4),
-                     rep_num(b, sizeof b, m->air.density_kg_m3, 4),
-                     rep_num(c, sizeof c, m->aerocase.speed_m_s, 4), rep_num(d, sizeof d, area, 4));
+                     cli_rep_num(a, sizeof a, m->size.lift_coefficient, 4),
+                     cli_rep_num(b, sizeof b, m->air.density_kg_m3, 4),
+                     cli_rep_num(c, sizeof c, m->aerocase.speed_m_s, 4), cli_rep_num(d, sizeof d, area, 4));
     }
-    w = rep_row_add(r, "§5", "lift coefficient at the angle of attack 1/22.5 rad", "1");
+    w = cli_rep_row_add(r, "§5", "lift coefficient at the angle of attack 1/22.5 rad", "1");
     if (w) {
-        rep_row_compare(w, PAPER_CL, 2.0 * M_PI * PAPER_AOA_RAD, 0.05, 3, REP_CANNOT);
+        cli_rep_row_compare(w, PAPER_CL, 2.0 * M_PI * PAPER_AOA_RAD, 0.05, 3, CLI_REP_CANNOT);
         snprintf(w->ours, sizeof w->ours, "2 pi alpha = %.3f (thin aerofoil)",
                  2.0 * M_PI * PAPER_AOA_RAD);
-        rep_row_note(w, "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
+        cli_rep_row_note(w, "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
                         "0.279); the weight 0.660 N follows from 0.873, which we take as a given "
                         "cruise coefficient.");
     }
-    w = rep_row_add(r, "Table 1; §6.2", "aspect ratio of the wing (span 0.45 m, area 0.0121 m²)",
+    w = cli_rep_row_add(r, "Table 1; §6.2", "aspect ratio of the wing (span 0.45 m, area 0.0121 m²)",
                     "1");
     if (w) {
-        rep_row_compare(w, PAPER_MST_AR, PAPER_SPAN_M * PAPER_SPAN_M / PAPER_AREA_M2, 0.01, 3,
-                        REP_CANNOT);
+        cli_rep_row_compare(w, PAPER_MST_AR, PAPER_SPAN_M * PAPER_SPAN_M / PAPER_AREA_M2, 0.01, 3,
+                        CLI_REP_CANNOT);
         snprintf(w->ours, sizeof w->ours, "b²/S = %.1f from the paper's own span and area",
                  PAPER_SPAN_M * PAPER_SPAN_M / PAPER_AREA_M2);
-        rep_row_note(w,
+        cli_rep_row_note(w,
                      "ERRATA #11: AR 4.8 with S = 0.0121 m² needs b = 0.241 m. The planform "
                      "is defined by independent inputs; the Fig. 12 case below keeps S and "
                      "AR 4.8 (b = %s m).",
-                     rep_num(a, sizeof a, ok ? wr->info.span_m : sqrt(PAPER_MST_AR * 0.0121), 3));
+                     cli_rep_num(a, sizeof a, ok ? wr->info.span_m : sqrt(PAPER_MST_AR * 0.0121), 3));
     }
-    w = rep_row_add(r, "Table 1", "mean chord", "m");
+    w = cli_rep_row_add(r, "Table 1", "mean chord", "m");
     if (w) {
-        rep_row_compare(w, PAPER_CHORD_M, PAPER_AREA_M2 / PAPER_SPAN_M, 0.01, 3, REP_CANNOT);
+        cli_rep_row_compare(w, PAPER_CHORD_M, PAPER_AREA_M2 / PAPER_SPAN_M, 0.01, 3, CLI_REP_CANNOT);
         snprintf(w->ours, sizeof w->ours, "S/b = %.4f m from the paper's own span and area",
                  PAPER_AREA_M2 / PAPER_SPAN_M);
-        rep_row_note(w,
+        cli_rep_row_note(w,
                      "ERRATA #11: b x c = 0.0338 m², not 0.0121 m²; no planform matches all "
                      "three numbers. Ours, Fig. 12 case: mean chord %s m, root chord %s m.",
-                     rep_num(a, sizeof a, ok ? wr->info.mean_chord_m : NAN, 3),
-                     rep_num(b, sizeof b, ok ? wr->info.root_chord_m : NAN, 3));
+                     cli_rep_num(a, sizeof a, ok ? wr->info.mean_chord_m : NAN, 3),
+                     cli_rep_num(b, sizeof b, ok ? wr->info.root_chord_m : NAN, 3));
     }
-    w = rep_row_add(r, "§6.2", "aerodynamic force inputs: 8 per strip, 12 strips per wing", "1");
+    w = cli_rep_row_add(r, "§6.2", "aerodynamic force inputs: 8 per strip, 12 strips per wing", "1");
     if (w) {
-        rep_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4, REP_DIFFERS);
+        cli_rep_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4, CLI_REP_DIFFERS);
         snprintf(w->criterion, sizeof w->criterion, "exactly 2 x 12 x 8");
-        rep_row_note(w, "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
+        cli_rep_row_note(w, "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
                         "dTs, dDc, dDf, dN, dL, dT (figure: the components of one strip).");
         snprintf(w->fig, sizeof w->fig, "wing-strip");
     }
     if (!ok) {
-        w = rep_row_add(r, "§6.2, Fig. 12", "MST wing C_L(t), C_T(t)", "");
+        w = cli_rep_row_add(r, "§6.2, Fig. 12", "MST wing C_L(t), C_T(t)", "");
         if (w) {
             snprintf(w->paper, sizeof w->paper, "sinusoidal, larger amplitude on the downstroke");
             snprintf(w->ours, sizeof w->ours, "not computed");
-            w->verdict = REP_NOT_RUN;
-            rep_row_note(w, "%.600s", why);
+            w->verdict = CLI_REP_NOT_RUN;
+            cli_rep_row_note(w, "%.600s", why);
         }
         return;
     }
     const lf_aero_summary *s = &wr->sum;
-    w = rep_row_add(r, "§6.2, Fig. 12",
+    w = cli_rep_row_add(r, "§6.2, Fig. 12",
                     "lift amplitude larger on the downstroke than on the upstroke (15 Hz, 10 m/s, "
                     "AR 4.8, 12 strips)",
                     "N");
@@ -215,14 +215,14 @@ static void wing_rows(lf_report *r, const wing_run *wr, int ok, const char *why)
                  s->lift_up_amp_N > 0 ? s->lift_down_amp_N / s->lift_up_amp_N : NAN);
         w->ours_v = s->lift_down_amp_N - s->lift_up_amp_N;
         snprintf(w->criterion, sizeof w->criterion, "downstroke amplitude > upstroke");
-        w->verdict = s->lift_down_amp_N > s->lift_up_amp_N ? REP_REPRODUCED : REP_DIFFERS;
+        w->verdict = s->lift_down_amp_N > s->lift_up_amp_N ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
         snprintf(w->fig, sizeof w->fig, "wing-coefficients");
-        rep_row_note(w, "Amplitudes about the cycle mean (%s N), over the last of %d cycles.",
-                     rep_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
+        cli_rep_row_note(w, "Amplitudes about the cycle mean (%s N), over the last of %d cycles.",
+                     cli_rep_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
     }
     double down, up;
     stroke_attachment(wr, &down, &up);
-    w = rep_row_add(r, "§6.2, Fig. 12",
+    w = cli_rep_row_add(r, "§6.2, Fig. 12",
                     "trough on the upstroke in attached flow, crest on the downstroke in stall "
                     "(mean attached fraction of the strips)",
                     "1");
@@ -231,8 +231,8 @@ static void wing_rows(lf_report *r, const wing_run *wr, int ok, const char *why)
         snprintf(w->ours, sizeof w->ours, "downstroke %.2f, upstroke %.2f attached", down, up);
         w->ours_v = down - up;
         snprintf(w->criterion, sizeof w->criterion, "less attached on the downstroke");
-        w->verdict = down < up ? REP_REPRODUCED : REP_DIFFERS;
-        rep_row_note(w,
+        w->verdict = down < up ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+        cli_rep_row_note(w,
                      "Separation state of the extension ([mst] dynamic_stall = %s), 1 = fully "
                      "attached; smallest attached fraction of any strip over the cycle %.2f.",
                      m->mst.dynamic_stall ? "on" : "off", s->min_attached_fraction);
@@ -242,21 +242,21 @@ static void wing_rows(lf_report *r, const wing_run *wr, int ok, const char *why)
         snprintf(ours, sizeof ours, "mean C_L %.3f, C_T %.3f; C_L from %.2f to %.2f", s->CL_mean,
                  s->CT_mean, s->lift_min_N / s->dynamic_pressure_area_N,
                  s->lift_max_N / s->dynamic_pressure_area_N);
-        rep_row_plotted(r, "§6.2, Fig. 12", "C_L(t) and C_T(t) over time (values of the figure)",
+        cli_rep_row_plotted(r, "§6.2, Fig. 12", "C_L(t) and C_T(t) over time (values of the figure)",
                         "wing-coefficients", ours);
     }
 }
 
-static void wing_figures(lf_report *r, const wing_run *wr)
+static void wing_figures(cli_report *r, const wing_run *wr)
 {
     int n = wr->n, N = wr->N, per = wr->c.steps_per_cycle;
     double T = 1.0 / PAPER_MST_HZ;
     char cap[600];
-    rep_figs_begin(r);
+    cli_rep_figs_begin(r);
     {
-        lf_series s[2] = {{wr->t, wr->cl, n, "lift coefficient C_L", 0},
+        cli_series s[2] = {{wr->t, wr->cl, n, "lift coefficient C_L", 0},
                           {wr->t, wr->ct, n, "thrust coefficient C_T", 0}};
-        lf_axes ax = {0};
+        cli_axes ax = {0};
         ax.title = "Lift and thrust coefficients (paper Fig. 12)";
         ax.xlabel = "time t [s]";
         ax.ylabel = "C_L, C_T [1]";
@@ -267,7 +267,7 @@ static void wing_figures(lf_report *r, const wing_run *wr)
                  "t = 0. Cycle means C_L = %.3f, C_T = %.3f.",
                  wr->c.cycles, PAPER_MST_HZ, PAPER_MST_U_M_S, wr->info.aspect_ratio,
                  wr->info.span_m, wr->info.area_m2, N, wr->sum.CL_mean, wr->sum.CT_mean);
-        rep_fig_lines(r, "wing-coefficients", cap, &ax, s, 2);
+        cli_rep_fig_lines(r, "wing-coefficients", cap, &ax, s, 2);
     }
     /* span loads of the right wing at four phases of the last cycle */
     double *y = malloc((size_t)N * 10 * sizeof *y);
@@ -291,12 +291,12 @@ static void wing_figures(lf_report *r, const wing_run *wr)
                 dt[p][k] = row[k * LF_STRIP_NCOMP + LF_STRIP_DT] / width;
             }
         }
-        lf_series sl[4], st[4];
+        cli_series sl[4], st[4];
         for (int p = 0; p < 4; p++) {
-            sl[p] = (lf_series){y, dl[p], N, phase_name[p], 4};
-            st[p] = (lf_series){y, dt[p], N, phase_name[p], 4};
+            sl[p] = (cli_series){y, dl[p], N, phase_name[p], 4};
+            st[p] = (cli_series){y, dt[p], N, phase_name[p], 4};
         }
-        lf_axes ax = {0};
+        cli_axes ax = {0};
         ax.title = "Lift along the span (one wing)";
         ax.xlabel = "distance from the wing root y [m]";
         ax.ylabel = "lift per unit span dL/dy [N/m]";
@@ -305,13 +305,13 @@ static void wing_figures(lf_report *r, const wing_run *wr)
                  "strip width %.4f m) at four phases of the last cycle (T = %.4f s); one marker "
                  "per strip.",
                  width, T);
-        rep_fig_lines(r, "wing-span-lift", cap, &ax, sl, 4);
+        cli_rep_fig_lines(r, "wing-span-lift", cap, &ax, sl, 4);
         ax.title = "Thrust along the span (one wing)";
         ax.ylabel = "thrust per unit span dT/dy [N/m]";
         snprintf(cap, sizeof cap,
                  "Thrust per unit span of one wing (strip thrust divided by the strip width) at "
                  "the same four phases of the last cycle.");
-        rep_fig_lines(r, "wing-span-thrust", cap, &ax, st, 4);
+        cli_rep_fig_lines(r, "wing-span-thrust", cap, &ax, st, 4);
         free(y);
     }
     /* the 8 components of one strip over the last cycle */
@@ -335,11 +335,11 @@ static void wing_figures(lf_report *r, const wing_run *wr)
                     c[(size_t)q * m + i] = 1e3 * row[k * LF_STRIP_NCOMP + q]; /* mN */
                 }
             }
-            lf_series s[LF_STRIP_NCOMP];
+            cli_series s[LF_STRIP_NCOMP];
             for (int q = 0; q < LF_STRIP_NCOMP; q++) {
-                s[q] = (lf_series){tt, c + (size_t)q * m, m, lf_strip_comp_name(q), q < 5 ? 0 : 1};
+                s[q] = (cli_series){tt, c + (size_t)q * m, m, lf_strip_comp_name(q), q < 5 ? 0 : 1};
             }
-            lf_axes ax = {0};
+            cli_axes ax = {0};
             ax.title = "The 8 force components of one strip";
             ax.xlabel = "phase t/T of the last cycle [1]";
             ax.ylabel = "force [mN]";
@@ -350,16 +350,16 @@ static void wing_figures(lf_report *r, const wing_run *wr)
                 "normal force, leading-edge suction, camber and friction drag, total "
                 "normal, and the strip's lift and thrust (2 x %d x 8 = %d per instant).",
                 k + 1, N, N, 2 * N * LF_STRIP_NCOMP);
-            rep_fig_lines(r, "wing-strip", cap, &ax, s, LF_STRIP_NCOMP);
+            cli_rep_fig_lines(r, "wing-strip", cap, &ax, s, LF_STRIP_NCOMP);
             free(c);
         }
     }
-    rep_figs_end(r);
+    cli_rep_figs_end(r);
 }
 
-void rep_section_wing(lf_report *r)
+void cli_rep_section_wing(cli_report *r)
 {
-    rep_section_begin(
+    cli_rep_section_begin(
         r, "wing", "The wing: Modified Strip Theory (paper Fig. 12)",
         "DeLaurier's Modified Strip Theory, each wing divided into strips; per strip the "
         "circulatory and apparent-mass normal forces, leading-edge suction, camber and friction "
@@ -371,25 +371,25 @@ void rep_section_wing(lf_report *r)
     int ok = wing_run_do(r->m, &wr, why, sizeof why) == 0;
     wing_rows(r, &wr, ok, why);
     if (!ok) {
-        rep_notice(r, "fail", "The wing could not be simulated: %s", why);
+        cli_rep_notice(r, "fail", "The wing could not be simulated: %s", why);
         r->stage_failed++;
         wing_run_free(&wr);
-        rep_section_end(r);
+        cli_rep_section_end(r);
         return;
     }
     const lf_aero_summary *s = &wr.sum;
-    rep_kv_begin(r);
-    rep_kv(r, "mean lift", "%.3f N", s->mean_lift_N);
-    rep_kv(r, "mean thrust", "%.3f N", s->mean_thrust_N);
-    rep_kv(r, "mean input power", "%.2f W", s->mean_power_W);
+    cli_rep_kv_begin(r);
+    cli_rep_kv(r, "mean lift", "%.3f N", s->mean_lift_N);
+    cli_rep_kv(r, "mean thrust", "%.3f N", s->mean_thrust_N);
+    cli_rep_kv(r, "mean input power", "%.2f W", s->mean_power_W);
     if (s->efficiency_valid) {
-        rep_kv(r, "propulsive efficiency", "%.0f %%", 100.0 * s->efficiency);
+        cli_rep_kv(r, "propulsive efficiency", "%.0f %%", 100.0 * s->efficiency);
     }
-    rep_kv(r, "reduced frequency (root)", "%.3f", s->reduced_frequency_root);
-    rep_kv(r, "span / area / AR", "%.3f m / %.4f m² / %.2f", wr.info.span_m, wr.info.area_m2,
+    cli_rep_kv(r, "reduced frequency (root)", "%.3f", s->reduced_frequency_root);
+    cli_rep_kv(r, "span / area / AR", "%.3f m / %.4f m² / %.2f", wr.info.span_m, wr.info.area_m2,
            wr.info.aspect_ratio);
-    rep_kv_end(r);
+    cli_rep_kv_end(r);
     wing_figures(r, &wr);
     wing_run_free(&wr);
-    rep_section_end(r);
+    cli_rep_section_end(r);
 }

@@ -23,12 +23,12 @@ static int env_int(const char *name, int fallback)
     return (*e == '\0' && n > 0 && n < 1000000) ? (int)n : fallback;
 }
 
-int lf_par_local_size(void)
+int cli_par_local_size(void)
 {
     return env_int("OMPI_COMM_WORLD_LOCAL_SIZE", 1);
 }
 
-int lf_par_available(void)
+int cli_par_available(void)
 {
 #ifdef LF_HAVE_MPI
     return 1;
@@ -37,7 +37,7 @@ int lf_par_available(void)
 #endif
 }
 
-int lf_par_init(lf_par *p, const char *cmd)
+int cli_par_init(cli_par *p, const char *cmd)
 {
     p->rank = 0;
     p->size = 1;
@@ -50,7 +50,7 @@ int lf_par_init(lf_par *p, const char *cmd)
     int provided = 0;
     /* only the main thread calls MPI; OpenMP threads compute */
     if (MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
-        lf_cli_error(cmd, "MPI_Init_thread failed");
+        cli_error(cmd, "MPI_Init_thread failed");
         return -1;
     }
     p->active = 1;
@@ -59,7 +59,7 @@ int lf_par_init(lf_par *p, const char *cmd)
     return 0;
 #else
     if (world > 1) {
-        lf_cli_error(cmd,
+        cli_error(cmd,
                      "started by mpirun with %d processes, but this leapflap was built "
                      "without MPI (rebuild with Open MPI installed, -DLEAPFLAP_MPI=ON)",
                      world);
@@ -69,7 +69,7 @@ int lf_par_init(lf_par *p, const char *cmd)
 #endif
 }
 
-void lf_par_finalize(lf_par *p)
+void cli_par_finalize(cli_par *p)
 {
 #ifdef LF_HAVE_MPI
     if (p->active) {
@@ -81,7 +81,7 @@ void lf_par_finalize(lf_par *p)
 #endif
 }
 
-int lf_par_max_int(const lf_par *p, int v)
+int cli_par_max_int(const cli_par *p, int v)
 {
 #ifdef LF_HAVE_MPI
     if (p->active) {
@@ -95,7 +95,7 @@ int lf_par_max_int(const lf_par *p, int v)
     return v;
 }
 
-void lf_par_bcast_long(const lf_par *p, long *v, int n)
+void cli_par_bcast_long(const cli_par *p, long *v, int n)
 {
 #ifdef LF_HAVE_MPI
     if (p->active) {
@@ -108,7 +108,7 @@ void lf_par_bcast_long(const lf_par *p, long *v, int n)
 #endif
 }
 
-long lf_par_sum_long(const lf_par *p, long v)
+long cli_par_sum_long(const cli_par *p, long v)
 {
 #ifdef LF_HAVE_MPI
     if (p->active) {
@@ -122,7 +122,7 @@ long lf_par_sum_long(const lf_par *p, long v)
     return v;
 }
 
-void lf_par_gather_double(const lf_par *p, const double *v, int n, double *out)
+void cli_par_gather_double(const cli_par *p, const double *v, int n, double *out)
 {
 #ifdef LF_HAVE_MPI
     if (p->active) {
@@ -137,7 +137,7 @@ void lf_par_gather_double(const lf_par *p, const double *v, int n, double *out)
     }
 }
 
-void lf_par_barrier(const lf_par *p)
+void cli_par_barrier(const cli_par *p)
 {
 #ifdef LF_HAVE_MPI
     if (p->active) {

@@ -6,30 +6,30 @@
 #ifndef LF_SWEEP_MPI_H
 #define LF_SWEEP_MPI_H
 
-typedef struct lf_par {
+typedef struct cli_par {
     int rank;   /* this process, 0 .. size-1 */
     int size;   /* number of processes */
     int active; /* 1 when MPI was initialised (and must be finalised) */
-} lf_par;
+} cli_par;
 
 /* Start MPI if launched by mpirun. 0 on success; -1 with a message printed
  * (e.g. launched by mpirun with several processes but built without MPI). */
-int lf_par_init(lf_par *p, const char *cmd);
+int cli_par_init(cli_par *p, const char *cmd);
 /* Finalise MPI if it was started. */
-void lf_par_finalize(lf_par *p);
+void cli_par_finalize(cli_par *p);
 /* The largest of @p v over all processes (every process gets it). */
-int lf_par_max_int(const lf_par *p, int v);
+int cli_par_max_int(const cli_par *p, int v);
 /* Rank 0's v[0..n-1] to every process. */
-void lf_par_bcast_long(const lf_par *p, long *v, int n);
+void cli_par_bcast_long(const cli_par *p, long *v, int n);
 /* Sum of @p v over all processes. */
-long lf_par_sum_long(const lf_par *p, long v);
+long cli_par_sum_long(const cli_par *p, long v);
 /* Rank 0 receives every process's v[0..n-1] in out[r * n ..] (others: out unused). */
-void lf_par_gather_double(const lf_par *p, const double *v, int n, double *out);
+void cli_par_gather_double(const cli_par *p, const double *v, int n, double *out);
 /* Wait for every process, sleeping rather than spinning while waiting. */
-void lf_par_barrier(const lf_par *p);
+void cli_par_barrier(const cli_par *p);
 /* Processes of this job on this machine (OMPI_COMM_WORLD_LOCAL_SIZE, else 1). */
-int lf_par_local_size(void);
+int cli_par_local_size(void);
 /* 1 if this build can run under mpirun. */
-int lf_par_available(void);
+int cli_par_available(void);
 
 #endif

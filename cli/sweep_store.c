@@ -15,7 +15,7 @@
 
 #define LINE_MAX_BYTES 65536
 
-long lf_store_default_chunk(long ncases)
+long cli_store_default_chunk(long ncases)
 {
     /* about 64 chunks, 1 to 256 cases each */
     long c = (ncases + 63) / 64;
@@ -27,14 +27,14 @@ static void chunk_name(long k, const char *ext, char *buf, size_t n)
     snprintf(buf, n, "c%09ld.%s", k, ext);
 }
 
-static void chunk_path(const lf_store *st, long k, const char *ext, char *buf, size_t n)
+static void chunk_path(const cli_store *st, long k, const char *ext, char *buf, size_t n)
 {
     char name[64];
     chunk_name(k, ext, name, sizeof name);
     snprintf(buf, n, "%s/%s", st->chunkdir, name);
 }
 
-void lf_store_chunk_cases(const lf_store *st, long k, long *first, long *count)
+void cli_store_chunk_cases(const cli_store *st, long k, long *first, long *count)
 {
     *first = k * st->chunk;
     long left = st->ncases - *first;
@@ -86,7 +86,7 @@ static int read_manifest(const char *path, unsigned long long *hash, long *ncase
     return (have == 15 && format == 1 && *ncases > 0 && *chunk > 0) ? 0 : -1;
 }
 
-void lf_store_attach(lf_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
+void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
                      long chunk)
 {
     memset(st, 0, sizeof *st);
@@ -99,10 +99,10 @@ void lf_store_attach(lf_store *st, const char *cmd, const char *outdir, uint64_t
     st->nchunks = chunk > 0 ? (ncases + chunk - 1) / chunk : 0;
 }
 
-int lf_store_open(lf_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
+int cli_store_open(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
                   long chunk, const char *definition, const char *header, int *resumed)
 {
-    lf_store_attach(st, cmd, outdir, hash, ncases, 0);
+    cli_store_attach(st, cmd, outdir, hash, ncases, 0);
     *resumed = 0;
     char path[4300], csv[4300];
     snprintf(path, sizeof path, "%s/sweep.manifest", outdir);
@@ -111,55 +111,55 @@ int lf_store_open(lf_store *st, const char *cmd, const char *outdir, uint64_t ha
         unsigned long long h = 0;
         long n = 0, c = 0;
         if (read_manifest(path, &h, &n, &c) != 0) {
-            lf_cli_error(cmd,
+            cli_error(cmd,
                          "%s is not a leapflap sweep manifest; give another --out (nothing "
                          "was changed)",
                          path);
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
         if (h != (unsigned long long)hash || n != ncases) {
-            lf_cli_error(cmd,
+            cli_error(cmd,
                          "%s holds a different sweep (manifest hash %016llx, %ld cases; this "
                          "sweep %016llx, %ld cases): give another --out, or delete that "
                          "directory to start over; nothing was changed",
                          outdir, h, n, (unsigned long long)hash, ncases);
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
-        lf_store_attach(st, cmd, outdir, hash, ncases, c);
+        cli_store_attach(st, cmd, outdir, hash, ncases, c);
         *resumed = 1;
     } else {
         if (file_exists(csv) || has_chunk_files(st->chunkdir)) {
-            lf_cli_error(cmd,
+            cli_error(cmd,
                          "%s holds sweep results but no sweep.manifest, so they cannot be "
                          "checked against this sweep: give another --out (nothing was "
                          "changed)",
                          outdir);
-            return LF_EXIT_USAGE;
+            return CLI_EXIT_USAGE;
         }
-        lf_store_attach(st, cmd, outdir, hash, ncases,
-                        chunk > 0 ? chunk : lf_store_default_chunk(ncases));
+        cli_store_attach(st, cmd, outdir, hash, ncases,
+                        chunk > 0 ? chunk : cli_store_default_chunk(ncases));
     }
     if (mkdir(st->chunkdir, 0777) != 0 && errno != EEXIST) {
-        lf_cli_error(cmd, "cannot create %s: %s", st->chunkdir, strerror(errno));
-        return LF_EXIT_FAIL;
+        cli_error(cmd, "cannot create %s: %s", st->chunkdir, strerror(errno));
+        return CLI_EXIT_FAIL;
     }
     if (*resumed) {
-        return LF_EXIT_OK;
+        return CLI_EXIT_OK;
     }
-    lf_outfile *f = lf_out_open(outdir, "sweep.manifest");
+    cli_outfile *f = cli_out_open(outdir, "sweep.manifest");
     if (!f) {
-        return LF_EXIT_FAIL;
+        return CLI_EXIT_FAIL;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp,
             "# leapflap sweep manifest: the identity of the sweep whose chunks are in chunks/.\n"
             "# Do not edit; to start over, delete this directory.\n"
             "format 1\nhash %016llx\ncases %ld\nchunk %ld\ncolumns %s\ndefinition\n%s",
             (unsigned long long)hash, ncases, st->chunk, header, definition);
-    return lf_out_commit(f) == 0 ? LF_EXIT_OK : LF_EXIT_FAIL;
+    return cli_out_commit(f) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 }
 
-void lf_store_clean(const lf_store *st)
+void cli_store_clean(const cli_store *st)
 {
     char path[8400];
     const char *dirs[2] = {st->chunkdir, st->dir};
@@ -189,14 +189,14 @@ void lf_store_clean(const lf_store *st)
     }
 }
 
-int lf_store_chunk_exists(const lf_store *st, long k)
+int cli_store_chunk_exists(const cli_store *st, long k)
 {
     char path[4400];
     chunk_path(st, k, "csv", path, sizeof path);
     return file_exists(path);
 }
 
-int lf_store_claim(const lf_store *st, long k)
+int cli_store_claim(const cli_store *st, long k)
 {
     char path[4400];
     chunk_path(st, k, "claim", path, sizeof path);
@@ -208,37 +208,37 @@ int lf_store_claim(const lf_store *st, long k)
     return 1;
 }
 
-static void trailer(const lf_store *st, long k, char *buf, size_t n)
+static void trailer(const cli_store *st, long k, char *buf, size_t n)
 {
     long first, count;
-    lf_store_chunk_cases(st, k, &first, &count);
+    cli_store_chunk_cases(st, k, &first, &count);
     snprintf(buf, n, "#end chunk=%ld first=%ld count=%ld hash=%016llx\n", k, first, count,
              (unsigned long long)st->hash);
 }
 
-int lf_store_write_chunk(const lf_store *st, long k, const lf_sweep *s, const lf_case_eval *ev,
+int cli_store_write_chunk(const cli_store *st, long k, const lf_sweep *s, const lf_case_eval *ev,
                          const lf_case_result *res, const double *metrics)
 {
     char name[64], end[160];
     long first, count;
-    lf_store_chunk_cases(st, k, &first, &count);
+    cli_store_chunk_cases(st, k, &first, &count);
     chunk_name(k, "csv", name, sizeof name);
-    lf_outfile *f = lf_out_open(st->chunkdir, name);
+    cli_outfile *f = cli_out_open(st->chunkdir, name);
     if (!f) {
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     for (long j = 0; j < count; j++) {
         if (lf_sweep_write_row(s, ev, first + j, &res[j],
                                metrics + (size_t)j * (size_t)ev->nmetrics, fp) != LF_OK) {
-            lf_cli_error(st->cmd, "writing chunk %s failed", name);
-            lf_out_abort(f);
+            cli_error(st->cmd, "writing chunk %s failed", name);
+            cli_out_abort(f);
             return -1;
         }
     }
     trailer(st, k, end, sizeof end);
     fputs(end, fp);
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
 /* Split a CSV line in place into fields (quotes removed, "" -> "). */
@@ -286,7 +286,7 @@ static int split_fields(char *line, char **fields, int cap)
 
 /* Read chunk k, checking every row and the trailer; copy the rows to @p out
  * (if non-NULL) and pass each to @p fn. 0 if intact, -1 if missing or damaged. */
-static int scan_chunk(const lf_store *st, long k, FILE *out, lf_store_row_fn fn, void *user,
+static int scan_chunk(const cli_store *st, long k, FILE *out, cli_store_row_fn fn, void *user,
                       char *line, char *work)
 {
     char path[4400], end[160];
@@ -296,7 +296,7 @@ static int scan_chunk(const lf_store *st, long k, FILE *out, lf_store_row_fn fn,
         return -1;
     }
     long first, count;
-    lf_store_chunk_cases(st, k, &first, &count);
+    cli_store_chunk_cases(st, k, &first, &count);
     trailer(st, k, end, sizeof end);
     long rows = 0;
     int ok = 0;
@@ -332,7 +332,7 @@ static int scan_chunk(const lf_store *st, long k, FILE *out, lf_store_row_fn fn,
     return ok ? 0 : -1;
 }
 
-int lf_store_chunk_done(const lf_store *st, long k)
+int cli_store_chunk_done(const cli_store *st, long k)
 {
     char *line = malloc(LINE_MAX_BYTES);
     if (!line) {
@@ -349,18 +349,18 @@ int lf_store_chunk_done(const lf_store *st, long k)
     return 1;
 }
 
-int lf_store_merge(const lf_store *st, const char *header, lf_store_row_fn fn, void *user,
+int cli_store_merge(const cli_store *st, const char *header, cli_store_row_fn fn, void *user,
                    long *missing)
 {
     *missing = 0;
     char *line = malloc(LINE_MAX_BYTES), *work = malloc(LINE_MAX_BYTES);
-    lf_outfile *f = (line && work) ? lf_out_open(st->dir, "sweep.csv") : NULL;
+    cli_outfile *f = (line && work) ? cli_out_open(st->dir, "sweep.csv") : NULL;
     if (!f) {
         free(line);
         free(work);
         return -1;
     }
-    FILE *fp = lf_out_fp(f);
+    FILE *fp = cli_out_fp(f);
     fprintf(fp, "%s\n", header);
     for (long k = 0; k < st->nchunks; k++) {
         if (scan_chunk(st, k, *missing ? NULL : fp, *missing ? NULL : fn, user, line, work) != 0) {
@@ -370,17 +370,17 @@ int lf_store_merge(const lf_store *st, const char *header, lf_store_row_fn fn, v
     free(line);
     free(work);
     if (*missing) {
-        lf_out_abort(f);
-        lf_cli_error(st->cmd,
+        cli_out_abort(f);
+        cli_error(st->cmd,
                      "%ld of %ld chunks are missing or incomplete in %s; run the same command "
                      "again to compute them",
                      *missing, st->nchunks, st->chunkdir);
         return -1;
     }
-    return lf_out_commit(f);
+    return cli_out_commit(f);
 }
 
-void lf_store_release(const lf_store *st)
+void cli_store_release(const cli_store *st)
 {
     char path[4400];
     for (long k = 0; k < st->nchunks; k++) {

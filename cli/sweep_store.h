@@ -23,7 +23,7 @@
 
 #include "leapflap/sweep.h"
 
-typedef struct lf_store {
+typedef struct cli_store {
     const char *cmd; /* for messages */
     char dir[4096];
     char chunkdir[4200];
@@ -31,54 +31,54 @@ typedef struct lf_store {
     long ncases;
     long chunk; /* cases per chunk */
     long nchunks;
-} lf_store;
+} cli_store;
 
 /* Cases per chunk when the user does not choose: enough chunks for an even
  * spread over workers and little work lost at a kill, few enough files. */
-long lf_store_default_chunk(long ncases);
+long cli_store_default_chunk(long ncases);
 
 /* Fill @p st for the directory @p outdir without touching it (a process other
  * than the one that opened it, with the chunk size that one found). */
-void lf_store_attach(lf_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
+void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
                      long chunk);
 
 /* Create DIR and DIR/chunks, then read DIR/sweep.manifest (resume) or write
  * it (new sweep). A manifest with another hash, or sweep files without a
- * manifest, is refused: returns LF_EXIT_USAGE with the message printed and
+ * manifest, is refused: returns CLI_EXIT_USAGE with the message printed and
  * nothing touched. *resumed = 1 when the manifest was already there; then the
- * manifest's chunk size is used. Returns LF_EXIT_OK or an exit code. */
-int lf_store_open(lf_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
+ * manifest's chunk size is used. Returns CLI_EXIT_OK or an exit code. */
+int cli_store_open(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
                   long chunk, const char *definition, const char *header, int *resumed);
 
 /* Remove stale claim and temporary files of earlier, killed runs. */
-void lf_store_clean(const lf_store *st);
+void cli_store_clean(const cli_store *st);
 
 /* 1 if chunk k is complete and intact; a damaged chunk file is removed. */
-int lf_store_chunk_done(const lf_store *st, long k);
+int cli_store_chunk_done(const cli_store *st, long k);
 
 /* 1 if chunk k's file is there (complete: chunk files appear only by rename). */
-int lf_store_chunk_exists(const lf_store *st, long k);
+int cli_store_chunk_exists(const cli_store *st, long k);
 
 /* Try to claim chunk k for this process: 1 claimed, 0 someone else has it. */
-int lf_store_claim(const lf_store *st, long k);
+int cli_store_claim(const cli_store *st, long k);
 
 /* Cases [first, first + count) of chunk k. */
-void lf_store_chunk_cases(const lf_store *st, long k, long *first, long *count);
+void cli_store_chunk_cases(const cli_store *st, long k, long *first, long *count);
 
 /* Write chunk k's rows (results of its cases) atomically. 0 or -1 (printed). */
-int lf_store_write_chunk(const lf_store *st, long k, const lf_sweep *s, const lf_case_eval *ev,
+int cli_store_write_chunk(const cli_store *st, long k, const lf_sweep *s, const lf_case_eval *ev,
                          const lf_case_result *res, const double *metrics);
 
 /* What the merge tells its caller about each row. */
-typedef void (*lf_store_row_fn)(long i, char **fields, int nfields, void *user);
+typedef void (*cli_store_row_fn)(long i, char **fields, int nfields, void *user);
 
 /* Merge every chunk into DIR/sweep.csv (header first), calling @p fn on each
  * row's fields. 0 on success; -1 with a message if a chunk is missing or
  * damaged (*missing counts them) or the file cannot be written. */
-int lf_store_merge(const lf_store *st, const char *header, lf_store_row_fn fn, void *user,
+int cli_store_merge(const cli_store *st, const char *header, cli_store_row_fn fn, void *user,
                    long *missing);
 
 /* Remove the claim files once the sweep is complete. */
-void lf_store_release(const lf_store *st);
+void cli_store_release(const cli_store *st);
 
 #endif

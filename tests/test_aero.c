@@ -12,7 +12,7 @@
 #include "aero/aero_internal.h"
 #include "lf_test.h"
 
-#define DEG (LFA_PI / 180.0)
+#define DEG (LFI_AERO_PI / 180.0)
 
 /* ---- helpers ---- */
 
@@ -188,15 +188,15 @@ static void test_glide(void)
     glide(0, 4 * DEG, 0, 1, &CL, &CD);
     LF_CHECK_NEAR(CL, 0.30957, 5e-6);
     LF_CHECK_NEAR(CD, 0.006370, 5e-7);
-    double ar = 4.8, CLlin = 2 * LFA_PI * ar / (ar + 2) * 4 * DEG;
+    double ar = 4.8, CLlin = 2 * LFI_AERO_PI * ar / (ar + 2) * 4 * DEG;
     LF_CHECK_NEAR(CLlin, 0.30963, 5e-6);
     LF_CHECK_REL(CL, CLlin, 3e-4);                   /* equal to leading order */
-    LF_CHECK_REL(CD, CL * CL / (LFA_PI * ar), 3e-3); /* elliptic induced drag */
+    LF_CHECK_REL(CD, CL * CL / (LFI_AERO_PI * ar), 3e-3); /* elliptic induced drag */
     /* theta_bar 3 deg, alpha0 2 deg, eta_s 1: CL 0.38666, CD 0.009929 vs 0.009914 */
     glide(0, 3 * DEG, 2 * DEG, 1, &CL, &CD);
     LF_CHECK_NEAR(CL, 0.38666, 5e-6);
     LF_CHECK_NEAR(CD, 0.009929, 5e-7);
-    LF_CHECK_REL(CD, CL * CL / (LFA_PI * ar), 3e-3);
+    LF_CHECK_REL(CD, CL * CL / (LFI_AERO_PI * ar), 3e-3);
     /* eta_s 0.98: CD 0.010018 */
     glide(0, 3 * DEG, 2 * DEG, 0.98, &CL, &CD);
     LF_CHECK_NEAR(CD, 0.010018, 5e-7);
@@ -225,20 +225,20 @@ static void plunge(int ext, double kred, double h0c, double *CT, double *CP)
     m.cmac = 0;
     m.stall_max_rad = 1.5;
     m.stall_min_rad = -1.5;
-    lfa_consts k;
-    lfa_consts_init(&k, &a, &m, 1e9);
+    lfi_aero_consts k;
+    lfi_aero_consts_init(&k, &a, &m, 1e9);
     const double U = 10, c = 0.1, dy = 1, om = 2 * kred * U / c, h0 = h0c * c;
     const int M = 64;
     double T = 0, P = 0;
     for (int j = 0; j < M; j++) {
-        double t = 2 * LFA_PI / om * j / M;
-        lfa_kin s = {0};
+        double t = 2 * LFI_AERO_PI / om * j / M;
+        lfi_aero_kin s = {0};
         s.U = U;
         s.omega = om;
         s.hdot = -h0 * om * sin(om * t);
         s.hddot = -h0 * om * om * cos(om * t);
-        lfa_strip o;
-        lfa_strip_eval(&k, c, dy, &s, NULL, &o);
+        lfi_aero_strip o;
+        lfi_aero_strip_eval(&k, c, dy, &s, NULL, &o);
         T += o.dfx / M; /* theta = 0: thrust is the chordwise force */
         P += o.power / M;
     }
@@ -259,8 +259,8 @@ static void test_garrick(void)
             lf_mst_def m;
             lf_mst_default(&m);
             lf_jones_ck(&m, 1e9, ks[i], &F, &G, NULL);
-            double CTg = 4 * LFA_PI * ks[i] * ks[i] * h0c * h0c * (F * F + G * G);
-            double CPg = 4 * LFA_PI * ks[i] * ks[i] * h0c * h0c * F;
+            double CTg = 4 * LFI_AERO_PI * ks[i] * ks[i] * h0c * h0c * (F * F + G * G);
+            double CPg = 4 * LFI_AERO_PI * ks[i] * ks[i] * h0c * h0c * F;
             LF_CHECK_REL(CT, CTg, 1e-3);
             LF_CHECK_REL(CP, CPg, 1e-3);
             LF_CHECK_REL(CT / CP, (F * F + G * G) / F, 1e-3); /* Garrick's efficiency */
@@ -563,11 +563,11 @@ static void test_stall_continuity(void)
 /* With zero time constants and a step curve the separation reduces to DeLaurier's switch. */
 static void test_switch_reduction(void)
 {
-    LF_CHECK(lfa_sep_curve(13 * DEG, -13 * DEG, 13 * DEG, 0) == 1.0);
-    LF_CHECK(lfa_sep_curve(nextafter(13 * DEG, 1), -13 * DEG, 13 * DEG, 0) == 0.0);
-    LF_CHECK(lfa_sep_curve(-13 * DEG, -13 * DEG, 13 * DEG, 0) == 1.0);
-    LF_CHECK(lfa_sep_curve(nextafter(-13 * DEG, -1), -13 * DEG, 13 * DEG, 0) == 0.0);
-    LF_CHECK_NEAR(lfa_sep_curve(14 * DEG, -13 * DEG, 13 * DEG, 2 * DEG), 0.5, 1e-12);
+    LF_CHECK(lfi_aero_sep_curve(13 * DEG, -13 * DEG, 13 * DEG, 0) == 1.0);
+    LF_CHECK(lfi_aero_sep_curve(nextafter(13 * DEG, 1), -13 * DEG, 13 * DEG, 0) == 0.0);
+    LF_CHECK(lfi_aero_sep_curve(-13 * DEG, -13 * DEG, 13 * DEG, 0) == 1.0);
+    LF_CHECK(lfi_aero_sep_curve(nextafter(-13 * DEG, -1), -13 * DEG, 13 * DEG, 0) == 0.0);
+    LF_CHECK_NEAR(lfi_aero_sep_curve(14 * DEG, -13 * DEG, 13 * DEG, 2 * DEG), 0.5, 1e-12);
     lf_wing_def w;
     lf_air_def a;
     lf_mst_def m;
@@ -586,7 +586,7 @@ static void test_switch_reduction(void)
         in.t_s = j / (40 * w.frequency_hz);
         in.u_air_m_s = 10;
         lf_wing_flap(wg, in.t_s, 0, &in.beta_rad, &in.betadot_rad_s, &in.betaddot_rad_s2);
-        lfa_wing_eval(wg, &in, NULL, NULL, &ld, NULL, X, NULL);
+        lfi_aero_wing_eval(wg, &in, NULL, NULL, &ld, NULL, X, NULL);
         for (int i = 0; i < 12; i++) {
             n0 += X[i] == 0;
             n1 += X[i] == 1;
@@ -614,7 +614,7 @@ static void test_split_eval(void)
             lf_wing *wg = make(&w, &a, &m);
             int ns = lf_wing_nstates(wg);
             LF_CHECK(ns == (ext ? w.strips : 0));
-            lfa_wing_cache *cache = malloc(sizeof *cache);
+            lfi_aero_wing_cache *cache = malloc(sizeof *cache);
             int same = 0, total = 0;
             for (int j = 0; j < 25; j++) {
                 lf_aero_input in = {0};
@@ -627,7 +627,7 @@ static void test_split_eval(void)
                 for (int i = 0; i < ns; i++) {
                     x[i] = (i % 5) * 0.26 - 0.02; /* includes values outside [0, 1] */
                 }
-                LF_CHECK(lfa_wing_prepare(wg, &in, ns ? x : NULL, cache, NULL) == LF_OK);
+                LF_CHECK(lfi_aero_wing_prepare(wg, &in, ns ? x : NULL, cache, NULL) == LF_OK);
                 const double qd[3] = {0.0, 150.0 * cos(j), -40.0};
                 for (int r = 0; r < 3; r++) {
                     lf_aero_loads l0, l1;
@@ -635,7 +635,7 @@ static void test_split_eval(void)
                     memset(xd1, 0, sizeof xd1);
                     in.qdot_rad_s2 = qd[r];
                     LF_CHECK(lf_wing_eval(wg, &in, ns ? x : NULL, xd0, &l0, NULL, NULL) == LF_OK);
-                    lfa_wing_finish(wg, cache, qd[r], xd1, &l1, NULL, NULL);
+                    lfi_aero_wing_finish(wg, cache, qd[r], xd1, &l1, NULL, NULL);
                     same += memcmp(&l0, &l1, sizeof l0) == 0 && memcmp(xd0, xd1, sizeof xd0) == 0;
                     total++;
                 }
@@ -645,7 +645,7 @@ static void test_split_eval(void)
             lf_aero_input bad = {0};
             bad.u_air_m_s = NAN;
             lf_error e;
-            LF_CHECK(lfa_wing_prepare(wg, &bad, NULL, cache, &e) == LF_EINVAL);
+            LF_CHECK(lfi_aero_wing_prepare(wg, &bad, NULL, cache, &e) == LF_EINVAL);
             LF_CHECK(strstr(e.msg, "u_air_m_s") != NULL);
             free(cache);
             lf_wing_free(wg);
@@ -683,7 +683,7 @@ static double lift_swing(int ext, double tau)
 
 static void test_twist_feathering(void)
 {
-    const double tau = 15 * DEG * 2 * LFA_PI * 2 / 10; /* Gamma w / U, rad/m */
+    const double tau = 15 * DEG * 2 * LFI_AERO_PI * 2 / 10; /* Gamma w / U, rad/m */
     for (int ext = 0; ext < 2; ext++) {
         double rigid = lift_swing(ext, 0), feather = lift_swing(ext, tau);
         double anti = lift_swing(ext, -tau);

@@ -23,7 +23,7 @@
 #include "lf_test.h"
 #include "ode/ode.h"
 
-#define DEG (LFA_PI / 180.0)
+#define DEG (LFI_AERO_PI / 180.0)
 #define NCOND 14
 
 static double g_tm[NCOND], g_ps[NCOND], g_ct[NCOND];
@@ -51,11 +51,11 @@ static int load_data(void)
 }
 
 typedef struct sch {
-    const lfa_consts *k;
+    const lfi_aero_consts *k;
     double c, dy, U, om, h, tm, ps;
 } sch;
 
-static void kin_at(const sch *x, double t, lfa_kin *s)
+static void kin_at(const sch *x, double t, lfi_aero_kin *s)
 {
     const double om = x->om, xp = 0.75 * x->c;
     const double zd = -x->h * om * sin(om * t), zdd = -x->h * om * om * cos(om * t);
@@ -75,10 +75,10 @@ static void kin_at(const sch *x, double t, lfa_kin *s)
 static int rhs(double t, const double *y, double *yd, void *u)
 {
     const sch *x = u;
-    lfa_kin s;
-    lfa_strip o;
+    lfi_aero_kin s;
+    lfi_aero_strip o;
     kin_at(x, t, &s);
-    lfa_strip_eval(x->k, x->c, x->dy, &s, y, &o);
+    lfi_aero_strip_eval(x->k, x->c, x->dy, &s, y, &o);
     yd[0] = (o.X0 - y[0]) * o.rate;
     return 0;
 }
@@ -86,16 +86,16 @@ static int rhs(double t, const double *y, double *yd, void *u)
 /* Mean CT over the last of 8 cycles (all strips of the rectangular wing are alike). */
 static double mean_ct(const lf_wing *wg, double tm, double ps, double *amax)
 {
-    sch x = {&wg->k, wg->c[0], wg->dy, 3.048, 2 * LFA_PI * 5, 0.06096, tm, ps};
+    sch x = {&wg->k, wg->c[0], wg->dy, 3.048, 2 * LFI_AERO_PI * 5, 0.06096, tm, ps};
     const int spc = 400, cyc = 8;
     const double dt = 0.2 / spc;
     double X = 1, T = 0, am = 0;
     for (int j = 0; j < cyc * spc; j++) {
         double t = j * dt;
-        lfa_kin s;
-        lfa_strip o;
+        lfi_aero_kin s;
+        lfi_aero_strip o;
         kin_at(&x, t, &s);
-        lfa_strip_eval(x.k, x.c, x.dy, &s, x.k->nstate ? &X : NULL, &o);
+        lfi_aero_strip_eval(x.k, x.c, x.dy, &s, x.k->nstate ? &X : NULL, &o);
         if (j >= (cyc - 1) * spc) {
             T += (o.dfx * cos(s.theta) - o.comp[LF_STRIP_DN] * sin(s.theta)) / spc;
             /* exact geometric angle of attack at 3/4 chord */
@@ -104,7 +104,7 @@ static double mean_ct(const lf_wing *wg, double tm, double ps, double *amax)
             am = fmax(am, fabs(atan2(vn, vt)));
         }
         if (x.k->nstate) {
-            lf_rk4(1, rhs, &x, t, t + dt, 4, &X, NULL);
+            lfi_ode_rk4(1, rhs, &x, t, t + dt, 4, &X, NULL);
         }
     }
     if (amax) {
@@ -170,12 +170,12 @@ static void test_mapping(void)
     lf_wing *wg = NULL;
     LF_CHECK(lf_wing_create(&w, &a, &m, &wg, NULL) == LF_OK);
     LF_CHECK_NEAR(wg->info.aspect_ratio, 3, 1e-12);
-    LF_CHECK_NEAR(wg->c[0] * 2 * LFA_PI * 5 / (2 * 3.048), LFA_PI / 6, 1e-12); /* k */
+    LF_CHECK_NEAR(wg->c[0] * 2 * LFI_AERO_PI * 5 / (2 * 3.048), LFI_AERO_PI / 6, 1e-12); /* k */
     double am0, am90, am180;
     mean_ct(wg, 0, 0, &am0);
     mean_ct(wg, 15 * DEG, 90 * DEG, &am90);
     mean_ct(wg, 15 * DEG, 270 * DEG, &am180);
-    LF_CHECK_NEAR(am0 / DEG, atan(0.06096 * 2 * LFA_PI * 5 / 3.048) / DEG, 1e-3);
+    LF_CHECK_NEAR(am0 / DEG, atan(0.06096 * 2 * LFI_AERO_PI * 5 / 3.048) / DEG, 1e-3);
     LF_CHECK_NEAR(am0 / DEG, 32.1, 0.05);
     LF_CHECK_NEAR(am90 / DEG, 17.1, 1.0);
     LF_CHECK(am180 / DEG > 45); /* the opposite phase adds pitch to the heave angle */

@@ -12,7 +12,7 @@
 #include "leapflap/model.h"
 #include "lf_test.h"
 
-#define DEG (LFA_PI / 180.0)
+#define DEG (LFI_AERO_PI / 180.0)
 
 static lf_status create(const lf_wing_def *w, lf_wing **out, lf_error *e)
 {
@@ -35,9 +35,9 @@ static void test_planform_elliptical(void)
     lf_wing_get_info(wg, &in);
     LF_CHECK_REL(in.area_m2, 0.0121, 1e-14); /* area-preserving strip chords */
     LF_CHECK_NEAR(in.aspect_ratio, 4.8, 1e-3);
-    LF_CHECK_REL(in.root_chord_m, 4 * 0.0121 / (LFA_PI * 0.241), 1e-14);
+    LF_CHECK_REL(in.root_chord_m, 4 * 0.0121 / (LFI_AERO_PI * 0.241), 1e-14);
     LF_CHECK_REL(in.mean_chord_m, 0.0121 / 0.241, 1e-14);
-    LF_CHECK_REL(in.mac_m, 8 * in.root_chord_m / (3 * LFA_PI), 1e-14);
+    LF_CHECK_REL(in.mac_m, 8 * in.root_chord_m / (3 * LFI_AERO_PI), 1e-14);
     LF_CHECK(in.strips == 12);
     double y[12], c[12];
     lf_wing_strip_geometry(wg, y, c);
@@ -406,7 +406,7 @@ static void test_flap_table(void)
     w.flap = LF_FLAP_TABLE;
     w.nflap = 16;
     for (int j = 0; j < 16; j++) {
-        w.flap_table_rad[j] = w.amplitude_rad * cos(2 * LFA_PI * j / 16);
+        w.flap_table_rad[j] = w.amplitude_rad * cos(2 * LFI_AERO_PI * j / 16);
     }
     LF_CHECK(create(&w, &wt, &e) == LF_OK);
     for (int j = 0; j < 13; j++) {
@@ -422,7 +422,7 @@ static void test_flap_table(void)
      * agree with central differences */
     w.nflap = 9;
     for (int j = 0; j < 9; j++) {
-        double ph = 2 * LFA_PI * j / 9;
+        double ph = 2 * LFI_AERO_PI * j / 9;
         w.flap_table_rad[j] = 0.3 * cos(ph) + 0.08 * sin(2 * ph) - 0.02 * cos(3 * ph);
     }
     LF_CHECK(create(&w, &wt, &e) == LF_OK);

@@ -21,8 +21,8 @@ typedef struct standin {
     double rho, S, AR, cla, cd0, incidence, amp, chord, semispan;
 } standin;
 
-static lf_status si_eval(void *ctx, const fl_aero_in *in, const double *x, double *xdot,
-                         fl_aero_out *out, lf_error *err)
+static lf_status si_eval(void *ctx, const lfi_flight_aero_in *in, const double *x, double *xdot,
+                         lfi_flight_aero_out *out, lf_error *err)
 {
     (void)x;
     (void)xdot;
@@ -73,10 +73,10 @@ typedef struct rig {
     lf_flight_def fd;
     lf_tail_def td;
     standin si;
-    fl_wingmodel wm;
-    fl_setup s;
-    fl_sim sim;
-    double y[FL_NBASE + LF_WING_MAX_STRIPS]; /* base states and the wing's, if any */
+    lfi_flight_wingmodel wm;
+    lfi_flight_setup s;
+    lfi_flight_sim sim;
+    double y[LFI_FLIGHT_NBASE + LF_WING_MAX_STRIPS]; /* base states and the wing's, if any */
 } rig;
 
 static void rig_init(rig *k, int aero)
@@ -87,7 +87,7 @@ static void rig_init(rig *k, int aero)
     k->fd.rtol = 1e-10;
     k->fd.atol = 1e-12;
     k->si = (standin){1.225, 0.0121, 4.8, 2 * PI * 4.8 / 6.8, 0.02, 4 * PI / 180, 0.0, 0.03, 0.12};
-    k->wm = (fl_wingmodel){.ctx = &k->si,
+    k->wm = (lfi_flight_wingmodel){.ctx = &k->si,
                            .nstates = 0,
                            .eval = si_eval,
                            .init_states = si_init,
@@ -97,7 +97,7 @@ static void rig_init(rig *k, int aero)
     k->s.fd = &k->fd;
     k->s.td = &k->td;
     k->s.wing = aero ? &k->wm : NULL;
-    k->s.drive = (fl_drive){LF_DRIVE_OFF, 0.0, 0.0, 0.0, 1.0};
+    k->s.drive = (lfi_flight_drive){LF_DRIVE_OFF, 0.0, 0.0, 0.0, 1.0};
     k->s.rho_kg_m3 = 1.225;
     k->s.mass_kg = 0.066;
     k->s.inertia_kg_m2 = 1.5e-4;
@@ -113,23 +113,23 @@ static lf_status rig_run(rig *k, double x, double z, double vx, double vz, doubl
                          size_t cap)
 {
     lf_error err;
-    lf_status s = fl_sim_init(&k->sim, &k->s, &err);
+    lf_status s = lfi_flight_sim_init(&k->sim, &k->s, &err);
     if (s != LF_OK) {
         return s;
     }
-    fl_sim_state(&k->sim, x, z, vx, vz, pitch, 0.0, k->y);
-    fl_run_opts o = {0};
+    lfi_flight_sim_state(&k->sim, x, z, vx, vz, pitch, 0.0, k->y);
+    lfi_flight_run_opts o = {0};
     o.t0_s = 0.0;
     o.t_end_s = t_end;
     o.sample_dt_s = 0.01;
     o.samples = smp;
     o.samples_cap = cap;
     o.start_mode = mode;
-    s = fl_sim_run(&k->sim, k->y, &o, r, &err);
+    s = lfi_flight_sim_run(&k->sim, k->y, &o, r, &err);
     if (s != LF_OK) {
         fprintf(stderr, "run failed: %s\n", err.msg);
     }
-    fl_sim_free(&k->sim);
+    lfi_flight_sim_free(&k->sim);
     return s;
 }
 
@@ -140,12 +140,12 @@ static void test_ballistic(void)
     rig_init(&k, 0);
     lf_flight_result r;
     double z0 = 1.0, vx = 6.0, vz = 5.0;
-    LF_CHECK(rig_run(&k, 0, z0, vx, vz, 0.3, 5.0, FL_MODE_AIR, &r, NULL, 0) == LF_OK);
+    LF_CHECK(rig_run(&k, 0, z0, vx, vz, 0.3, 5.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) == LF_OK);
     double h = z0 - k.s.ground_z_m;
     double t_hit = (vz + sqrt(vz * vz + 2 * G * h)) / G;
     LF_CHECK(r.outcome == LF_OUT_CRASH);
     LF_CHECK_NEAR(r.event_time_s, t_hit, 1e-9);
-    LF_CHECK_NEAR(r.final[FL_X], vx * t_hit, 1e-8);
+    LF_CHECK_NEAR(r.final[LFI_FLIGHT_X], vx * t_hit, 1e-8);
     LF_CHECK_NEAR(r.max_z_m, z0 + vz * vz / (2 * G), 1e-4); /* sampled at root-located apex? */
     LF_CHECK(strstr(r.reason, "crashed") != NULL);
     char tbuf[32];
@@ -170,7 +170,7 @@ static void test_bounce_slide(void)
     lf_flight_result r;
     static lf_flight_sample smp[4000];
     double z0 = 0.5, vx0 = 3.0;
-    LF_CHECK(rig_run(&k, 0, z0, vx0, 0.0, 0.0, 3.0, FL_MODE_AIR, &r, smp, 4000) == LF_OK);
+    LF_CHECK(rig_run(&k, 0, z0, vx0, 0.0, 0.0, 3.0, LFI_FLIGHT_MODE_AIR, &r, smp, 4000) == LF_OK);
     /* analytic: impacts at v_n = sqrt(2 g h), e^k v_n; bounce while e v >= 0.3 */
     double h = z0 - k.s.ground_z_m, vn = sqrt(2 * G * h), vx = vx0;
     int n = 0;
@@ -196,8 +196,8 @@ static void test_bounce_slide(void)
     }
     double x_rest = xa + x_rest_slide;
     LF_CHECK(r.touchdowns == n);
-    LF_CHECK_NEAR(r.final[FL_X], x_rest, 1e-6);
-    LF_CHECK_NEAR(r.final[FL_Z], k.s.ground_z_m, 1e-12);
+    LF_CHECK_NEAR(r.final[LFI_FLIGHT_X], x_rest, 1e-6);
+    LF_CHECK_NEAR(r.final[LFI_FLIGHT_Z], k.s.ground_z_m, 1e-12);
     double zmin = 1e9;
     for (size_t i = 0; i < r.nsamples; i++) {
         zmin = fmin(zmin, smp[i].z_m);
@@ -208,7 +208,7 @@ static void test_bounce_slide(void)
     LF_CHECK_REL(dE, r.work_ground_J, 1e-7);
     printf("bounce/slide: %d impacts (analytic %d), rest at x = %.9f m (analytic %.9f), "
            "dE = %.9g J, ground work %.9g J, z_min = %.6f m\n",
-           r.touchdowns, n, r.final[FL_X], x_rest, dE, r.work_ground_J, zmin);
+           r.touchdowns, n, r.final[LFI_FLIGHT_X], x_rest, dE, r.work_ground_J, zmin);
 }
 
 /* Wings held still, pitch held by a huge inertia: the glide converges to the
@@ -247,9 +247,9 @@ static void test_glide_standin(void)
     lf_flight_result r;
     k.fd.steady_tol_m_s = 1e-4;
     k.fd.steady_window_s = 0.5;
-    LF_CHECK(rig_run(&k, 0, 1000, V * 1.3, 0.0, pitch, 60.0, FL_MODE_AIR, &r, NULL, 0) == LF_OK);
-    double u = r.final[FL_U], ww = r.final[FL_W];
-    double th = r.final[FL_TH];
+    LF_CHECK(rig_run(&k, 0, 1000, V * 1.3, 0.0, pitch, 60.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) == LF_OK);
+    double u = r.final[LFI_FLIGHT_U], ww = r.final[LFI_FLIGHT_W];
+    double th = r.final[LFI_FLIGHT_TH];
     double vx = u * cos(th) + ww * sin(th), vz = u * sin(th) - ww * cos(th);
     LF_CHECK(r.steady.reached);
     LF_CHECK_REL(hypot(u, ww), V, 1e-5);
@@ -267,10 +267,10 @@ static void test_energy(void)
     rig k;
     rig_init(&k, 1);
     k.si.amp = 30 * PI / 180;
-    k.s.drive = (fl_drive){LF_DRIVE_RAMP, 0.1, 6.0, 1.0, 0.5};
+    k.s.drive = (lfi_flight_drive){LF_DRIVE_RAMP, 0.1, 6.0, 1.0, 0.5};
     k.fd.touchdown = LF_TOUCHDOWN_STOP;
     lf_flight_result r;
-    LF_CHECK(rig_run(&k, 0, 20, 8.0, 1.0, 0.1, 3.0, FL_MODE_AIR, &r, NULL, 0) == LF_OK);
+    LF_CHECK(rig_run(&k, 0, 20, 8.0, 1.0, 0.1, 3.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) == LF_OK);
     double dE = r.energy_final_J - r.energy_initial_J;
     LF_CHECK(fabs(r.work_aero_J) > 0.1);
     LF_CHECK_NEAR(dE, r.work_aero_J + r.work_ground_J, 1e-6 * fabs(r.work_aero_J));
@@ -281,22 +281,22 @@ static void test_energy(void)
 /* The drive: cycle times invert the phase; phase derivatives by differences. */
 static void test_drive(void)
 {
-    fl_drive d = {LF_DRIVE_RAMP, 0.2, 5.0, 1.0, 0.8};
+    lfi_flight_drive d = {LF_DRIVE_RAMP, 0.2, 5.0, 1.0, 0.8};
     double maxerr = 0.0;
     for (long kc = 1; kc < 20; kc++) {
-        double t = fl_drive_cycle_time(&d, kc), f, tau, td, tdd;
-        fl_drive_at(&d, t, &f, &tau, &td, &tdd);
+        double t = lfi_flight_drive_cycle_time(&d, kc), f, tau, td, tdd;
+        lfi_flight_drive_at(&d, t, &f, &tau, &td, &tdd);
         maxerr = fmax(maxerr, fabs(tau * d.f_hz - (double)kc));
     }
     LF_CHECK(maxerr < 1e-12);
     double h = 1e-6, t = 0.5, f, t0, t1, td, tdd, dum;
-    fl_drive_at(&d, t - h, &f, &t0, &dum, &dum);
-    fl_drive_at(&d, t + h, &f, &t1, &dum, &dum);
-    fl_drive_at(&d, t, &f, &dum, &td, &tdd);
+    lfi_flight_drive_at(&d, t - h, &f, &t0, &dum, &dum);
+    lfi_flight_drive_at(&d, t + h, &f, &t1, &dum, &dum);
+    lfi_flight_drive_at(&d, t, &f, &dum, &td, &tdd);
     LF_CHECK_NEAR((t1 - t0) / (2 * h), td, 1e-8);
     LF_CHECK_NEAR(f, 1.0 + 4.0 * (0.3 / 0.8), 1e-12);
-    fl_drive c = {LF_DRIVE_CONSTANT, 0.2, 5.0, 0.0, 1.0};
-    LF_CHECK_NEAR(fl_drive_cycle_time(&c, 3), 0.2 + 0.6, 1e-15);
+    lfi_flight_drive c = {LF_DRIVE_CONSTANT, 0.2, 5.0, 0.0, 1.0};
+    LF_CHECK_NEAR(lfi_flight_drive_cycle_time(&c, 3), 0.2 + 0.6, 1e-15);
 }
 
 /* A vehicle that cannot fly stalls, in words, with the time. */
@@ -307,7 +307,7 @@ static void test_stall(void)
     k.fd.stall_speed_m_s = 2.0;
     k.s.inertia_kg_m2 = 1e12;
     lf_flight_result r;
-    LF_CHECK(rig_run(&k, 0, 500, 3.0, 0.0, 1.2, 30.0, FL_MODE_AIR, &r, NULL, 0) == LF_OK);
+    LF_CHECK(rig_run(&k, 0, 500, 3.0, 0.0, 1.2, 30.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) == LF_OK);
     LF_CHECK(r.outcome == LF_OUT_STALL);
     LF_CHECK(strstr(r.reason, "stalled") != NULL && strstr(r.reason, "t = ") != NULL);
     printf("stall: %s\n", r.reason);
@@ -322,11 +322,11 @@ static void test_convergence(void)
         rig k;
         rig_init(&k, 1);
         k.si.amp = 30 * PI / 180;
-        k.s.drive = (fl_drive){LF_DRIVE_CONSTANT, 0.0, 4.0, 0.0, 1.0};
+        k.s.drive = (lfi_flight_drive){LF_DRIVE_CONSTANT, 0.0, 4.0, 0.0, 1.0};
         k.fd.rtol = tols[i];
         k.fd.atol = tols[i] * 1e-2;
         lf_flight_result r;
-        LF_CHECK(rig_run(&k, 0, 50, 8.0, 0.0, 0.05, 2.0, FL_MODE_AIR, &r, NULL, 0) == LF_OK);
+        LF_CHECK(rig_run(&k, 0, 50, 8.0, 0.0, 0.05, 2.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) == LF_OK);
         memcpy(fin[i], r.final, sizeof fin[i]);
     }
     double dmax = 0.0;
@@ -361,15 +361,15 @@ static void test_split_wing(void)
         k.fd.added_mass_coupling = 1;
         k.fd.rtol = 1e-8;
         k.fd.atol = 1e-10;
-        fl_wingmodel_from_wing(&k.wm, w);
+        lfi_flight_wingmodel_from_wing(&k.wm, w);
         LF_CHECK(k.wm.prepare != NULL && k.wm.finish != NULL && k.wm.nstates == wd.strips);
         if (pass == 1) {
             k.wm.prepare = NULL; /* two full evaluations per right-hand side */
             k.wm.finish = NULL;
             k.wm.cache_bytes = 0;
         }
-        k.s.drive = (fl_drive){LF_DRIVE_CONSTANT, 0.0, 9.0, 9.0, 1.0};
-        LF_CHECK(rig_run(&k, 0.0, 50.0, 10.0, 0.0, 0.0, 0.5, FL_MODE_AIR, &r[pass], NULL, 0) ==
+        k.s.drive = (lfi_flight_drive){LF_DRIVE_CONSTANT, 0.0, 9.0, 9.0, 1.0};
+        LF_CHECK(rig_run(&k, 0.0, 50.0, 10.0, 0.0, 0.0, 0.5, LFI_FLIGHT_MODE_AIR, &r[pass], NULL, 0) ==
                  LF_OK);
     }
     LF_CHECK(r[0].nsteps == r[1].nsteps && r[0].nsteps > 100);

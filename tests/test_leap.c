@@ -270,10 +270,10 @@ static void test_lock_momentum(void)
     lf_error err;
     LF_CHECK(lf_leap_chain_build(&v.leg, &v.body, &v.spring, &v.leap, &c, &err) == LF_OK);
     double th = pre->crank_rad, w = pre->crank_rate_rad_s, h = 1e-6;
-    lf_leap_ev e0, ep, em;
-    LF_CHECK(lf_leap_eval(&c, th, 0.0, 0.0, 0.0, &e0, &err) == LF_OK);
-    LF_CHECK(lf_leap_eval(&c, th + h, 0.0, 0.0, 0.0, &ep, &err) == LF_OK);
-    LF_CHECK(lf_leap_eval(&c, th - h, 0.0, 0.0, 0.0, &em, &err) == LF_OK);
+    lfi_leap_ev e0, ep, em;
+    LF_CHECK(lfi_leap_eval(&c, th, 0.0, 0.0, 0.0, &e0, &err) == LF_OK);
+    LF_CHECK(lfi_leap_eval(&c, th + h, 0.0, 0.0, 0.0, &ep, &err) == LF_OK);
+    LF_CHECK(lfi_leap_eval(&c, th - h, 0.0, 0.0, 0.0, &em, &err) == LF_OK);
     double M = 0.0, gx = 0.0, gz = 0.0, H = 0.0, IG = 0.0;
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
         M += e0.b[i].m;

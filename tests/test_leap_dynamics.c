@@ -147,19 +147,19 @@ static void test_consistency(void)
     LF_CHECK(lf_leap_chain_build(&leg, &body, &spring, &leap, &c, &err) == LF_OK);
     for (int i = 0; i < 5; i++) {
         double th2 = (155.0 - 30.0 * i) * DEG, h = 1e-5, w2 = -120.0;
-        lf_leap_ev e, ep, em;
-        LF_CHECK(lf_leap_eval(&c, th2, 0.0, w2, 0.0, &e, &err) == LF_OK);
-        LF_CHECK(lf_leap_eval(&c, th2 + h, 0.0, w2, 0.0, &ep, &err) == LF_OK);
-        LF_CHECK(lf_leap_eval(&c, th2 - h, 0.0, w2, 0.0, &em, &err) == LF_OK);
+        lfi_leap_ev e, ep, em;
+        LF_CHECK(lfi_leap_eval(&c, th2, 0.0, w2, 0.0, &e, &err) == LF_OK);
+        LF_CHECK(lfi_leap_eval(&c, th2 + h, 0.0, w2, 0.0, &ep, &err) == LF_OK);
+        LF_CHECK(lfi_leap_eval(&c, th2 - h, 0.0, w2, 0.0, &em, &err) == LF_OK);
         LF_CHECK_REL(e.dJ, (ep.J - em.J) / (2.0 * h), 1e-6);
         LF_CHECK_REL(e.M[0][0], e.J, 1e-13);
         LF_CHECK_REL(e.bias[0], 0.5 * e.dJ * w2 * w2, 1e-12);
         /* gravity's generalised force is minus the derivative of m g z */
         LF_CHECK_REL(e.Qg[0], -(ep.Vg - em.Vg) / (2.0 * h), 1e-6);
         /* d/dpsi of the potential too */
-        lf_leap_ev pp, pm;
-        LF_CHECK(lf_leap_eval(&c, th2, h, w2, 0.0, &pp, &err) == LF_OK);
-        LF_CHECK(lf_leap_eval(&c, th2, -h, w2, 0.0, &pm, &err) == LF_OK);
+        lfi_leap_ev pp, pm;
+        LF_CHECK(lfi_leap_eval(&c, th2, h, w2, 0.0, &pp, &err) == LF_OK);
+        LF_CHECK(lfi_leap_eval(&c, th2, -h, w2, 0.0, &pm, &err) == LF_OK);
         LF_CHECK_REL(e.Qg[1], -(pp.Vg - pm.Vg) / (2.0 * h), 1e-6);
         /* spring force is minus dV/dth2 */
         LF_CHECK_REL(e.Qs, -(ep.Vs - em.Vs) / (2.0 * h), 1e-6);

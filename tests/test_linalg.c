@@ -28,7 +28,7 @@ static void test_solve_known(void)
     }
     lf_error err;
     lf_error_clear(&err);
-    LF_CHECK(lf_linsolve(4, A, b, x, 1e-13, &det, &err) == LF_OK);
+    LF_CHECK(lfi_num_linsolve(4, A, b, x, 1e-13, &det, &err) == LF_OK);
     for (int i = 0; i < 4; i++) {
         LF_CHECK_NEAR(x[i], xt[i], 1e-13);
     }
@@ -39,7 +39,7 @@ static void test_solve_known(void)
 
     /* 2 x 2: [2 1; 1 3] x = (3, 5) -> x = (4/5, 7/5), det 5 */
     const double B[4] = {2, 1, 1, 3}, c[2] = {3, 5};
-    LF_CHECK(lf_linsolve(2, B, c, x, 0.0, &det, &err) == LF_OK);
+    LF_CHECK(lfi_num_linsolve(2, B, c, x, 0.0, &det, &err) == LF_OK);
     LF_CHECK_NEAR(x[0], 0.8, 1e-15);
     LF_CHECK_NEAR(x[1], 1.4, 1e-15);
     LF_CHECK_REL(det, 5.0, 1e-15);
@@ -67,7 +67,7 @@ static void test_solve_large(void)
         b[i] = 2 * xi - (i > 0 ? xl : 0) - (i + 1 < N ? xr : 0);
     }
     double det = 0;
-    LF_CHECK(lf_linsolve(N, A, b, x, 1e-13, &det, NULL) == LF_OK);
+    LF_CHECK(lfi_num_linsolve(N, A, b, x, 1e-13, &det, NULL) == LF_OK);
     for (int i = 0; i < N; i++) {
         LF_CHECK_NEAR(x[i], i + 1.0, 1e-11);
     }
@@ -83,7 +83,7 @@ static void test_solve_singular(void)
      * gsl_linalg_LU_solve would call the default (aborting) error handler */
     const double S[4] = {1, 2, 2, 4}, b[2] = {1, 2};
     lf_error_clear(&err);
-    LF_CHECK(lf_linsolve(2, S, b, x, 0.0, &det, &err) == LF_ESINGULAR);
+    LF_CHECK(lfi_num_linsolve(2, S, b, x, 0.0, &det, &err) == LF_ESINGULAR);
     LF_CHECK(err.code == LF_ESINGULAR);
     LF_CHECK(strstr(err.msg, "singular") != NULL);
     LF_CHECK(strstr(err.msg, "2 x 2") != NULL);
@@ -93,24 +93,24 @@ static void test_solve_singular(void)
     /* rank 2 of 3: third row = first + second */
     const double R[9] = {1, 2, 3, 4, 5, 6, 5, 7, 9}, r[3] = {1, 1, 2};
     lf_error_clear(&err);
-    LF_CHECK(lf_linsolve(3, R, r, x, 1e-13, NULL, &err) == LF_ESINGULAR);
+    LF_CHECK(lfi_num_linsolve(3, R, r, x, 1e-13, NULL, &err) == LF_ESINGULAR);
     LF_CHECK(err.msg[0] != '\0');
 
     /* ill-conditioned (pivot ratio 1e-15): singular at 1e-13, solvable at 0 */
     const double I2[4] = {1, 1, 1, 1 + 1e-15}, e[2] = {2, 2};
-    LF_CHECK(lf_linsolve(2, I2, e, x, 1e-13, NULL, &err) == LF_ESINGULAR);
-    LF_CHECK(lf_linsolve(2, I2, e, x, 0.0, NULL, &err) == LF_OK);
+    LF_CHECK(lfi_num_linsolve(2, I2, e, x, 1e-13, NULL, &err) == LF_ESINGULAR);
+    LF_CHECK(lfi_num_linsolve(2, I2, e, x, 0.0, NULL, &err) == LF_OK);
     LF_CHECK_NEAR(x[0] + x[1], 2.0, 1e-12);
 
     /* invalid input */
     const double N1[4] = {1, NAN, 0, 1};
     lf_error_clear(&err);
-    LF_CHECK(lf_linsolve(2, N1, e, x, 0.0, NULL, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_linsolve(2, N1, e, x, 0.0, NULL, &err) == LF_EINVAL);
     LF_CHECK(strstr(err.msg, "(1, 2)") != NULL);
     const double okA[4] = {1, 0, 0, 1}, nb[2] = {1, INFINITY};
-    LF_CHECK(lf_linsolve(2, okA, nb, x, 0.0, NULL, &err) == LF_EINVAL);
-    LF_CHECK(lf_linsolve(0, okA, e, x, 0.0, NULL, &err) == LF_EINVAL);
-    LF_CHECK(lf_linsolve(2, okA, e, x, -1.0, NULL, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_linsolve(2, okA, nb, x, 0.0, NULL, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_linsolve(0, okA, e, x, 0.0, NULL, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_linsolve(2, okA, e, x, -1.0, NULL, &err) == LF_EINVAL);
 }
 
 /* ---- least squares ----------------------------------------------------------- */
@@ -156,7 +156,7 @@ static void test_lstsq(void)
     double c[3], cond = 0;
     lf_error err;
     lf_error_clear(&err);
-    LF_CHECK(lf_lstsq(M, 3, A, y, c, 1e-12, &cond, &err) == LF_OK);
+    LF_CHECK(lfi_num_lstsq(M, 3, A, y, c, 1e-12, &cond, &err) == LF_OK);
     for (int k = 0; k < 3; k++) {
         LF_CHECK_NEAR(c[k], cn[k], 1e-11);
     }
@@ -176,14 +176,14 @@ static void test_lstsq(void)
     for (int i = 0; i < M; i++) {
         ye[i] = 2 - t[i] + 0.5 * t[i] * t[i];
     }
-    LF_CHECK(lf_lstsq(M, 3, A, ye, c, 1e-12, NULL, &err) == LF_OK);
+    LF_CHECK(lfi_num_lstsq(M, 3, A, ye, c, 1e-12, NULL, &err) == LF_OK);
     LF_CHECK_NEAR(c[0], 2.0, 1e-13);
     LF_CHECK_NEAR(c[1], -1.0, 1e-13);
     LF_CHECK_NEAR(c[2], 0.5, 1e-13);
 
     /* a square system is solved exactly */
     const double S[9] = {2, 0, 1, 1, 3, 0, 0, 1, 4}, sb[3] = {3, 4, 5};
-    LF_CHECK(lf_lstsq(3, 3, S, sb, c, 1e-12, NULL, &err) == LF_OK);
+    LF_CHECK(lfi_num_lstsq(3, 3, S, sb, c, 1e-12, NULL, &err) == LF_OK);
     for (int i = 0; i < 3; i++) {
         LF_CHECK_NEAR(S[3 * i] * c[0] + S[3 * i + 1] * c[1] + S[3 * i + 2] * c[2], sb[i], 1e-13);
     }
@@ -195,17 +195,17 @@ static void test_lstsq(void)
     }
     c[0] = c[1] = c[2] = -9;
     lf_error_clear(&err);
-    LF_CHECK(lf_lstsq(M, 3, D, y, c, 1e-12, &cond, &err) == LF_ESINGULAR);
+    LF_CHECK(lfi_num_lstsq(M, 3, D, y, c, 1e-12, &cond, &err) == LF_ESINGULAR);
     LF_CHECK(strstr(err.msg, "condition number") != NULL);
     LF_CHECK(cond > 1e12);
     LF_CHECK(c[0] == -9); /* untouched */
 
     /* fewer equations than unknowns, non-finite entries */
-    LF_CHECK(lf_lstsq(2, 3, A, y, c, 1e-12, NULL, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_lstsq(2, 3, A, y, c, 1e-12, NULL, &err) == LF_EINVAL);
     double An[M * 3];
     memcpy(An, A, sizeof An);
     An[5] = NAN;
-    LF_CHECK(lf_lstsq(M, 3, An, y, c, 1e-12, NULL, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_lstsq(M, 3, An, y, c, 1e-12, NULL, &err) == LF_EINVAL);
     LF_CHECK(strstr(err.msg, "(2, 3)") != NULL);
 }
 
@@ -234,7 +234,7 @@ static void test_eig(void)
     /* rotation by t: cos t +- i sin t, modulus 1 */
     const double th = 0.7;
     const double Rm[4] = {cos(th), -sin(th), sin(th), cos(th)};
-    LF_CHECK(lf_eig_nonsym(2, Rm, re, im, &err) == LF_OK);
+    LF_CHECK(lfi_num_eig_nonsym(2, Rm, re, im, &err) == LF_OK);
     sort_eigs(2, re, im);
     LF_CHECK_NEAR(re[0], cos(th), 1e-14);
     LF_CHECK_NEAR(re[1], cos(th), 1e-14);
@@ -244,7 +244,7 @@ static void test_eig(void)
 
     /* companion matrix of (x-1)(x-2)(x-3)(x+4) = x^4 - 2x^3 - 13x^2 + 38x - 24 */
     const double C4[16] = {2, 13, -38, 24, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
-    LF_CHECK(lf_eig_nonsym(4, C4, re, im, &err) == LF_OK);
+    LF_CHECK(lfi_num_eig_nonsym(4, C4, re, im, &err) == LF_OK);
     sort_eigs(4, re, im);
     const double roots[4] = {-4, 1, 2, 3};
     for (int i = 0; i < 4; i++) {
@@ -253,7 +253,7 @@ static void test_eig(void)
     }
     /* companion of (x^2 - 2x + 5)(x - 3) = x^3 - 5x^2 + 11x - 15: 1 +- 2i and 3 */
     const double C3[9] = {5, -11, 15, 1, 0, 0, 0, 1, 0};
-    LF_CHECK(lf_eig_nonsym(3, C3, re, im, &err) == LF_OK);
+    LF_CHECK(lfi_num_eig_nonsym(3, C3, re, im, &err) == LF_OK);
     sort_eigs(3, re, im);
     LF_CHECK_NEAR(re[0], 1.0, 1e-12);
     LF_CHECK_NEAR(im[0], -2.0, 1e-12);
@@ -266,12 +266,12 @@ static void test_eig(void)
 
     /* 1 x 1, and invalid input */
     const double one[1] = {-2.5};
-    LF_CHECK(lf_eig_nonsym(1, one, re, im, &err) == LF_OK);
+    LF_CHECK(lfi_num_eig_nonsym(1, one, re, im, &err) == LF_OK);
     LF_CHECK(re[0] == -2.5 && im[0] == 0.0);
-    LF_CHECK(lf_eig_nonsym(0, one, re, im, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_eig_nonsym(0, one, re, im, &err) == LF_EINVAL);
     const double bad[4] = {1, 0, INFINITY, 1};
     lf_error_clear(&err);
-    LF_CHECK(lf_eig_nonsym(2, bad, re, im, &err) == LF_EINVAL);
+    LF_CHECK(lfi_num_eig_nonsym(2, bad, re, im, &err) == LF_EINVAL);
     LF_CHECK(strstr(err.msg, "not finite") != NULL);
 }
 

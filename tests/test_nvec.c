@@ -43,7 +43,7 @@ static void fill(double *v, int n, uint64_t seed)
 }
 
 typedef struct pair {
-    N_Vector ref[3], ours[3]; /* x, y, z of N_Vector_Serial and of lf_nvec_new */
+    N_Vector ref[3], ours[3]; /* x, y, z of N_Vector_Serial and of lfi_ode_nvec_new */
     int n;
 } pair;
 
@@ -180,7 +180,7 @@ static void against_serial(int avx2)
     static const int lengths[] = {1, 2, 7, 23, 64};
     for (int li = 0; li < 5; li++) {
         pair p = {{NULL}, {NULL}, lengths[li]};
-        N_Vector r0 = N_VNew_Serial(p.n, ctx), o0 = lf_nvec_new_variant(p.n, ctx, avx2);
+        N_Vector r0 = N_VNew_Serial(p.n, ctx), o0 = lfi_ode_nvec_new_variant(p.n, ctx, avx2);
         LF_CHECK(r0 && o0);
         if (!r0 || !o0) {
             break;
@@ -213,7 +213,7 @@ static void test_against_serial(void)
 {
     against_serial(0);
 #ifdef LF_AVX2_VARIANTS
-    if (lf_vmath_vectorised()) {
+    if (lfi_num_vmath_vectorised()) {
         against_serial(1);
     } else {
         printf("  (no AVX2+FMA on this processor: the AVX2 operations are not run here)\n");

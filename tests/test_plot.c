@@ -164,19 +164,19 @@ static void make_data(void)
 
 static void test_lines(void)
 {
-    lf_series s[4] = {
+    cli_series s[4] = {
         {tt, ys, N, "sine with a gap", 0},
         {tt, yc, N, "cosine", 1},
         {tt, yg, N, "dotted", 2},
         {tt, yg, N / 4, NULL, 4},
     };
-    lf_axes ax = {0};
+    cli_axes ax = {0};
     ax.title = "Line plot title";
     ax.xlabel = "time t [s]";
     ax.ylabel = "height z [m]";
     char path[512], err[256] = "";
     out_path(path, sizeof path, "lines.svg");
-    int rc = lf_plot_lines(path, &ax, s, 4, err, sizeof err);
+    int rc = cli_plot_lines(path, &ax, s, 4, err, sizeof err);
     LF_CHECK(rc == 0);
     if (rc)
         fprintf(stderr, "  %s\n", err);
@@ -187,7 +187,7 @@ static void test_lines(void)
     out_path(path, sizeof path, "lines.png");
     ax.width_px = 640;
     ax.height_px = 480;
-    LF_CHECK(lf_plot_lines(path, &ax, s, 4, err, sizeof err) == 0);
+    LF_CHECK(cli_plot_lines(path, &ax, s, 4, err, sizeof err) == 0);
     check_png(path, 640, 480);
 
     /* markers only, and equal aspect: a unit circle */
@@ -196,25 +196,25 @@ static void test_lines(void)
         cx[i] = 2.0 * cos(2.0 * PI * i / 63);
         cy[i] = sin(2.0 * PI * i / 63);
     }
-    lf_series e[2] = {{cx, cy, 64, "ellipse 2 x 1 m", 0}, {cx, cy, 64, NULL, 3}};
-    lf_axes eq = {0};
+    cli_series e[2] = {{cx, cy, 64, "ellipse 2 x 1 m", 0}, {cx, cy, 64, NULL, 3}};
+    cli_axes eq = {0};
     eq.title = "Equal aspect";
     eq.xlabel = "x [m]";
     eq.ylabel = "y [m]";
     eq.equal_aspect = 1;
     out_path(path, sizeof path, "equal.svg");
-    LF_CHECK(lf_plot_lines(path, &eq, e, 2, err, sizeof err) == 0);
+    LF_CHECK(cli_plot_lines(path, &eq, e, 2, err, sizeof err) == 0);
     const char *want_eq[] = {"Equal aspect", "x [m]", "y [m]", NULL};
     check_svg(path, want_eq);
     out_path(path, sizeof path, "equal.png");
-    LF_CHECK(lf_plot_lines(path, &eq, e, 2, err, sizeof err) == 0);
+    LF_CHECK(cli_plot_lines(path, &eq, e, 2, err, sizeof err) == 0);
     check_png(path, 800, 560);
     LF_CHECK(no_temporaries());
 }
 
 static void test_panels(void)
 {
-    lf_series s[4] = {
+    cli_series s[4] = {
         {tt, ys, N, "x", 0},
         {tt, yc, N, "z", 1},
         {tt, yg, N, NULL, 0},
@@ -225,7 +225,7 @@ static void test_panels(void)
     char path[512], err[256] = "";
     out_path(path, sizeof path, "panels.svg");
     int rc =
-        lf_plot_panels(path, "Panel title", "time t [s]", 3, yl, s, first, count, err, sizeof err);
+        cli_plot_panels(path, "Panel title", "time t [s]", 3, yl, s, first, count, err, sizeof err);
     LF_CHECK(rc == 0);
     if (rc)
         fprintf(stderr, "  %s\n", err);
@@ -233,16 +233,16 @@ static void test_panels(void)
                           "force [N]",   "lift L [N]", NULL};
     check_svg(path, want);
     out_path(path, sizeof path, "panels.png");
-    LF_CHECK(lf_plot_panels(path, "Panel title", "time t [s]", 3, yl, s, first, count, err,
+    LF_CHECK(cli_plot_panels(path, "Panel title", "time t [s]", 3, yl, s, first, count, err,
                             sizeof err) == 0);
     check_png(path, 800, 140 + 190 * 3);
 
     /* a panel whose only series is all NaN is an error naming the panel */
     double nan[3] = {NAN, NAN, NAN};
-    lf_series bad[2] = {{tt, ys, N, NULL, 0}, {tt, nan, 3, NULL, 0}};
+    cli_series bad[2] = {{tt, ys, N, NULL, 0}, {tt, nan, 3, NULL, 0}};
     int f2[2] = {0, 1}, c2[2] = {1, 1};
     out_path(path, sizeof path, "panels_bad.svg");
-    LF_CHECK(lf_plot_panels(path, "t", "x", 2, yl, bad, f2, c2, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_panels(path, "t", "x", 2, yl, bad, f2, c2, err, sizeof err) == -1);
     LF_CHECK(strstr(err, "panel 1") != NULL);
     LF_CHECK(!exists(path));
 }
@@ -261,20 +261,20 @@ static void test_map(void)
     for (int j = 12; j < 16; j++)
         for (int i = 5; i < 10; i++)
             z[j * NX + i] = NAN; /* failed cases */
-    lf_axes ax = {0};
+    cli_axes ax = {0};
     ax.title = "Map title";
     ax.xlabel = "frequency f [Hz]";
     ax.ylabel = "pitch [deg]";
     char path[512], err[256] = "";
     out_path(path, sizeof path, "map.svg");
-    int rc = lf_plot_map(path, &ax, "thrust T [N]", x, NX, y, NY, z, err, sizeof err);
+    int rc = cli_plot_map(path, &ax, "thrust T [N]", x, NX, y, NY, z, err, sizeof err);
     LF_CHECK(rc == 0);
     if (rc)
         fprintf(stderr, "  %s\n", err);
     const char *want[] = {"Map title", "frequency f [Hz]", "pitch [deg]", "thrust T [N]", NULL};
     check_svg(path, want);
     out_path(path, sizeof path, "map.png");
-    LF_CHECK(lf_plot_map(path, &ax, "thrust T [N]", x, NX, y, NY, z, err, sizeof err) == 0);
+    LF_CHECK(cli_plot_map(path, &ax, "thrust T [N]", x, NX, y, NY, z, err, sizeof err) == 0);
     check_png(path, 800, 560);
 
     /* decreasing axes are accepted */
@@ -282,22 +282,22 @@ static void test_map(void)
     for (int i = 0; i < NX; i++)
         xr[i] = x[NX - 1 - i];
     out_path(path, sizeof path, "map_rev.svg");
-    LF_CHECK(lf_plot_map(path, &ax, "z", xr, NX, y, NY, z, err, sizeof err) == 0);
+    LF_CHECK(cli_plot_map(path, &ax, "z", xr, NX, y, NY, z, err, sizeof err) == 0);
 
     /* all NaN, non-monotonic grid, too small a grid */
     double zn[NX * NY];
     for (int i = 0; i < NX * NY; i++)
         zn[i] = NAN;
     out_path(path, sizeof path, "map_nan.svg");
-    LF_CHECK(lf_plot_map(path, &ax, "z", x, NX, y, NY, zn, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_map(path, &ax, "z", x, NX, y, NY, zn, err, sizeof err) == -1);
     LF_CHECK(strstr(err, "NaN") != NULL);
     LF_CHECK(!exists(path));
     double xb[NX];
     memcpy(xb, x, sizeof xb);
     xb[7] = xb[6];
-    LF_CHECK(lf_plot_map(path, &ax, "z", xb, NX, y, NY, z, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_map(path, &ax, "z", xb, NX, y, NY, z, err, sizeof err) == -1);
     LF_CHECK(strstr(err, "monotonic") != NULL);
-    LF_CHECK(lf_plot_map(path, &ax, "z", x, 1, y, NY, z, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_map(path, &ax, "z", x, 1, y, NY, z, err, sizeof err) == -1);
     LF_CHECK(!exists(path));
     LF_CHECK(no_temporaries());
 }
@@ -305,50 +305,50 @@ static void test_map(void)
 static void test_errors(void)
 {
     double nan[4] = {NAN, NAN, NAN, NAN};
-    lf_series s = {tt, nan, 4, "all NaN", 0};
-    lf_axes ax = {0};
+    cli_series s = {tt, nan, 4, "all NaN", 0};
+    cli_axes ax = {0};
     ax.title = "x";
     char path[512], err[256] = "";
     out_path(path, sizeof path, "nan.svg");
-    LF_CHECK(lf_plot_lines(path, &ax, &s, 1, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_lines(path, &ax, &s, 1, err, sizeof err) == -1);
     LF_CHECK(strstr(err, "nothing to plot") != NULL);
     LF_CHECK(!exists(path));
-    LF_CHECK(lf_plot_lines(path, &ax, &s, 0, err, sizeof err) == -1); /* no series */
+    LF_CHECK(cli_plot_lines(path, &ax, &s, 0, err, sizeof err) == -1); /* no series */
     LF_CHECK(!exists(path));
-    lf_series bad = {NULL, NULL, 5, "no data", 0};
-    LF_CHECK(lf_plot_lines(path, &ax, &bad, 1, err, sizeof err) == -1);
+    cli_series bad = {NULL, NULL, 5, "no data", 0};
+    LF_CHECK(cli_plot_lines(path, &ax, &bad, 1, err, sizeof err) == -1);
     LF_CHECK(strstr(err, "no data") != NULL);
 
     /* an unwritable path: -1, the path in the message, nothing created */
-    lf_series ok = {tt, yc, N, NULL, 0};
+    cli_series ok = {tt, yc, N, NULL, 0};
     const char *nodir = "/nonexistent-leapflap-dir/fig.svg";
     err[0] = '\0';
-    LF_CHECK(lf_plot_lines(nodir, &ax, &ok, 1, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_lines(nodir, &ax, &ok, 1, err, sizeof err) == -1);
     fprintf(stderr, "unwritable path message: %s\n", err);
     LF_CHECK(strstr(err, nodir) != NULL);
     LF_CHECK(!exists(nodir));
-    LF_CHECK(lf_plot_map("/nonexistent-leapflap-dir/m.png", &ax, "z", tt, 2, tt, 2, yc, err,
+    LF_CHECK(cli_plot_map("/nonexistent-leapflap-dir/m.png", &ax, "z", tt, 2, tt, 2, yc, err,
                          sizeof err) == -1);
     /* a directory in the way of the final name: the temporary file is removed */
     out_path(path, sizeof path, "isadir.svg");
     LF_CHECK(mkdir(path, 0755) == 0 || errno == EEXIST);
-    LF_CHECK(lf_plot_lines(path, &ax, &ok, 1, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_lines(path, &ax, &ok, 1, err, sizeof err) == -1);
     LF_CHECK(strstr(err, "rename") != NULL);
     rmdir(path);
     /* unknown format */
     out_path(path, sizeof path, "fig.pdf");
-    LF_CHECK(lf_plot_lines(path, &ax, &ok, 1, err, sizeof err) == -1);
+    LF_CHECK(cli_plot_lines(path, &ax, &ok, 1, err, sizeof err) == -1);
     LF_CHECK(strstr(err, ".svg or .png") != NULL);
     LF_CHECK(!exists(path));
     LF_CHECK(no_temporaries());
 
     /* PLplot's state is clean after the failures: a figure still works */
     out_path(path, sizeof path, "after_errors.svg");
-    LF_CHECK(lf_plot_lines(path, &ax, &ok, 1, err, sizeof err) == 0);
+    LF_CHECK(cli_plot_lines(path, &ax, &ok, 1, err, sizeof err) == 0);
     LF_CHECK(exists(path));
 }
 
-/* lf_plot_save: every write, the flush and the close are checked. */
+/* cli_plot_save: every write, the flush and the close are checked. */
 static void test_save(void)
 {
     char path[512];
@@ -357,7 +357,7 @@ static void test_save(void)
     FILE *fp = fopen(path, "wb");
     LF_CHECK(fp != NULL);
     if (fp)
-        LF_CHECK(lf_plot_save(fp, "figure\n", 7) == 0);
+        LF_CHECK(cli_plot_save(fp, "figure\n", 7) == 0);
     char *back = slurp(path, &len);
     LF_CHECK(back && len == 7 && memcmp(back, "figure\n", 7) == 0);
     free(back);
@@ -368,7 +368,7 @@ static void test_save(void)
     LF_CHECK(fp != NULL);
     if (fp) {
         errno = 0;
-        LF_CHECK(lf_plot_save(fp, "x", 1) == -1);
+        LF_CHECK(cli_plot_save(fp, "x", 1) == -1);
         LF_CHECK(errno == ENOSPC);
     }
     /* more than a buffer's worth: the failure comes from fwrite itself */
@@ -378,7 +378,7 @@ static void test_save(void)
     LF_CHECK(big && fp);
     if (big && fp) {
         errno = 0;
-        LF_CHECK(lf_plot_save(fp, big, BIG) == -1);
+        LF_CHECK(cli_plot_save(fp, big, BIG) == -1);
         LF_CHECK(errno == ENOSPC);
     } else if (fp) {
         fclose(fp);
@@ -390,7 +390,7 @@ static void test_save(void)
     if (fp) {
         setvbuf(fp, NULL, _IONBF, 0);
         LF_CHECK(fputc('x', fp) == EOF && ferror(fp));
-        LF_CHECK(lf_plot_save(fp, NULL, 0) == -1);
+        LF_CHECK(cli_plot_save(fp, NULL, 0) == -1);
     }
 }
 
@@ -406,8 +406,8 @@ static int names_once(const char *err, const char *path)
  * a temporary file, nor touch an earlier complete file. */
 static void test_write_failure(void)
 {
-    lf_series s[3] = {{tt, ys, N, "sine", 0}, {tt, yc, N, "cosine", 1}, {tt, yg, N, "gauss", 4}};
-    lf_axes ax = {0};
+    cli_series s[3] = {{tt, ys, N, "sine", 0}, {tt, yc, N, "cosine", 1}, {tt, yg, N, "gauss", 4}};
+    cli_axes ax = {0};
     ax.title = "Too big for the file size limit";
     char path[512], png[512], err[512] = "";
     out_path(path, sizeof path, "limit.svg");
@@ -425,9 +425,9 @@ static void test_write_failure(void)
     lim.rlim_cur = 16384; /* the figures are > 50 kB */
     void (*prev)(int) = signal(SIGXFSZ, SIG_IGN);
     LF_CHECK(setrlimit(RLIMIT_FSIZE, &lim) == 0);
-    int rc_svg = lf_plot_lines(path, &ax, s, 3, err, sizeof err);
+    int rc_svg = cli_plot_lines(path, &ax, s, 3, err, sizeof err);
     char err_png[512] = "";
-    int rc_png = lf_plot_lines(png, &ax, s, 3, err_png, sizeof err_png);
+    int rc_png = cli_plot_lines(png, &ax, s, 3, err_png, sizeof err_png);
     LF_CHECK(setrlimit(RLIMIT_FSIZE, &saved) == 0);
     signal(SIGXFSZ, prev);
 
@@ -445,7 +445,7 @@ static void test_write_failure(void)
     LF_CHECK(no_temporaries());
 
     /* within the limit again, the same figure is written whole */
-    LF_CHECK(lf_plot_lines(path, &ax, s, 3, err, sizeof err) == 0);
+    LF_CHECK(cli_plot_lines(path, &ax, s, 3, err, sizeof err) == 0);
     const char *want[] = {"Too big for the file size limit", NULL};
     check_svg(path, want);
     LF_CHECK(no_temporaries());

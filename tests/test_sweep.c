@@ -86,7 +86,7 @@ static lf_sweep *fx_sweep(const char *const *specs, long lhs_n, uint64_t seed, l
 {
     fx_def d = fx_base();
     lf_sweep *s = NULL;
-    *st = lfs_create_generic(&d, sizeof d, fx_bind, &s, err);
+    *st = lfi_sweep_create_generic(&d, sizeof d, fx_bind, &s, err);
     for (int k = 0; specs[k] && *st == LF_OK; k++) {
         *st = lf_sweep_add_vary(s, specs[k], err);
     }
@@ -104,7 +104,7 @@ static fx_def case_def(const lf_sweep *s, long i)
     fx_def d;
     memset(&d, 0, sizeof d);
     lf_error err;
-    lf_status st = lfs_case_object(s, i, &d, &err);
+    lf_status st = lfi_sweep_case_object(s, i, &d, &err);
     LF_CHECK(st == LF_OK);
     return d;
 }
@@ -117,20 +117,20 @@ static void test_rng_reference(void)
      * numbers/Splitmix64", from Vigna's splitmix64.c */
     const uint64_t want[5] = {6457827717110365317u, 3203168211198807973u, 9817491932198370423u,
                               4593380528125082431u, 16408922859458223821u};
-    lfs_rng r = {1234567};
+    lfi_sweep_rng r = {1234567};
     for (int k = 0; k < 5; k++) {
-        LF_CHECK(lfs_rng_next(&r) == want[k]);
+        LF_CHECK(lfi_sweep_rng_next(&r) == want[k]);
     }
     /* FNV-1a 64 reference values (Fowler, Noll, Vo test suite) */
-    LF_CHECK(lfs_fnv1a(LFS_FNV_OFFSET, "", 0) == UINT64_C(0xcbf29ce484222325));
-    LF_CHECK(lfs_fnv1a(LFS_FNV_OFFSET, "a", 1) == UINT64_C(0xaf63dc4c8601ec8c));
-    LF_CHECK(lfs_fnv1a(LFS_FNV_OFFSET, "foobar", 6) == UINT64_C(0x85944171f73967e8));
+    LF_CHECK(lfi_sweep_fnv1a(LFI_SWEEP_FNV_OFFSET, "", 0) == UINT64_C(0xcbf29ce484222325));
+    LF_CHECK(lfi_sweep_fnv1a(LFI_SWEEP_FNV_OFFSET, "a", 1) == UINT64_C(0xaf63dc4c8601ec8c));
+    LF_CHECK(lfi_sweep_fnv1a(LFI_SWEEP_FNV_OFFSET, "foobar", 6) == UINT64_C(0x85944171f73967e8));
     /* bounded draws stay in range and hit every residue of a small range */
     int seen[7] = {0};
-    lfs_rng q = {42};
+    lfi_sweep_rng q = {42};
     int in_range = 1;
     for (int k = 0; k < 700; k++) {
-        uint64_t v = lfs_rng_below(&q, 7);
+        uint64_t v = lfi_sweep_rng_below(&q, 7);
         in_range &= v < 7;
         seen[v < 7 ? v : 0]++;
     }
@@ -138,7 +138,7 @@ static void test_rng_reference(void)
     for (int k = 0; k < 7; k++) {
         LF_CHECK(seen[k] > 50); /* expected 100 each; binomial sd ~9 */
     }
-    double u = lfs_rng_uniform(&q);
+    double u = lfi_sweep_rng_uniform(&q);
     LF_CHECK(u >= 0.0 && u < 1.0);
 }
 
@@ -152,10 +152,10 @@ static void test_format_double(void)
     lf_format_double(-2.5e-300, buf, sizeof buf);
     LF_CHECK(strcmp(buf, "-2.5e-300") == 0);
     /* every double reads back exactly */
-    lfs_rng r = {7};
+    lfi_sweep_rng r = {7};
     int exact = 1;
     for (int k = 0; k < 2000; k++) {
-        uint64_t bits = lfs_rng_next(&r);
+        uint64_t bits = lfi_sweep_rng_next(&r);
         double v;
         memcpy(&v, &bits, sizeof v);
         if (!isfinite(v)) {
@@ -325,7 +325,7 @@ static void test_bad_input(void)
     lf_error err;
     fx_def d = fx_base();
     lf_sweep *s = NULL;
-    LF_CHECK(lfs_create_generic(&d, sizeof d, fx_bind, &s, &err) == LF_OK);
+    LF_CHECK(lfi_sweep_create_generic(&d, sizeof d, fx_bind, &s, &err) == LF_OK);
     LF_CHECK(lf_sweep_set_lhs(s, 0, 1, &err) == LF_EINVAL);
     LF_CHECK(strstr(err.msg, "--samples 0") != NULL);
     lf_sweep_free(s);
@@ -548,14 +548,14 @@ static void test_hash(void)
     fx_def d = fx_base();
     d.n = 9;
     lf_sweep *sd = NULL;
-    LF_CHECK(lfs_create_generic(&d, sizeof d, fx_bind, &sd, &err) == LF_OK);
+    LF_CHECK(lfi_sweep_create_generic(&d, sizeof d, fx_bind, &sd, &err) == LF_OK);
     lf_sweep_add_vary(sd, a[0], &err);
     lf_sweep_prepare(sd, &err);
     LF_CHECK(ha != lf_sweep_hash(sd, &fx_ev));
     fx_def e = fx_base();
     e.length_m = 42.0;
     lf_sweep *se = NULL;
-    LF_CHECK(lfs_create_generic(&e, sizeof e, fx_bind, &se, &err) == LF_OK);
+    LF_CHECK(lfi_sweep_create_generic(&e, sizeof e, fx_bind, &se, &err) == LF_OK);
     lf_sweep_add_vary(se, a[0], &err);
     lf_sweep_prepare(se, &err);
     LF_CHECK(ha == lf_sweep_hash(se, &fx_ev));

@@ -35,41 +35,41 @@ static void test_against_libm(void)
     x[0] = 0.0;
     y[1] = 0.0;
     double worst[5] = {0};
-    lf_vatan2(N, y, x, r);
+    lfi_num_vatan2(N, y, x, r);
     for (int i = 0; i < N; i++) {
         worst[0] = fmax(worst[0], ulps(r[i], atan2(y[i], x[i])));
     }
-    lf_vsin(N, x, r);
+    lfi_num_vsin(N, x, r);
     for (int i = 0; i < N; i++) {
         worst[1] = fmax(worst[1], fabs(r[i] - sin(x[i])) <= 1e-300 ? 0 : ulps(r[i], sin(x[i])));
     }
-    lf_vcos(N, x, r);
+    lfi_num_vcos(N, x, r);
     for (int i = 0; i < N; i++) {
         worst[2] = fmax(worst[2], ulps(r[i], cos(x[i])));
     }
-    lf_vexp(N, x, r);
+    lfi_num_vexp(N, x, r);
     for (int i = 0; i < N; i++) {
         worst[3] = fmax(worst[3], ulps(r[i], exp(x[i])));
     }
-    lf_vlog(N, pos, r);
+    lfi_num_vlog(N, pos, r);
     for (int i = 0; i < N; i++) {
         worst[4] = fmax(worst[4], ulps(r[i], log(pos[i])));
     }
     printf("vmath (%s): largest difference from libm in ulp: atan2 %g, sin %g, cos %g, exp %g, "
            "log %g\n",
-           lf_vmath_vectorised() ? "libmvec AVX2" : "libm", worst[0], worst[1], worst[2], worst[3],
+           lfi_num_vmath_vectorised() ? "libmvec AVX2" : "libm", worst[0], worst[1], worst[2], worst[3],
            worst[4]);
     for (int k = 0; k < 5; k++) {
         LF_CHECK(worst[k] <= 4.0);
     }
     /* special values keep their meaning */
     double a[4] = {0.0, 1.0, -1.0, 0.5}, o[4];
-    lf_vlog(1, a + 1, o);
+    lfi_num_vlog(1, a + 1, o);
     LF_CHECK(o[0] == 0.0);
-    lf_vexp(1, a, o);
+    lfi_num_vexp(1, a, o);
     LF_CHECK(o[0] == 1.0);
     double yy[3] = {0.0, 1.0, -1.0}, xx[3] = {1.0, 0.0, 0.0};
-    lf_vatan2(3, yy, xx, o);
+    lfi_num_vatan2(3, yy, xx, o);
     LF_CHECK(o[0] == 0.0);
     LF_CHECK_NEAR(o[1], M_PI / 2, 1e-15);
     LF_CHECK_NEAR(o[2], -M_PI / 2, 1e-15);
@@ -83,32 +83,32 @@ static void test_position_independent(void)
         x[i] = 0.1 + 2.9 * fabs(sin(0.37 * i));
         y[i] = cos(0.91 * i);
     }
-    lf_vatan2(N, y, x, full);
+    lfi_num_vatan2(N, y, x, full);
     for (int off = 0; off < 9; off++) {
         for (int n = 1; off + n <= 20; n++) {
-            lf_vatan2(n, y + off, x + off, part);
+            lfi_num_vatan2(n, y + off, x + off, part);
             LF_CHECK(memcmp(part, full + off, sizeof(double) * (size_t)n) == 0);
         }
     }
-    lf_vsin(N, x, full);
+    lfi_num_vsin(N, x, full);
     for (int n = 1; n <= 9; n++) {
-        lf_vsin(n, x + 3, part);
+        lfi_num_vsin(n, x + 3, part);
         LF_CHECK(memcmp(part, full + 3, sizeof(double) * (size_t)n) == 0);
     }
-    lf_vlog(N, x, full);
+    lfi_num_vlog(N, x, full);
     for (int n = 1; n <= 9; n++) {
-        lf_vlog(n, x + 5, part);
+        lfi_num_vlog(n, x + 5, part);
         LF_CHECK(memcmp(part, full + 5, sizeof(double) * (size_t)n) == 0);
     }
 }
 
-/* 40 strips (three blocks of up to LFA_BLOCK) of varied kinematics, states (some outside
+/* 40 strips (three blocks of up to LFI_AERO_BLOCK) of varied kinematics, states (some outside
  * [0, 1]: clamped) and pitch accelerations. */
 enum { NS = 40 };
 typedef struct strips40 {
     double c[NS], X[NS];
-    lfa_kin s[NS];
-    lfa_trig tr[NS];
+    lfi_aero_kin s[NS];
+    lfi_aero_trig tr[NS];
 } strips40;
 
 /* @p degenerate: every fifth strip of the extension's edge cases instead: at rest in still
@@ -119,10 +119,10 @@ static void make_strips(strips40 *t, int degenerate)
     for (int i = 0; i < NS; i++) {
         t->c[i] = 0.05 + 0.004 * i;
         t->X[i] = i % 3 == 0 ? 1.0 : 0.1 * i - 0.3;
-        lfa_kin ki = {6.0 + 0.3 * i, 2 * LFA_PI * 15,     0.1, 0.12,           0.12 + 0.02 * sin(i),
+        lfi_aero_kin ki = {6.0 + 0.3 * i, 2 * LFI_AERO_PI * 15,     0.1, 0.12,           0.12 + 0.02 * sin(i),
                       3.0 * cos(i),  50.0 * cos(0.7 * i), 1.5, -2.0 + 0.4 * i, 30.0 * sin(0.5 * i)};
         if (degenerate && i % 5 == 1) {
-            lfa_kin still = {0, 2 * LFA_PI * 15, 0.1, 0.12, 0.12, 0, 0, 0, 0, 0};
+            lfi_aero_kin still = {0, 2 * LFI_AERO_PI * 15, 0.1, 0.12, 0.12, 0, 0, 0, 0, 0};
             ki = still;
         } else if (degenerate && i % 5 == 3) {
             ki.theta_bar = 3.0;
@@ -130,7 +130,7 @@ static void make_strips(strips40 *t, int degenerate)
         }
         t->s[i] = ki;
         double d = ki.theta - ki.theta_a;
-        lfa_trig tr = {cos(ki.theta), sin(ki.theta), cos(d), sin(d)};
+        lfi_aero_trig tr = {cos(ki.theta), sin(ki.theta), cos(d), sin(d)};
         t->tr[i] = tr;
     }
 }
@@ -138,7 +138,7 @@ static void make_strips(strips40 *t, int degenerate)
 /* The kernel's constants for AR 4.8: the defaults in either model, or (variant 1-5) the
  * extension with one term switched to its other branch. */
 enum { NVARIANT = 6 };
-static void kernel_consts_variant(lfa_consts *k, int dynamic_stall, int variant)
+static void kernel_consts_variant(lfi_aero_consts *k, int dynamic_stall, int variant)
 {
     lf_air_def air;
     lf_mst_def mst;
@@ -156,28 +156,28 @@ static void kernel_consts_variant(lfa_consts *k, int dynamic_stall, int variant)
     } else if (variant == 5) {
         mst.finite_ar_cd90 = 0; /* 2-D post-stall normal force */
     }
-    lfa_consts_init(k, &air, &mst, 4.8);
+    lfi_aero_consts_init(k, &air, &mst, 4.8);
     LF_CHECK(k->ext == dynamic_stall);
 }
 
-static void kernel_consts(lfa_consts *k, int dynamic_stall)
+static void kernel_consts(lfi_aero_consts *k, int dynamic_stall)
 {
     kernel_consts_variant(k, dynamic_stall, 0);
 }
 
-/* lfa_strips_eval on 40 strips (three blocks) equals lfa_strip_eval strip by strip: a
+/* lfi_aero_strips_eval on 40 strips (three blocks) equals lfi_aero_strip_eval strip by strip: a
  * strip's result does not depend on the block's length or its position in it */
 static void test_batch_equals_single(void)
 {
     for (int ds = 0; ds <= 1; ds++) {
-        lfa_consts k;
+        lfi_aero_consts k;
         kernel_consts(&k, ds);
         strips40 t;
         make_strips(&t, 0);
-        lfa_strip ob[NS], o1;
-        lfa_strips_eval(&k, NS, t.c, 0.02, t.s, t.tr, t.X, ob);
+        lfi_aero_strip ob[NS], o1;
+        lfi_aero_strips_eval(&k, NS, t.c, 0.02, t.s, t.tr, t.X, ob);
         for (int i = 0; i < NS; i++) {
-            lfa_strip_eval(&k, t.c[i], 0.02, &t.s[i], &t.X[i], &o1);
+            lfi_aero_strip_eval(&k, t.c[i], 0.02, &t.s[i], &t.X[i], &o1);
             LF_CHECK(memcmp(&o1, &ob[i], sizeof o1) == 0);
             LF_CHECK(isfinite(o1.power) && isfinite(o1.comp[LF_STRIP_DN]));
         }
@@ -186,13 +186,13 @@ static void test_batch_equals_single(void)
 
 /* Both compilations of the kernel on one block of m strips (starting at strip m of @p t,
  * so that each length mixes other strips); 1 when every field agrees bit for bit. */
-static int blocks_agree(const lfa_consts *k, const strips40 *t, int m, int withx)
+static int blocks_agree(const lfi_aero_consts *k, const strips40 *t, int m, int withx)
 {
     int same = 1;
 #ifdef LF_AVX2_VARIANTS
-    lfa_blk b1, b2;
-    lfa_blk_out o1, o2;
-    double thdd[LFA_BLOCK];
+    lfi_aero_blk b1, b2;
+    lfi_aero_blk_out o1, o2;
+    double thdd[LFI_AERO_BLOCK];
     memset(&b1, 0, sizeof b1);
     memset(&o1, 0, sizeof o1);
     memset(&o2, 0, sizeof o2);
@@ -200,21 +200,21 @@ static int blocks_agree(const lfa_consts *k, const strips40 *t, int m, int withx
     b1.dy = 0.02;
     for (int i = 0; i < m; i++) {
         int j = (i * 7 + m) % NS;
-        lfa_blk_set(&b1, i, t->c[j], &t->s[j], &t->tr[j]);
+        lfi_aero_blk_set(&b1, i, t->c[j], &t->s[j], &t->tr[j]);
         thdd[i] = t->s[j].thetaddot;
     }
     b2 = b1;
     const double *X = withx ? t->X + m : NULL;
     if (k->ext) {
-        lfa_blk_pre_generic(k, &b1, X);
-        lfa_blk_pre_avx2(k, &b2, X);
+        lfi_aero_blk_pre_generic(k, &b1, X);
+        lfi_aero_blk_pre_avx2(k, &b2, X);
     }
     same = same && memcmp(&b1, &b2, sizeof b1) == 0;
-    lfa_blk_post_generic(k, &b1, thdd, &o1);
-    lfa_blk_post_avx2(k, &b1, thdd, &o2);
-    const lfa_blk_frame f = {cos(0.3), sin(0.3), cos(0.1), sin(0.1), 0.25};
-    lfa_blk_wing_generic(k, &f, &b1, t->c, &o1);
-    lfa_blk_wing_avx2(k, &f, &b1, t->c, &o2);
+    lfi_aero_blk_post_generic(k, &b1, thdd, &o1);
+    lfi_aero_blk_post_avx2(k, &b1, thdd, &o2);
+    const lfi_aero_blk_frame f = {cos(0.3), sin(0.3), cos(0.1), sin(0.1), 0.25};
+    lfi_aero_blk_wing_generic(k, &f, &b1, t->c, &o1);
+    lfi_aero_blk_wing_avx2(k, &f, &b1, t->c, &o2);
     same = same && memcmp(&o1, &o2, sizeof o1) == 0;
 #else
     (void)k;
@@ -233,26 +233,26 @@ static int blocks_agree(const lfa_consts *k, const strips40 *t, int m, int withx
 static void test_avx2_equals_generic(void)
 {
 #ifdef LF_AVX2_VARIANTS
-    if (!lf_vmath_vectorised()) {
+    if (!lfi_num_vmath_vectorised()) {
         printf("  (no AVX2+FMA on this processor: the AVX2 kernel is not run here)\n");
         return;
     }
     long compared = 0;
     for (int ds = 0; ds <= 1; ds++) {
         for (int v = 0; v < (ds ? NVARIANT : 1); v++) {
-            lfa_consts k;
+            lfi_aero_consts k;
             kernel_consts_variant(&k, ds, v);
             strips40 t;
             make_strips(&t, ds); /* DeLaurier's model divides by U: no strips at rest */
             for (int withx = 0; withx <= ds; withx++) {
-                for (int m = 1; m <= LFA_BLOCK; m++) {
+                for (int m = 1; m <= LFI_AERO_BLOCK; m++) {
                     LF_CHECK(blocks_agree(&k, &t, m, withx));
                     compared++;
                 }
             }
         }
     }
-    LF_CHECK(compared == (1 + NVARIANT * 2) * LFA_BLOCK);
+    LF_CHECK(compared == (1 + NVARIANT * 2) * LFI_AERO_BLOCK);
 #else
     printf("  (built without the AVX2 kernel)\n");
 #endif
@@ -266,12 +266,12 @@ static void test_avx2_equals_generic(void)
 static void test_edge_strips(void)
 {
     for (int v = 0; v < NVARIANT; v++) {
-        lfa_consts k;
+        lfi_aero_consts k;
         kernel_consts_variant(&k, 1, v);
         strips40 t;
         make_strips(&t, 1);
-        lfa_strip o[NS];
-        lfa_strips_eval(&k, NS, t.c, 0.02, t.s, t.tr, t.X, o);
+        lfi_aero_strip o[NS];
+        lfi_aero_strips_eval(&k, NS, t.c, 0.02, t.s, t.tr, t.X, o);
         for (int i = 0; i < NS; i++) {
             LF_CHECK(isfinite(o[i].power) && isfinite(o[i].comp[LF_STRIP_DN]) &&
                      isfinite(o[i].dfx) && isfinite(o[i].couple) && isfinite(o[i].alpha_le));
@@ -279,8 +279,8 @@ static void test_edge_strips(void)
         LF_CHECK(o[1].comp[LF_STRIP_DN] == 0 && o[1].dfx == 0 && o[1].power == 0);
         /* in blocks exactly as one at a time, the edge cases included */
         for (int i = 0; i < NS; i++) {
-            lfa_strip o1;
-            lfa_strip_eval(&k, t.c[i], 0.02, &t.s[i], &t.X[i], &o1);
+            lfi_aero_strip o1;
+            lfi_aero_strip_eval(&k, t.c[i], 0.02, &t.s[i], &t.X[i], &o1);
             LF_CHECK(memcmp(&o1, &o[i], sizeof o1) == 0);
         }
     }

@@ -9,14 +9,14 @@
 #include "aero/aero_internal.h"
 #include "numeric/vmath.h"
 
-double lfa_wrap_pi(double x)
+double lfi_aero_wrap_pi(double x)
 {
-    if (x > LFA_PI || x <= -LFA_PI) {
-        x = fmod(x + LFA_PI, 2 * LFA_PI);
+    if (x > LFI_AERO_PI || x <= -LFI_AERO_PI) {
+        x = fmod(x + LFI_AERO_PI, 2 * LFI_AERO_PI);
         if (x <= 0) {
-            x += 2 * LFA_PI;
+            x += 2 * LFI_AERO_PI;
         }
-        x -= LFA_PI;
+        x -= LFI_AERO_PI;
     }
     return x;
 }
@@ -76,7 +76,7 @@ void lf_jones_ck(const lf_mst_def *mst, double aspect_ratio, double k, double *F
     }
 }
 
-void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst, double ar)
+void lfi_aero_consts_init(lfi_aero_consts *k, const lf_air_def *air, const lf_mst_def *mst, double ar)
 {
     k->ext = mst->dynamic_stall ? 1 : 0;
     k->nstate = k->ext && mst->tau1 > 0;
@@ -112,39 +112,39 @@ void lfa_consts_init(lfa_consts *k, const lf_air_def *air, const lf_mst_def *mst
  * array functions of numeric/vmath.h are vectorised too (one switch for the whole vector
  * path), else the baseline one. They give the same bits. */
 #ifdef LF_AVX2_VARIANTS
-#define LFA_BLK_DISPATCH(fn, ...)                                                                  \
+#define LFI_AERO_BLK_DISPATCH(fn, ...)                                                                  \
     do {                                                                                           \
-        if (lf_vmath_vectorised()) {                                                               \
+        if (lfi_num_vmath_vectorised()) {                                                               \
             fn##_avx2(__VA_ARGS__);                                                                \
         } else {                                                                                   \
             fn##_generic(__VA_ARGS__);                                                             \
         }                                                                                          \
     } while (0)
 #else
-#define LFA_BLK_DISPATCH(fn, ...) fn##_generic(__VA_ARGS__)
+#define LFI_AERO_BLK_DISPATCH(fn, ...) fn##_generic(__VA_ARGS__)
 #endif
 
-void lfa_blk_pre(const lfa_consts *k, lfa_blk *b, const double *X)
+void lfi_aero_blk_pre(const lfi_aero_consts *k, lfi_aero_blk *b, const double *X)
 {
     if (k->ext) {
-        LFA_BLK_DISPATCH(lfa_blk_pre, k, b, X);
+        LFI_AERO_BLK_DISPATCH(lfi_aero_blk_pre, k, b, X);
     } else {
         b->has_state = 0; /* DeLaurier's model has no first part and no states */
     }
 }
 
-void lfa_blk_post(const lfa_consts *k, const lfa_blk *b, const double *thetaddot, lfa_blk_out *o)
+void lfi_aero_blk_post(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot, lfi_aero_blk_out *o)
 {
-    LFA_BLK_DISPATCH(lfa_blk_post, k, b, thetaddot, o);
+    LFI_AERO_BLK_DISPATCH(lfi_aero_blk_post, k, b, thetaddot, o);
 }
 
-void lfa_blk_wing(const lfa_consts *k, const lfa_blk_frame *f, const lfa_blk *b, const double *y,
-                  lfa_blk_out *o)
+void lfi_aero_blk_wing(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *b, const double *y,
+                  lfi_aero_blk_out *o)
 {
-    LFA_BLK_DISPATCH(lfa_blk_wing, k, f, b, y, o);
+    LFI_AERO_BLK_DISPATCH(lfi_aero_blk_wing, k, f, b, y, o);
 }
 
-void lfa_blk_set(lfa_blk *b, int i, double c, const lfa_kin *s, const lfa_trig *tr)
+void lfi_aero_blk_set(lfi_aero_blk *b, int i, double c, const lfi_aero_kin *s, const lfi_aero_trig *tr)
 {
     b->c[i] = c;
     b->U[i] = s->U;
@@ -161,7 +161,7 @@ void lfa_blk_set(lfa_blk *b, int i, double c, const lfa_kin *s, const lfa_trig *
     b->sd[i] = tr->sd;
 }
 
-void lfa_blk_get(const lfa_blk_out *o, int i, lfa_strip *s)
+void lfi_aero_blk_get(const lfi_aero_blk_out *o, int i, lfi_aero_strip *s)
 {
     for (int j = 0; j < LF_STRIP_NCOMP; j++) {
         s->comp[j] = o->comp[j][i];
@@ -178,32 +178,32 @@ void lfa_blk_get(const lfa_blk_out *o, int i, lfa_strip *s)
     s->alpha_eff = o->alpha_eff[i];
 }
 
-void lfa_strips_eval(const lfa_consts *k, int n, const double *c, double dy, const lfa_kin *s,
-                     const lfa_trig *tr, const double *X, lfa_strip *o)
+void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, double dy, const lfi_aero_kin *s,
+                     const lfi_aero_trig *tr, const double *X, lfi_aero_strip *o)
 {
-    for (int b = 0; b < n; b += LFA_BLOCK) {
-        const int m = n - b < LFA_BLOCK ? n - b : LFA_BLOCK;
-        lfa_blk blk;
-        lfa_blk_out bo;
-        double thdd[LFA_BLOCK];
+    for (int b = 0; b < n; b += LFI_AERO_BLOCK) {
+        const int m = n - b < LFI_AERO_BLOCK ? n - b : LFI_AERO_BLOCK;
+        lfi_aero_blk blk;
+        lfi_aero_blk_out bo;
+        double thdd[LFI_AERO_BLOCK];
         blk.n = m;
         blk.dy = dy;
         for (int i = 0; i < m; i++) {
-            lfa_blk_set(&blk, i, c[b + i], &s[b + i], &tr[b + i]);
+            lfi_aero_blk_set(&blk, i, c[b + i], &s[b + i], &tr[b + i]);
             thdd[i] = s[b + i].thetaddot;
         }
-        lfa_blk_pre(k, &blk, X ? X + b : NULL);
-        lfa_blk_post(k, &blk, thdd, &bo);
+        lfi_aero_blk_pre(k, &blk, X ? X + b : NULL);
+        lfi_aero_blk_post(k, &blk, thdd, &bo);
         for (int i = 0; i < m; i++) {
-            lfa_blk_get(&bo, i, &o[b + i]);
+            lfi_aero_blk_get(&bo, i, &o[b + i]);
         }
     }
 }
 
-void lfa_strip_eval(const lfa_consts *k, double c, double dy, const lfa_kin *s, const double *X,
-                    lfa_strip *o)
+void lfi_aero_strip_eval(const lfi_aero_consts *k, double c, double dy, const lfi_aero_kin *s, const double *X,
+                    lfi_aero_strip *o)
 {
-    lfa_trig tr = {cos(s->theta), sin(s->theta), cos(s->theta - s->theta_a),
+    lfi_aero_trig tr = {cos(s->theta), sin(s->theta), cos(s->theta - s->theta_a),
                    sin(s->theta - s->theta_a)};
-    lfa_strips_eval(k, 1, &c, dy, s, &tr, X, o);
+    lfi_aero_strips_eval(k, 1, &c, dy, s, &tr, X, o);
 }

@@ -6,7 +6,7 @@
 
 #include "aero/aero_internal.h"
 
-#define DEG (LFA_PI / 180.0)
+#define DEG (LFI_AERO_PI / 180.0)
 
 /* ---- [air] ---- */
 #define A_ lf_air_def
@@ -48,19 +48,19 @@ static const lf_param k_wing_rows[] = {
     LF_P_ENUM("wing", "flap", 0, k_flaps, W_, flap,
               "flapping law: sine (beta0 + amplitude cos 2 pi f t) or table (flap_table_rad over "
               "one period)"),
-    LF_P_DOUBLE("wing", "amplitude_rad", "rad", 20 * DEG, 0, LFA_PI / 2, W_, amplitude_rad,
+    LF_P_DOUBLE("wing", "amplitude_rad", "rad", 20 * DEG, 0, LFI_AERO_PI / 2, W_, amplitude_rad,
                 "flapping amplitude Gamma (20 deg as in DeLaurier's sample case)"),
     LF_P_DOUBLE_F("wing", "frequency_hz", "Hz", 15, 0, 1000, W_, frequency_hz, LF_PF_MIN_EXCL,
                   "flapping frequency f (the paper's MST case: 15 Hz)"),
-    LF_P_DOUBLE("wing", "mean_dihedral_rad", "rad", 0, -LFA_PI / 2, LFA_PI / 2, W_,
+    LF_P_DOUBLE("wing", "mean_dihedral_rad", "rad", 0, -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_,
                 mean_dihedral_rad, "mean flapping angle beta0 (sine law)"),
-    LF_P_DLIST("wing", "flap_table_rad", "rad", -LFA_PI / 2, LFA_PI / 2, W_, flap_table_rad, nflap,
+    LF_P_DLIST("wing", "flap_table_rad", "rad", -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_, flap_table_rad, nflap,
                LF_WING_MAX_FLAP,
                "flap = table: beta at t = j/(n f), j = 0..n-1 (e.g. from the linkage), "
                "trigonometric interpolation"),
-    LF_P_DOUBLE("wing", "theta_a_rad", "rad", 4.5 * DEG, -LFA_PI, LFA_PI, W_, theta_a_rad,
+    LF_P_DOUBLE("wing", "theta_a_rad", "rad", 4.5 * DEG, -LFI_AERO_PI, LFI_AERO_PI, W_, theta_a_rad,
                 "flapping-axis pitch: to U in `aero`, to body x in flight (+ body AoA)"),
-    LF_P_DOUBLE("wing", "mean_pitch_rad", "rad", 0, -LFA_PI / 2, LFA_PI / 2, W_, mean_pitch_rad,
+    LF_P_DOUBLE("wing", "mean_pitch_rad", "rad", 0, -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_, mean_pitch_rad,
                 "mean chord pitch relative to the flapping axis theta_bar_w"),
     LF_P_DOUBLE("wing", "twist_rad_per_m", "rad/m", 0, -100, 100, W_, twist_rad_per_m,
                 "linear dynamic twist tau_w: theta_w = -tau_w y sin(2 pi f t) (0: rigid wing, as "
@@ -80,9 +80,9 @@ static const lf_param k_mst_rows[] = {
     LF_P_DOUBLE("mst", "alpha0_rad", "rad", 0.5 * DEG, -0.5, 0.5, M_, alpha0_rad,
                 "section zero-lift angle alpha0 (0.5 deg: public MST codes; 0 for symmetric "
                 "sections)"),
-    LF_P_DOUBLE("mst", "stall_max_rad", "rad", 13 * DEG, 0, LFA_PI, M_, stall_max_rad,
+    LF_P_DOUBLE("mst", "stall_max_rad", "rad", 13 * DEG, 0, LFI_AERO_PI, M_, stall_max_rad,
                 "upper stall limit of alpha_LE (13 deg: Liebeck LPT 110A in public codes)"),
-    LF_P_DOUBLE("mst", "stall_min_rad", "rad", -13 * DEG, -LFA_PI, 0, M_, stall_min_rad,
+    LF_P_DOUBLE("mst", "stall_min_rad", "rad", -13 * DEG, -LFI_AERO_PI, 0, M_, stall_min_rad,
                 "lower stall limit of alpha_LE (-13 deg: symmetric guess, spec pitfall P9)"),
     LF_P_DOUBLE_F("mst", "cd_cf", "1", 1.98, 0, 5, M_, cd_cf, LF_PF_MIN_EXCL,
                   "cross-flow drag coefficient of separated flow (1.98: 2-D flat plate, "

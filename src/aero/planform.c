@@ -59,12 +59,12 @@ static double table_cum(const double *ct, int m, double eta)
 static double ellipse_cum(double eta)
 {
     if (eta >= 1) {
-        return LFA_PI / 4; /* (eta sqrt(1 - eta^2) + asin eta) / 2 at 1 */
+        return LFI_AERO_PI / 4; /* (eta sqrt(1 - eta^2) + asin eta) / 2 at 1 */
     }
     return (eta * sqrt(1 - eta * eta) + asin(eta)) / 2;
 }
 
-lf_status lfa_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
+lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
                        lf_error *err)
 {
     if (wd->planform < 0 || wd->planform > LF_PLANFORM_STRIPS) {
@@ -100,7 +100,7 @@ lf_status lfa_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, dou
         if (nominal_area(wd, &S, err) != LF_OK) {
             return err ? err->code : LF_EINVAL;
         }
-        cr = 4 * S / (LFA_PI * b); /* S = pi s c_r / 2 */
+        cr = 4 * S / (LFI_AERO_PI * b); /* S = pi s c_r / 2 */
         for (int i = 0; i < n; i++) {
             double e0 = (double)i / n, e1 = (double)(i + 1) / n;
             c[i] = cr * s * (ellipse_cum(e1) - ellipse_cum(e0)) / dy;
@@ -258,7 +258,7 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
     }
     lf_wing_info info;
     double y[LF_WING_MAX_STRIPS], c[LF_WING_MAX_STRIPS];
-    CHECK(lfa_planform(wd, &info, y, c, err));
+    CHECK(lfi_aero_planform(wd, &info, y, c, err));
     if (!(air->density_kg_m3 > 0) || !isfinite(air->density_kg_m3)) {
         return lf_error_set(err, LF_EINVAL, "air.density_kg_m3 = %g kg/m^3 must be > 0",
                             air->density_kg_m3);
@@ -271,11 +271,11 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
         return lf_error_set(err, LF_EINVAL, "wing.frequency_hz = %g Hz must be in (0, 1000]",
                             wd->frequency_hz);
     }
-    CHECK(check_range(err, "wing.amplitude_rad", wd->amplitude_rad, 0, LFA_PI / 2, "rad"));
-    CHECK(check_range(err, "wing.mean_dihedral_rad", wd->mean_dihedral_rad, -LFA_PI / 2, LFA_PI / 2,
+    CHECK(check_range(err, "wing.amplitude_rad", wd->amplitude_rad, 0, LFI_AERO_PI / 2, "rad"));
+    CHECK(check_range(err, "wing.mean_dihedral_rad", wd->mean_dihedral_rad, -LFI_AERO_PI / 2, LFI_AERO_PI / 2,
                       "rad"));
-    CHECK(check_range(err, "wing.theta_a_rad", wd->theta_a_rad, -LFA_PI, LFA_PI, "rad"));
-    CHECK(check_range(err, "wing.mean_pitch_rad", wd->mean_pitch_rad, -LFA_PI / 2, LFA_PI / 2,
+    CHECK(check_range(err, "wing.theta_a_rad", wd->theta_a_rad, -LFI_AERO_PI, LFI_AERO_PI, "rad"));
+    CHECK(check_range(err, "wing.mean_pitch_rad", wd->mean_pitch_rad, -LFI_AERO_PI / 2, LFI_AERO_PI / 2,
                       "rad"));
     CHECK(check_range(err, "wing.twist_rad_per_m", wd->twist_rad_per_m, -100, 100, "rad/m"));
     CHECK(check_range(err, "wing.axis_chord_frac", wd->axis_chord_frac, 0, 1, "(fraction)"));
@@ -291,7 +291,7 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
                                 wd->nflap, LF_WING_MAX_FLAP);
         }
         for (int j = 0; j < wd->nflap; j++) {
-            if (!(fabs(wd->flap_table_rad[j]) <= LFA_PI / 2)) {
+            if (!(fabs(wd->flap_table_rad[j]) <= LFI_AERO_PI / 2)) {
                 return lf_error_set(err, LF_EINVAL,
                                     "wing.flap_table_rad[%d] = %g rad must be in [-pi/2, pi/2]", j,
                                     wd->flap_table_rad[j]);
@@ -312,8 +312,8 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
     }
     CHECK(check_range(err, "mst.eta_s", mst->eta_s, 0, 1, ""));
     CHECK(check_range(err, "mst.alpha0_rad", mst->alpha0_rad, -0.5, 0.5, "rad"));
-    CHECK(check_range(err, "mst.stall_max_rad", mst->stall_max_rad, 0, LFA_PI, "rad"));
-    CHECK(check_range(err, "mst.stall_min_rad", mst->stall_min_rad, -LFA_PI, 0, "rad"));
+    CHECK(check_range(err, "mst.stall_max_rad", mst->stall_max_rad, 0, LFI_AERO_PI, "rad"));
+    CHECK(check_range(err, "mst.stall_min_rad", mst->stall_min_rad, -LFI_AERO_PI, 0, "rad"));
     if (!(mst->cd_cf > 0 && mst->cd_cf <= 5)) {
         return lf_error_set(err, LF_EINVAL, "mst.cd_cf = %g must be in (0, 5]", mst->cd_cf);
     }

@@ -82,15 +82,15 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
     double *T = L + n, *P = T + n, *BD = P + n;
     lf_wing_init_states(w, x);
     run_ctx ctx = {w, U, {LF_OK, ""}};
-    lf_ode *ode = NULL;
+    lfi_ode *ode = NULL;
     if (ns > 0) {
-        lf_ode_opts o;
-        lf_ode_opts_default(&o);
+        lfi_ode_opts o;
+        lfi_ode_opts_default(&o);
         o.rtol = 1e-8;
         o.atol = 1e-10;
         o.max_step = dt;
-        o.method = LF_ODE_ADAMS;
-        ode = lf_ode_create(ns, rhs, &ctx, &o, 0.0, x, err);
+        o.method = LFI_ODE_ADAMS;
+        ode = lfi_ode_create(ns, rhs, &ctx, &o, 0.0, x, err);
         if (!ode) {
             free(L);
             free(x);
@@ -105,7 +105,7 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
         if (ode && j > 0) {
             double tt;
             int ev;
-            st = lf_ode_advance(ode, t, &tt, x, &ev, NULL, err);
+            st = lfi_ode_advance(ode, t, &tt, x, &ev, NULL, err);
             if (st != LF_OK) {
                 if (ctx.err.code != LF_OK) {
                     lf_error_set(err, ctx.err.code, "%s", ctx.err.msg);
@@ -119,7 +119,7 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
         input_at(w, U, t, &in);
         strow = ser && ser->strips ? ser->strips + (size_t)j * 2 * N * LF_STRIP_NCOMP : NULL;
         double Xs[LF_WING_MAX_STRIPS];
-        st = lfa_wing_eval(w, &in, ns > 0 ? x : NULL, NULL, &ld, strow, Xs, err);
+        st = lfi_aero_wing_eval(w, &in, ns > 0 ? x : NULL, NULL, &ld, strow, Xs, err);
         if (st != LF_OK) {
             break;
         }
@@ -161,7 +161,7 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
             }
         }
     }
-    lf_ode_free(ode);
+    lfi_ode_free(ode);
     free(x);
     if (st != LF_OK) {
         free(L);
@@ -181,7 +181,7 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
     memset(sum, 0, sizeof *sum);
     sum->speed_m_s = U;
     sum->frequency_hz = f;
-    sum->reduced_frequency_root = U > 0 ? w->info.root_chord_m * 2 * LFA_PI * f / (2 * U) : 0;
+    sum->reduced_frequency_root = U > 0 ? w->info.root_chord_m * 2 * LFI_AERO_PI * f / (2 * U) : 0;
     sum->dynamic_pressure_area_N = 0.5 * w->air.density_kg_m3 * U * U * w->info.area_m2;
     sum->mean_lift_N = ml;
     sum->mean_thrust_N = mt;

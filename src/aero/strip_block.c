@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* The per-strip kernel on blocks of strips held as structures of arrays
- * (lfa_blk): DeLaurier's Modified Strip Theory exactly as spec aero-mst.md
+ * (lfi_aero_blk): DeLaurier's Modified Strip Theory exactly as spec aero-mst.md
  * section 1 (dynamic_stall = off) and the extension of sections 2.3-2.4
  * (dynamic_stall = on); docs/aero.md writes out both equation sets.
  *
@@ -30,15 +30,15 @@
 #pragma STDC FP_CONTRACT OFF
 #endif
 
-#ifndef LFA_BLK_SUFFIX
-#define LFA_BLK_SUFFIX _generic
+#ifndef LFI_AERO_BLK_SUFFIX
+#define LFI_AERO_BLK_SUFFIX _generic
 #endif
-#define LFA_CAT2(a, b) a##b
-#define LFA_CAT(a, b) LFA_CAT2(a, b)
-#define LFA_FN(name) LFA_CAT(name, LFA_BLK_SUFFIX)
+#define LFI_AERO_CAT2(a, b) a##b
+#define LFI_AERO_CAT(a, b) LFI_AERO_CAT2(a, b)
+#define LFI_AERO_FN(name) LFI_AERO_CAT(name, LFI_AERO_BLK_SUFFIX)
 
 /* Turbulent flat-plate friction coefficient (Hoerner), floored in Re. */
-static double friction_cdf(const lfa_consts *k, double re)
+static double friction_cdf(const lfi_aero_consts *k, double re)
 {
     if (k->cdf_coef == 0) {
         return 0;
@@ -47,23 +47,23 @@ static double friction_cdf(const lfa_consts *k, double re)
         re = k->re_min;
     }
     /* coef / log10(Re)^e, written with exp and log (cheaper than pow and log10) */
-    return k->cdf_coef * exp(-k->cdf_exp * log(log(re) * (1 / LFA_LN10)));
+    return k->cdf_coef * exp(-k->cdf_exp * log(log(re) * (1 / LFI_AERO_LN10)));
 }
 
 /* The strips' force terms before blending (spec 1.7, 1.8, 1.10), by strip. */
 typedef struct parts {
-    double q[LFA_BLOCK];                   /* dynamic pressure times strip area, N */
-    double dNc[LFA_BLOCK], dNa[LFA_BLOCK]; /* attached normal forces */
-    double dTs[LFA_BLOCK], dDc[LFA_BLOCK]; /* attached chordwise forces */
-    double dNa_s[LFA_BLOCK];               /* separated flow: apparent mass */
+    double q[LFI_AERO_BLOCK];                   /* dynamic pressure times strip area, N */
+    double dNc[LFI_AERO_BLOCK], dNa[LFI_AERO_BLOCK]; /* attached normal forces */
+    double dTs[LFI_AERO_BLOCK], dDc[LFI_AERO_BLOCK]; /* attached chordwise forces */
+    double dNa_s[LFI_AERO_BLOCK];               /* separated flow: apparent mass */
     const double *dDf;                     /* friction drag */
     const double *dNc_s;                   /* separated flow: normal force */
 } parts;
 
 /* Moments and input power (spec 1.12), then the attached/separated blend with attached
  * fractions X (0 or 1 in DeLaurier's model). */
-static void finish(const lfa_consts *k, const lfa_blk *restrict b, const double *restrict thdd,
-                   const parts *restrict p, const double *restrict Xv, lfa_blk_out *restrict o)
+static void finish(const lfi_aero_consts *k, const lfi_aero_blk *restrict b, const double *restrict thdd,
+                   const parts *restrict p, const double *restrict Xv, lfi_aero_blk_out *restrict o)
 {
     const int n = b->n;
     const double rho = k->rho, dy = b->dy;
@@ -73,8 +73,8 @@ static void finish(const lfa_consts *k, const lfa_blk *restrict b, const double 
         const double q = p->q[i], dNc = p->dNc[i], dNa = p->dNa[i], dTs = p->dTs[i];
         const double dDc = p->dDc[i], dDf = p->dDf[i], dNc_s = p->dNc_s[i], dNa_s = p->dNa_s[i];
         const double dMac = k->cmac * q * c;
-        const double dMa = -(rho * LFA_PI * c * c * c * thd * b->U[i] / 16 +
-                             rho * LFA_PI * c * c * c * c * thdd[i] / 128) *
+        const double dMa = -(rho * LFI_AERO_PI * c * c * c * thd * b->U[i] / 16 +
+                             rho * LFI_AERO_PI * c * c * c * c * thdd[i] / 128) *
                            dy;
         const double dFx = dTs - dDc - dDf, dN = dNc + dNa;
         const double P_a = dFx * hd * sd + dN * (hd * cd + 0.25 * c * thd) +
@@ -101,11 +101,11 @@ static void finish(const lfa_consts *k, const lfa_blk *restrict b, const double 
 
 /* DeLaurier's MST, spec section 1, term by term (its friction law is scalar: not
  * vectorised). */
-static void post_delaurier(const lfa_consts *k, const lfa_blk *restrict b,
-                           const double *restrict thddv, lfa_blk_out *restrict o)
+static void post_delaurier(const lfi_aero_consts *k, const lfi_aero_blk *restrict b,
+                           const double *restrict thddv, lfi_aero_blk_out *restrict o)
 {
     parts p;
-    double dDf[LFA_BLOCK], dNc_s[LFA_BLOCK], X[LFA_BLOCK];
+    double dDf[LFI_AERO_BLOCK], dNc_s[LFI_AERO_BLOCK], X[LFI_AERO_BLOCK];
     const double rho = k->rho, dy = b->dy;
     for (int i = 0; i < b->n; i++) {
         const double U = b->U[i], th = b->theta[i], thd = b->thetadot[i], thdd = thddv[i];
@@ -133,12 +133,12 @@ static void post_delaurier(const lfa_consts *k, const lfa_blk *restrict b,
         double ae = alphap + k->alpha0 + thb;
         double v2dot = U * alphadot - 0.25 * c * thdd;
         p.q[i] = q;
-        p.dNc[i] = 2 * LFA_PI * ae * q;
-        p.dNa[i] = rho * LFA_PI * c * c / 4 * v2dot * dy;
+        p.dNc[i] = 2 * LFI_AERO_PI * ae * q;
+        p.dNa[i] = rho * LFI_AERO_PI * c * c / 4 * v2dot * dy;
         /* 1.8 chordwise forces */
         double as = alphap + thb - 0.25 * c * thd / U;
-        p.dTs[i] = k->eta_s * 2 * LFA_PI * as * as * q;
-        p.dDc[i] = -2 * LFA_PI * k->alpha0 * (alphap + thb) * q;
+        p.dTs[i] = k->eta_s * 2 * LFI_AERO_PI * as * as * q;
+        p.dDc[i] = -2 * LFI_AERO_PI * k->alpha0 * (alphap + thb) * q;
         double Cdf = friction_cdf(k, U * c / k->nu);
         dDf[i] = Cdf * 0.5 * rho * Vx * Vx * c * dy;
         /* 1.9 stall criterion */
@@ -162,11 +162,11 @@ static void post_delaurier(const lfa_consts *k, const lfa_blk *restrict b,
  * chord's pitch acceleration (exact relative flow at 3/4 chord and its rates, the C'(k)
  * lag, the dynamic flow angle, the friction, the separated-flow normal force, the
  * separation state). */
-void LFA_FN(lfa_blk_pre)(const lfa_consts *k, lfa_blk *restrict b, const double *restrict Xin)
+void LFI_AERO_FN(lfi_aero_blk_pre)(const lfi_aero_consts *k, lfi_aero_blk *restrict b, const double *restrict Xin)
 {
     const int n = b->n;
     const double rho = k->rho, dy = b->dy;
-    double ya[LFA_BLOCK], xa[LFA_BLOCK], re[LFA_BLOCK], ang[LFA_BLOCK], l[LFA_BLOCK];
+    double ya[LFI_AERO_BLOCK], xa[LFI_AERO_BLOCK], re[LFI_AERO_BLOCK], ang[LFI_AERO_BLOCK], l[LFI_AERO_BLOCK];
     if (n <= 0) {
         /* (also tells the compiler that the loops fill the array functions' inputs:
          * -Wmaybe-uninitialized at -O1 otherwise) */
@@ -223,28 +223,28 @@ void LFA_FN(lfa_blk_pre)(const lfa_consts *k, lfa_blk *restrict b, const double 
             b->Xraw[i] = b->X[i] = 1;
         }
     }
-    lf_vatan2(n, ya, xa, ang);
+    lfi_num_vatan2(n, ya, xa, ang);
     for (int i = 0; i < n; i++) {
         b->adyn[i] = ang[i] - b->theta_bar[i];
     }
     for (int i = 0; i < n; i++) {
         const double a = b->adyn[i];
-        if (a > LFA_PI || a <= -LFA_PI) { /* rare: not in the vectorised loop */
-            b->adyn[i] = lfa_wrap_pi(a);
+        if (a > LFI_AERO_PI || a <= -LFI_AERO_PI) { /* rare: not in the vectorised loop */
+            b->adyn[i] = lfi_aero_wrap_pi(a);
         }
     }
     /* turbulent flat-plate friction (Hoerner): coef / log10(Re)^e = coef exp(-e log(log(Re) /
      * ln 10)) */
     if (k->cdf_coef != 0) {
-        lf_vlog(n, re, l);
+        lfi_num_vlog(n, re, l);
         for (int i = 0; i < n; i++) {
-            l[i] = l[i] * (1 / LFA_LN10);
+            l[i] = l[i] * (1 / LFI_AERO_LN10);
         }
-        lf_vlog(n, l, l);
+        lfi_num_vlog(n, l, l);
         for (int i = 0; i < n; i++) {
             l[i] = -k->cdf_exp * l[i];
         }
-        lf_vexp(n, l, l);
+        lfi_num_vexp(n, l, l);
         for (int i = 0; i < n; i++) {
             const double Vt = b->Vt[i];
             b->dDf[i] = k->cdf_coef * l[i] * 0.5 * k->rho * Vt * fabs(Vt) * b->c[i] * dy;
@@ -260,16 +260,16 @@ void LFA_FN(lfa_blk_pre)(const lfa_consts *k, lfa_blk *restrict b, const double 
 }
 
 /* The extension, second part, at the chords' pitch accelerations thdd[i]. */
-static void post_ext(const lfa_consts *k, const lfa_blk *restrict b, const double *restrict thdd,
-                     lfa_blk_out *restrict o)
+static void post_ext(const lfi_aero_consts *k, const lfi_aero_blk *restrict b, const double *restrict thdd,
+                     lfi_aero_blk_out *restrict o)
 {
     const int n = b->n;
     const double rho = k->rho, dy = b->dy;
     parts p;
-    double agd[LFA_BLOCK], ae[LFA_BLOCK], a[LFA_BLOCK], sv[LFA_BLOCK], cv[LFA_BLOCK];
-    double ya[LFA_BLOCK], xa[LFA_BLOCK], X[LFA_BLOCK];
+    double agd[LFI_AERO_BLOCK], ae[LFI_AERO_BLOCK], a[LFI_AERO_BLOCK], sv[LFI_AERO_BLOCK], cv[LFI_AERO_BLOCK];
+    double ya[LFI_AERO_BLOCK], xa[LFI_AERO_BLOCK], X[LFI_AERO_BLOCK];
     if (n <= 0) {
-        return; /* as in lfa_blk_pre */
+        return; /* as in lfi_aero_blk_pre */
     }
     for (int i = 0; i < n; i++) {
         const double c = b->c[i], V3s = b->V3s[i];
@@ -280,8 +280,8 @@ static void post_ext(const lfa_consts *k, const lfa_blk *restrict b, const doubl
         ae[i] = k->arfac * (alag + b->theta_bar[i] + k->alpha0); /* alpha' + alpha0 + theta_bar */
         a[i] = ae[i] - k->alpha0;                                /* alpha' + theta_bar */
     }
-    lf_vsin(n, a, sv);
-    lf_vcos(n, a, cv);
+    lfi_num_vsin(n, a, sv);
+    lfi_num_vcos(n, a, cv);
     for (int i = 0; i < n; i++) {
         const double c = b->c[i], thd = b->thetadot[i], V3 = b->V3[i];
         const double sa3 = sv[i], ca3 = cv[i];
@@ -293,9 +293,9 @@ static void post_ext(const lfa_consts *k, const lfa_blk *restrict b, const doubl
         double q = 0.5 * rho * V3 * V * c * dy;
         p.q[i] = q;
         /* attached forces */
-        p.dNc[i] = 2 * LFA_PI * sae * q;
+        p.dNc[i] = 2 * LFI_AERO_PI * sae * q;
         double v2dot = b->Vn3d0[i] + 0.5 * c * thdd[i];
-        double dNa = rho * LFA_PI * c * c / 4 * v2dot * dy;
+        double dNa = rho * LFI_AERO_PI * c * c / 4 * v2dot * dy;
         p.dNa[i] = dNa;
         p.dNa_s[i] = k->sep_am * dNa;
         /* leading-edge suction: sin^2 of the 1/2-chord flow angle atan2(Ws, T3) (the
@@ -303,20 +303,20 @@ static void post_ext(const lfa_consts *k, const lfa_blk *restrict b, const doubl
         double Ws = W3 - 0.25 * c * thd, r2 = Ws * Ws + T3 * T3;
         double s2 = Ws * Ws / r2;
         double sas2 = r2 > 0 ? s2 : 0;
-        p.dTs[i] = k->eta_s * 2 * LFA_PI * sas2 * q;
-        p.dDc[i] = -2 * LFA_PI * k->alpha0 * sa3 * q;
+        p.dTs[i] = k->eta_s * 2 * LFI_AERO_PI * sas2 * q;
+        p.dDc[i] = -2 * LFI_AERO_PI * k->alpha0 * sa3 * q;
         ya[i] = W3 - 0.75 * c * thd;
         xa[i] = T3;
     }
-    lf_vatan2(n, ya, xa, a);
+    lfi_num_vatan2(n, ya, xa, a);
     const int lag = k->tau2 > 0;
     for (int i = 0; i < n; i++) {
         const double c = b->c[i], V3 = b->V3[i], ale = a[i];
         /* separation state: static curve of the rate-lagged LE angle */
         double lg = k->tau2 * c / V3 * agd[i];
-        lg = fabs(lg) <= LFA_PI ? lg : (lg > 0 ? LFA_PI : -LFA_PI);
+        lg = fabs(lg) <= LFI_AERO_PI ? lg : (lg > 0 ? LFI_AERO_PI : -LFI_AERO_PI);
         double lagc = lag && V3 > 0 ? lg : 0;
-        double X0 = lfa_sep_curve(ale - lagc, k->smin, k->smax, k->width);
+        double X0 = lfi_aero_sep_curve(ale - lagc, k->smin, k->smax, k->width);
         X[i] = b->has_state ? b->X[i] : X0;
         o->X0[i] = X0;
         o->rate[i] = b->rate[i];
@@ -328,8 +328,8 @@ static void post_ext(const lfa_consts *k, const lfa_blk *restrict b, const doubl
     finish(k, b, thdd, &p, X, o);
 }
 
-void LFA_FN(lfa_blk_post)(const lfa_consts *k, const lfa_blk *restrict b,
-                          const double *restrict thdd, lfa_blk_out *restrict o)
+void LFI_AERO_FN(lfi_aero_blk_post)(const lfi_aero_consts *k, const lfi_aero_blk *restrict b,
+                          const double *restrict thdd, lfi_aero_blk_out *restrict o)
 {
     if (k->ext) {
         post_ext(k, b, thdd, o);
@@ -338,8 +338,8 @@ void LFA_FN(lfa_blk_post)(const lfa_consts *k, const lfa_blk *restrict b,
     }
 }
 
-void LFA_FN(lfa_blk_wing)(const lfa_consts *k, const lfa_blk_frame *f, const lfa_blk *restrict b,
-                          const double *restrict y, lfa_blk_out *restrict o)
+void LFI_AERO_FN(lfi_aero_blk_wing)(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *restrict b,
+                          const double *restrict y, lfi_aero_blk_out *restrict o)
 {
     const double cb = f->cb, sb = f->sb, ctha = f->ctha, stha = f->stha, xf = f->axis_chord_frac;
     for (int i = 0; i < b->n; i++) {

@@ -3,8 +3,8 @@
  * functions, chosen at run time by mst.c where the processor has AVX2. Empty on
  * other processors. */
 #if defined(LF_AVX2_VARIANTS)
-#define LFA_BLK_SUFFIX _avx2
+#define LFI_AERO_BLK_SUFFIX _avx2
 #include "strip_block.c"
 #else
-typedef int lfa_no_avx2_blocks; /* (ISO C: a translation unit is not empty) */
+typedef int lfi_aero_no_avx2_blocks; /* (ISO C: a translation unit is not empty) */
 #endif

@@ -27,14 +27,14 @@ lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_
     w->def = *wd;
     w->air = *air;
     w->mst = *mst;
-    s = lfa_planform(wd, &w->info, w->y, w->c, err);
+    s = lfi_aero_planform(wd, &w->info, w->y, w->c, err);
     if (s != LF_OK) {
         free(w);
         return s;
     }
     w->n = wd->strips;
     w->dy = w->info.strip_width_m;
-    lfa_consts_init(&w->k, air, mst, w->info.aspect_ratio);
+    lfi_aero_consts_init(&w->k, air, mst, w->info.aspect_ratio);
     w->cmp = cos(wd->mean_pitch_rad);
     w->smp = sin(wd->mean_pitch_rad);
     w->cinc = cos(wd->theta_a_rad);
@@ -48,7 +48,7 @@ lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_
         for (int m = 0; m <= w->nharm; m++) {
             double a = 0, b = 0;
             for (int j = 0; j < n; j++) {
-                double ph = 2 * LFA_PI * (double)((long)m * j % n) / n;
+                double ph = 2 * LFI_AERO_PI * (double)((long)m * j % n) / n;
                 a += wd->flap_table_rad[j] * cos(ph);
                 b += wd->flap_table_rad[j] * sin(ph);
             }
@@ -114,14 +114,14 @@ void lf_wing_flap(const lf_wing *w, double t_s, double frequency_hz, double *bet
                   double *betaddot)
 {
     double f = frequency_hz > 0 ? frequency_hz : w->def.frequency_hz;
-    double om = 2 * LFA_PI * f;
+    double om = 2 * LFI_AERO_PI * f;
     double b = 0, bd = 0, bdd = 0;
     if (w->def.flap == LF_FLAP_TABLE) {
         /* the phase of harmonic m is reduced modulo 2 pi before the trigonometric calls */
         double cyc = f * t_s - floor(f * t_s);
         b = w->fa[0];
         for (int m = 1; m <= w->nharm; m++) {
-            double ph = 2 * LFA_PI * fmod(m * cyc, 1.0);
+            double ph = 2 * LFI_AERO_PI * fmod(m * cyc, 1.0);
             double cm = cos(ph), sm = sin(ph), mo = m * om;
             b += w->fa[m] * cm + w->fb[m] * sm;
             bd += mo * (-w->fa[m] * sm + w->fb[m] * cm);
@@ -150,7 +150,7 @@ typedef struct wing_acc {
 } wing_acc;
 
 /* The input check and everything common to the strips. */
-static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfa_wing_level *lv,
+static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfi_aero_wing_level *lv,
                             lf_error *err)
 {
     const double vals[] = {in->t_s,           in->u_air_m_s,       in->w_air_m_s,
@@ -182,7 +182,7 @@ static lf_status wing_level(const lf_wing *w, const lf_aero_input *in, lfa_wing_
     lv->ctha = cos(lv->tha);
     lv->stha = sin(lv->tha);
     const double f = in->frequency_hz > 0 ? in->frequency_hz : w->def.frequency_hz;
-    lv->om = 2 * LFA_PI * f;
+    lv->om = 2 * LFI_AERO_PI * f;
     lv->swt = sin(lv->om * in->t_s);
     lv->cwt = cos(lv->om * in->t_s);
     lv->cab = cos(lv->ab);
@@ -245,9 +245,9 @@ static lf_status check_outputs(const lf_wing *w, const lf_aero_input *in, const 
                         in->frequency_hz, in->t_s);
 }
 
-/* The block's results @p o (after lfa_blk_wing; its strips are the wing's b ..
+/* The block's results @p o (after lfi_aero_blk_wing; its strips are the wing's b ..
  * b + blk->n - 1) added to the sums, in strip order, and the optional outputs. */
-static void block_sums(const lf_wing *w, int b, const lfa_blk *blk, const lfa_blk_out *o,
+static void block_sums(const lf_wing *w, int b, const lfi_aero_blk *blk, const lfi_aero_blk_out *o,
                        double *xdot, wing_acc *a, double *strips, double *attached)
 {
     const int n = w->n, m = blk->n;
@@ -274,8 +274,8 @@ static void block_sums(const lf_wing *w, int b, const lfa_blk *blk, const lfa_bl
     }
     if (strips) {
         for (int j = 0; j < m; j++) {
-            lfa_strip s;
-            lfa_blk_get(o, j, &s);
+            lfi_aero_strip s;
+            lfi_aero_blk_get(o, j, &s);
             memcpy(&strips[(size_t)(b + j) * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
             memcpy(&strips[(size_t)(n + b + j) * LF_STRIP_NCOMP], s.comp, sizeof s.comp);
         }
@@ -290,7 +290,7 @@ static void block_sums(const lf_wing *w, int b, const lfa_blk *blk, const lfa_bl
 
 /* Both wings from the sums; rotate from the flapping-axis frame (pitched by inc) to body
  * axes. */
-static void wing_sum(const lf_wing *w, const lfa_wing_level *lv, const wing_acc *a,
+static void wing_sum(const lf_wing *w, const lfi_aero_wing_level *lv, const wing_acc *a,
                      lf_aero_loads *out)
 {
     const double cab = lv->cab, sab = lv->sab;
@@ -320,29 +320,29 @@ static void wing_sum(const lf_wing *w, const lfa_wing_level *lv, const wing_acc 
 lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
                        lf_aero_loads *out, double *strips, lf_error *err)
 {
-    return lfa_wing_eval(w, in, x, xdot, out, strips, NULL, err);
+    return lfi_aero_wing_eval(w, in, x, xdot, out, strips, NULL, err);
 }
 
 /* The instant's wing-level quantities, after checking the input and the states. */
 static lf_status wing_begin(const lf_wing *w, const lf_aero_input *in, const double *x,
-                            lfa_wing_level *lv, lf_error *err)
+                            lfi_aero_wing_level *lv, lf_error *err)
 {
     lf_status st = wing_level(w, in, lv, err);
     return st == LF_OK ? check_states(w, x, err) : st;
 }
 
-/* Strips b .. b+m-1 (m <= LFA_BLOCK) up to the pitch acceleration, into @p blk and
+/* Strips b .. b+m-1 (m <= LFI_AERO_BLOCK) up to the pitch acceleration, into @p blk and
  * thwdd[0..m-1] (their twist accelerations): the kinematics in DeLaurier's frame, their
  * trigonometry (numeric/vmath.h), the strips' first part. */
-static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_aero_input *in,
-                          const double *x, int b, int m, lfa_blk *blk, double *thwdd)
+static void prepare_block(const lf_wing *w, const lfi_aero_wing_level *lv, const lf_aero_input *in,
+                          const double *x, int b, int m, lfi_aero_blk *blk, double *thwdd)
 {
     const lf_wing_def *d = &w->def;
     const double om = lv->om, swt = lv->swt, cwt = lv->cwt;
     const double tw = d->twist_rad_per_m, thb = lv->tha + d->mean_pitch_rad;
     const double q = in->q_rad_s, bd = in->betadot_rad_s, bdd = in->betaddot_rad_s2;
-    double phi[LFA_BLOCK], cphi[LFA_BLOCK], sphi[LFA_BLOCK];
-    int rigid[LFA_BLOCK];
+    double phi[LFI_AERO_BLOCK], cphi[LFI_AERO_BLOCK], sphi[LFI_AERO_BLOCK];
+    int rigid[LFI_AERO_BLOCK];
     blk->n = m;
     blk->dy = w->dy;
     for (int j = 0; j < m; j++) {
@@ -364,8 +364,8 @@ static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_a
     }
     /* cos and sin of phi; an untwisted chord keeps the mean pitch's */
     if (tw != 0) {
-        lf_vcos(m, phi, cphi);
-        lf_vsin(m, phi, sphi);
+        lfi_num_vcos(m, phi, cphi);
+        lfi_num_vsin(m, phi, sphi);
     }
     for (int j = 0; j < m; j++) {
         if (tw == 0 || rigid[j]) {
@@ -380,46 +380,46 @@ static void prepare_block(const lf_wing *w, const lfa_wing_level *lv, const lf_a
         blk->cd[j] = cp;
         blk->sd[j] = sp;
     }
-    lfa_blk_pre(&w->k, blk, x ? x + b : NULL);
+    lfi_aero_blk_pre(&w->k, blk, x ? x + b : NULL);
 }
 
 /* The same strips finished at body pitch acceleration qdot and added to the sums. */
-static void finish_block(const lf_wing *w, const lfa_wing_level *lv, int b, const lfa_blk *blk,
+static void finish_block(const lf_wing *w, const lfi_aero_wing_level *lv, int b, const lfi_aero_blk *blk,
                          const double *thwdd, double qdot, double *xdot, wing_acc *a,
                          double *strips, double *attached)
 {
-    double thdd[LFA_BLOCK];
-    lfa_blk_out o;
+    double thdd[LFI_AERO_BLOCK];
+    lfi_aero_blk_out o;
     if (blk->n <= 0) {
         return; /* (also tells the compiler that the loop fills thdd) */
     }
     for (int j = 0; j < blk->n; j++) {
         thdd[j] = thwdd[j] + qdot;
     }
-    const lfa_blk_frame f = {lv->cb, lv->sb, lv->ctha, lv->stha, w->def.axis_chord_frac};
-    lfa_blk_post(&w->k, blk, thdd, &o);
-    lfa_blk_wing(&w->k, &f, blk, w->y + b, &o);
+    const lfi_aero_blk_frame f = {lv->cb, lv->sb, lv->ctha, lv->stha, w->def.axis_chord_frac};
+    lfi_aero_blk_post(&w->k, blk, thdd, &o);
+    lfi_aero_blk_wing(&w->k, &f, blk, w->y + b, &o);
     block_sums(w, b, blk, &o, xdot, a, strips, attached);
 }
 
 static int block_len(int n, int b)
 {
-    return n - b < LFA_BLOCK ? n - b : LFA_BLOCK;
+    return n - b < LFI_AERO_BLOCK ? n - b : LFI_AERO_BLOCK;
 }
 
-lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
+lf_status lfi_aero_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
                         lf_aero_loads *out, double *strips, double *attached, lf_error *err)
 {
-    lfa_wing_level lv;
+    lfi_aero_wing_level lv;
     lf_status st = wing_begin(w, in, x, &lv, err);
     if (st != LF_OK) {
         return st;
     }
     /* block by block: prepared and finished at once, nothing kept for a second finish */
     wing_acc a = {0};
-    for (int b = 0; b < w->n; b += LFA_BLOCK) {
-        lfa_blk blk;
-        double thwdd[LFA_BLOCK];
+    for (int b = 0; b < w->n; b += LFI_AERO_BLOCK) {
+        lfi_aero_blk blk;
+        double thwdd[LFI_AERO_BLOCK];
         prepare_block(w, &lv, in, x, b, block_len(w->n, b), &blk, thwdd);
         finish_block(w, &lv, b, &blk, thwdd, in->qdot_rad_s2, xdot, &a, strips, attached);
     }
@@ -427,27 +427,27 @@ lf_status lfa_wing_eval(const lf_wing *w, const lf_aero_input *in, const double 
     return check_outputs(w, in, xdot, out, strips, attached, err);
 }
 
-lf_status lfa_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
-                           lfa_wing_cache *cache, lf_error *err)
+lf_status lfi_aero_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
+                           lfi_aero_wing_cache *cache, lf_error *err)
 {
     lf_status st = wing_begin(w, in, x, &cache->lv, err);
     if (st != LF_OK) {
         return st;
     }
     cache->n = w->n;
-    for (int b = 0; b < w->n; b += LFA_BLOCK) {
-        prepare_block(w, &cache->lv, in, x, b, block_len(w->n, b), &cache->blk[b / LFA_BLOCK],
+    for (int b = 0; b < w->n; b += LFI_AERO_BLOCK) {
+        prepare_block(w, &cache->lv, in, x, b, block_len(w->n, b), &cache->blk[b / LFI_AERO_BLOCK],
                       cache->thwdd + b);
     }
     return LF_OK;
 }
 
-void lfa_wing_finish(const lf_wing *w, const lfa_wing_cache *cache, double qdot_rad_s2,
+void lfi_aero_wing_finish(const lf_wing *w, const lfi_aero_wing_cache *cache, double qdot_rad_s2,
                      double *xdot, lf_aero_loads *out, double *strips, double *attached)
 {
     wing_acc a = {0};
-    for (int b = 0; b < cache->n; b += LFA_BLOCK) {
-        finish_block(w, &cache->lv, b, &cache->blk[b / LFA_BLOCK], cache->thwdd + b, qdot_rad_s2,
+    for (int b = 0; b < cache->n; b += LFI_AERO_BLOCK) {
+        finish_block(w, &cache->lv, b, &cache->blk[b / LFI_AERO_BLOCK], cache->thwdd + b, qdot_rad_s2,
                      xdot, &a, strips, attached);
     }
     wing_sum(w, &cache->lv, &a, out);

@@ -1121,7 +1121,7 @@ static lf_status check_struct_row(const lf_param *p, const char *b, lf_error *er
                         (int)p->type);
 }
 
-lf_status lfc_check_struct(const lf_param_table *t, const void *base, lf_error *err)
+lf_status lfi_cfg_check_struct(const lf_param_table *t, const void *base, lf_error *err)
 {
     for (size_t i = 0; i < t->nrows; i++) {
         lf_status s = check_struct_row(&t->rows[i], base, err);
@@ -1132,7 +1132,7 @@ lf_status lfc_check_struct(const lf_param_table *t, const void *base, lf_error *
     return LF_OK;
 }
 
-lf_status lfc_check_value(const lf_param_table *t, const char *key, double v, const char *what,
+lf_status lfi_cfg_check_value(const lf_param_table *t, const char *key, double v, const char *what,
                           lf_error *err)
 {
     for (size_t i = 0; i < t->nrows; i++) {

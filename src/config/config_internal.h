@@ -14,11 +14,11 @@
  * in their range, ints in theirs, booleans 0 or 1, enums one of the choices,
  * lists with a count in [0, cap] and each value in range. The first failure
  * is LF_EINVAL with a message "[section] key = value: ... (allowed: ...)". */
-lf_status lfc_check_struct(const lf_param_table *t, const void *base, lf_error *err);
+lf_status lfi_cfg_check_struct(const lf_param_table *t, const void *base, lf_error *err);
 
 /* Check the double @p v against the range of row @p key of @p t; @p what
  * names the value in the message (NULL: "[section] key"). */
-lf_status lfc_check_value(const lf_param_table *t, const char *key, double v, const char *what,
+lf_status lfi_cfg_check_value(const lf_param_table *t, const char *key, double v, const char *what,
                           lf_error *err);
 
 #endif

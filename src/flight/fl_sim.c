@@ -14,16 +14,16 @@
 
 #include "ode/ode.h"
 
-_Static_assert(sizeof(fl_loads) % sizeof(double) == 0, "fl_loads must hold doubles only");
+_Static_assert(sizeof(lfi_flight_loads) % sizeof(double) == 0, "lfi_flight_loads must hold doubles only");
 
 /* ---- drive -------------------------------------------------------------------- */
 
-static int drive_active(const fl_drive *d)
+static int drive_active(const lfi_flight_drive *d)
 {
     return d->schedule != LF_DRIVE_OFF && d->f_hz > 0.0;
 }
 
-void fl_drive_at(const fl_drive *d, double t, double *f_hz, double *tau, double *taud,
+void lfi_flight_drive_at(const lfi_flight_drive *d, double t, double *f_hz, double *tau, double *taud,
                  double *taudd)
 {
     *f_hz = 0.0;
@@ -54,7 +54,7 @@ void fl_drive_at(const fl_drive *d, double t, double *f_hz, double *tau, double 
     }
 }
 
-double fl_drive_cycle_time(const fl_drive *d, long k)
+double lfi_flight_drive_cycle_time(const lfi_flight_drive *d, long k)
 {
     if (k <= 0 || !drive_active(d)) {
         return d->t0_s;
@@ -74,11 +74,11 @@ double fl_drive_cycle_time(const fl_drive *d, long k)
     return d->t0_s + (-2.0 * c) / (b + disc);
 }
 
-void fl_drive_beta(const fl_drive *d, const fl_wingmodel *w, double t, double *b, double *bd,
+void lfi_flight_drive_beta(const lfi_flight_drive *d, const lfi_flight_wingmodel *w, double t, double *b, double *bd,
                    double *bdd, double *f_hz, double *t_ph)
 {
     double f, tau, taud, taudd;
-    fl_drive_at(d, t, &f, &tau, &taud, &taudd);
+    lfi_flight_drive_at(d, t, &f, &tau, &taud, &taudd);
     *f_hz = 1e-6;
     *t_ph = 0.0;
     if (!drive_active(d)) {
@@ -100,33 +100,33 @@ void fl_drive_beta(const fl_drive *d, const fl_wingmodel *w, double t, double *b
 
 /* ---- loads --------------------------------------------------------------------- */
 
-lf_status fl_sim_init(fl_sim *sim, const fl_setup *s, lf_error *err)
+lf_status lfi_flight_sim_init(lfi_flight_sim *sim, const lfi_flight_setup *s, lf_error *err)
 {
     memset(sim, 0, sizeof *sim);
     sim->s = *s;
     int nw = s->wing ? s->wing->nstates : 0;
-    sim->n = FL_NBASE + nw;
+    sim->n = LFI_FLIGHT_NBASE + nw;
     if (nw > 0) {
         sim->xd0 = calloc((size_t)nw, sizeof(double));
         sim->xd1 = calloc((size_t)nw, sizeof(double));
         if (!sim->xd0 || !sim->xd1) {
-            fl_sim_free(sim);
+            lfi_flight_sim_free(sim);
             return lf_error_set(err, LF_ENOMEM, "flight: out of memory for %d wing states", nw);
         }
     }
     if (s->wing && s->wing->prepare && s->wing->finish && s->wing->cache_bytes > 0) {
         sim->wcache = malloc(s->wing->cache_bytes);
         if (!sim->wcache) {
-            fl_sim_free(sim);
+            lfi_flight_sim_free(sim);
             return lf_error_set(err, LF_ENOMEM, "flight: out of memory for the wing's cache");
         }
     }
-    sim->mode = FL_MODE_AIR;
+    sim->mode = LFI_FLIGHT_MODE_AIR;
     sim->slide_dir = 1;
     return LF_OK;
 }
 
-void fl_sim_free(fl_sim *sim)
+void lfi_flight_sim_free(lfi_flight_sim *sim)
 {
     free(sim->xd0);
     free(sim->xd1);
@@ -135,22 +135,22 @@ void fl_sim_free(fl_sim *sim)
     sim->wcache = NULL;
 }
 
-static double body_cda(const fl_sim *sim)
+static double body_cda(const lfi_flight_sim *sim)
 {
     const lf_flight_def *fd = sim->s.fd;
-    int legs = sim->mode != FL_MODE_AIR || sim->s.legs_out_in_air;
+    int legs = sim->mode != LFI_FLIGHT_MODE_AIR || sim->s.legs_out_in_air;
     return legs ? fd->body_cda_legs_m2 : fd->body_cda_m2;
 }
 
 /* The wings' input at (t, y): the drive, the hinge velocity rotated into the
  * flapping-axis frame (everything but the pitch acceleration). */
-static void wing_frame(const fl_sim *sim, double t, const double *y, fl_wing_frame *f)
+static void wing_frame(const lfi_flight_sim *sim, double t, const double *y, lfi_flight_wing_frame *f)
 {
-    const fl_setup *s = &sim->s;
+    const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
-    double u = y[FL_U], w = y[FL_W], q = y[FL_Q];
+    double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], q = y[LFI_FLIGHT_Q];
     double b, bd, bdd, fr, tph;
-    fl_drive_beta(&s->drive, s->wing, t, &b, &bd, &bdd, &fr, &tph);
+    lfi_flight_drive_beta(&s->drive, s->wing, t, &b, &bd, &bdd, &fr, &tph);
     f->uh = u + q * fd->hinge_z_m;
     f->wh = w - q * fd->hinge_x_m;
     double del = s->theta_a_offset_rad;
@@ -159,7 +159,7 @@ static void wing_frame(const fl_sim *sim, double t, const double *y, fl_wing_fra
     }
     f->c = cos(del);
     f->sn = sin(del);
-    fl_aero_in in = {0};
+    lfi_flight_aero_in in = {0};
     in.t_s = tph;
     in.frequency_hz = fr;
     in.u_air_m_s = f->uh * f->c - f->wh * f->sn;
@@ -174,34 +174,34 @@ static void wing_frame(const fl_sim *sim, double t, const double *y, fl_wing_fra
 /* Loads at a given pitch acceleration qd. reuse = 1: the previous call was at this (t, y),
  * so sim->wframe, the wing's split-evaluation cache and the trigonometry of the state
  * (sim->cth, sim->tail_*) already hold it (the wing is only finished at qd). */
-static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads *L, double *wdot,
+static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, lfi_flight_loads *L, double *wdot,
                     int reuse)
 {
-    const fl_setup *s = &sim->s;
+    const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
     memset(L, 0, sizeof *L);
     L->qdot_rad_s2 = qd;
     if (!s->aero) {
         return 0;
     }
-    double u = y[FL_U], w = y[FL_W], q = y[FL_Q], th = y[FL_TH];
+    double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], q = y[LFI_FLIGHT_Q], th = y[LFI_FLIGHT_TH];
     double U = hypot(u, w);
     double fx = 0.0, fz = 0.0, my = 0.0, P = 0.0;
     /* wings: hinge at (xh, zh) from the CG in body axes */
     if (s->wing) {
-        const fl_wingmodel *wm = s->wing;
-        fl_wing_frame *wf = &sim->wframe;
+        const lfi_flight_wingmodel *wm = s->wing;
+        lfi_flight_wing_frame *wf = &sim->wframe;
         if (!reuse || !sim->wcache) {
             wing_frame(sim, t, y, wf);
         }
         wf->in.qdot_rad_s2 = qd;
-        const fl_aero_in in = wf->in;
+        const lfi_flight_aero_in in = wf->in;
         L->beta_rad = in.beta_rad;
         L->f_hz = in.frequency_hz > 1e-6 ? in.frequency_hz : 0.0;
         const double xh = fd->hinge_x_m, zh = fd->hinge_z_m;
         const double uh = wf->uh, wh = wf->wh, c = wf->c, sn = wf->sn;
-        fl_aero_out o;
-        const double *xw = wm->nstates > 0 ? y + FL_NBASE : NULL;
+        lfi_flight_aero_out o;
+        const double *xw = wm->nstates > 0 ? y + LFI_FLIGHT_NBASE : NULL;
         lf_status st = LF_OK;
         if (sim->wcache) {
             if (!reuse) {
@@ -248,13 +248,13 @@ static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads 
             if (s->wing && td->downwash_factor > 0.0) {
                 double Uf = fmax(U, 1.0);
                 double cl = L->wing.lift_N / (0.5 * s->rho_kg_m3 * Uf * Uf * s->wing->area_m2);
-                eps = td->downwash_factor * 2.0 * cl / (FL_PI * s->wing->aspect_ratio);
+                eps = td->downwash_factor * 2.0 * cl / (LFI_FLIGHT_PI * s->wing->aspect_ratio);
                 eps = fmax(-td->max_downwash_rad, fmin(td->max_downwash_rad, eps));
             }
             double ae = at + s->tail_incidence_rad - eps;
             double cla = td->cla_per_rad > 0.0
                              ? td->cla_per_rad
-                             : 2.0 * FL_PI * td->aspect_ratio / (td->aspect_ratio + 2.0);
+                             : 2.0 * LFI_FLIGHT_PI * td->aspect_ratio / (td->aspect_ratio + 2.0);
             double qS = 0.5 * s->rho_kg_m3 * Vt * Vt * td->area_m2;
             double sa = sin(ae), ca = cos(ae);
             double lt = qS * cla * sa * ca;
@@ -286,32 +286,32 @@ static int loads_at(fl_sim *sim, double t, const double *y, double qd, fl_loads 
     return 0;
 }
 
-static void loads_lerp(fl_loads *L, const fl_loads *a, const fl_loads *b, double r)
+static void loads_lerp(lfi_flight_loads *L, const lfi_flight_loads *a, const lfi_flight_loads *b, double r)
 {
     const double *pa = (const double *)a, *pb = (const double *)b;
     double *pl = (double *)L;
-    for (size_t i = 0; i < sizeof(fl_loads) / sizeof(double); i++) {
+    for (size_t i = 0; i < sizeof(lfi_flight_loads) / sizeof(double); i++) {
         pl[i] = pa[i] + r * (pb[i] - pa[i]);
     }
 }
 
-int fl_sim_loads(fl_sim *sim, double t, const double *y, fl_loads *L, double *wdot)
+int lfi_flight_sim_loads(lfi_flight_sim *sim, double t, const double *y, lfi_flight_loads *L, double *wdot)
 {
-    const fl_setup *s = &sim->s;
+    const lfi_flight_setup *s = &sim->s;
     int nw = s->wing ? s->wing->nstates : 0;
-    int coupled = sim->mode == FL_MODE_AIR && s->fd->added_mass_coupling && s->wing && s->aero;
+    int coupled = sim->mode == LFI_FLIGHT_MODE_AIR && s->fd->added_mass_coupling && s->wing && s->aero;
     if (!coupled) {
         if (loads_at(sim, t, y, 0.0, L, wdot, 0)) {
             return -1;
         }
-        if (sim->mode == FL_MODE_AIR) {
+        if (sim->mode == LFI_FLIGHT_MODE_AIR) {
             L->qdot_rad_s2 = L->my_Nm / s->inertia_kg_m2;
         }
     } else {
         /* The loads depend (weakly: apparent mass) on qdot; I qdot = M(qdot).
          * Two evaluations, secant solve, loads interpolated at the solution
          * so that I qdot = M holds exactly for the loads used. */
-        fl_loads L0, L1;
+        lfi_flight_loads L0, L1;
         if (loads_at(sim, t, y, 0.0, &L0, nw ? sim->xd0 : NULL, 0)) {
             return -1;
         }
@@ -342,11 +342,11 @@ int fl_sim_loads(fl_sim *sim, double t, const double *y, fl_loads *L, double *wd
         L->qdot_rad_s2 = L->my_Nm / I;
     }
     /* ground */
-    if (sim->mode != FL_MODE_AIR) {
+    if (sim->mode != LFI_FLIGHT_MODE_AIR) {
         double m = s->mass_kg, g = s->g_m_s2;
         double N = m * g - L->fwz_N;
         L->normal_N = N;
-        if (sim->mode == FL_MODE_SLIDE) {
+        if (sim->mode == LFI_FLIGHT_MODE_SLIDE) {
             L->friction_N = -s->fd->friction * fmax(N, 0.0) * sim->slide_dir;
         } else {
             L->friction_N = -L->fwx_N;
@@ -356,44 +356,44 @@ int fl_sim_loads(fl_sim *sim, double t, const double *y, fl_loads *L, double *wd
     return 0;
 }
 
-int fl_sim_rhs(double t, const double *y, double *ydot, void *user)
+int lfi_flight_sim_rhs(double t, const double *y, double *ydot, void *user)
 {
-    fl_sim *sim = user;
-    const fl_setup *s = &sim->s;
-    fl_loads L;
+    lfi_flight_sim *sim = user;
+    const lfi_flight_setup *s = &sim->s;
+    lfi_flight_loads L;
     int nw = s->wing ? s->wing->nstates : 0;
-    if (fl_sim_loads(sim, t, y, &L, nw ? ydot + FL_NBASE : NULL)) {
+    if (lfi_flight_sim_loads(sim, t, y, &L, nw ? ydot + LFI_FLIGHT_NBASE : NULL)) {
         return -1;
     }
     double m = s->mass_kg, g = s->g_m_s2;
-    double u = y[FL_U], w = y[FL_W], th = y[FL_TH], q = y[FL_Q];
+    double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], th = y[LFI_FLIGHT_TH], q = y[LFI_FLIGHT_Q];
     double c = cos(th), sn = sin(th);
     double U = hypot(u, w);
-    if (sim->mode == FL_MODE_AIR) {
-        ydot[FL_X] = u * c + w * sn;
-        ydot[FL_Z] = u * sn - w * c;
-        ydot[FL_U] = L.fx_N / m - g * sn - q * w;
-        ydot[FL_W] = L.fz_N / m + g * c + q * u;
-        ydot[FL_TH] = q;
-        ydot[FL_Q] = L.qdot_rad_s2;
-        ydot[FL_WGROUND] = 0.0;
+    if (sim->mode == LFI_FLIGHT_MODE_AIR) {
+        ydot[LFI_FLIGHT_X] = u * c + w * sn;
+        ydot[LFI_FLIGHT_Z] = u * sn - w * c;
+        ydot[LFI_FLIGHT_U] = L.fx_N / m - g * sn - q * w;
+        ydot[LFI_FLIGHT_W] = L.fz_N / m + g * c + q * u;
+        ydot[LFI_FLIGHT_TH] = q;
+        ydot[LFI_FLIGHT_Q] = L.qdot_rad_s2;
+        ydot[LFI_FLIGHT_WGROUND] = 0.0;
     } else {
         double vx = u * c + w * sn;
-        double ax = sim->mode == FL_MODE_SLIDE ? (L.fwx_N + L.friction_N) / m : 0.0;
-        ydot[FL_X] = vx;
-        ydot[FL_Z] = 0.0;
-        ydot[FL_U] = ax * c;
-        ydot[FL_W] = ax * sn;
-        ydot[FL_TH] = 0.0;
-        ydot[FL_Q] = 0.0;
-        ydot[FL_WGROUND] = L.friction_N * vx;
+        double ax = sim->mode == LFI_FLIGHT_MODE_SLIDE ? (L.fwx_N + L.friction_N) / m : 0.0;
+        ydot[LFI_FLIGHT_X] = vx;
+        ydot[LFI_FLIGHT_Z] = 0.0;
+        ydot[LFI_FLIGHT_U] = ax * c;
+        ydot[LFI_FLIGHT_W] = ax * sn;
+        ydot[LFI_FLIGHT_TH] = 0.0;
+        ydot[LFI_FLIGHT_Q] = 0.0;
+        ydot[LFI_FLIGHT_WGROUND] = L.friction_N * vx;
     }
-    ydot[FL_WAERO] = L.aero_power_W;
-    ydot[FL_IU] = U;
-    ydot[FL_IFZ] = L.fwz_N;
-    ydot[FL_IAL] = U > 1e-9 ? atan2(w, u) : 0.0;
+    ydot[LFI_FLIGHT_WAERO] = L.aero_power_W;
+    ydot[LFI_FLIGHT_IU] = U;
+    ydot[LFI_FLIGHT_IFZ] = L.fwz_N;
+    ydot[LFI_FLIGHT_IAL] = U > 1e-9 ? atan2(w, u) : 0.0;
     if (nw && !s->aero) {
-        memset(ydot + FL_NBASE, 0, sizeof(double) * (size_t)nw);
+        memset(ydot + LFI_FLIGHT_NBASE, 0, sizeof(double) * (size_t)nw);
     }
     return 0;
 }
@@ -402,40 +402,40 @@ int fl_sim_rhs(double t, const double *y, double *ydot, void *user)
 static void base_state(double x, double z, double vx, double vz, double pitch, double q, double *y)
 {
     double c = cos(pitch), s = sin(pitch);
-    memset(y, 0, sizeof(double) * FL_NBASE);
-    y[FL_X] = x;
-    y[FL_Z] = z;
-    y[FL_U] = vx * c + vz * s;
-    y[FL_W] = vx * s - vz * c;
-    y[FL_TH] = pitch;
-    y[FL_Q] = q;
+    memset(y, 0, sizeof(double) * LFI_FLIGHT_NBASE);
+    y[LFI_FLIGHT_X] = x;
+    y[LFI_FLIGHT_Z] = z;
+    y[LFI_FLIGHT_U] = vx * c + vz * s;
+    y[LFI_FLIGHT_W] = vx * s - vz * c;
+    y[LFI_FLIGHT_TH] = pitch;
+    y[LFI_FLIGHT_Q] = q;
 }
 
-void fl_sim_state(const fl_sim *sim, double x, double z, double vx, double vz, double pitch,
+void lfi_flight_sim_state(const lfi_flight_sim *sim, double x, double z, double vx, double vz, double pitch,
                   double q, double *y)
 {
     base_state(x, z, vx, vz, pitch, q, y);
     if (sim->s.wing && sim->s.wing->nstates > 0) {
-        sim->s.wing->init_states(sim->s.wing->ctx, y + FL_NBASE);
+        sim->s.wing->init_states(sim->s.wing->ctx, y + LFI_FLIGHT_NBASE);
     }
 }
 
-double fl_sim_energy(const fl_sim *sim, const double *y)
+double lfi_flight_sim_energy(const lfi_flight_sim *sim, const double *y)
 {
-    const fl_setup *s = &sim->s;
-    return 0.5 * s->mass_kg * (y[FL_U] * y[FL_U] + y[FL_W] * y[FL_W]) +
-           0.5 * s->inertia_kg_m2 * y[FL_Q] * y[FL_Q] + s->mass_kg * s->g_m_s2 * y[FL_Z];
+    const lfi_flight_setup *s = &sim->s;
+    return 0.5 * s->mass_kg * (y[LFI_FLIGHT_U] * y[LFI_FLIGHT_U] + y[LFI_FLIGHT_W] * y[LFI_FLIGHT_W]) +
+           0.5 * s->inertia_kg_m2 * y[LFI_FLIGHT_Q] * y[LFI_FLIGHT_Q] + s->mass_kg * s->g_m_s2 * y[LFI_FLIGHT_Z];
 }
 
-int fl_sim_stance_loads(fl_sim *sim, double t, double x, double z, double vx, double vz,
-                        double pitch, double q, fl_loads *L)
+int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
+                        double pitch, double q, lfi_flight_loads *L)
 {
-    double y[FL_NBASE];
+    double y[LFI_FLIGHT_NBASE];
     base_state(x, z, vx, vz, pitch, q, y);
     int mode = sim->mode;
-    sim->mode = FL_MODE_SIT; /* legs out; the loads do not depend on the mode otherwise */
-    const fl_wingmodel *wm = sim->s.wing;
-    fl_wingmodel tmp;
+    sim->mode = LFI_FLIGHT_MODE_SIT; /* legs out; the loads do not depend on the mode otherwise */
+    const lfi_flight_wingmodel *wm = sim->s.wing;
+    lfi_flight_wingmodel tmp;
     if (wm && wm->nstates) {
         tmp = *wm;
         tmp.nstates = 0; /* quasi-static separation: X = X0 */
@@ -447,19 +447,19 @@ int fl_sim_stance_loads(fl_sim *sim, double t, double x, double z, double vx, do
     return rc;
 }
 
-static void fill_sample(fl_sim *sim, double t, const double *y, const fl_loads *L,
+static void fill_sample(lfi_flight_sim *sim, double t, const double *y, const lfi_flight_loads *L,
                         lf_flight_sample *smp)
 {
-    double u = y[FL_U], w = y[FL_W], th = y[FL_TH];
+    double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], th = y[LFI_FLIGHT_TH];
     double c = cos(th), s = sin(th);
     memset(smp, 0, sizeof *smp);
     smp->t_s = t;
-    smp->x_m = y[FL_X];
-    smp->z_m = y[FL_Z];
+    smp->x_m = y[LFI_FLIGHT_X];
+    smp->z_m = y[LFI_FLIGHT_Z];
     smp->u_m_s = u;
     smp->w_m_s = w;
     smp->pitch_rad = th;
-    smp->q_rad_s = y[FL_Q];
+    smp->q_rad_s = y[LFI_FLIGHT_Q];
     smp->vx_m_s = u * c + w * s;
     smp->vz_m_s = u * s - w * c;
     smp->airspeed_m_s = hypot(u, w);
@@ -475,14 +475,14 @@ static void fill_sample(fl_sim *sim, double t, const double *y, const fl_loads *
     smp->power_W = L->wing.power_W;
 }
 
-void fl_sim_stance_sample(fl_sim *sim, double t, double x, double z, double vx, double vz,
+void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
                           double pitch, double q, double leg_fx_N, double leg_fz_N,
                           lf_flight_sample *smp)
 {
-    fl_loads L;
-    double y[FL_NBASE];
+    lfi_flight_loads L;
+    double y[LFI_FLIGHT_NBASE];
     base_state(x, z, vx, vz, pitch, q, y);
-    if (fl_sim_stance_loads(sim, t, x, z, vx, vz, pitch, q, &L)) {
+    if (lfi_flight_sim_stance_loads(sim, t, x, z, vx, vz, pitch, q, &L)) {
         memset(&L, 0, sizeof L);
     }
     fill_sample(sim, t, y, &L, smp);
@@ -491,45 +491,45 @@ void fl_sim_stance_sample(fl_sim *sim, double t, double x, double z, double vx, 
     smp->phase = LF_PHASE_STANCE;
 }
 
-void fl_sim_sample(fl_sim *sim, double t, const double *y, lf_flight_sample *smp)
+void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_flight_sample *smp)
 {
-    fl_loads L;
-    if (fl_sim_loads(sim, t, y, &L, NULL)) {
+    lfi_flight_loads L;
+    if (lfi_flight_sim_loads(sim, t, y, &L, NULL)) {
         memset(&L, 0, sizeof L);
     }
     fill_sample(sim, t, y, &L, smp);
-    if (sim->mode != FL_MODE_AIR) {
+    if (sim->mode != LFI_FLIGHT_MODE_AIR) {
         smp->vz_m_s = 0.0;
         smp->leg_fx_N = L.friction_N;
         smp->leg_fz_N = L.normal_N;
     }
-    smp->phase = sim->mode == FL_MODE_AIR     ? LF_PHASE_AIR
-                 : sim->mode == FL_MODE_SLIDE ? LF_PHASE_SLIDE
+    smp->phase = sim->mode == LFI_FLIGHT_MODE_AIR     ? LF_PHASE_AIR
+                 : sim->mode == LFI_FLIGHT_MODE_SLIDE ? LF_PHASE_SLIDE
                                               : LF_PHASE_SIT;
 }
 
 /* ---- events ---------------------------------------------------------------------- */
 
-#define FL_NROOTS 3
+#define LFI_FLIGHT_NROOTS 3
 
-static int fl_roots(double t, const double *y, double *g, void *user)
+static int lfi_flight_roots(double t, const double *y, double *g, void *user)
 {
-    fl_sim *sim = user;
+    lfi_flight_sim *sim = user;
     const lf_flight_def *fd = sim->s.fd;
-    if (sim->mode == FL_MODE_AIR) {
-        g[0] = y[FL_Z] - sim->s.ground_z_m;
+    if (sim->mode == LFI_FLIGHT_MODE_AIR) {
+        g[0] = y[LFI_FLIGHT_Z] - sim->s.ground_z_m;
         /* tumbling matters only with aerodynamics: a ballistic body may spin */
-        g[1] = sim->s.aero ? fd->pitch_limit_rad - y[FL_TH] : 1.0;
-        g[2] = sim->s.aero ? fd->pitch_limit_rad + y[FL_TH] : 1.0;
+        g[1] = sim->s.aero ? fd->pitch_limit_rad - y[LFI_FLIGHT_TH] : 1.0;
+        g[2] = sim->s.aero ? fd->pitch_limit_rad + y[LFI_FLIGHT_TH] : 1.0;
         return 0;
     }
-    fl_loads L;
-    if (fl_sim_loads(sim, t, y, &L, NULL)) {
+    lfi_flight_loads L;
+    if (lfi_flight_sim_loads(sim, t, y, &L, NULL)) {
         return -1;
     }
     g[0] = L.normal_N;
-    if (sim->mode == FL_MODE_SLIDE) {
-        g[1] = y[FL_U] * cos(y[FL_TH]) + y[FL_W] * sin(y[FL_TH]);
+    if (sim->mode == LFI_FLIGHT_MODE_SLIDE) {
+        g[1] = y[LFI_FLIGHT_U] * cos(y[LFI_FLIGHT_TH]) + y[LFI_FLIGHT_W] * sin(y[LFI_FLIGHT_TH]);
         g[2] = 1.0;
     } else {
         double muN = fd->friction * L.normal_N;
@@ -540,46 +540,46 @@ static int fl_roots(double t, const double *y, double *g, void *user)
 }
 
 /* Decide the contact mode at a state with the CG on the ground and vz = 0. */
-static int resolve_contact(fl_sim *sim, double t, double *y)
+static int resolve_contact(lfi_flight_sim *sim, double t, double *y)
 {
     const lf_flight_def *fd = sim->s.fd;
-    double th = y[FL_TH];
-    double vx = y[FL_U] * cos(th) + y[FL_W] * sin(th);
-    sim->mode = FL_MODE_SIT;
-    fl_loads L;
-    if (fl_sim_loads(sim, t, y, &L, NULL)) {
+    double th = y[LFI_FLIGHT_TH];
+    double vx = y[LFI_FLIGHT_U] * cos(th) + y[LFI_FLIGHT_W] * sin(th);
+    sim->mode = LFI_FLIGHT_MODE_SIT;
+    lfi_flight_loads L;
+    if (lfi_flight_sim_loads(sim, t, y, &L, NULL)) {
         return -1;
     }
     if (L.normal_N <= 0.0) {
-        sim->mode = FL_MODE_AIR;
+        sim->mode = LFI_FLIGHT_MODE_AIR;
         return 0;
     }
     if (fabs(vx) > 1e-12) {
-        sim->mode = FL_MODE_SLIDE;
+        sim->mode = LFI_FLIGHT_MODE_SLIDE;
         sim->slide_dir = vx > 0 ? 1 : -1;
     } else if (fabs(L.fwx_N) > fd->friction * L.normal_N) {
-        sim->mode = FL_MODE_SLIDE;
+        sim->mode = LFI_FLIGHT_MODE_SLIDE;
         sim->slide_dir = L.fwx_N > 0 ? 1 : -1;
     }
-    if (sim->mode != FL_MODE_AIR) {
-        y[FL_Z] = sim->s.ground_z_m;
-        y[FL_Q] = 0.0;
+    if (sim->mode != LFI_FLIGHT_MODE_AIR) {
+        y[LFI_FLIGHT_Z] = sim->s.ground_z_m;
+        y[LFI_FLIGHT_Q] = 0.0;
         sim->pitch_hold_rad = th;
         /* vz = 0 exactly: keep the world vx */
-        double v = sim->mode == FL_MODE_SIT ? 0.0 : vx;
-        y[FL_U] = v * cos(th);
-        y[FL_W] = v * sin(th);
+        double v = sim->mode == LFI_FLIGHT_MODE_SIT ? 0.0 : vx;
+        y[LFI_FLIGHT_U] = v * cos(th);
+        y[LFI_FLIGHT_W] = v * sin(th);
     }
     return 0;
 }
 
 /* ---- the run ------------------------------------------------------------------- */
 
-#define FL_RING_MAX 64
+#define LFI_FLIGHT_RING_MAX 64
 
 typedef struct cyc_ring {
     int n, cap, head;
-    double U[FL_RING_MAX], V[FL_RING_MAX], X[FL_RING_MAX];
+    double U[LFI_FLIGHT_RING_MAX], V[LFI_FLIGHT_RING_MAX], X[LFI_FLIGHT_RING_MAX];
 } cyc_ring;
 
 static void ring_push(cyc_ring *r, double U, double V, double X)
@@ -627,8 +627,8 @@ static void finish(lf_flight_result *r, int outcome, double t, const char *fmt, 
 
 /* State of one run, beside the integrator. */
 typedef struct run_state {
-    fl_sim *sim;
-    const fl_run_opts *o;
+    lfi_flight_sim *sim;
+    const lfi_flight_run_opts *o;
     lf_flight_result *r;
     size_t used;
     double last_sample_t;
@@ -642,7 +642,7 @@ typedef struct run_state {
 static void push_sample(run_state *rs, double t, const double *y)
 {
     if (rs->o->samples && rs->used < rs->o->samples_cap) {
-        fl_sim_sample(rs->sim, t, y, &rs->o->samples[rs->used]);
+        lfi_flight_sim_sample(rs->sim, t, y, &rs->o->samples[rs->used]);
         rs->used++;
         rs->r->nsamples++;
     }
@@ -654,16 +654,16 @@ static void push_sample(run_state *rs, double t, const double *y)
  * bounce or stay on the ground. Returns 0, or -1 on a load failure. */
 static int touchdown(run_state *rs, double t, double *y)
 {
-    fl_sim *sim = rs->sim;
-    const fl_setup *s = &sim->s;
+    lfi_flight_sim *sim = rs->sim;
+    const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
     lf_flight_result *r = rs->r;
-    double th = y[FL_TH], c = cos(th), sn = sin(th);
-    double vx = y[FL_U] * c + y[FL_W] * sn;
-    double vz = y[FL_U] * sn - y[FL_W] * c;
+    double th = y[LFI_FLIGHT_TH], c = cos(th), sn = sin(th);
+    double vx = y[LFI_FLIGHT_U] * c + y[LFI_FLIGHT_W] * sn;
+    double vz = y[LFI_FLIGHT_U] * sn - y[LFI_FLIGHT_W] * c;
     double vn = fmax(-vz, 0.0);
-    double e0 = fl_sim_energy(sim, y);
-    y[FL_Z] = s->ground_z_m;
+    double e0 = lfi_flight_sim_energy(sim, y);
+    y[LFI_FLIGHT_Z] = s->ground_z_m;
     r->touchdowns++;
     if (rs->airborne) {
         rs->airborne = 0;
@@ -694,24 +694,24 @@ static int touchdown(run_state *rs, double t, double *y)
     } else {
         vzp = 0.0; /* plastic: stays on the ground, the ground arrests the pitch rotation */
         dvx = mu * vn;
-        y[FL_Q] = 0.0;
+        y[LFI_FLIGHT_Q] = 0.0;
     }
     double vxp = vx > 0 ? fmax(vx - dvx, 0.0) : fmin(vx + dvx, 0.0);
-    y[FL_U] = vxp * c + vzp * sn;
-    y[FL_W] = vxp * sn - vzp * c;
+    y[LFI_FLIGHT_U] = vxp * c + vzp * sn;
+    y[LFI_FLIGHT_W] = vxp * sn - vzp * c;
     if (vzp == 0.0 && resolve_contact(sim, t, y)) {
         return -1;
     }
-    rs->work_impact += fl_sim_energy(sim, y) - e0;
+    rs->work_impact += lfi_flight_sim_energy(sim, y) - e0;
     return 0;
 }
 
-lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_result *r,
+lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_run_opts *o, lf_flight_result *r,
                      lf_error *err)
 {
-    const fl_setup *s = &sim->s;
+    const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
-    const fl_drive *d = &s->drive;
+    const lfi_flight_drive *d = &s->drive;
     double W = s->mass_kg * s->g_m_s2;
     int active = drive_active(d);
     double f_max = active ? fmax(d->f_hz, d->f_a_hz) : 0.0;
@@ -723,49 +723,49 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
     r->mass_kg = s->mass_kg;
     r->inertia_kg_m2 = s->inertia_kg_m2;
     r->carry_time_s = -1.0;
-    r->max_z_m = y[FL_Z];
-    double x_start = y[FL_X];
+    r->max_z_m = y[LFI_FLIGHT_Z];
+    double x_start = y[LFI_FLIGHT_X];
 
     run_state rs = {
         sim, o, r,  o->samples_used, -INFINITY, s->airborne_at_start, s->airborne_at_start,
         0,   0, 0.0};
     sim->mode = o->start_mode;
     sim->rhs_failed = 0;
-    if (sim->mode != FL_MODE_AIR && resolve_contact(sim, o->t0_s, y)) {
+    if (sim->mode != LFI_FLIGHT_MODE_AIR && resolve_contact(sim, o->t0_s, y)) {
         return lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
                             "flight at t = %.6g s: %s", o->t0_s, sim->rhs_err.msg);
     }
-    r->energy_initial_J = fl_sim_energy(sim, y);
+    r->energy_initial_J = lfi_flight_sim_energy(sim, y);
 
-    lf_ode_opts oo;
-    lf_ode_opts_default(&oo);
+    lfi_ode_opts oo;
+    lfi_ode_opts_default(&oo);
     oo.rtol = fd->rtol;
     oo.atol = fd->atol;
     oo.max_step = fd->max_step_s > 0 ? fd->max_step_s : (f_max > 0 ? 0.05 / f_max : 0.05);
     oo.max_steps = 500000;
-    oo.nroots = FL_NROOTS;
-    oo.roots = fl_roots;
-    oo.method = LF_ODE_ADAMS;
-    oo.iteration = LF_ODE_FIXEDPOINT;
+    oo.nroots = LFI_FLIGHT_NROOTS;
+    oo.roots = lfi_flight_roots;
+    oo.method = LFI_ODE_ADAMS;
+    oo.iteration = LFI_ODE_FIXEDPOINT;
     oo.nonlin_conv_coef = fd->nonlin_conv_coef;
-    lf_ode *ode = lf_ode_create(sim->n, fl_sim_rhs, sim, &oo, o->t0_s, y, err);
+    lfi_ode *ode = lfi_ode_create(sim->n, lfi_flight_sim_rhs, sim, &oo, o->t0_s, y, err);
     if (!ode) {
         return err ? err->code : LF_ESOLVER;
     }
-    if (sim->n > FL_NBASE && fd->separation_atol != fd->atol) {
+    if (sim->n > LFI_FLIGHT_NBASE && fd->separation_atol != fd->atol) {
         /* the separation states are fractions in [0, 1]: their own absolute tolerance */
         double *av = malloc(sizeof(double) * (size_t)sim->n);
         if (!av) {
-            lf_ode_free(ode);
+            lfi_ode_free(ode);
             return lf_error_set(err, LF_ENOMEM, "flight: out of memory for %d tolerances", sim->n);
         }
         for (int i = 0; i < sim->n; i++) {
-            av[i] = i < FL_NBASE ? fd->atol : fd->separation_atol;
+            av[i] = i < LFI_FLIGHT_NBASE ? fd->atol : fd->separation_atol;
         }
-        lf_status ts = lf_ode_set_tolerances(ode, fd->rtol, av, err);
+        lf_status ts = lfi_ode_set_tolerances(ode, fd->rtol, av, err);
         free(av);
         if (ts != LF_OK) {
-            lf_ode_free(ode);
+            lfi_ode_free(ode);
             return ts;
         }
     }
@@ -779,11 +779,11 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
     double brk_set = NAN;
     long kcyc = 0;
     double tb_prev = t, tb_next = t;
-    double yb[FL_NBASE];
+    double yb[LFI_FLIGHT_NBASE];
     memcpy(yb, y, sizeof yb);
-    int cycle_air = sim->mode == FL_MODE_AIR, cycle_ground = !cycle_air;
+    int cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR, cycle_ground = !cycle_air;
     cyc_ring ring = {
-        0, fd->steady_cycles < FL_RING_MAX ? fd->steady_cycles : FL_RING_MAX, 0, {0}, {0}, {0}};
+        0, fd->steady_cycles < LFI_FLIGHT_RING_MAX ? fd->steady_cycles : LFI_FLIGHT_RING_MAX, 0, {0}, {0}, {0}};
     int alpha_count = 0;
     long ncycles = 0;
     int same_t_events = 0;
@@ -792,12 +792,12 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
 
     /* cycle boundaries: flap cycles while the drive runs, windows of
      * steady_window_s before it starts */
-#define FL_NEXT_BOUNDARY()                                                                         \
+#define LFI_FLIGHT_NEXT_BOUNDARY()                                                                         \
     do {                                                                                           \
         if (active && tb_prev >= d->t0_s - 1e-12) {                                                \
             do {                                                                                   \
                 kcyc++;                                                                            \
-                tb_next = fl_drive_cycle_time(d, kcyc);                                            \
+                tb_next = lfi_flight_drive_cycle_time(d, kcyc);                                            \
             } while (tb_next <= tb_prev + 1e-9);                                                   \
         } else {                                                                                   \
             tb_next = tb_prev + fd->steady_window_s;                                               \
@@ -806,7 +806,7 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
             }                                                                                      \
         }                                                                                          \
     } while (0)
-    FL_NEXT_BOUNDARY();
+    LFI_FLIGHT_NEXT_BOUNDARY();
 
     while (!rs.done) {
         if (next_sample <= t + 1e-12) {
@@ -825,15 +825,15 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
             }
         }
         if (brk < INFINITY && !(brk_set == brk)) {
-            lf_ode_set_stop_time(ode, brk, NULL); /* do not step across a drive discontinuity */
+            lfi_ode_set_stop_time(ode, brk, NULL); /* do not step across a drive discontinuity */
             brk_set = brk;
         }
         if (brk <= target) {
             target = brk;
         }
         double tr = t;
-        int ev = -1, evs[FL_NROOTS] = {0, 0, 0};
-        st = lf_ode_advance(ode, target, &tr, y, &ev, evs, err);
+        int ev = -1, evs[LFI_FLIGHT_NROOTS] = {0, 0, 0};
+        st = lfi_ode_advance(ode, target, &tr, y, &ev, evs, err);
         if (st != LF_OK) {
             if (sim->rhs_failed) {
                 st = lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
@@ -850,13 +850,13 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
             break;
         }
         t = tr;
-        if (sim->mode == FL_MODE_AIR) {
+        if (sim->mode == LFI_FLIGHT_MODE_AIR) {
             cycle_ground = 0;
         } else {
             cycle_air = 0;
         }
-        r->max_z_m = fmax(r->max_z_m, y[FL_Z]);
-        if (sim->mode == FL_MODE_AIR && y[FL_Z] - s->ground_z_m > fd->liftoff_height_m) {
+        r->max_z_m = fmax(r->max_z_m, y[LFI_FLIGHT_Z]);
+        if (sim->mode == LFI_FLIGHT_MODE_AIR && y[LFI_FLIGHT_Z] - s->ground_z_m > fd->liftoff_height_m) {
             rs.airborne = rs.ever_airborne = 1;
         }
         if (ev >= 0) {
@@ -873,7 +873,7 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
             }
             last_event_t = t;
             int handled = 0, fail = 0;
-            if (sim->mode == FL_MODE_AIR) {
+            if (sim->mode == LFI_FLIGHT_MODE_AIR) {
                 if (evs[0] < 0) {
                     fail = touchdown(&rs, t, y);
                     handled = 1;
@@ -881,24 +881,24 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                     finish(r, LF_OUT_DIVERGED, t,
                            "diverged: the vehicle tumbled (pitch %.1f deg, beyond the +-%.0f deg "
                            "limit) at t = %.3f s",
-                           y[FL_TH] * 180 / FL_PI, fd->pitch_limit_rad * 180 / FL_PI, t);
+                           y[LFI_FLIGHT_TH] * 180 / LFI_FLIGHT_PI, fd->pitch_limit_rad * 180 / LFI_FLIGHT_PI, t);
                     rs.done = 1;
                 }
-            } else if (sim->mode == FL_MODE_SLIDE) {
+            } else if (sim->mode == LFI_FLIGHT_MODE_SLIDE) {
                 if (evs[0] < 0) {
-                    sim->mode = FL_MODE_AIR; /* the aerodynamic force lifts it off the ground */
+                    sim->mode = LFI_FLIGHT_MODE_AIR; /* the aerodynamic force lifts it off the ground */
                     handled = 1;
                 } else if (evs[1] != 0) {
-                    y[FL_U] = y[FL_W] = 0.0; /* sliding stopped */
+                    y[LFI_FLIGHT_U] = y[LFI_FLIGHT_W] = 0.0; /* sliding stopped */
                     fail = resolve_contact(sim, t, y);
                     handled = 1;
                 }
             } else {
                 if (evs[0] < 0) {
-                    sim->mode = FL_MODE_AIR;
+                    sim->mode = LFI_FLIGHT_MODE_AIR;
                     handled = 1;
                 } else if (evs[1] < 0 || evs[2] < 0) {
-                    sim->mode = FL_MODE_SLIDE; /* friction cannot hold it any more */
+                    sim->mode = LFI_FLIGHT_MODE_SLIDE; /* friction cannot hold it any more */
                     sim->slide_dir = evs[1] < 0 ? 1 : -1;
                     handled = 1;
                 }
@@ -913,7 +913,7 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                 break;
             }
             if (handled) {
-                if (sim->mode == FL_MODE_AIR) {
+                if (sim->mode == LFI_FLIGHT_MODE_AIR) {
                     cycle_ground = 0;
                 } else {
                     cycle_air = 0;
@@ -922,17 +922,17 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
             /* restart also after a crossing that changes nothing (e.g. the height rising
              * back through the ground after a lift-off at a force's zero): CVODE refuses to
              * go on from a root whose function stays at zero, and a restart masks it */
-            st = lf_ode_reinit(ode, t, y, err);
+            st = lfi_ode_reinit(ode, t, y, err);
             if (st != LF_OK) {
                 break;
             }
             if (brk_set == brk) {
-                lf_ode_set_stop_time(ode, brk, NULL);
+                lfi_ode_set_stop_time(ode, brk, NULL);
             }
             continue;
         }
         if (brk < INFINITY && t >= brk - 1e-12) {
-            st = lf_ode_reinit(ode, t, y, err); /* restart across the drive discontinuity */
+            st = lfi_ode_reinit(ode, t, y, err); /* restart across the drive discontinuity */
             if (st != LF_OK) {
                 break;
             }
@@ -940,19 +940,19 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
         }
         if (t >= tb_next - 1e-12) {
             double T = t - tb_prev;
-            double Um = (y[FL_IU] - yb[FL_IU]) / T;
-            double Vm = (y[FL_Z] - yb[FL_Z]) / T;
-            double Xm = (y[FL_X] - yb[FL_X]) / T;
-            double Am = (y[FL_IAL] - yb[FL_IAL]) / T;
-            double carry = W > 0 ? (y[FL_IFZ] - yb[FL_IFZ]) / T / W : 0.0;
+            double Um = (y[LFI_FLIGHT_IU] - yb[LFI_FLIGHT_IU]) / T;
+            double Vm = (y[LFI_FLIGHT_Z] - yb[LFI_FLIGHT_Z]) / T;
+            double Xm = (y[LFI_FLIGHT_X] - yb[LFI_FLIGHT_X]) / T;
+            double Am = (y[LFI_FLIGHT_IAL] - yb[LFI_FLIGHT_IAL]) / T;
+            double carry = W > 0 ? (y[LFI_FLIGHT_IFZ] - yb[LFI_FLIGHT_IFZ]) / T / W : 0.0;
             r->max_carry_fraction = ncycles++ ? fmax(r->max_carry_fraction, carry) : carry;
             if (carry >= 1.0 && r->carry_time_s < 0) {
                 r->carry_time_s = t;
             }
             r->last_speed_m_s = Um;
             r->last_climb_m_s = Vm;
-            int whole_air = cycle_air && sim->mode == FL_MODE_AIR;
-            int whole_ground = cycle_ground && sim->mode != FL_MODE_AIR;
+            int whole_air = cycle_air && sim->mode == LFI_FLIGHT_MODE_AIR;
+            int whole_ground = cycle_ground && sim->mode != LFI_FLIGHT_MODE_AIR;
             if (whole_air || whole_ground) {
                 ring_push(&ring, Um, Vm, Xm);
             } else {
@@ -977,7 +977,7 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                     finish(r, LF_OUT_STALL, t,
                            "stalled: the cycle-mean body angle of attack stayed beyond %.0f deg "
                            "(%.1f deg) for %d cycles, until t = %.3f s",
-                           fd->stall_alpha_rad * 180 / FL_PI, Am * 180 / FL_PI, alpha_count, t);
+                           fd->stall_alpha_rad * 180 / LFI_FLIGHT_PI, Am * 180 / LFI_FLIGHT_PI, alpha_count, t);
                     rs.done = 1;
                 }
             }
@@ -1002,23 +1002,23 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                            "the wings carry at most %.1f %% of the weight (cycle mean)",
                            ring.n, t, 100.0 * r->max_carry_fraction);
                     rs.done = 1;
-                } else if (settled && whole_ground && rs.recorded && sim->mode == FL_MODE_SIT) {
+                } else if (settled && whole_ground && rs.recorded && sim->mode == LFI_FLIGHT_MODE_SIT) {
                     rs.done = 1; /* at rest after the touchdown */
                 }
             }
             tb_prev = t;
             memcpy(yb, y, sizeof yb);
-            cycle_air = sim->mode == FL_MODE_AIR;
+            cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR;
             cycle_ground = !cycle_air;
-            FL_NEXT_BOUNDARY();
+            LFI_FLIGHT_NEXT_BOUNDARY();
             if (rs.done && rs.last_sample_t < t) {
                 push_sample(&rs, t, y);
             }
         }
     }
-#undef FL_NEXT_BOUNDARY
-    lf_ode_stats(ode, &r->nsteps, &r->nrhs);
-    lf_ode_free(ode);
+#undef LFI_FLIGHT_NEXT_BOUNDARY
+    lfi_ode_stats(ode, &r->nsteps, &r->nrhs);
+    lfi_ode_free(ode);
     if (st != LF_OK) {
         return st;
     }
@@ -1029,10 +1029,10 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
     for (int i = 0; i < 6; i++) {
         r->final[i] = y[i];
     }
-    r->range_m = y[FL_X] - x_start;
-    r->energy_final_J = fl_sim_energy(sim, y);
-    r->work_aero_J = y[FL_WAERO];
-    r->work_ground_J = y[FL_WGROUND] + rs.work_impact;
+    r->range_m = y[LFI_FLIGHT_X] - x_start;
+    r->energy_final_J = lfi_flight_sim_energy(sim, y);
+    r->work_aero_J = y[LFI_FLIGHT_WAERO];
+    r->work_ground_J = y[LFI_FLIGHT_WGROUND] + rs.work_impact;
 
     int failed = r->reason[0] != '\0'; /* crash, landing, stall, divergence, no lift-off */
     if (failed) {
@@ -1048,8 +1048,8 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                "steady flight from t = %.3f s: %.2f m/s airspeed, climbing at %.2f m/s "
                "(flight-path angle %.1f deg)",
                r->steady.time_s, r->steady.speed_m_s, r->steady.climb_rate_m_s,
-               r->steady.path_angle_rad * 180 / FL_PI);
-    } else if (isnan(r->last_speed_m_s) && (!rs.ever_airborne || sim->mode == FL_MODE_AIR)) {
+               r->steady.path_angle_rad * 180 / LFI_FLIGHT_PI);
+    } else if (isnan(r->last_speed_m_s) && (!rs.ever_airborne || sim->mode == LFI_FLIGHT_MODE_AIR)) {
         /* no cycle boundary reached: no cycle means to quote */
         char cyc[64] = "";
         if (active && d->f_hz > 0) {
@@ -1066,7 +1066,7 @@ lf_status fl_sim_run(fl_sim *sim, double *y, const fl_run_opts *o, lf_flight_res
                "no lift-off by t = %.3f s: the wings carry at most %.1f %% of the weight (cycle "
                "mean)",
                t, 100.0 * r->max_carry_fraction);
-    } else if (sim->mode == FL_MODE_AIR) {
+    } else if (sim->mode == LFI_FLIGHT_MODE_AIR) {
         finish(r, LF_OUT_TIME_LIMIT, t,
                "no steady state by t = %.3f s: still airborne, the last cycle-mean airspeed is "
                "%.2f m/s and climb rate %.2f m/s (criterion: spread <= %.3g m/s over %d cycles)",

@@ -14,73 +14,73 @@
 /* Inputs and loads of a wing model: the same quantities as the aero stage's
  * lf_aero_input / lf_aero_loads (hinge velocity relative to the air in body
  * axes FRD, force in body axes, moment about the hinge, nose-up +). */
-typedef struct fl_aero_in {
+typedef struct lfi_flight_aero_in {
     double t_s;          /* phase time: the drive's phase is 2 pi frequency_hz t_s */
     double frequency_hz; /* instantaneous drive frequency (> 0) */
     double u_air_m_s, w_air_m_s;
     double q_rad_s, qdot_rad_s2;
     double beta_rad, betadot_rad_s, betaddot_rad_s2;
-} fl_aero_in;
+} lfi_flight_aero_in;
 
-typedef struct fl_aero_out {
+typedef struct lfi_flight_aero_out {
     double fx_N, fz_N, my_Nm;
     double lift_N, thrust_N, power_W, airspeed_m_s, theta_a_rad;
-} fl_aero_out;
+} lfi_flight_aero_out;
 
 /* A wing model (both wings). */
-typedef struct fl_wingmodel {
+typedef struct lfi_flight_wingmodel {
     void *ctx;
     int nstates; /* separation states, may be 0 */
-    lf_status (*eval)(void *ctx, const fl_aero_in *in, const double *x, double *xdot,
-                      fl_aero_out *out, lf_error *err);
+    lf_status (*eval)(void *ctx, const lfi_flight_aero_in *in, const double *x, double *xdot,
+                      lfi_flight_aero_out *out, lf_error *err);
     /* Optional split evaluation (NULL: eval only): prepare at an instant with everything
      * but in->qdot_rad_s2 into a cache of cache_bytes, then finish at any pitch
      * acceleration; prepare + finish at qdot gives what eval gives at qdot. */
     size_t cache_bytes;
-    lf_status (*prepare)(void *ctx, const fl_aero_in *in, const double *x, void *cache,
+    lf_status (*prepare)(void *ctx, const lfi_flight_aero_in *in, const double *x, void *cache,
                          lf_error *err);
     void (*finish)(void *ctx, const void *cache, double qdot_rad_s2, double *xdot,
-                   fl_aero_out *out);
+                   lfi_flight_aero_out *out);
     void (*init_states)(void *ctx, double *x);
     /* flapping angle and its derivatives at time t for a drive at f (sinusoidal or the
-     * wing's own history); t is the drive's equivalent time (see fl_drive). */
+     * wing's own history); t is the drive's equivalent time (see lfi_flight_drive). */
     void (*flap)(void *ctx, double t_s, double f_hz, double *b, double *bd, double *bdd);
     double area_m2;      /* both wings, for C_L of the downwash */
     double aspect_ratio; /* whole-wing b^2/S */
-} fl_wingmodel;
+} lfi_flight_wingmodel;
 
 /* The drive: phase of the flapping as an equivalent time tau(t) at the target
  * frequency, so that beta(t) = B(tau(t)) for the wing's stroke shape B. */
-typedef struct fl_drive {
+typedef struct lfi_flight_drive {
     int schedule;  /* lf_drive_schedule */
     double t0_s;   /* absolute start time of the drive */
     double f_hz;   /* target frequency */
     double f_a_hz; /* ramp start frequency */
     double ramp_s; /* ramp duration */
-} fl_drive;
+} lfi_flight_drive;
 
 /* Frequency, tau, tau', tau'' at absolute time t (tau = 0 before t0). */
-void fl_drive_at(const fl_drive *d, double t, double *f_hz, double *tau, double *taud,
+void lfi_flight_drive_at(const lfi_flight_drive *d, double t, double *f_hz, double *tau, double *taud,
                  double *taudd);
 /* Absolute time at which the drive completes cycle k (k >= 1); t0 for k = 0. */
-double fl_drive_cycle_time(const fl_drive *d, long k);
+double lfi_flight_drive_cycle_time(const lfi_flight_drive *d, long k);
 /* Flapping angle and derivatives at absolute time t; also the instantaneous
  * frequency and a phase time t_ph with 2 pi f t_ph = the drive's phase (what
  * the wing's twist law and reduced frequency see; f = 1e-6 Hz, t_ph = 0 while
  * the wings are held). */
-void fl_drive_beta(const fl_drive *d, const fl_wingmodel *w, double t, double *b, double *bd,
+void lfi_flight_drive_beta(const lfi_flight_drive *d, const lfi_flight_wingmodel *w, double t, double *b, double *bd,
                    double *bdd, double *f_hz, double *t_ph);
 
 /* The aero stage's wing as a wing model (fl_wing.c); @p w stays owned by the caller. */
 struct lf_wing;
-void fl_wingmodel_from_wing(fl_wingmodel *wm, const struct lf_wing *w);
+void lfi_flight_wingmodel_from_wing(lfi_flight_wingmodel *wm, const struct lf_wing *w);
 
 /* Everything the simulator needs, resolved from the model. */
-typedef struct fl_setup {
+typedef struct lfi_flight_setup {
     const lf_flight_def *fd;
     const lf_tail_def *td;
-    const fl_wingmodel *wing; /* NULL: no wings (or aero off) */
-    fl_drive drive;
+    const lfi_flight_wingmodel *wing; /* NULL: no wings (or aero off) */
+    lfi_flight_drive drive;
     int theta_a_hold;          /* lf_theta_a_mode */
     double theta_a_offset_rad; /* extra flapping-axis incidence (trim unknown) */
     double tail_incidence_rad;
@@ -91,33 +91,33 @@ typedef struct fl_setup {
     int legs_out_in_air;   /* 1: body drag with the legs out also in the air */
     double ground_z_m;     /* CG height on the ground */
     int airborne_at_start; /* 1: the flight begins as real flight (leap, given) */
-} fl_setup;
+} lfi_flight_setup;
 
-#define FL_PI 3.14159265358979323846
-#define FL_RAD2DEG (180.0 / FL_PI)
+#define LFI_FLIGHT_PI 3.14159265358979323846
+#define LFI_FLIGHT_RAD2DEG (180.0 / LFI_FLIGHT_PI)
 
 /* State layout. */
 enum {
-    FL_X = 0,   /* world x, m */
-    FL_Z,       /* height, m */
-    FL_U,       /* body-axis u, m/s */
-    FL_W,       /* body-axis w, m/s */
-    FL_TH,      /* pitch, rad */
-    FL_Q,       /* pitch rate, rad/s */
-    FL_WAERO,   /* work of the aerodynamic forces, J */
-    FL_WGROUND, /* work of the ground friction, J */
-    FL_IU,      /* integral of the airspeed, m */
-    FL_IFZ,     /* integral of the vertical aerodynamic force, N*s */
-    FL_IAL,     /* integral of the body angle of attack, rad*s */
-    FL_NBASE
+    LFI_FLIGHT_X = 0,   /* world x, m */
+    LFI_FLIGHT_Z,       /* height, m */
+    LFI_FLIGHT_U,       /* body-axis u, m/s */
+    LFI_FLIGHT_W,       /* body-axis w, m/s */
+    LFI_FLIGHT_TH,      /* pitch, rad */
+    LFI_FLIGHT_Q,       /* pitch rate, rad/s */
+    LFI_FLIGHT_WAERO,   /* work of the aerodynamic forces, J */
+    LFI_FLIGHT_WGROUND, /* work of the ground friction, J */
+    LFI_FLIGHT_IU,      /* integral of the airspeed, m */
+    LFI_FLIGHT_IFZ,     /* integral of the vertical aerodynamic force, N*s */
+    LFI_FLIGHT_IAL,     /* integral of the body angle of attack, rad*s */
+    LFI_FLIGHT_NBASE
 };
 
 /* Contact modes. */
-enum { FL_MODE_AIR = 0, FL_MODE_SLIDE = 1, FL_MODE_SIT = 2 };
+enum { LFI_FLIGHT_MODE_AIR = 0, LFI_FLIGHT_MODE_SLIDE = 1, LFI_FLIGHT_MODE_SIT = 2 };
 
 /* Loads at one instant. */
-typedef struct fl_loads {
-    fl_aero_out wing;         /* wing loads (body axes after the flapping-axis rotation) */
+typedef struct lfi_flight_loads {
+    lfi_flight_aero_out wing;         /* wing loads (body axes after the flapping-axis rotation) */
     double fx_N, fz_N, my_Nm; /* all aerodynamic force on the body (axes FRD) and moment about CG */
     double aero_power_W;      /* rate of work of the aerodynamic forces on the vehicle */
     double tail_lift_N;
@@ -125,82 +125,82 @@ typedef struct fl_loads {
     double qdot_rad_s2;  /* pitch acceleration used */
     double beta_rad, f_hz;
     double normal_N, friction_N; /* ground (contact modes) */
-} fl_loads;
+} lfi_flight_loads;
 
 /* The wings' input at one (t, y) but for the pitch acceleration, and the frame it is in. */
-typedef struct fl_wing_frame {
-    fl_aero_in in;
+typedef struct lfi_flight_wing_frame {
+    lfi_flight_aero_in in;
     double uh, wh; /* hinge velocity relative to the air, body axes */
     double c, sn;  /* cos, sin of the flapping axis' rotation from body axes */
-} fl_wing_frame;
+} lfi_flight_wing_frame;
 
 /* The simulator. */
-typedef struct fl_sim {
-    fl_setup s;
+typedef struct lfi_flight_sim {
+    lfi_flight_setup s;
     int n; /* number of states */
     int mode;
     int slide_dir;
     double pitch_hold_rad;
     double *xd0, *xd1;    /* scratch for the wing-state derivatives */
     void *wcache;         /* the wing model's split-evaluation cache (NULL: none) */
-    fl_wing_frame wframe; /* the wings' input of the last loads_at without reuse */
+    lfi_flight_wing_frame wframe; /* the wings' input of the last loads_at without reuse */
     /* trigonometry of the state of the last loads_at without reuse: the pitch, and the
      * tail's relative flow (its speed, angle, and the angle's cos and sin) */
     double cth, sth, tail_v, tail_a, tail_sa, tail_ca;
     lf_error rhs_err; /* failure inside the right-hand side */
     int rhs_failed;
-} fl_sim;
+} lfi_flight_sim;
 
-/* Initialise @p sim (allocates scratch); fl_sim_free releases it. */
-lf_status fl_sim_init(fl_sim *sim, const fl_setup *s, lf_error *err);
-void fl_sim_free(fl_sim *sim);
+/* Initialise @p sim (allocates scratch); lfi_flight_sim_free releases it. */
+lf_status lfi_flight_sim_init(lfi_flight_sim *sim, const lfi_flight_setup *s, lf_error *err);
+void lfi_flight_sim_free(lfi_flight_sim *sim);
 
 /* Loads at (t, y) in the current mode, pitch acceleration solved consistently;
  * wdot (may be NULL) receives the wing-state derivatives. 0 or -1 (rhs_err). */
-int fl_sim_loads(fl_sim *sim, double t, const double *y, fl_loads *L, double *wdot);
+int lfi_flight_sim_loads(lfi_flight_sim *sim, double t, const double *y, lfi_flight_loads *L, double *wdot);
 
-/* Right-hand side for the ODE wrapper (user = fl_sim *). */
-int fl_sim_rhs(double t, const double *y, double *ydot, void *user);
+/* Right-hand side for the ODE wrapper (user = lfi_flight_sim *). */
+int lfi_flight_sim_rhs(double t, const double *y, double *ydot, void *user);
 
 /* Initial state vector from position/velocity (world) and attitude. */
-void fl_sim_state(const fl_sim *sim, double x, double z, double vx, double vz, double pitch,
+void lfi_flight_sim_state(const lfi_flight_sim *sim, double x, double z, double vx, double vz, double pitch,
                   double q, double *y);
 
 /* Mechanical energy of state y. */
-double fl_sim_energy(const fl_sim *sim, const double *y);
+double lfi_flight_sim_energy(const lfi_flight_sim *sim, const double *y);
 
 /* Loads on the body during the leap's stance (legs out, wings' separation
  * quasi-static, qdot = 0), from the body state in world axes. */
-int fl_sim_stance_loads(fl_sim *sim, double t, double x, double z, double vx, double vz,
-                        double pitch, double q, fl_loads *L);
+int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
+                        double pitch, double q, lfi_flight_loads *L);
 
 /* A sample of the stance from a body state, its loads and the leg force. */
-void fl_sim_stance_sample(fl_sim *sim, double t, double x, double z, double vx, double vz,
+void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
                           double pitch, double q, double leg_fx_N, double leg_fz_N,
                           lf_flight_sample *smp);
 
 /* Options of one flight run. */
-typedef struct fl_run_opts {
+typedef struct lfi_flight_run_opts {
     double t0_s, t_end_s; /* absolute times */
     double sample_dt_s;
     lf_flight_sample *samples; /* may be NULL */
     size_t samples_cap;
     size_t samples_used; /* samples already in the buffer (stance), appended after */
     int stop_at_steady;
-    int start_mode; /* FL_MODE_* at t0 */
-} fl_run_opts;
+    int start_mode; /* LFI_FLIGHT_MODE_* at t0 */
+} lfi_flight_run_opts;
 
 /* Integrate from y0 (length sim->n) at opts->t0_s; fills r; y0 is updated to
  * the final state. Returns LF_OK whatever the outcome, LF_ESOLVER on failure. */
-lf_status fl_sim_run(fl_sim *sim, double *y0, const fl_run_opts *o, lf_flight_result *r,
+lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y0, const lfi_flight_run_opts *o, lf_flight_result *r,
                      lf_error *err);
 
 /* Convert a state into a sample (loads evaluated at it). */
-void fl_sim_sample(fl_sim *sim, double t, const double *y, lf_flight_sample *smp);
+void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_flight_sample *smp);
 
 struct lf_model;
 /* lf_flight_validate, with (with_start = 1) or without the checks that concern only a
  * flight's start ([flight] start, speed0_m_s, z0_m; [drive] start): a trim has no start. */
-lf_status fl_validate(const struct lf_model *m, int with_start, lf_error *err);
+lf_status lfi_flight_validate(const struct lf_model *m, int with_start, lf_error *err);
 
 #endif

@@ -7,7 +7,7 @@
 #include "flight/fl_sim.h"
 #include "leapflap/aero.h"
 
-static void to_input(const fl_aero_in *in, lf_aero_input *ai_out)
+static void to_input(const lfi_flight_aero_in *in, lf_aero_input *ai_out)
 {
     lf_aero_input ai = {0};
     ai.t_s = in->t_s;
@@ -22,7 +22,7 @@ static void to_input(const fl_aero_in *in, lf_aero_input *ai_out)
     *ai_out = ai;
 }
 
-static void to_output(const lf_aero_loads *lo, fl_aero_out *out)
+static void to_output(const lf_aero_loads *lo, lfi_flight_aero_out *out)
 {
     out->fx_N = lo->fx_N;
     out->fz_N = lo->fz_N;
@@ -34,8 +34,8 @@ static void to_output(const lf_aero_loads *lo, fl_aero_out *out)
     out->theta_a_rad = lo->theta_a_rad;
 }
 
-static lf_status rw_eval(void *ctx, const fl_aero_in *in, const double *x, double *xdot,
-                         fl_aero_out *out, lf_error *err)
+static lf_status rw_eval(void *ctx, const lfi_flight_aero_in *in, const double *x, double *xdot,
+                         lfi_flight_aero_out *out, lf_error *err)
 {
     lf_aero_input ai;
     to_input(in, &ai);
@@ -47,19 +47,19 @@ static lf_status rw_eval(void *ctx, const fl_aero_in *in, const double *x, doubl
     return s;
 }
 
-static lf_status rw_prepare(void *ctx, const fl_aero_in *in, const double *x, void *cache,
+static lf_status rw_prepare(void *ctx, const lfi_flight_aero_in *in, const double *x, void *cache,
                             lf_error *err)
 {
     lf_aero_input ai;
     to_input(in, &ai);
-    return lfa_wing_prepare(ctx, &ai, x, cache, err);
+    return lfi_aero_wing_prepare(ctx, &ai, x, cache, err);
 }
 
 static void rw_finish(void *ctx, const void *cache, double qdot_rad_s2, double *xdot,
-                      fl_aero_out *out)
+                      lfi_flight_aero_out *out)
 {
     lf_aero_loads lo;
-    lfa_wing_finish(ctx, cache, qdot_rad_s2, xdot, &lo, NULL, NULL);
+    lfi_aero_wing_finish(ctx, cache, qdot_rad_s2, xdot, &lo, NULL, NULL);
     to_output(&lo, out);
 }
 
@@ -73,7 +73,7 @@ static void rw_flap(void *ctx, double t, double f, double *b, double *bd, double
     lf_wing_flap(ctx, t, f, b, bd, bdd);
 }
 
-void fl_wingmodel_from_wing(fl_wingmodel *wm, const struct lf_wing *w)
+void lfi_flight_wingmodel_from_wing(lfi_flight_wingmodel *wm, const struct lf_wing *w)
 {
     lf_wing_info info;
     lf_wing_get_info(w, &info);
@@ -81,7 +81,7 @@ void fl_wingmodel_from_wing(fl_wingmodel *wm, const struct lf_wing *w)
     wm->ctx = (void *)w; /* read-only: lf_wing_eval is thread-safe on a shared wing */
     wm->nstates = lf_wing_nstates(w);
     wm->eval = rw_eval;
-    wm->cache_bytes = sizeof(lfa_wing_cache);
+    wm->cache_bytes = sizeof(lfi_aero_wing_cache);
     wm->prepare = rw_prepare;
     wm->finish = rw_finish;
     wm->init_states = rw_init;

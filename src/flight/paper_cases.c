@@ -63,9 +63,9 @@ int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
     return wanted;
 }
 
-void fl_paper_case_inputs(int k, fl_paper_inputs *in)
+void lfi_flight_paper_case_inputs(int k, lfi_flight_paper_inputs *in)
 {
-    static const fl_paper_inputs tab[LF_PAPER_NCASES] = {
+    static const lfi_flight_paper_inputs tab[LF_PAPER_NCASES] = {
         [LF_PAPER_CASE1] = {PAPER_C1_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
                             "paper 6.2, Fig. 13 text"},
         [LF_PAPER_CASE1B] = {PAPER_C1B_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
@@ -82,10 +82,10 @@ static int same_input(double v, double paper)
     return fabs(v - paper) <= 1e-9 * fmax(1.0, fabs(paper));
 }
 
-int fl_paper_case_differs(int k, const lf_paper_case *pc, char *buf, size_t len)
+int lfi_flight_paper_case_differs(int k, const lf_paper_case *pc, char *buf, size_t len)
 {
-    fl_paper_inputs in;
-    fl_paper_case_inputs(k, &in);
+    lfi_flight_paper_inputs in;
+    lfi_flight_paper_case_inputs(k, &in);
     int n = 0;
     size_t used = 0;
     if (buf && len) {
@@ -113,10 +113,10 @@ int fl_paper_case_differs(int k, const lf_paper_case *pc, char *buf, size_t len)
     return n;
 }
 
-void fl_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len)
+void lfi_flight_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len)
 {
-    fl_paper_inputs in;
-    fl_paper_case_inputs(k, &in);
+    lfi_flight_paper_inputs in;
+    lfi_flight_paper_case_inputs(k, &in);
     const double deg = 180.0 / 3.14159265358979323846;
     int w = snprintf(buf, len, "%.4g m/s leap, %.4g Hz, theta_a %.4g deg", pc->liftoff_m_s,
                      pc->frequency_hz, pc->theta_a_rad * deg);
@@ -124,7 +124,7 @@ void fl_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len)
     if (used >= len) {
         return;
     }
-    if (fl_paper_case_differs(k, pc, NULL, 0) == 0) {
+    if (lfi_flight_paper_case_differs(k, pc, NULL, 0) == 0) {
         snprintf(buf + used, len - used, " (%s)", in.source);
     } else {
         snprintf(buf + used, len - used,
@@ -149,7 +149,7 @@ lf_status lf_paper_case_model(const lf_model *base, const lf_paper_case *pc, lf_
     for (int i = 0; i < 3; i++) {
         char what[96];
         snprintf(what, sizeof what, "paper case %.16s: %s", pc->id ? pc->id : "?", in[i].name);
-        lf_status st = lfc_check_value(&lf_run_table, in[i].key, in[i].v, what, err);
+        lf_status st = lfi_cfg_check_value(&lf_run_table, in[i].key, in[i].v, what, err);
         if (st != LF_OK) {
             return st;
         }

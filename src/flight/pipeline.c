@@ -12,13 +12,13 @@
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
 
-#define RAD2DEG FL_RAD2DEG
+#define RAD2DEG LFI_FLIGHT_RAD2DEG
 
 /* ---- validation ---------------------------------------------------------------- */
 
 lf_status lf_flight_validate(const lf_model *m, lf_error *err)
 {
-    return fl_validate(m, 1, err);
+    return lfi_flight_validate(m, 1, err);
 }
 
 /* Samples a flight of @p t_end_s at spacing @p dt_s produces: at most LF_FLIGHT_MAX_SAMPLES. */
@@ -35,7 +35,7 @@ static lf_status check_sample_count(const char *what, double dt_s, double t_end_
     return LF_OK;
 }
 
-lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
+lf_status lfi_flight_validate(const lf_model *m, int with_start, lf_error *err)
 {
     if (!m) {
         return lf_error_set(err, LF_EINVAL, "flight: the model is NULL");
@@ -50,7 +50,7 @@ lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
                                           &lf_trim_table, &lf_run_table};
     const void *const defs[] = {fd, td, dd, tr, rn};
     for (size_t i = 0; i < sizeof tabs / sizeof tabs[0]; i++) {
-        lf_status s = lfc_check_struct(tabs[i], defs[i], err);
+        lf_status s = lfi_cfg_check_struct(tabs[i], defs[i], err);
         if (s != LF_OK) {
             return s;
         }
@@ -63,7 +63,7 @@ lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
     }
     if (!fd->aero && dd->schedule != LF_DRIVE_OFF) {
         /* ballistic, but the drive still sets the flap cycles the flight is measured over */
-        lf_status s = lfc_check_value(&lf_wing_table, "frequency_hz", m->wing.frequency_hz,
+        lf_status s = lfi_cfg_check_value(&lf_wing_table, "frequency_hz", m->wing.frequency_hz,
                                       "[wing] frequency_hz", err);
         if (s != LF_OK) {
             return s;
@@ -143,12 +143,12 @@ lf_status fl_validate(const lf_model *m, int with_start, lf_error *err)
 
 /* ---- cases ------------------------------------------------------------------------ */
 
-lf_status fl_case_init(fl_case *c, const lf_model *m, double mass_kg, double inertia_kg_m2,
+lf_status lfi_flight_case_init(lfi_flight_case *c, const lf_model *m, double mass_kg, double inertia_kg_m2,
                        double t_drive_s, lf_error *err)
 {
     memset(c, 0, sizeof *c);
     const lf_flight_def *fd = &m->flight;
-    fl_setup *s = &c->s;
+    lfi_flight_setup *s = &c->s;
     s->fd = fd;
     s->td = &m->tail;
     s->aero = fd->aero;
@@ -171,13 +171,13 @@ lf_status fl_case_init(fl_case *c, const lf_model *m, double mass_kg, double ine
         if (st != LF_OK) {
             return st;
         }
-        fl_wingmodel_from_wing(&c->wm, c->wing);
+        lfi_flight_wingmodel_from_wing(&c->wm, c->wing);
         s->wing = &c->wm;
     }
     return LF_OK;
 }
 
-void fl_case_free(fl_case *c)
+void lfi_flight_case_free(lfi_flight_case *c)
 {
     if (c->wing) {
         lf_wing_free(c->wing);
@@ -185,7 +185,7 @@ void fl_case_free(fl_case *c)
     }
 }
 
-lf_status fl_vehicle_mass(const lf_model *m, double *mass_kg, double *inertia_kg_m2, lf_error *err)
+lf_status lfi_flight_vehicle_mass(const lf_model *m, double *mass_kg, double *inertia_kg_m2, lf_error *err)
 {
     if (m->flight.mass_kg > 0) {
         *mass_kg = m->flight.mass_kg;
@@ -234,7 +234,7 @@ const char *lf_flight_outcome_name(int outcome)
 /* ---- the stance hook: wings, tail and body drag on the body during the leap ---- */
 
 typedef struct hook_ctx {
-    fl_sim *sim;
+    lfi_flight_sim *sim;
     double peak_fz_N;
 } hook_ctx;
 
@@ -242,8 +242,8 @@ static int stance_hook(double t, const lf_leap_body_state *b, double *fx_N, doub
                        double *my_Nm, void *user)
 {
     hook_ctx *h = user;
-    fl_loads L;
-    if (fl_sim_stance_loads(h->sim, t, b->x_m, b->z_m, b->vx_m_s, b->vz_m_s, b->pitch_rad,
+    lfi_flight_loads L;
+    if (lfi_flight_sim_stance_loads(h->sim, t, b->x_m, b->z_m, b->vx_m_s, b->vz_m_s, b->pitch_rad,
                             b->q_rad_s, &L)) {
         return -1;
     }
@@ -258,11 +258,11 @@ static int stance_hook(double t, const lf_leap_body_state *b, double *fx_N, doub
 
 /* The leap with the wings on the body through the hook; stance samples into
  * the caller's buffer. Fills the leap part of @p r and the lift-off state. */
-static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, fl_case *c,
+static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, lfi_flight_case *c,
                           lf_pipeline_result *r, lf_leap_result *lr, size_t *used, lf_error *err)
 {
-    fl_sim hs;
-    lf_status s = fl_sim_init(&hs, &c->s, err);
+    lfi_flight_sim hs;
+    lf_status s = lfi_flight_sim_init(&hs, &c->s, err);
     if (s != LF_OK) {
         return s;
     }
@@ -280,7 +280,7 @@ static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, fl_case 
         size_t cap = lf_leap_samples_bound(&m->leap);
         ls = calloc(cap ? cap : 1, sizeof *ls);
         if (!ls) {
-            fl_sim_free(&hs);
+            lfi_flight_sim_free(&hs);
             return lf_error_set(err, LF_ENOMEM, "pipeline: out of memory for %zu stance samples",
                                 cap);
         }
@@ -309,7 +309,7 @@ static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, fl_case 
             }
             if (*used < o->samples_cap) {
                 /* the vehicle CoM (continuous with the flight), the body's pitch */
-                fl_sim_stance_sample(&hs, q->t_s, q->com_x_m, q->com_z_m, q->com_vx_m_s,
+                lfi_flight_sim_stance_sample(&hs, q->t_s, q->com_x_m, q->com_z_m, q->com_vx_m_s,
                                      q->com_vz_m_s, q->pitch_rad, q->q_rad_s, q->grf_t_N,
                                      q->grf_n_N, &o->samples[*used]);
                 (*used)++;
@@ -318,7 +318,7 @@ static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, fl_case 
         }
     }
     free(ls);
-    fl_sim_free(&hs);
+    lfi_flight_sim_free(&hs);
     return s;
 }
 
@@ -353,17 +353,17 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         }
     }
     size_t used = 0;
-    fl_case c;
+    lfi_flight_case c;
     double mass = 0.0, inertia = 0.0;
     double t0 = 0.0;
     double x0 = fd->x0_m, z0 = fd->z0_m, vx0 = 0.0, vz0 = 0.0, pitch0 = fd->pitch0_rad;
     double q0 = fd->q0_rad_s;
-    int mode = FL_MODE_AIR;
+    int mode = LFI_FLIGHT_MODE_AIR;
     if (fd->start == LF_START_LEAP) {
         /* the drive's start time is known now only if it starts with the stance */
-        s = fl_case_init(&c, m, 0.0, 0.0, 0.0, err);
+        s = lfi_flight_case_init(&c, m, 0.0, 0.0, 0.0, err);
         if (s != LF_OK) {
-            fl_case_free(&c);
+            lfi_flight_case_free(&c);
             return s;
         }
         if (m->drive.start == LF_DRIVE_AT_LIFTOFF) {
@@ -372,7 +372,7 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         lf_leap_result lr;
         s = run_leap(m, opts, &c, r, &lr, &used, err);
         if (s != LF_OK) {
-            fl_case_free(&c);
+            lfi_flight_case_free(&c);
             return s;
         }
         if (!lr.lifted_off) {
@@ -385,12 +385,12 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
                      why);
             r->flight.event_time_s = lr.end_time_s;
             r->nsamples = used;
-            fl_case_free(&c);
+            lfi_flight_case_free(&c);
             return LF_OK;
         }
         if (opts->skip_flight) {
             r->nsamples = used;
-            fl_case_free(&c);
+            lfi_flight_case_free(&c);
             return LF_OK;
         }
         mass = lr.mass_kg;
@@ -411,13 +411,13 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
             c.s.ground_z_m = z0; /* the leg folds: it touches down no lower than it left */
         }
     } else {
-        s = fl_vehicle_mass(m, &mass, &inertia, err);
+        s = lfi_flight_vehicle_mass(m, &mass, &inertia, err);
         if (s != LF_OK) {
             return s;
         }
-        s = fl_case_init(&c, m, mass, inertia, 0.0, err);
+        s = lfi_flight_case_init(&c, m, mass, inertia, 0.0, err);
         if (s != LF_OK) {
-            fl_case_free(&c);
+            lfi_flight_case_free(&c);
             return s;
         }
         r->mass_kg = mass;
@@ -428,23 +428,23 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         } else {
             z0 = fd->ground_z_m;
             q0 = 0.0;
-            mode = FL_MODE_SIT;
+            mode = LFI_FLIGHT_MODE_SIT;
         }
     }
-    fl_sim sim;
-    s = fl_sim_init(&sim, &c.s, err);
+    lfi_flight_sim sim;
+    s = lfi_flight_sim_init(&sim, &c.s, err);
     if (s != LF_OK) {
-        fl_case_free(&c);
+        lfi_flight_case_free(&c);
         return s;
     }
     double *y = calloc((size_t)sim.n, sizeof(double));
     if (!y) {
-        fl_sim_free(&sim);
-        fl_case_free(&c);
+        lfi_flight_sim_free(&sim);
+        lfi_flight_case_free(&c);
         return lf_error_set(err, LF_ENOMEM, "pipeline: out of memory");
     }
-    fl_sim_state(&sim, x0, z0, vx0, vz0, pitch0, q0, y);
-    fl_run_opts ro = {0};
+    lfi_flight_sim_state(&sim, x0, z0, vx0, vz0, pitch0, q0, y);
+    lfi_flight_run_opts ro = {0};
     ro.t0_s = t0;
     ro.t_end_s = t0 + fd->t_end_s;
     ro.sample_dt_s = opts->sample_dt_s;
@@ -454,11 +454,11 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
     ro.stop_at_steady = opts->stop_at_steady;
     ro.start_mode = mode;
     size_t stance_total = r->nsamples_total;
-    s = fl_sim_run(&sim, y, &ro, &r->flight, err);
+    s = lfi_flight_sim_run(&sim, y, &ro, &r->flight, err);
     r->nsamples = used + r->flight.nsamples;
     r->nsamples_total = stance_total + r->flight.nsamples_total;
     free(y);
-    fl_sim_free(&sim);
-    fl_case_free(&c);
+    lfi_flight_sim_free(&sim);
+    lfi_flight_case_free(&c);
     return s;
 }

@@ -23,8 +23,8 @@ _Static_assert(LF_TRIM_MAX_STATES >= 4 + LF_WING_MAX_STRIPS, "trim state capacit
 enum { P_FREQ = 0, P_THETA_A = 1, P_TAIL = 2 };
 
 typedef struct shoot {
-    fl_case c;
-    fl_sim sim;
+    lfi_flight_case c;
+    lfi_flight_sim sim;
     const lf_trim_def *td;
     int nr;      /* reduced states */
     int np;      /* unknown parameters */
@@ -65,40 +65,40 @@ static double period_of(const shoot *sh)
 static lf_status period_map(shoot *sh, const double *xr, int nper, double *xout, double *mU,
                             double *mV, double *mA, double *drift)
 {
-    fl_sim *sim = &sh->sim;
+    lfi_flight_sim *sim = &sh->sim;
     int n = sim->n, nw = sh->nr - 4;
     double *y = sh->y;
     memset(y, 0, sizeof(double) * (size_t)n);
-    y[FL_Z] = 1000.0; /* no ground in the trim */
-    y[FL_U] = xr[0];
-    y[FL_W] = xr[1];
-    y[FL_Q] = xr[2];
-    y[FL_TH] = xr[3];
+    y[LFI_FLIGHT_Z] = 1000.0; /* no ground in the trim */
+    y[LFI_FLIGHT_U] = xr[0];
+    y[LFI_FLIGHT_W] = xr[1];
+    y[LFI_FLIGHT_Q] = xr[2];
+    y[LFI_FLIGHT_TH] = xr[3];
     for (int i = 0; i < nw; i++) {
-        y[FL_NBASE + i] = xr[4 + i];
+        y[LFI_FLIGHT_NBASE + i] = xr[4 + i];
     }
-    sim->mode = FL_MODE_AIR;
+    sim->mode = LFI_FLIGHT_MODE_AIR;
     sim->rhs_failed = 0;
-    lf_ode_opts oo;
-    lf_ode_opts_default(&oo);
+    lfi_ode_opts oo;
+    lfi_ode_opts_default(&oo);
     oo.rtol = sh->td->rtol;
     oo.atol = sh->td->rtol * 1e-2;
     double T = period_of(sh);
     oo.max_step = T / 20.0;
     oo.max_steps = 500000;
-    lf_ode *ode = lf_ode_create(n, fl_sim_rhs, sim, &oo, 0.0, y, &sh->err);
+    lfi_ode *ode = lfi_ode_create(n, lfi_flight_sim_rhs, sim, &oo, 0.0, y, &sh->err);
     if (!ode) {
         return sh->err.code ? sh->err.code : LF_ESOLVER;
     }
     sh->nint++;
     lf_status s = LF_OK;
-    double prev[FL_NBASE];
+    double prev[LFI_FLIGHT_NBASE];
     double dmax = 0.0;
     for (int k = 1; k <= nper && s == LF_OK; k++) {
         memcpy(prev, y, sizeof prev);
         double tk = k * T, t;
-        lf_ode_set_stop_time(ode, tk, NULL);
-        s = lf_ode_advance(ode, tk, &t, y, NULL, NULL, &sh->err);
+        lfi_ode_set_stop_time(ode, tk, NULL);
+        s = lfi_ode_advance(ode, tk, &t, y, NULL, NULL, &sh->err);
         if (s != LF_OK) {
             if (sim->rhs_failed) {
                 lf_error_set(&sh->err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
@@ -107,35 +107,35 @@ static lf_status period_map(shoot *sh, const double *xr, int nper, double *xout,
             break;
         }
         if (drift) {
-            double d = fmax(fabs(y[FL_U] - xr[0]), fabs(y[FL_W] - xr[1]));
-            d = fmax(d, fmax(fabs(y[FL_Q] - xr[2]), fabs(y[FL_TH] - xr[3])));
+            double d = fmax(fabs(y[LFI_FLIGHT_U] - xr[0]), fabs(y[LFI_FLIGHT_W] - xr[1]));
+            d = fmax(d, fmax(fabs(y[LFI_FLIGHT_Q] - xr[2]), fabs(y[LFI_FLIGHT_TH] - xr[3])));
             for (int i = 0; i < nw; i++) {
-                d = fmax(d, fabs(y[FL_NBASE + i] - xr[4 + i]));
+                d = fmax(d, fabs(y[LFI_FLIGHT_NBASE + i] - xr[4 + i]));
             }
             dmax = fmax(dmax, d);
         }
         if (k == nper) {
             if (mU) {
-                *mU = (y[FL_IU] - prev[FL_IU]) / T;
+                *mU = (y[LFI_FLIGHT_IU] - prev[LFI_FLIGHT_IU]) / T;
             }
             if (mV) {
-                *mV = (y[FL_Z] - prev[FL_Z]) / T;
+                *mV = (y[LFI_FLIGHT_Z] - prev[LFI_FLIGHT_Z]) / T;
             }
             if (mA) {
-                *mA = (y[FL_IAL] - prev[FL_IAL]) / T;
+                *mA = (y[LFI_FLIGHT_IAL] - prev[LFI_FLIGHT_IAL]) / T;
             }
         }
     }
-    lf_ode_free(ode);
+    lfi_ode_free(ode);
     if (s != LF_OK) {
         return s;
     }
-    xout[0] = y[FL_U];
-    xout[1] = y[FL_W];
-    xout[2] = y[FL_Q];
-    xout[3] = y[FL_TH];
+    xout[0] = y[LFI_FLIGHT_U];
+    xout[1] = y[LFI_FLIGHT_W];
+    xout[2] = y[LFI_FLIGHT_Q];
+    xout[3] = y[LFI_FLIGHT_TH];
     for (int i = 0; i < nw; i++) {
-        xout[4 + i] = y[FL_NBASE + i];
+        xout[4 + i] = y[LFI_FLIGHT_NBASE + i];
     }
     if (drift) {
         *drift = dmax;
@@ -232,7 +232,7 @@ static void floquet(shoot *sh, const double *x0, lf_trim_result *r)
         }
     }
     /* eigenvalues of the balanced monodromy matrix, into mult_re/mult_im */
-    ok = ok && lf_eig_nonsym(n, M, r->mult_re, r->mult_im, NULL) == LF_OK;
+    ok = ok && lfi_num_eig_nonsym(n, M, r->mult_re, r->mult_im, NULL) == LF_OK;
     if (ok) {
         r->nmult = n;
         r->max_abs_multiplier = 0.0;
@@ -288,7 +288,7 @@ static double step_limit(const shoot *sh, const double *z, int j)
     }
     switch (sh->pid[j - 4]) {
     case P_FREQ: return 0.25 * fabs(z[j]);
-    default: return 3.0 / FL_RAD2DEG; /* angles */
+    default: return 3.0 / LFI_FLIGHT_RAD2DEG; /* angles */
     }
 }
 
@@ -336,7 +336,7 @@ static lf_status newton(shoot *sh, double *z, double *F, int max_iter, int *iter
         }
         /* singular when a pivot of U is below 1e-13 of the largest (checked
          * before the solve, linalg.h) */
-        if (lf_linsolve(n, sh->J, sh->rhs, sh->sol, 1e-13, NULL, NULL) != LF_OK) {
+        if (lfi_num_linsolve(n, sh->J, sh->rhs, sh->sol, 1e-13, NULL, NULL) != LF_OK) {
             snprintf(why, whylen,
                      "the shooting Jacobian is singular in iteration %d: the unknowns do not "
                      "control the conditions (residual %.3g)",
@@ -396,7 +396,7 @@ static lf_status newton(shoot *sh, double *z, double *F, int max_iter, int *iter
 lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
 {
     memset(r, 0, sizeof *r);
-    lf_status s = fl_validate(m, 0, err); /* a trim has no start: [flight] start is not used */
+    lf_status s = lfi_flight_validate(m, 0, err); /* a trim has no start: [flight] start is not used */
     if (s != LF_OK) {
         return s;
     }
@@ -424,16 +424,16 @@ lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
                             m->tail.enabled ? "on" : "off", m->tail.area_m2);
     }
     double mass, inertia;
-    s = fl_vehicle_mass(m, &mass, &inertia, err);
+    s = lfi_flight_vehicle_mass(m, &mass, &inertia, err);
     if (s != LF_OK) {
         return s;
     }
     shoot sh;
     memset(&sh, 0, sizeof sh);
     sh.td = td;
-    s = fl_case_init(&sh.c, m, mass, inertia, 0.0, err);
+    s = lfi_flight_case_init(&sh.c, m, mass, inertia, 0.0, err);
     if (s != LF_OK) {
-        fl_case_free(&sh.c);
+        lfi_flight_case_free(&sh.c);
         return s;
     }
     /* periodic orbit of the constant-frequency drive, phase 0 at t = 0, in the air */
@@ -445,9 +445,9 @@ lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
     sh.c.s.airborne_at_start = 1;
     sh.c.s.legs_out_in_air = 0;
     sh.period_fixed_s = m->flight.steady_window_s;
-    s = fl_sim_init(&sh.sim, &sh.c.s, err);
+    s = lfi_flight_sim_init(&sh.sim, &sh.c.s, err);
     if (s != LF_OK) {
-        fl_case_free(&sh.c);
+        lfi_flight_case_free(&sh.c);
         return s;
     }
     sh.nr = 4 + (sh.c.s.wing ? sh.c.s.wing->nstates : 0);
@@ -593,8 +593,8 @@ lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
     snprintf(r->reason, sizeof r->reason,
              "periodic orbit found in %d Newton iterations (periodicity residual %.2g): %.3f Hz, "
              "theta_a %.3f deg, tail incidence %.3f deg; %s (largest |Floquet multiplier| %.4f)",
-             total_it, r->residual, r->frequency_hz, r->theta_a_rad * FL_RAD2DEG,
-             r->tail_incidence_rad * FL_RAD2DEG, r->stable ? "stable" : "unstable",
+             total_it, r->residual, r->frequency_hz, r->theta_a_rad * LFI_FLIGHT_RAD2DEG,
+             r->tail_incidence_rad * LFI_FLIGHT_RAD2DEG, r->stable ? "stable" : "unstable",
              r->max_abs_multiplier);
     s = LF_OK;
 done:
@@ -608,8 +608,8 @@ done:
     free(z);
     free(F);
     free(zs);
-    fl_sim_free(&sh.sim);
-    fl_case_free(&sh.c);
+    lfi_flight_sim_free(&sh.sim);
+    lfi_flight_case_free(&sh.c);
     return s;
 }
 
@@ -624,7 +624,7 @@ lf_status lf_trim_orbit(const lf_model *m, const lf_trim_result *t, int periods,
                             t->found ? "found" : "no trim was found", periods,
                             LF_FLIGHT_MAX_SAMPLES / 100);
     }
-    lf_status s = fl_validate(m, 0, err);
+    lf_status s = lfi_flight_validate(m, 0, err);
     if (s != LF_OK) {
         return s;
     }
@@ -637,14 +637,14 @@ lf_status lf_trim_orbit(const lf_model *m, const lf_trim_result *t, int periods,
                             t->period_s, t->nstates, LF_TRIM_MAX_STATES);
     }
     double mass, inertia;
-    s = fl_vehicle_mass(m, &mass, &inertia, err);
+    s = lfi_flight_vehicle_mass(m, &mass, &inertia, err);
     if (s != LF_OK) {
         return s;
     }
-    fl_case c;
-    s = fl_case_init(&c, m, mass, inertia, 0.0, err);
+    lfi_flight_case c;
+    s = lfi_flight_case_init(&c, m, mass, inertia, 0.0, err);
     if (s != LF_OK) {
-        fl_case_free(&c);
+        lfi_flight_case_free(&c);
         return s;
     }
     int flapping = m->drive.schedule != LF_DRIVE_OFF;
@@ -658,34 +658,34 @@ lf_status lf_trim_orbit(const lf_model *m, const lf_trim_result *t, int periods,
     c.s.airborne_at_start = 1;
     c.s.legs_out_in_air = 0;
     c.s.ground_z_m = -1e9; /* the orbit in free air */
-    fl_sim sim;
-    s = fl_sim_init(&sim, &c.s, err);
+    lfi_flight_sim sim;
+    s = lfi_flight_sim_init(&sim, &c.s, err);
     double *y = s == LF_OK ? calloc((size_t)sim.n, sizeof(double)) : NULL;
     if (s == LF_OK && !y) {
         s = lf_error_set(err, LF_ENOMEM, "trim orbit: out of memory");
     }
     if (s == LF_OK) {
-        y[FL_Z] = 0.0;
-        y[FL_U] = t->x0[0];
-        y[FL_W] = t->x0[1];
-        y[FL_Q] = t->x0[2];
-        y[FL_TH] = t->x0[3];
-        for (int i = 4; i < t->nstates && FL_NBASE + i - 4 < sim.n; i++) {
-            y[FL_NBASE + i - 4] = t->x0[i];
+        y[LFI_FLIGHT_Z] = 0.0;
+        y[LFI_FLIGHT_U] = t->x0[0];
+        y[LFI_FLIGHT_W] = t->x0[1];
+        y[LFI_FLIGHT_Q] = t->x0[2];
+        y[LFI_FLIGHT_TH] = t->x0[3];
+        for (int i = 4; i < t->nstates && LFI_FLIGHT_NBASE + i - 4 < sim.n; i++) {
+            y[LFI_FLIGHT_NBASE + i - 4] = t->x0[i];
         }
-        fl_run_opts ro = {0};
+        lfi_flight_run_opts ro = {0};
         ro.t0_s = 0.0;
         ro.t_end_s = periods * t->period_s;
         ro.sample_dt_s = t->period_s / 100.0;
         ro.samples = smp;
         ro.samples_cap = cap;
-        ro.start_mode = FL_MODE_AIR;
+        ro.start_mode = LFI_FLIGHT_MODE_AIR;
         lf_flight_result fr;
-        s = fl_sim_run(&sim, y, &ro, &fr, err);
+        s = lfi_flight_sim_run(&sim, y, &ro, &fr, err);
         *n = fr.nsamples;
     }
     free(y);
-    fl_sim_free(&sim);
-    fl_case_free(&c);
+    lfi_flight_sim_free(&sim);
+    lfi_flight_case_free(&c);
     return s;
 }

@@ -12,7 +12,7 @@
 #include "leap/leap_internal.h"
 #include "numeric/linalg.h"
 
-#define DEG (LF_LEAP_PI / 180.0)
+#define DEG (LFI_LEAP_PI / 180.0)
 
 /* ---- stroke -------------------------------------------------------------------------------- */
 
@@ -70,7 +70,7 @@ static double refine_min(const lf_fourbar *fb, lf_branch br, double th, double s
     return best;
 }
 
-lf_status lf_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lf_leap_stroke *st,
+lf_status lfi_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lfi_leap_stroke *st,
                             lf_error *err)
 {
     memset(st, 0, sizeof *st);
@@ -124,7 +124,7 @@ lf_status lf_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lf_l
             break;
         }
         for (int l = LF_COUPLER; l <= LF_ROCKER; l++) {
-            turn[l] += lf_leap_wrap(k.theta_rad[l] - prev_th[l]);
+            turn[l] += lfi_leap_wrap(k.theta_rad[l] - prev_th[l]);
             prev_th[l] = k.theta_rad[l];
             if (before_stop && fabs(turn[l]) > st->max_turn_rad[l]) {
                 st->max_turn_rad[l] = fabs(turn[l]);
@@ -282,7 +282,7 @@ void lf_leap_spring_angle(const lf_leap_chain *c, const lf_fourbar_kin *kin, dou
     if (c->spring_joint == LF_JOINT_O2) {
         *phi = raw; /* the crank angle is continuous */
     } else {
-        *phi = c->spring_phi0_rad + lf_leap_wrap(raw - c->spring_phi0_rad);
+        *phi = c->spring_phi0_rad + lfi_leap_wrap(raw - c->spring_phi0_rad);
     }
     if (dphi) {
         *dphi = d;
@@ -291,13 +291,13 @@ void lf_leap_spring_angle(const lf_leap_chain *c, const lf_fourbar_kin *kin, dou
 
 /* ---- chain build ----------------------------------------------------------------------------- */
 
-lf_status lf_leap_setup(const lf_leg_def *leg, const lf_body_def *body, const lf_spring_def *spring,
-                        const lf_leap_def *leap, lf_leap_chain *c, lf_leap_stroke *st,
+lf_status lfi_leap_setup(const lf_leg_def *leg, const lf_body_def *body, const lf_spring_def *spring,
+                        const lf_leap_def *leap, lf_leap_chain *c, lfi_leap_stroke *st,
                         lf_error *err)
 {
-    lf_status s = lf_leap_check_defs(leg, body, spring, leap, err);
+    lf_status s = lfi_leap_check_defs(leg, body, spring, leap, err);
     if (s == LF_OK) {
-        s = lf_leap_stroke_of(leg, leap, st, err);
+        s = lfi_leap_stroke_of(leg, leap, st, err);
     }
     if (s != LF_OK) {
         return s;
@@ -338,11 +338,11 @@ lf_status lf_leap_setup(const lf_leg_def *leg, const lf_body_def *body, const lf
     }
     double dphi, phi0 = joint_angle_raw(spring->joint, &k0, &dphi);
     if (spring->joint != LF_JOINT_O2) {
-        phi0 = lf_leap_wrap(phi0);
+        phi0 = lfi_leap_wrap(phi0);
         int link = spring->joint == LF_JOINT_A ? LF_COUPLER : LF_ROCKER;
         double turn = fmax(st->max_turn_rad[LF_COUPLER], st->max_turn_rad[LF_ROCKER]);
         (void)link;
-        if (turn >= LF_LEAP_PI - 1e-6) {
+        if (turn >= LFI_LEAP_PI - 1e-6) {
             return lf_error_set(err, LF_EINVAL,
                                 "[spring] joint = %s: the coupler or rocker turns %.1f deg over "
                                 "the stroke; a spring in this joint needs less than 180 deg "
@@ -423,8 +423,8 @@ lf_status lf_leap_chain_build(const lf_leg_def *leg, const lf_body_def *body,
                               const lf_spring_def *spring, const lf_leap_def *leap,
                               lf_leap_chain *c, lf_error *err)
 {
-    lf_leap_stroke st;
-    return lf_leap_setup(leg, body, spring, leap, c, &st, err);
+    lfi_leap_stroke st;
+    return lfi_leap_setup(leg, body, spring, leap, c, &st, err);
 }
 
 lf_status lf_leap_validate(const lf_leg_def *leg, const lf_body_def *body,
@@ -437,21 +437,21 @@ lf_status lf_leap_validate(const lf_leg_def *leg, const lf_body_def *body,
 /* ---- kinematics in the world ------------------------------------------------------------------
  */
 
-double complex lf_leap_world(const lf_leap_chain *c, double complex rf, double psi)
+double complex lfi_leap_world(const lf_leap_chain *c, double complex rf, double psi)
 {
     double complex T = c->toe_x_m;
     double complex c0 = CMPLX(c->o2_x_m, c->o2_z_m) - T;
     return T + cexp(I * psi) * (c0 + cexp(I * c->foot_angle_rad) * rf);
 }
 
-int lf_leap_heel_lift_dir(const lf_leap_chain *c)
+int lfi_leap_heel_lift_dir(const lf_leap_chain *c)
 {
     /* heel height = Im(e^{i psi} (H - T)), d/dpsi at 0 = H_x - T_x */
     return (c->heel_x_m - c->toe_x_m) >= 0.0 ? 1 : -1;
 }
 
-lf_status lf_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2, double wpsi,
-                       lf_leap_ev *e, lf_error *err)
+lf_status lfi_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2, double wpsi,
+                       lfi_leap_ev *e, lf_error *err)
 {
     lf_status s = check_chain(c, err);
     if (s != LF_OK) {
@@ -481,7 +481,7 @@ lf_status lf_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2
     e->J = e->dJ = 0.0;
     e->Vg = 0.0;
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
-        lf_leap_bk *b = &e->b[i];
+        lfi_leap_bk *b = &e->b[i];
         const lf_link_mass *mp = &c->m[i];
         int link = i == LF_CHAIN_BODY ? LF_COUPLER : i;
         double complex rf, k, dk;
@@ -506,7 +506,7 @@ lf_status lf_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2
         }
         b->m = mp->mass_kg;
         b->Iz = mp->inertia_kg_m2;
-        b->r = lf_leap_world(c, rf, psi);
+        b->r = lfi_leap_world(c, rf, psi);
         b->v0 = R * k;
         b->v1 = I * (b->r - T);
         b->c = R * dk * w2 * w2 + 2.0 * I * wpsi * w2 * R * k - wpsi * wpsi * (b->r - T);
@@ -536,9 +536,9 @@ lf_status lf_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2
     return LF_OK;
 }
 
-void lf_leap_ev_body_state(const lf_leap_ev *e, lf_leap_body_state *s)
+void lfi_leap_ev_body_state(const lfi_leap_ev *e, lf_leap_body_state *s)
 {
-    const lf_leap_bk *b = &e->b[LF_CHAIN_BODY];
+    const lfi_leap_bk *b = &e->b[LF_CHAIN_BODY];
     double complex v = b->v0 * e->w2 + b->v1 * e->wpsi;
     s->x_m = creal(b->r);
     s->z_m = cimag(b->r);
@@ -549,9 +549,9 @@ void lf_leap_ev_body_state(const lf_leap_ev *e, lf_leap_body_state *s)
     s->on_ground = 1;
 }
 
-void lf_leap_ev_add_ext(lf_leap_ev *e, const double ext[3])
+void lfi_leap_ev_add_ext(lfi_leap_ev *e, const double ext[3])
 {
-    const lf_leap_bk *b = &e->b[LF_CHAIN_BODY];
+    const lfi_leap_bk *b = &e->b[LF_CHAIN_BODY];
     double complex F = CMPLX(ext[0], ext[1]);
     e->ext[0] = ext[0];
     e->ext[1] = ext[1];
@@ -560,7 +560,7 @@ void lf_leap_ev_add_ext(lf_leap_ev *e, const double ext[3])
     e->Qe[1] = creal(conj(b->v1) * F) + ext[2];
 }
 
-lf_status lf_leap_ev_accel(const lf_leap_ev *e, int free, double *a2, double *apsi, lf_error *err)
+lf_status lfi_leap_ev_accel(const lfi_leap_ev *e, int free, double *a2, double *apsi, lf_error *err)
 {
     double Q0 = e->Qg[0] + e->Qs + e->Qd + e->Qe[0];
     if (!free) {
@@ -584,17 +584,17 @@ lf_status lf_leap_ev_accel(const lf_leap_ev *e, int free, double *a2, double *ap
     return LF_OK;
 }
 
-double complex lf_leap_ev_grf(const lf_leap_ev *e, const lf_leap_chain *c, double a2, double apsi)
+double complex lfi_leap_ev_grf(const lfi_leap_ev *e, const lf_leap_chain *c, double a2, double apsi)
 {
     double complex F = 0.0, g = CMPLX(0.0, -c->g_m_s2);
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
-        const lf_leap_bk *b = &e->b[i];
+        const lfi_leap_bk *b = &e->b[i];
         F += b->m * (b->v0 * a2 + b->v1 * apsi + b->c - g);
     }
     return F - CMPLX(e->ext[0], e->ext[1]);
 }
 
-double lf_leap_ev_heel(const lf_leap_ev *e, double a2)
+double lfi_leap_ev_heel(const lfi_leap_ev *e, double a2)
 {
     return e->M[1][0] * a2 + e->bias[1] - e->Qg[1] - e->Qe[1];
 }
@@ -613,20 +613,20 @@ lf_status lf_leap_chain_eom(const lf_leap_chain *c, double th2, double w2, const
                             "leap: external load ext = (%g N, %g N, %g N*m): must be finite",
                             ext[0], ext[1], ext[2]);
     }
-    lf_leap_ev e;
-    lf_status s = lf_leap_eval(c, th2, 0.0, w2, 0.0, &e, err);
+    lfi_leap_ev e;
+    lf_status s = lfi_leap_eval(c, th2, 0.0, w2, 0.0, &e, err);
     if (s != LF_OK) {
         return s;
     }
     if (ext) {
-        lf_leap_ev_add_ext(&e, ext);
+        lfi_leap_ev_add_ext(&e, ext);
     }
     double a2 = 0.0, ap = 0.0;
-    s = lf_leap_ev_accel(&e, 0, &a2, &ap, err);
+    s = lfi_leap_ev_accel(&e, 0, &a2, &ap, err);
     if (s != LF_OK) {
         return s;
     }
-    double complex F = lf_leap_ev_grf(&e, c, a2, 0.0);
+    double complex F = lfi_leap_ev_grf(&e, c, a2, 0.0);
     if (!isfinite(a2) || !isfinite(creal(F)) || !isfinite(cimag(F)) || !isfinite(e.T) ||
         !isfinite(e.Qs) || !isfinite(e.Qd) || !isfinite(e.Qe[0])) {
         return lf_error_set(err, LF_EINVAL,
@@ -661,8 +661,8 @@ lf_status lf_leap_chain_pose(const lf_leap_chain *c, double th2, double psi, lf_
         return lf_error_set(err, LF_EINVAL,
                             "leap: foot rotation psi = %g rad about the toe: must be finite", psi);
     }
-    lf_leap_ev e;
-    lf_status s = lf_leap_eval(c, th2, psi, 0.0, 0.0, &e, err);
+    lfi_leap_ev e;
+    lf_status s = lfi_leap_eval(c, th2, psi, 0.0, 0.0, &e, err);
     if (s != LF_OK) {
         return s;
     }
@@ -670,7 +670,7 @@ lf_status lf_leap_chain_pose(const lf_leap_chain *c, double th2, double psi, lf_
                              c->fb.ground_m};
     double *out[4] = {p->o2, p->a, p->b, p->o4};
     for (int i = 0; i < 4; i++) {
-        double complex w = lf_leap_world(c, pts[i], psi);
+        double complex w = lfi_leap_world(c, pts[i], psi);
         out[i][0] = creal(w);
         out[i][1] = cimag(w);
     }
@@ -805,7 +805,7 @@ lf_status lf_leap_chain_joint_forces(const lf_leap_chain *c, double th2, double 
     double xs[9], det = 0.0;
     /* exact singularity (a zero pivot) is caught by the solve; a determinant
      * that vanishes to underflow counts as singular too (a toggle) */
-    lf_status ls = lf_linsolve(9, Am, bv, xs, 0.0, &det, NULL);
+    lf_status ls = lfi_num_linsolve(9, Am, bv, xs, 0.0, &det, NULL);
     if (ls == LF_ESINGULAR || (ls == LF_OK && !(fabs(det) > 1e-300))) {
         return lf_error_set(err, LF_ESINGULAR,
                             "leap: the Newton-Euler system is singular at crank angle %.4f deg "

@@ -9,12 +9,12 @@
 
 #include "leapflap/leap.h"
 
-#define LF_LEAP_PI 3.14159265358979323846
+#define LFI_LEAP_PI 3.14159265358979323846
 
 /* C11's CMPLX; glibc leaves it undefined for some compilers (clang). A complex
  * is laid out as two doubles (C17 6.2.5p13). */
 #ifndef CMPLX
-static inline double complex lf_leap_cmplx(double re, double im)
+static inline double complex lfi_leap_cmplx(double re, double im)
 {
     double complex z;
     double *p = (double *)&z;
@@ -22,12 +22,12 @@ static inline double complex lf_leap_cmplx(double re, double im)
     p[1] = im;
     return z;
 }
-#define CMPLX(re, im) lf_leap_cmplx((re), (im))
+#define CMPLX(re, im) lfi_leap_cmplx((re), (im))
 #endif
 
 /* The stroke from the crouch to the mechanical stop, checked for assembly
  * and for collinear (singular) poses. */
-typedef struct lf_leap_stroke {
+typedef struct lfi_leap_stroke {
     double crouch_rad;
     double stop_req_rad;     /* requested stop */
     double stop_rad;         /* effective stop */
@@ -39,23 +39,23 @@ typedef struct lf_leap_stroke {
     double mu_min_rad;       /* smallest transmission angle over the effective stroke */
     double max_turn_rad[5];  /* largest |turn| of link angles from the crouch (unwrapped) */
     char note[LF_LEAP_TEXT_SIZE];
-} lf_leap_stroke;
+} lfi_leap_stroke;
 
-lf_status lf_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lf_leap_stroke *st,
+lf_status lfi_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lfi_leap_stroke *st,
                             lf_error *err);
 
 /* Range checks of the four definitions against their tables (params.c). */
-lf_status lf_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
+lf_status lfi_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
                              const lf_spring_def *spring, const lf_leap_def *leap, lf_error *err);
 
 /* Chain build with the stroke it used. */
-lf_status lf_leap_setup(const lf_leg_def *leg, const lf_body_def *body, const lf_spring_def *spring,
-                        const lf_leap_def *leap, lf_leap_chain *c, lf_leap_stroke *st,
+lf_status lfi_leap_setup(const lf_leg_def *leg, const lf_body_def *body, const lf_spring_def *spring,
+                        const lf_leap_def *leap, lf_leap_chain *c, lfi_leap_stroke *st,
                         lf_error *err);
 
 /* Kinematics of one rigid body of the chain in the world. Generalised
  * coordinates q = (th2, psi): crank angle, foot rotation about the toe. */
-typedef struct lf_leap_bk {
+typedef struct lfi_leap_bk {
     double complex r;  /* position */
     double complex v0; /* d r / d th2 */
     double complex v1; /* d r / d psi */
@@ -63,12 +63,12 @@ typedef struct lf_leap_bk {
     double th;         /* world angle of the body's link */
     double h, dh;      /* d th / d th2, d^2 th / d th2^2 */
     double m, Iz;      /* mass, inertia about its CoM */
-} lf_leap_bk;
+} lfi_leap_bk;
 
 /* Everything the dynamics needs at one state. */
-typedef struct lf_leap_ev {
+typedef struct lfi_leap_ev {
     lf_fourbar_kin kin;
-    lf_leap_bk b[LF_CHAIN_NBODIES]; /* [1..4] links, [0] body */
+    lfi_leap_bk b[LF_CHAIN_NBODIES]; /* [1..4] links, [0] body */
     double th2, psi, w2, wpsi;
     double phi, dphi, twist, torque, Vs;
     double J, dJ;            /* 1-DOF: M00 and its derivative */
@@ -76,35 +76,35 @@ typedef struct lf_leap_ev {
     double Qg[2], Qs, Qd, Qe[2];
     double ext[3]; /* fx, fz, my on the body */
     double T, Vg;  /* kinetic and gravitational energy */
-} lf_leap_ev;
+} lfi_leap_ev;
 
 /* Kinematics and the ext-free generalised forces at (th2, psi, w2, wpsi). */
-lf_status lf_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2, double wpsi,
-                       lf_leap_ev *e, lf_error *err);
+lf_status lfi_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2, double wpsi,
+                       lfi_leap_ev *e, lf_error *err);
 /* The body state seen by the external-force hook. */
-void lf_leap_ev_body_state(const lf_leap_ev *e, lf_leap_body_state *s);
+void lfi_leap_ev_body_state(const lfi_leap_ev *e, lf_leap_body_state *s);
 /* Add an external load on the body (fx_N, fz_N, my_Nm). */
-void lf_leap_ev_add_ext(lf_leap_ev *e, const double ext[3]);
+void lfi_leap_ev_add_ext(lfi_leap_ev *e, const double ext[3]);
 /* Accelerations: free = 0 foot held (psi'' = 0), 1 foot free about the toe. */
-lf_status lf_leap_ev_accel(const lf_leap_ev *e, int free, double *a2, double *apsi, lf_error *err);
+lf_status lfi_leap_ev_accel(const lfi_leap_ev *e, int free, double *a2, double *apsi, lf_error *err);
 /* Ground reaction on the foot (world) for the accelerations. */
-double complex lf_leap_ev_grf(const lf_leap_ev *e, const lf_leap_chain *c, double a2, double apsi);
+double complex lfi_leap_ev_grf(const lfi_leap_ev *e, const lf_leap_chain *c, double a2, double apsi);
 /* Generalised force the heel must supply on psi when the foot is held. */
-double lf_leap_ev_heel(const lf_leap_ev *e, double a2);
+double lfi_leap_ev_heel(const lfi_leap_ev *e, double a2);
 
 /* Direction of psi that lifts the heel (+1 / -1). */
-int lf_leap_heel_lift_dir(const lf_leap_chain *c);
+int lfi_leap_heel_lift_dir(const lf_leap_chain *c);
 
 /* World transform of a foot-frame point at foot rotation psi. */
-double complex lf_leap_world(const lf_leap_chain *c, double complex rf, double psi);
+double complex lfi_leap_world(const lf_leap_chain *c, double complex rf, double psi);
 
-static inline double lf_leap_wrap(double x)
+static inline double lfi_leap_wrap(double x)
 {
-    while (x > LF_LEAP_PI) {
-        x -= 2.0 * LF_LEAP_PI;
+    while (x > LFI_LEAP_PI) {
+        x -= 2.0 * LFI_LEAP_PI;
     }
-    while (x <= -LF_LEAP_PI) {
-        x += 2.0 * LF_LEAP_PI;
+    while (x <= -LFI_LEAP_PI) {
+        x += 2.0 * LFI_LEAP_PI;
     }
     return x;
 }

@@ -15,7 +15,7 @@
 
 #include "leap/leap_internal.h"
 
-#define DEG (LF_LEAP_PI / 180.0)
+#define DEG (LFI_LEAP_PI / 180.0)
 
 typedef struct wbuf {
     char *buf;
@@ -68,8 +68,8 @@ long lf_leap_export_mjcf(const lf_leg_def *leg, const lf_body_def *body,
                          size_t cap, lf_error *err)
 {
     lf_leap_chain c;
-    lf_leap_stroke st;
-    if (lf_leap_setup(leg, body, spring, leap, &c, &st, err) != LF_OK) {
+    lfi_leap_stroke st;
+    if (lfi_leap_setup(leg, body, spring, leap, &c, &st, err) != LF_OK) {
         return -1;
     }
     lf_fourbar_kin k;

@@ -9,7 +9,7 @@
 #include "leap/leap_internal.h"
 #include "leapflap/leap.h"
 
-#define DEG (LF_LEAP_PI / 180.0)
+#define DEG (LFI_LEAP_PI / 180.0)
 
 /* ---- [body] ------------------------------------------------------------------------------- */
 
@@ -26,7 +26,7 @@ static const lf_param body_rows[] = {
          "body CoM in the coupler frame: distance from joint A along A->B (default: at B)"),
     BODY("com_y_m", "m", 0.0, -10.0, 10.0, com_y_m,
          "body CoM in the coupler frame: distance to the left of A->B"),
-    BODY("pitch_offset_rad", "rad", 0.0, -LF_LEAP_PI, LF_LEAP_PI, pitch_offset_rad,
+    BODY("pitch_offset_rad", "rad", 0.0, -LFI_LEAP_PI, LFI_LEAP_PI, pitch_offset_rad,
          "body axis relative to the coupler line A->B: pitch = coupler world angle + offset"),
     BODY("drag_area_m2", "m^2", 0.0, 0.0, 10.0, drag_area_m2,
          "body drag area Cd*A in the ballistic phase (0: none, the paper's ballistic leap)"),
@@ -61,20 +61,20 @@ static const lf_param spring_rows[] = {
     LF_P_ENUM("spring", "preload", 0, preload_names, lf_spring_def, preload,
               "how the preload is given: windup (windup_rad), torque (preload_torque_Nm) or "
               "rest_angle (rest_angle_rad)"),
-    LF_P_DOUBLE_F("spring", "windup_rad", "rad", 2.7, 0.0, 2.0 * LF_LEAP_PI, lf_spring_def,
+    LF_P_DOUBLE_F("spring", "windup_rad", "rad", 2.7, 0.0, 2.0 * LFI_LEAP_PI, lf_spring_def,
                   windup_rad, LF_PF_MIN_EXCL,
                   "twist of the spring from rest at the crouch (paper theta_max; ERRATA #4: 2.7 "
                   "is the self-consistent reading, 2.6 the printed value)"),
     LF_P_DOUBLE_F("spring", "preload_torque_Nm", "N*m", 4.32, 0.0, 1.0e4, lf_spring_def,
                   preload_torque_Nm, LF_PF_MIN_EXCL,
                   "spring torque at the crouch, per leg, when preload = torque (paper: 4.32 N*m)"),
-    LF_P_DOUBLE("spring", "rest_angle_rad", "rad", 0.0, -4.0 * LF_LEAP_PI, 4.0 * LF_LEAP_PI,
+    LF_P_DOUBLE("spring", "rest_angle_rad", "rad", 0.0, -4.0 * LFI_LEAP_PI, 4.0 * LFI_LEAP_PI,
                 lf_spring_def, rest_angle_rad,
                 "joint angle at which the spring is relaxed, when preload = rest_angle (joint "
                 "angles: O2 th2, A th3-th2, B th4-th3, O4 th4)"),
     LF_P_DOUBLE("spring", "damping_Nms_per_radian", "N*m*s/rad", 0.0, 0.0, 1.0e3, lf_spring_def,
                 damping_Nms_per_radian, "viscous damping in the spring joint, per leg"),
-    LF_P_DLIST("spring", "twist_rad", "rad", 0.0, 2.0 * LF_LEAP_PI, lf_spring_def, twist_rad,
+    LF_P_DLIST("spring", "twist_rad", "rad", 0.0, 2.0 * LFI_LEAP_PI, lf_spring_def, twist_rad,
                ntwist, LF_SPRING_TABLE_MAX,
                "non-linear spring: twists of the torque table, ascending from 0 (empty: linear)"),
     LF_P_DLIST("spring", "torque_Nm", "N*m", 0.0, 1.0e4, lf_spring_def, torque_Nm, ntorque,
@@ -102,17 +102,17 @@ static const char *const size_names[] = {"stiffness", "windup", NULL};
     LF_P_DOUBLE_F("leap", key, unit, def, lo, hi, lf_leap_def, field, LF_PF_MIN_EXCL, doc)
 
 static const lf_param leap_rows[] = {
-    LEAP("crouch_rad", "rad", 160.0 * DEG, -2.0 * LF_LEAP_PI, 2.0 * LF_LEAP_PI, crouch_rad,
+    LEAP("crouch_rad", "rad", 160.0 * DEG, -2.0 * LFI_LEAP_PI, 2.0 * LFI_LEAP_PI, crouch_rad,
          "crank angle th2 (from the foot line O2->O4) at the crouch, where the stance starts"),
-    LEAP("stop_rad", "rad", 0.0, -2.0 * LF_LEAP_PI, 2.0 * LF_LEAP_PI, stop_rad,
+    LEAP("stop_rad", "rad", 0.0, -2.0 * LFI_LEAP_PI, 2.0 * LFI_LEAP_PI, stop_rad,
          "crank angle of the mechanical stop at full extension (moved short of a collinear "
          "pose by stop_margin_rad)"),
-    LEAP("stop_margin_rad", "rad", 5.0 * DEG, 0.0, 0.5 * LF_LEAP_PI, stop_margin_rad,
+    LEAP("stop_margin_rad", "rad", 5.0 * DEG, 0.0, 0.5 * LFI_LEAP_PI, stop_margin_rad,
          "the stop is kept at least this crank angle short of a collinear pose (spec 3.1: the "
          "paper's leg sits on the change point)"),
-    LEAP("collinear_mu_rad", "rad", 1.0 * DEG, 0.0, 0.25 * LF_LEAP_PI, collinear_mu_rad,
+    LEAP("collinear_mu_rad", "rad", 1.0 * DEG, 0.0, 0.25 * LFI_LEAP_PI, collinear_mu_rad,
          "a pose whose transmission angle falls below this counts as collinear (singular)"),
-    LEAP("foot_angle_rad", "rad", 42.0 * DEG, -LF_LEAP_PI, LF_LEAP_PI, foot_angle_rad,
+    LEAP("foot_angle_rad", "rad", 42.0 * DEG, -LFI_LEAP_PI, LFI_LEAP_PI, foot_angle_rad,
          "inclination of the foot line O2->O4 above the ground (the tarsus); the default gives "
          "a leap near 45 degrees"),
     LEAP("joint_height_m", "m", 0.02, 0.0, 10.0, joint_height_m,
@@ -193,7 +193,7 @@ static lf_status check_table(const lf_spring_def *s, lf_error *err)
     return LF_OK;
 }
 
-lf_status lf_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
+lf_status lfi_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
                              const lf_spring_def *spring, const lf_leap_def *leap, lf_error *err)
 {
     if (!leg || !body || !spring || !leap) {
@@ -201,13 +201,13 @@ lf_status lf_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
     }
     lf_status s = lf_leg_validate(leg, err);
     if (s == LF_OK) {
-        s = lfc_check_struct(&lf_body_table, body, err);
+        s = lfi_cfg_check_struct(&lf_body_table, body, err);
     }
     if (s == LF_OK) {
-        s = lfc_check_struct(&lf_spring_table, spring, err);
+        s = lfi_cfg_check_struct(&lf_spring_table, spring, err);
     }
     if (s == LF_OK) {
-        s = lfc_check_struct(&lf_leap_table, leap, err);
+        s = lfi_cfg_check_struct(&lf_leap_table, leap, err);
     }
     if (s == LF_OK) {
         s = check_table(spring, err);

@@ -14,7 +14,7 @@
 #include "leap/leap_internal.h"
 #include "ode/ode.h"
 
-#define DEG (LF_LEAP_PI / 180.0)
+#define DEG (LFI_LEAP_PI / 180.0)
 
 /* stance states: th2, psi, w2, wpsi, damping work, external work */
 enum { S_TH2, S_PSI, S_W2, S_WPSI, S_WDAMP, S_WEXT, S_N };
@@ -67,7 +67,7 @@ size_t lf_leap_samples_bound(const lf_leap_def *leap)
 /* ---- stance ---------------------------------------------------------------------------------- */
 
 typedef struct stance_pt {
-    lf_leap_ev e;
+    lfi_leap_ev e;
     double a2, apsi;
     double complex F; /* ground reaction on the foot */
     double lambda;    /* heel generalised force (foot held) */
@@ -91,27 +91,27 @@ static int stance_eval(run_ctx *x, double t, const double *y, stance_pt *p)
     lf_error err;
     double wpsi = x->free_foot ? y[S_WPSI] : 0.0;
     double psi = x->toe_mode ? y[S_PSI] : 0.0;
-    if (lf_leap_eval(x->c, y[S_TH2], psi, y[S_W2], wpsi, &p->e, &err) != LF_OK) {
+    if (lfi_leap_eval(x->c, y[S_TH2], psi, y[S_W2], wpsi, &p->e, &err) != LF_OK) {
         x->eval_failed = 1;
         snprintf(x->eval_msg, sizeof x->eval_msg, "%s", err.msg);
         return 1;
     }
-    lf_leap_ev_body_state(&p->e, &p->bs);
+    lfi_leap_ev_body_state(&p->e, &p->bs);
     p->bs.pitch_rad = p->e.b[LF_CHAIN_BODY].th + x->c->body_pitch_offset_rad;
     if (x->o->ext) {
         double ext[3];
         if (call_hook(x, t, &p->bs, ext) != 0) {
             return -1;
         }
-        lf_leap_ev_add_ext(&p->e, ext);
+        lfi_leap_ev_add_ext(&p->e, ext);
     }
-    if (lf_leap_ev_accel(&p->e, x->free_foot, &p->a2, &p->apsi, &err) != LF_OK) {
+    if (lfi_leap_ev_accel(&p->e, x->free_foot, &p->a2, &p->apsi, &err) != LF_OK) {
         x->eval_failed = 1;
         snprintf(x->eval_msg, sizeof x->eval_msg, "%s", err.msg);
         return 1;
     }
-    p->F = lf_leap_ev_grf(&p->e, x->c, p->a2, p->apsi);
-    p->lambda = x->free_foot ? 0.0 : lf_leap_ev_heel(&p->e, p->a2);
+    p->F = lfi_leap_ev_grf(&p->e, x->c, p->a2, p->apsi);
+    p->lambda = x->free_foot ? 0.0 : lfi_leap_ev_heel(&p->e, p->a2);
     return 0;
 }
 
@@ -134,12 +134,12 @@ static int stance_rhs(double t, const double *y, double *yd, void *user)
     return 0;
 }
 
-static double min_ground(const run_ctx *x, const lf_leap_ev *e)
+static double min_ground(const run_ctx *x, const lfi_leap_ev *e)
 {
     /* A, B, the body CoM and O4: the moving points that could hit the ground */
-    double complex pa = lf_leap_world(x->c, CMPLX(e->kin.ax_m, e->kin.ay_m), e->psi);
-    double complex pb = lf_leap_world(x->c, CMPLX(e->kin.bx_m, e->kin.by_m), e->psi);
-    double complex po4 = lf_leap_world(x->c, x->c->fb.ground_m, e->psi);
+    double complex pa = lfi_leap_world(x->c, CMPLX(e->kin.ax_m, e->kin.ay_m), e->psi);
+    double complex pb = lfi_leap_world(x->c, CMPLX(e->kin.bx_m, e->kin.by_m), e->psi);
+    double complex po4 = lfi_leap_world(x->c, x->c->fb.ground_m, e->psi);
     double z[4] = {cimag(pa), cimag(pb), cimag(e->b[LF_CHAIN_BODY].r), cimag(po4)};
     double m = INFINITY;
     for (int i = 0; i < 4; i++) {
@@ -264,7 +264,7 @@ static void lock_leg(run_ctx *x, const double *y, const stance_pt *p, lf_leap_re
     double M = vehicle_mass(c);
     double complex rg = 0.0, P = 0.0;
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
-        const lf_leap_bk *b = &p->e.b[i];
+        const lfi_leap_bk *b = &p->e.b[i];
         rg += b->m * b->r;
         P += b->m * (b->v0 * w2 + b->v1 * wpsi);
     }
@@ -272,7 +272,7 @@ static void lock_leg(run_ctx *x, const double *y, const stance_pt *p, lf_leap_re
     double complex vg = P / M;
     double H = 0.0, IG = 0.0, ke0 = 0.0;
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
-        const lf_leap_bk *b = &p->e.b[i];
+        const lfi_leap_bk *b = &p->e.b[i];
         double complex v = b->v0 * w2 + b->v1 * wpsi, d = b->r - rg;
         double om = b->h * w2 + wpsi;
         H += b->Iz * om + b->m * cimag(conj(d) * v);
@@ -288,10 +288,10 @@ static void lock_leg(run_ctx *x, const double *y, const stance_pt *p, lf_leap_re
     double complex pts[P_N];
     pts[P_TOE] = c->toe_x_m;
     pts[P_HEEL] = c->toe_x_m + cexp(I * psi) * (c->heel_x_m - c->toe_x_m);
-    pts[P_O2] = lf_leap_world(c, 0.0, psi);
-    pts[P_A] = lf_leap_world(c, CMPLX(p->e.kin.ax_m, p->e.kin.ay_m), psi);
-    pts[P_B] = lf_leap_world(c, CMPLX(p->e.kin.bx_m, p->e.kin.by_m), psi);
-    pts[P_O4] = lf_leap_world(c, c->fb.ground_m, psi);
+    pts[P_O2] = lfi_leap_world(c, 0.0, psi);
+    pts[P_A] = lfi_leap_world(c, CMPLX(p->e.kin.ax_m, p->e.kin.ay_m), psi);
+    pts[P_B] = lfi_leap_world(c, CMPLX(p->e.kin.bx_m, p->e.kin.by_m), psi);
+    pts[P_O4] = lfi_leap_world(c, c->fb.ground_m, psi);
     pts[P_BODY] = p->e.b[LF_CHAIN_BODY].r;
     for (int i = 0; i < P_N; i++) {
         x->dp[i] = pts[i] - rg;
@@ -463,8 +463,8 @@ static lf_status run_flight(run_ctx *x, double t, double *fy, lf_leap_result *r,
         r->range_m = fy[F_X] - x0;
         return LF_OK;
     }
-    lf_ode_opts oo;
-    lf_ode_opts_default(&oo);
+    lfi_ode_opts oo;
+    lfi_ode_opts_default(&oo);
     oo.rtol = lp->rtol;
     oo.atol = lp->atol;
     oo.nroots = 1 + P_N;
@@ -478,7 +478,7 @@ static lf_status run_flight(run_ctx *x, double t, double *fy, lf_leap_result *r,
     if (flight_eval(x, t, fy, &p) != 0) {
         return hook_fail(x, err);
     }
-    lf_ode *ode = lf_ode_create(F_N, flight_rhs, x, &oo, t, fy, err);
+    lfi_ode *ode = lfi_ode_create(F_N, flight_rhs, x, &oo, t, fy, err);
     if (!ode) {
         return x->hook_rc ? hook_fail(x, err) : LF_ESOLVER;
     }
@@ -488,7 +488,7 @@ static lf_status run_flight(run_ctx *x, double t, double *fy, lf_leap_result *r,
     while (!done) {
         double tout = fmin(r->t_s + j * lp->flight_dt_s, t_end);
         int ev = -1, evs[1 + P_N];
-        st = lf_ode_advance(ode, tout, &t, fy, &ev, evs, err);
+        st = lfi_ode_advance(ode, tout, &t, fy, &ev, evs, err);
         if (st != LF_OK) {
             if (x->hook_rc) {
                 st = hook_fail(x, err);
@@ -513,7 +513,7 @@ static lf_status run_flight(run_ctx *x, double t, double *fy, lf_leap_result *r,
             r->apex_reached = 1;
             r->apex_time_s = t;
             r->apex_height_m = fy[F_Z];
-            st = lf_ode_reinit(ode, t, fy, err);
+            st = lfi_ode_reinit(ode, t, fy, err);
             if (st != LF_OK) {
                 break;
             }
@@ -536,10 +536,10 @@ static lf_status run_flight(run_ctx *x, double t, double *fy, lf_leap_result *r,
         }
     }
     long nst = 0, nrhs = 0;
-    lf_ode_stats(ode, &nst, &nrhs);
+    lfi_ode_stats(ode, &nst, &nrhs);
     r->nsteps += nst;
     r->nrhs += nrhs;
-    lf_ode_free(ode);
+    lfi_ode_free(ode);
     r->end_time_s = t;
     r->range_m = fy[F_X] - x0;
     return st;
@@ -567,8 +567,8 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
     r->slip_time_s = -1.0;
     r->heel_lift_time_s = -1.0;
     lf_leap_chain c;
-    lf_leap_stroke st;
-    lf_status s = lf_leap_setup(leg, body, spring, leap, &c, &st, err);
+    lfi_leap_stroke st;
+    lf_status s = lfi_leap_setup(leg, body, spring, leap, &c, &st, err);
     if (s != LF_OK) {
         return s;
     }
@@ -578,7 +578,7 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
     x.leap = leap;
     x.o = o;
     x.toe_mode = leap->foot_mode == LF_FOOT_TOE;
-    x.heel_dir = lf_leap_heel_lift_dir(&c);
+    x.heel_dir = lfi_leap_heel_lift_dir(&c);
     x.drag_k = 0.5 * leap->air_density_kg_m3 * body->drag_area_m2;
     r->stop_rad = st.stop_rad;
     r->stop_moved = st.stop_moved;
@@ -592,9 +592,9 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
         return x.hook_rc ? hook_fail(&x, err) : eval_fail(&x, t, err);
     }
     {
-        double complex p0 = lf_leap_world(&c, CMPLX(p.e.kin.ax_m, p.e.kin.ay_m), 0.0);
-        double complex p1 = lf_leap_world(&c, CMPLX(p.e.kin.bx_m, p.e.kin.by_m), 0.0);
-        double complex p3 = lf_leap_world(&c, c.fb.ground_m, 0.0);
+        double complex p0 = lfi_leap_world(&c, CMPLX(p.e.kin.ax_m, p.e.kin.ay_m), 0.0);
+        double complex p1 = lfi_leap_world(&c, CMPLX(p.e.kin.bx_m, p.e.kin.by_m), 0.0);
+        double complex p3 = lfi_leap_world(&c, c.fb.ground_m, 0.0);
         x.ground_z0[0] = cimag(p0);
         x.ground_z0[1] = cimag(p1);
         x.ground_z0[2] = cimag(p.e.b[LF_CHAIN_BODY].r);
@@ -652,10 +652,10 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
         return LF_OK;
     }
 
-    lf_ode *ode = NULL;
+    lfi_ode *ode = NULL;
     if (!lifted) {
-        lf_ode_opts oo;
-        lf_ode_opts_default(&oo);
+        lfi_ode_opts oo;
+        lfi_ode_opts_default(&oo);
         oo.rtol = leap->rtol;
         oo.atol = leap->atol;
         oo.nroots = E_N;
@@ -663,7 +663,7 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
         static const int dirs[E_N] = {-1, +1, -1, -1, -1, -1};
         oo.root_dir = dirs;
         oo.max_steps = 200000;
-        ode = lf_ode_create(S_N, stance_rhs, &x, &oo, t, y, err);
+        ode = lfi_ode_create(S_N, stance_rhs, &x, &oo, t, y, err);
         if (!ode) {
             return LF_ESOLVER;
         }
@@ -673,18 +673,18 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
     while (!lifted) {
         double tout = fmin(j * leap->stance_dt_s, leap->max_stance_time_s);
         int ev = -1, evs[E_N];
-        s = lf_ode_advance(ode, tout, &t, y, &ev, evs, err);
+        s = lfi_ode_advance(ode, tout, &t, y, &ev, evs, err);
         if (s != LF_OK) {
             if (x.hook_rc) {
                 s = hook_fail(&x, err);
             } else if (x.eval_failed) {
                 s = eval_fail(&x, t, err);
             }
-            lf_ode_free(ode);
+            lfi_ode_free(ode);
             return s;
         }
         if (stance_eval(&x, t, y, &p) != 0) {
-            lf_ode_free(ode);
+            lfi_ode_free(ode);
             return x.hook_rc ? hook_fail(&x, err) : eval_fail(&x, t, err);
         }
         stance_sample(&x, t, y, &p, &smp);
@@ -730,7 +730,7 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
         }
         if (evs[E_HEEL] && x.toe_mode) {
             if (++heel_events > 1000) {
-                lf_ode_free(ode);
+                lfi_ode_free(ode);
                 return lf_error_set(err, LF_ESOLVER,
                                     "leap: the heel chattered (more than 1000 lifts and strikes "
                                     "by t = %.9g s)",
@@ -751,19 +751,19 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
                 y[S_PSI] = 0.0;
                 x.free_foot = 0;
             }
-            s = lf_ode_reinit(ode, t, y, err);
+            s = lfi_ode_reinit(ode, t, y, err);
             if (s != LF_OK) {
-                lf_ode_free(ode);
+                lfi_ode_free(ode);
                 return s;
             }
         }
     }
     if (ode) {
         long nst = 0, nrhs = 0;
-        lf_ode_stats(ode, &nst, &nrhs);
+        lfi_ode_stats(ode, &nst, &nrhs);
         r->nsteps = nst;
         r->nrhs = nrhs;
-        lf_ode_free(ode);
+        lfi_ode_free(ode);
     }
     r->damping_loss_J = y[S_WDAMP];
     if (!lifted) {

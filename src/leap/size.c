@@ -80,7 +80,7 @@ lf_status lf_leap_size_spring(const lf_leg_def *leg, const lf_body_def *body,
         p0 = spring->stiffness_Nm_per_radian;
     } else {
         lo_lim = 1e-6;
-        hi_lim = spring->ntwist > 0 ? spring->twist_rad[spring->ntwist - 1] : 2.0 * LF_LEAP_PI;
+        hi_lim = spring->ntwist > 0 ? spring->twist_rad[spring->ntwist - 1] : 2.0 * LFI_LEAP_PI;
         p0 = fmin(fmax(w0, lo_lim), hi_lim);
     }
     const char *pname = z.param == LF_SIZE_STIFFNESS ? "stiffness" : "windup";

@@ -9,9 +9,9 @@
 /* x shifted by whole turns into [lo, lo + 2 pi). */
 static double into(double x, double lo)
 {
-    double t = fmod(x - lo, 2.0 * LF_PI);
+    double t = fmod(x - lo, 2.0 * LFI_LINK_PI);
     if (t < 0.0) {
-        t += 2.0 * LF_PI;
+        t += 2.0 * LFI_LINK_PI;
     }
     return lo + t;
 }
@@ -24,7 +24,7 @@ static int cyclic_order(const double *t, int n, int dir)
         double step = into(dir * (t[j + 1] - t[j]), 0.0);
         sum += step;
     }
-    return sum < 2.0 * LF_PI;
+    return sum < 2.0 * LFI_LINK_PI;
 }
 
 lf_status lf_fourbar_defects(const lf_fourbar *fb, const double *theta2_rad, const lf_branch *br,

@@ -10,7 +10,7 @@
 
 #include "linkage/linkage_internal.h"
 
-#define RAD2DEG (180.0 / LF_PI)
+#define RAD2DEG (180.0 / LFI_LINK_PI)
 
 double lf_fourbar_length(const lf_fourbar *fb, int link)
 {
@@ -23,7 +23,7 @@ double lf_fourbar_length(const lf_fourbar *fb, int link)
     }
 }
 
-const char *lf_link_name(int link)
+const char *lfi_link_name(int link)
 {
     switch (link) {
     case LF_GROUND: return "ground";
@@ -44,13 +44,13 @@ lf_status lf_fourbar_check(const lf_fourbar *fb, lf_error *err)
         double L = lf_fourbar_length(fb, k);
         if (!isfinite(L) || !(L > 0.0)) {
             return lf_error_set(err, LF_EINVAL, "four-bar: %s length = %g: must be finite and > 0",
-                                lf_link_name(k), L);
+                                lfi_link_name(k), L);
         }
-        if (!(L >= LF_LENGTH_MIN && L <= LF_LENGTH_MAX)) {
+        if (!(L >= LFI_LINK_LENGTH_MIN && L <= LFI_LINK_LENGTH_MAX)) {
             return lf_error_set(err, LF_EINVAL,
                                 "four-bar: %s length = %g: must lie in [%g, %g] (any one length "
                                 "unit; choose a unit that brings the lengths into this range)",
-                                lf_link_name(k), L, LF_LENGTH_MIN, LF_LENGTH_MAX);
+                                lfi_link_name(k), L, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
         }
         if (L < lf_fourbar_length(fb, is)) {
             is = k;
@@ -60,12 +60,12 @@ lf_status lf_fourbar_check(const lf_fourbar *fb, lf_error *err)
         }
     }
     double ratio = lf_fourbar_length(fb, il) / lf_fourbar_length(fb, is);
-    if (!(ratio <= LF_LENGTH_RATIO_MAX)) {
+    if (!(ratio <= LFI_LINK_LENGTH_RATIO_MAX)) {
         return lf_error_set(err, LF_EINVAL,
                             "four-bar: the longest link (%s %g) is %.3g times the shortest (%s "
                             "%g): the ratio must be at most %g (a degenerate chain)",
-                            lf_link_name(il), lf_fourbar_length(fb, il), ratio, lf_link_name(is),
-                            lf_fourbar_length(fb, is), LF_LENGTH_RATIO_MAX);
+                            lfi_link_name(il), lf_fourbar_length(fb, il), ratio, lfi_link_name(is),
+                            lf_fourbar_length(fb, is), LFI_LINK_LENGTH_RATIO_MAX);
     }
     return LF_OK;
 }
@@ -229,11 +229,11 @@ lf_status lf_fourbar_classify(const lf_fourbar *fb_in, double rtol, lf_fourbar_c
  * by this much (relative to its longest side) and is then taken as flat. */
 #define LF_CLOSE_SLACK 1e-10
 
-double lf_wrap_pi(double x)
+double lfi_link_wrap_pi(double x)
 {
-    double r = remainder(x, 2.0 * LF_PI);
-    if (r <= -LF_PI) {
-        r += 2.0 * LF_PI;
+    double r = remainder(x, 2.0 * LFI_LINK_PI);
+    if (r <= -LFI_LINK_PI) {
+        r += 2.0 * LFI_LINK_PI;
     }
     return r;
 }
@@ -341,7 +341,7 @@ lf_status lf_fourbar_position(const lf_fourbar *fb_in, lf_branch br, double thet
                             theta2_rad * RAD2DEG, e * sc, fabs(b - c) * sc, (b + c) * sc);
     }
     double psi = atan2(ey, ex);
-    double t3 = lf_wrap_pi(br == LF_BRANCH_OPEN ? psi + gam : psi - gam);
+    double t3 = lfi_link_wrap_pi(br == LF_BRANCH_OPEN ? psi + gam : psi - gam);
     double bx = ax + b * cos(t3), by = ay + b * sin(t3);
     double t4 = atan2(by, bx - d);
     memset(kin, 0, sizeof *kin);
@@ -353,7 +353,7 @@ lf_status lf_fourbar_position(const lf_fourbar *fb_in, lf_branch br, double thet
     kin->ay_m = ay * sc;
     kin->bx_m = bx * sc;
     kin->by_m = by * sc;
-    kin->mu_rad = fabs(remainder(t3 - t4, LF_PI));
+    kin->mu_rad = fabs(remainder(t3 - t4, LFI_LINK_PI));
     double m = sin(t4 - t3);
     kin->toggle_margin = br == LF_BRANCH_OPEN ? m : -m;
     if (kin->toggle_margin < 0.0) {
@@ -400,7 +400,7 @@ lf_status lf_fourbar_kinematics(const lf_fourbar *fb, lf_branch br, double theta
                                 "rad/s, acceleration = %g rad/s^2 give a %s rate %g rad/s and "
                                 "acceleration %g rad/s^2 beyond the double range: reduce the "
                                 "input rate or acceleration",
-                                theta2_rad * RAD2DEG, omega2_rad_s, alpha2_rad_s2, lf_link_name(k),
+                                theta2_rad * RAD2DEG, omega2_rad_s, alpha2_rad_s2, lfi_link_name(k),
                                 kin->omega_rad_s[k], kin->alpha_rad_s2[k]);
         }
     }
@@ -449,7 +449,7 @@ lf_status lf_fourbar_link_point(const lf_fourbar *fb, const lf_fourbar_kin *kin,
             if (!isfinite(v[f])) {
                 return lf_error_set(err, LF_EINVAL,
                                     "link point: kinematic state %s[%d] (%s) = %g: must be finite",
-                                    fields[f], k, lf_link_name(k), v[f]);
+                                    fields[f], k, lfi_link_name(k), v[f]);
             }
         }
     }
@@ -488,7 +488,7 @@ lf_status lf_fourbar_link_point(const lf_fourbar *fb, const lf_fourbar_kin *kin,
             return lf_error_set(err, LF_EINVAL,
                                 "link point: p = %g on the %s gives a position, velocity or "
                                 "acceleration beyond the double range: reduce p or the rates",
-                                p_m, lf_link_name(link));
+                                p_m, lfi_link_name(link));
         }
     }
     return LF_OK;
@@ -539,14 +539,14 @@ lf_status lf_fourbar_range_of(const lf_fourbar *fb_in, lf_fourbar_range *r, lf_e
     } else if (through0 && throughpi) {
         r->full_rotation = 1;
         r->nintervals = 1;
-        r->lo_rad[0] = -LF_PI;
-        r->hi_rad[0] = LF_PI;
+        r->lo_rad[0] = -LFI_LINK_PI;
+        r->hi_rad[0] = LFI_LINK_PI;
         /* change points (branches meet while the input keeps turning) */
         if (fabs(hi - 1.0) <= LF_RANGE_SLACK) {
             r->toggle_rad[r->ntoggles++] = 0.0;
         }
         if (fabs(lo + 1.0) <= LF_RANGE_SLACK) {
-            r->toggle_rad[r->ntoggles++] = LF_PI;
+            r->toggle_rad[r->ntoggles++] = LFI_LINK_PI;
         }
     } else if (through0) {
         double t = acos(fmax(-1.0, fmin(1.0, lo)));
@@ -562,23 +562,23 @@ lf_status lf_fourbar_range_of(const lf_fourbar *fb_in, lf_fourbar_range *r, lf_e
         double t = acos(fmax(-1.0, fmin(1.0, hi)));
         r->nintervals = 1;
         r->lo_rad[0] = t;
-        r->hi_rad[0] = 2.0 * LF_PI - t;
+        r->hi_rad[0] = 2.0 * LFI_LINK_PI - t;
         r->toggle_rad[r->ntoggles++] = t;
-        r->toggle_rad[r->ntoggles++] = 2.0 * LF_PI - t;
+        r->toggle_rad[r->ntoggles++] = 2.0 * LFI_LINK_PI - t;
         if (fabs(lo + 1.0) <= LF_RANGE_SLACK) {
-            r->toggle_rad[r->ntoggles++] = LF_PI;
+            r->toggle_rad[r->ntoggles++] = LFI_LINK_PI;
         }
     } else {
         double t1 = acos(fmax(-1.0, fmin(1.0, hi))), t2 = acos(fmax(-1.0, fmin(1.0, lo)));
         r->nintervals = 2;
         r->lo_rad[0] = t1;
         r->hi_rad[0] = t2;
-        r->lo_rad[1] = 2.0 * LF_PI - t2;
-        r->hi_rad[1] = 2.0 * LF_PI - t1;
+        r->lo_rad[1] = 2.0 * LFI_LINK_PI - t2;
+        r->hi_rad[1] = 2.0 * LFI_LINK_PI - t1;
         r->toggle_rad[r->ntoggles++] = t1;
         r->toggle_rad[r->ntoggles++] = t2;
-        r->toggle_rad[r->ntoggles++] = 2.0 * LF_PI - t2;
-        r->toggle_rad[r->ntoggles++] = 2.0 * LF_PI - t1;
+        r->toggle_rad[r->ntoggles++] = 2.0 * LFI_LINK_PI - t2;
+        r->toggle_rad[r->ntoggles++] = 2.0 * LFI_LINK_PI - t1;
     }
 
     /* Output limits: crank and coupler collinear, O2B = a + b or |b - a|. */
@@ -593,12 +593,12 @@ lf_status lf_fourbar_range_of(const lf_fourbar *fb_in, lf_fourbar_range *r, lf_e
             continue;
         }
         double phi = acos(fmax(-1.0, fmin(1.0, cphi)));
-        int nsol = phi > 0.0 && phi < LF_PI ? 2 : 1;
+        int nsol = phi > 0.0 && phi < LFI_LINK_PI ? 2 : 1;
         for (int sgn = 0; sgn < nsol; sgn++) {
             double ang = sgn ? -phi : phi; /* direction of O2->B */
             double bx = rr * cos(ang), by = rr * sin(ang);
-            double t2 = (ext || a > b) ? ang : ang + LF_PI;
-            t2 = lf_wrap_pi(t2);
+            double t2 = (ext || a > b) ? ang : ang + LFI_LINK_PI;
+            t2 = lfi_link_wrap_pi(t2);
             double t4 = atan2(by, bx - d);
             /* which branch holds this pose */
             int found = 0;
@@ -615,7 +615,7 @@ lf_status lf_fourbar_range_of(const lf_fourbar *fb_in, lf_fourbar_range *r, lf_e
                         for (int q = 0; q < r->nintervals && !r->full_rotation; q++) {
                             double u = t2;
                             while (u < r->lo_rad[q] - 1e-9) {
-                                u += 2.0 * LF_PI;
+                                u += 2.0 * LFI_LINK_PI;
                             }
                             if (u <= r->hi_rad[q] + 1e-9) {
                                 t2 = u;
@@ -656,8 +656,8 @@ lf_status lf_fourbar_track_init(lf_fourbar_tracker *t, const lf_fourbar *fb, lf_
 /* 1 if the closed interval [u, v] (u <= v) contains x + 2 pi n for some n. */
 static int arc_contains(double u, double v, double x)
 {
-    double n = ceil((u - x) / (2.0 * LF_PI));
-    return x + n * 2.0 * LF_PI <= v;
+    double n = ceil((u - x) / (2.0 * LFI_LINK_PI));
+    return x + n * 2.0 * LFI_LINK_PI <= v;
 }
 
 lf_status lf_fourbar_track(lf_fourbar_tracker *t, double theta2_rad, lf_fourbar_kin *kin,
@@ -678,7 +678,7 @@ lf_status lf_fourbar_track(lf_fourbar_tracker *t, double theta2_rad, lf_fourbar_
     double lo, hi;
     cos_bounds(&t->fb, &lo, &hi);
     double cmax = arc_contains(u, v, 0.0) ? 1.0 : fmax(cos(u), cos(v));
-    double cmin = arc_contains(u, v, LF_PI) ? -1.0 : fmin(cos(u), cos(v));
+    double cmin = arc_contains(u, v, LFI_LINK_PI) ? -1.0 : fmin(cos(u), cos(v));
     if (cmax > hi + LF_RANGE_SLACK || cmin < lo - LF_RANGE_SLACK) {
         return lf_error_set(err, LF_EASSEMBLY,
                             "four-bar tracking: the step of the input from %.6g deg to %.6g deg "
@@ -689,7 +689,7 @@ lf_status lf_fourbar_track(lf_fourbar_tracker *t, double theta2_rad, lf_fourbar_
     lf_fourbar_range r;
     if (lf_fourbar_range_of(&t->fb, &r, NULL) == LF_OK) {
         for (int i = 0; i < r.ntoggles; i++) {
-            int at_start = fabs(lf_wrap_pi(prev - r.toggle_rad[i])) <= 1e-12;
+            int at_start = fabs(lfi_link_wrap_pi(prev - r.toggle_rad[i])) <= 1e-12;
             if (step != 0.0 && !at_start && arc_contains(u, v, r.toggle_rad[i])) {
                 ev |= LF_TRACK_TOGGLE;
             }

@@ -36,7 +36,7 @@ lf_status lf_fourbar_invert(const lf_fourbar *fb, int fixed, int input, lf_fourb
         return lf_error_set(err, LF_EINVAL,
                             "four-bar inversion: input link %d (%s) is not adjacent to the fixed "
                             "link %d (%s); the input must share a joint with the fixed link",
-                            input, lf_link_name(input), fixed, lf_link_name(fixed));
+                            input, lfi_link_name(input), fixed, lfi_link_name(fixed));
     }
     memset(inv, 0, sizeof *inv);
     inv->fixed = fixed;
@@ -88,12 +88,12 @@ static lf_status check_inv(const lf_fourbar_inv *inv, lf_error *err)
             return lf_error_set(err, LF_EINVAL,
                                 "four-bar inversion: role[%d] (%s) = %d: must be 1..4 (build the "
                                 "inversion with lf_fourbar_invert)",
-                                k, lf_link_name(k), inv->role[k]);
+                                k, lfi_link_name(k), inv->role[k]);
         }
         if (inv->flip[k] != 0 && inv->flip[k] != 1) {
             return lf_error_set(err, LF_EINVAL,
                                 "four-bar inversion: flip[%d] (%s) = %d: must be 0 or 1", k,
-                                lf_link_name(k), inv->flip[k]);
+                                lfi_link_name(k), inv->flip[k]);
         }
     }
     return LF_OK;
@@ -120,7 +120,7 @@ lf_status lf_fourbar_inv_link(const lf_fourbar_inv *inv, const lf_fourbar_kin *k
                             r, kin->theta_rad[r], kin->h[r], kin->dh_per_rad[r]);
     }
     if (theta_rad) {
-        *theta_rad = lf_wrap_pi(kin->theta_rad[r] + (inv->flip[link] ? LF_PI : 0.0));
+        *theta_rad = lfi_link_wrap_pi(kin->theta_rad[r] + (inv->flip[link] ? LFI_LINK_PI : 0.0));
     }
     if (h) {
         *h = kin->h[r];
@@ -168,7 +168,7 @@ lf_status lf_fourbar_inv_from_original(const lf_fourbar_inv *inv, const lf_fourb
             return lf_error_set(err, LF_EINVAL,
                                 "four-bar inversion: original %s angle theta_rad[%d] = %g: must "
                                 "be finite",
-                                lf_link_name(k), k, orig->theta_rad[k]);
+                                lfi_link_name(k), k, orig->theta_rad[k]);
         }
     }
     if (!isfinite(orig->ax_m) || !isfinite(orig->ay_m) || !isfinite(orig->bx_m) ||

@@ -96,21 +96,21 @@ lf_status lf_leg_validate(const lf_leg_def *def, lf_error *err)
         double od = def->od_m[k], id = def->id_m[k];
         if (!isfinite(od) || !(od > 0.0)) {
             return lf_error_set(err, LF_EINVAL, "[leg] %s_od_m = %g m: must be > 0",
-                                lf_link_name(k), od);
+                                lfi_link_name(k), od);
         }
         if (!isfinite(id) || id < 0.0 || !(id < od)) {
             return lf_error_set(err, LF_EINVAL,
                                 "[leg] %s_id_m = %g m: inner diameter must be in [0, %s_od_m = %g "
                                 "m)",
-                                lf_link_name(k), id, lf_link_name(k), od);
+                                lfi_link_name(k), id, lfi_link_name(k), od);
         }
         if (!isfinite(def->point_mass_kg[k]) || def->point_mass_kg[k] < 0.0) {
             return lf_error_set(err, LF_EINVAL, "[leg] %s_point_mass_kg = %g kg: must be >= 0",
-                                lf_link_name(k), def->point_mass_kg[k]);
+                                lfi_link_name(k), def->point_mass_kg[k]);
         }
         if (!isfinite(def->point_frac[k]) || def->point_frac[k] < 0.0 || def->point_frac[k] > 1.0) {
             return lf_error_set(err, LF_EINVAL, "[leg] %s_point_frac = %g: must be in [0, 1]",
-                                lf_link_name(k), def->point_frac[k]);
+                                lfi_link_name(k), def->point_frac[k]);
         }
     }
     if (!isfinite(def->density_kg_m3) || !(def->density_kg_m3 > 0.0)) {
@@ -158,7 +158,7 @@ lf_status lf_leg_masses(const lf_leg_def *def, lf_leg_mass *out, lf_error *err)
     memset(out, 0, sizeof *out);
     lf_fourbar fb;
     lf_leg_fourbar(def, &fb);
-    const double pi = LF_PI;
+    const double pi = LFI_LINK_PI;
     for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
         double L = lf_fourbar_length(&fb, k);
         double od = def->od_m[k], id = def->id_m[k];
@@ -192,7 +192,7 @@ lf_status lf_leg_masses(const lf_leg_def *def, lf_leg_mass *out, lf_error *err)
             return lf_error_set(err, LF_EINVAL,
                                 "[leg] %s: mass %g kg, inertia %g kg*m^2 not finite (length %g "
                                 "m, tube %g/%g m): reduce the dimensions",
-                                lf_link_name(k), M, I, L, od, id);
+                                lfi_link_name(k), M, I, L, od, id);
         }
     }
     return LF_OK;

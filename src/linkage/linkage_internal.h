@@ -5,7 +5,7 @@
 
 #include "leapflap/linkage.h"
 
-#define LF_PI 3.14159265358979323846
+#define LFI_LINK_PI 3.14159265358979323846
 
 /* Allowed link lengths (any one unit) and the largest ratio longest/shortest, checked by
  * lf_fourbar_check and for the ground of function generation; the CLI names its options
@@ -13,14 +13,14 @@
  * extreme magnitudes by a power of two); the bounds keep derived lengths, squares and sums
  * finite, and a larger ratio is a degenerate chain whose short link is below the closure
  * tolerances. */
-#define LF_LENGTH_MIN 1e-100
-#define LF_LENGTH_MAX 1e100
-#define LF_LENGTH_RATIO_MAX 1e12
+#define LFI_LINK_LENGTH_MIN 1e-100
+#define LFI_LINK_LENGTH_MAX 1e100
+#define LFI_LINK_LENGTH_RATIO_MAX 1e12
 
 /* "ground", "crank", "coupler", "rocker" for link numbers 1..4. */
-const char *lf_link_name(int link);
+const char *lfi_link_name(int link);
 
 /* x wrapped into (-pi, pi]. */
-double lf_wrap_pi(double x);
+double lfi_link_wrap_pi(double x);
 
 #endif

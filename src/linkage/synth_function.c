@@ -12,7 +12,7 @@
 #include "linkage/linkage_internal.h"
 #include "numeric/linalg.h"
 
-#define RAD2DEG (180.0 / LF_PI)
+#define RAD2DEG (180.0 / LFI_LINK_PI)
 #define LF_FGEN_MAX_POINTS 100000
 /* K1 or K2 below this many units of cond * eps (relative to the solution's scale) is zero */
 #define LF_FGEN_NOISE 1e3
@@ -32,7 +32,7 @@ lf_status lf_chebyshev_points(double xs, double xf, int n, double *x, lf_error *
                             xs, xf, DBL_MAX);
     }
     for (int j = 1; j <= n; j++) {
-        x[j - 1] = 0.5 * (xs + xf) - 0.5 * (xf - xs) * cos((2.0 * j - 1.0) * LF_PI / (2.0 * n));
+        x[j - 1] = 0.5 * (xs + xf) - 0.5 * (xf - xs) * cos((2.0 * j - 1.0) * LFI_LINK_PI / (2.0 * n));
     }
     return LF_OK;
 }
@@ -80,11 +80,11 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
                             "function generation: ground length = %g: must be finite and > 0",
                             ground_m);
     }
-    if (!(ground_m >= LF_LENGTH_MIN && ground_m <= LF_LENGTH_MAX)) {
+    if (!(ground_m >= LFI_LINK_LENGTH_MIN && ground_m <= LFI_LINK_LENGTH_MAX)) {
         return lf_error_set(err, LF_EINVAL,
                             "function generation: ground length = %g: must lie in [%g, %g] (any "
                             "one length unit; choose a unit that brings it into this range)",
-                            ground_m, LF_LENGTH_MIN, LF_LENGTH_MAX);
+                            ground_m, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
     }
     if (form != LF_FGEN_NORTON && form != LF_FGEN_UICKER) {
         return lf_error_set(err, LF_EINVAL,
@@ -102,8 +102,8 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     /* coinciding angles make two rows of the system equal (or nearly) */
     for (int i = 0; i < n; i++) {
         for (int j = i + 1; j < n; j++) {
-            int same2 = fabs(lf_wrap_pi(theta2_rad[i] - theta2_rad[j])) < 1e-9;
-            int same4 = fabs(lf_wrap_pi(theta4_rad[i] - theta4_rad[j])) < 1e-9;
+            int same2 = fabs(lfi_link_wrap_pi(theta2_rad[i] - theta2_rad[j])) < 1e-9;
+            int same4 = fabs(lfi_link_wrap_pi(theta4_rad[i] - theta4_rad[j])) < 1e-9;
             if (n == 3 && (same2 || same4)) {
                 return lf_error_set(err, LF_ESINGULAR,
                                     "function generation: precision points %d and %d have the "
@@ -120,7 +120,7 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     }
     double *Am = buf, *bv = buf + 3 * n, *t4 = buf + 4 * n;
     for (int j = 0; j < n; j++) {
-        t4[j] = form == LF_FGEN_UICKER ? theta4_rad[j] - LF_PI : theta4_rad[j];
+        t4[j] = form == LF_FGEN_UICKER ? theta4_rad[j] - LFI_LINK_PI : theta4_rad[j];
         Am[3 * j + 0] = cos(t4[j]);
         Am[3 * j + 1] = -cos(theta2_rad[j]);
         Am[3 * j + 2] = 1.0;
@@ -128,7 +128,7 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     }
     double Kb[3], cond = INFINITY;
     lf_error lerr;
-    lf_status ls = lf_lstsq(n, 3, Am, bv, Kb, 1e-12, &cond, &lerr);
+    lf_status ls = lfi_num_lstsq(n, 3, Am, bv, Kb, 1e-12, &cond, &lerr);
     if (ls == LF_ESINGULAR) {
         free(buf);
         return lf_error_set(err, LF_ESINGULAR,
@@ -170,14 +170,14 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     if (k1zero || k2zero) {
         int shifted = 1; /* th4 - th2 the same for every pair */
         for (int q = 1; q < n; q++) {
-            shifted &= fabs(lf_wrap_pi((t4[q] - theta2_rad[q]) - (t4[0] - theta2_rad[0]))) < 1e-9;
+            shifted &= fabs(lfi_link_wrap_pi((t4[q] - theta2_rad[q]) - (t4[0] - theta2_rad[0]))) < 1e-9;
         }
         char hint[96] = "";
         if (shifted) {
             snprintf(hint, sizeof hint,
                      " (the Norton output is the input plus a constant %.6g deg: cos(th2 - th4) "
                      "is constant)",
-                     lf_wrap_pi(t4[0] - theta2_rad[0]) * RAD2DEG);
+                     lfi_link_wrap_pi(t4[0] - theta2_rad[0]) * RAD2DEG);
         }
         free(buf);
         return lf_error_set(
@@ -225,7 +225,7 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     res->rocker_flipped = c < 0.0;
 
     /* Which branch generates the pairs: analyse the physical linkage. */
-    double off2 = res->crank_flipped ? LF_PI : 0.0, off4 = res->rocker_flipped ? LF_PI : 0.0;
+    double off2 = res->crank_flipped ? LFI_LINK_PI : 0.0, off4 = res->rocker_flipped ? LFI_LINK_PI : 0.0;
     double maxerr[2] = {0.0, 0.0};
     int ok[2] = {1, 1};
     lf_branch *pb = malloc(sizeof(lf_branch) * (size_t)n);
@@ -244,7 +244,7 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
             lf_fourbar_kin k;
             double e = INFINITY;
             if (lf_fourbar_position(&res->fb, (lf_branch)br, pt2[j], &k, NULL) == LF_OK) {
-                e = fabs(lf_wrap_pi(k.theta_rad[LF_ROCKER] - off4 - t4[j]));
+                e = fabs(lfi_link_wrap_pi(k.theta_rad[LF_ROCKER] - off4 - t4[j]));
             } else {
                 ok[br] = 0;
             }

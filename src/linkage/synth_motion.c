@@ -9,7 +9,7 @@
 #include "leapflap/linkage.h"
 #include "linkage/linkage_internal.h"
 
-#define RAD2DEG (180.0 / LF_PI)
+#define RAD2DEG (180.0 / LFI_LINK_PI)
 
 lf_status lf_circumcenter(const double p[3][2], double c[2], lf_error *err)
 {
@@ -65,7 +65,7 @@ static lf_status check_poses(const lf_pose poses[3], lf_error *err)
     for (int i = 0; i < 3; i++) {
         for (int j = i + 1; j < 3; j++) {
             double dp = hypot(poses[i].x_m - poses[j].x_m, poses[i].y_m - poses[j].y_m);
-            double da = fabs(lf_wrap_pi(poses[i].angle_rad - poses[j].angle_rad));
+            double da = fabs(lfi_link_wrap_pi(poses[i].angle_rad - poses[j].angle_rad));
             if (dp <= 1e-12 * fmax(scale, 1e-300) && da <= 1e-12) {
                 return lf_error_set(err, LF_ESINGULAR,
                                     "motion generation: precision poses %d and %d coincide (%g, "
@@ -116,23 +116,23 @@ static lf_status finish(const lf_pose poses[3], const double o2[2], const double
             return lf_error_set(err, LF_ESINGULAR,
                                 "motion generation: %s length = %g: %s; choose other pivots or "
                                 "free choices",
-                                lf_link_name(k), L, what[k]);
+                                lfi_link_name(k), L, what[k]);
         }
     }
     double phi = atan2(o4[1] - o2[1], o4[0] - o2[0]);
     res->ground_angle_rad = phi;
     double ang_a1 = atan2(b1[1] - a1[1], b1[0] - a1[0]);
     res->coupler_p_m = hypot(poses[0].x_m - a1[0], poses[0].y_m - a1[1]);
-    res->coupler_delta_rad = lf_wrap_pi(atan2(poses[0].y_m - a1[1], poses[0].x_m - a1[0]) - ang_a1);
+    res->coupler_delta_rad = lfi_link_wrap_pi(atan2(poses[0].y_m - a1[1], poses[0].x_m - a1[0]) - ang_a1);
     double cphi = cos(phi), sphi = sin(phi);
     for (int j = 0; j < 3; j++) {
         const double *A = res->a_m[j], *B = res->b_m[j];
         double t2 = atan2(A[1] - o2[1], A[0] - o2[0]) - phi;
         double t3 = atan2(B[1] - A[1], B[0] - A[0]) - phi;
         double t4 = atan2(B[1] - o4[1], B[0] - o4[0]) - phi;
-        res->theta2_rad[j] = lf_wrap_pi(t2);
-        res->theta3_rad[j] = lf_wrap_pi(t3);
-        res->theta4_rad[j] = lf_wrap_pi(t4);
+        res->theta2_rad[j] = lfi_link_wrap_pi(t2);
+        res->theta3_rad[j] = lfi_link_wrap_pi(t3);
+        res->theta4_rad[j] = lfi_link_wrap_pi(t4);
         res->branch[j] = sin(t4 - t3) >= 0.0 ? LF_BRANCH_OPEN : LF_BRANCH_CROSSED;
         /* re-analysis: the linkage on this branch must carry P to the pose */
         lf_fourbar_kin k;
@@ -146,7 +146,7 @@ static lf_status finish(const lf_pose poses[3], const double o2[2], const double
         double px = o2[0] + cphi * P.x_m - sphi * P.y_m, py = o2[1] + sphi * P.x_m + cphi * P.y_m;
         double ep = hypot(px - poses[j].x_m, py - poses[j].y_m);
         /* the coupler line turns with the coupler */
-        double ea = fabs(lf_wrap_pi((k.theta_rad[LF_COUPLER] + phi - ang_a1) -
+        double ea = fabs(lfi_link_wrap_pi((k.theta_rad[LF_COUPLER] + phi - ang_a1) -
                                     (poses[j].angle_rad - poses[0].angle_rad)));
         res->pose_error_m = fmax(res->pose_error_m, ep);
         res->pose_error_rad = fmax(res->pose_error_rad, ea);

@@ -52,7 +52,7 @@ static lf_status check_vector(const char *what, int n, const double *b, lf_error
     return LF_OK;
 }
 
-lf_status lf_linsolve(int n, const double *A_rowmajor, const double *b, double *x,
+lf_status lfi_num_linsolve(int n, const double *A_rowmajor, const double *b, double *x,
                       double pivot_rtol, double *det_out, lf_error *err)
 {
     if (n < 1) {
@@ -121,7 +121,7 @@ lf_status lf_linsolve(int n, const double *A_rowmajor, const double *b, double *
     return LF_OK;
 }
 
-lf_status lf_lstsq(int m, int n, const double *A_rowmajor, const double *b, double *x,
+lf_status lfi_num_lstsq(int m, int n, const double *A_rowmajor, const double *b, double *x,
                    double rcond_min, double *cond_out, lf_error *err)
 {
     if (n < 1 || m < n) {
@@ -187,7 +187,7 @@ lf_status lf_lstsq(int m, int n, const double *A_rowmajor, const double *b, doub
     return LF_OK;
 }
 
-lf_status lf_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im, lf_error *err)
+lf_status lfi_num_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im, lf_error *err)
 {
     if (n < 1) {
         return lf_error_set(err, LF_EINVAL, "eigenvalues: n = %d: must be >= 1", n);
@@ -227,7 +227,7 @@ lf_status lf_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im,
     return LF_OK;
 }
 
-void lf_linalg_cli_init(void)
+void lfi_num_linalg_cli_init(void)
 {
     gsl_set_error_handler_off();
 }

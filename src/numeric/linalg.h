@@ -10,7 +10,7 @@
  * Two GSL error paths cannot be checked beforehand: an allocation failure
  * inside gsl_eigen_nonsymm_alloc and a QR iteration that does not converge on
  * a finite matrix (eigenvalues, SVD). The CLI turns GSL's handler off once at
- * start-up (lf_linalg_cli_init), so there those come back as LF_ENOMEM /
+ * start-up (lfi_num_linalg_cli_init), so there those come back as LF_ENOMEM /
  * LF_ESOLVER too. All functions are thread-safe and leave their inputs
  * untouched. Matrices are row-major, n x n (or m x n) doubles. */
 #ifndef LF_NUMERIC_LINALG_H
@@ -24,7 +24,7 @@
  * flags exact singularity only). det_out (may be NULL) receives det(A) from
  * the factors whenever the factorisation ran. LF_EINVAL for n < 1 or a
  * non-finite entry of A or b. */
-lf_status lf_linsolve(int n, const double *A_rowmajor, const double *b, double *x,
+lf_status lfi_num_linsolve(int n, const double *A_rowmajor, const double *b, double *x,
                       double pivot_rtol, double *det_out, lf_error *err);
 
 /* Linear least squares min |A x - b|_2 for an m x n matrix, m >= n >= 1, by
@@ -33,7 +33,7 @@ lf_status lf_linsolve(int n, const double *A_rowmajor, const double *b, double *
  * largest; cond_out (may be NULL) receives s_max / s_min (INFINITY if
  * s_min = 0) whenever the decomposition ran. LF_EINVAL for m < n, n < 1 or a
  * non-finite entry; LF_ENOMEM. */
-lf_status lf_lstsq(int m, int n, const double *A_rowmajor, const double *b, double *x,
+lf_status lfi_num_lstsq(int m, int n, const double *A_rowmajor, const double *b, double *x,
                    double rcond_min, double *cond_out, lf_error *err);
 
 /* Eigenvalues re[i] + j im[i] (i < n, in GSL's order) of a real nonsymmetric
@@ -41,12 +41,12 @@ lf_status lf_lstsq(int m, int n, const double *A_rowmajor, const double *b, doub
  * reduction, Francis double-shift QR). LF_EINVAL for n < 1 or a non-finite
  * entry, LF_ENOMEM, LF_ESOLVER when the QR iteration does not converge (see
  * above). */
-lf_status lf_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im, lf_error *err);
+lf_status lfi_num_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im, lf_error *err);
 
 /* The one process-wide setting the CLI makes, from main() before any
  * command: GSL's error handler off, so that a GSL error that cannot be
  * checked beforehand (see above) returns its code instead of aborting. Not
  * for library code (it changes a global of GSL). */
-void lf_linalg_cli_init(void);
+void lfi_num_linalg_cli_init(void);
 
 #endif

@@ -69,22 +69,22 @@ LF_AVX2 static void v_log(int n, const double *a, double *out)
     LF_VLOOP1(_ZGVdN4v_log, 1.0);
 }
 
-int lf_vmath_vectorised(void)
+int lfi_num_vmath_vectorised(void)
 {
     /* glibc runs its AVX2 kernels only where FMA is usable too */
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 1 : 0;
 }
 #else
-int lf_vmath_vectorised(void)
+int lfi_num_vmath_vectorised(void)
 {
     return 0;
 }
 #endif
 
-void lf_vatan2(int n, const double *y, const double *x, double *out)
+void lfi_num_vatan2(int n, const double *y, const double *x, double *out)
 {
 #ifdef LF_VMATH_X86
-    if (lf_vmath_vectorised()) {
+    if (lfi_num_vmath_vectorised()) {
         v_atan2(n, y, x, out);
         return;
     }
@@ -96,7 +96,7 @@ void lf_vatan2(int n, const double *y, const double *x, double *out)
 
 #ifdef LF_VMATH_X86
 #define LF_VDISPATCH(vfn)                                                                          \
-    if (lf_vmath_vectorised()) {                                                                   \
+    if (lfi_num_vmath_vectorised()) {                                                                   \
         vfn(n, a, out);                                                                            \
         return;                                                                                    \
     }
@@ -104,7 +104,7 @@ void lf_vatan2(int n, const double *y, const double *x, double *out)
 #define LF_VDISPATCH(vfn)
 #endif
 
-void lf_vsin(int n, const double *a, double *out)
+void lfi_num_vsin(int n, const double *a, double *out)
 {
     LF_VDISPATCH(v_sin)
     for (int i = 0; i < n; i++) {
@@ -112,7 +112,7 @@ void lf_vsin(int n, const double *a, double *out)
     }
 }
 
-void lf_vcos(int n, const double *a, double *out)
+void lfi_num_vcos(int n, const double *a, double *out)
 {
     LF_VDISPATCH(v_cos)
     for (int i = 0; i < n; i++) {
@@ -120,7 +120,7 @@ void lf_vcos(int n, const double *a, double *out)
     }
 }
 
-void lf_vexp(int n, const double *a, double *out)
+void lfi_num_vexp(int n, const double *a, double *out)
 {
     LF_VDISPATCH(v_exp)
     for (int i = 0; i < n; i++) {
@@ -128,7 +128,7 @@ void lf_vexp(int n, const double *a, double *out)
     }
 }
 
-void lf_vlog(int n, const double *a, double *out)
+void lfi_num_vlog(int n, const double *a, double *out)
 {
     LF_VDISPATCH(v_log)
     for (int i = 0; i < n; i++) {

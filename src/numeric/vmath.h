@@ -12,12 +12,12 @@
 #define LF_VMATH_H
 
 /* 1 when the vector implementation is in use on this machine. */
-int lf_vmath_vectorised(void);
+int lfi_num_vmath_vectorised(void);
 
-void lf_vatan2(int n, const double *y, const double *x, double *out);
-void lf_vsin(int n, const double *a, double *out);
-void lf_vcos(int n, const double *a, double *out);
-void lf_vexp(int n, const double *a, double *out);
-void lf_vlog(int n, const double *a, double *out);
+void lfi_num_vatan2(int n, const double *y, const double *x, double *out);
+void lfi_num_vsin(int n, const double *a, double *out);
+void lfi_num_vcos(int n, const double *a, double *out);
+void lfi_num_vexp(int n, const double *a, double *out);
+void lfi_num_vlog(int n, const double *a, double *out);
 
 #endif

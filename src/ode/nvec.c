@@ -5,7 +5,7 @@
 
 #include "numeric/vmath.h"
 
-N_Vector lf_nvec_new_variant(int n, SUNContext ctx, int avx2)
+N_Vector lfi_ode_nvec_new_variant(int n, SUNContext ctx, int avx2)
 {
     N_Vector v = N_VNew_Serial(n, ctx);
     if (!v) {
@@ -13,19 +13,19 @@ N_Vector lf_nvec_new_variant(int n, SUNContext ctx, int avx2)
     }
     /* (the table is copied to every clone by N_VCopyOps) */
 #ifdef LF_AVX2_VARIANTS
-    if (avx2 && lf_vmath_vectorised()) { /* never on a processor without AVX2 */
-        lf_nvec_set_ops_avx2(v->ops);
+    if (avx2 && lfi_num_vmath_vectorised()) { /* never on a processor without AVX2 */
+        lfi_ode_nvec_set_ops_avx2(v->ops);
         return v;
     }
 #else
     (void)avx2;
 #endif
-    lf_nvec_set_ops_generic(v->ops);
+    lfi_ode_nvec_set_ops_generic(v->ops);
     return v;
 }
 
-N_Vector lf_nvec_new(int n, SUNContext ctx)
+N_Vector lfi_ode_nvec_new(int n, SUNContext ctx)
 {
     /* AVX2 with the rest of the vector path (numeric/vmath.h) */
-    return lf_nvec_new_variant(n, ctx, lf_vmath_vectorised());
+    return lfi_ode_nvec_new_variant(n, ctx, lfi_num_vmath_vectorised());
 }

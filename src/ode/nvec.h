@@ -15,16 +15,16 @@
 
 /* A serial vector of @p n elements with the project's arithmetic; NULL when
  * out of memory (as N_VNew_Serial). */
-N_Vector lf_nvec_new(int n, SUNContext ctx);
+N_Vector lfi_ode_nvec_new(int n, SUNContext ctx);
 
 /* The same with the baseline (avx2 = 0) or the AVX2 compilation (1; taken only where
- * lf_vmath_vectorised(), else the baseline) of the operations: tests compare both. */
-N_Vector lf_nvec_new_variant(int n, SUNContext ctx, int avx2);
+ * lfi_num_vmath_vectorised(), else the baseline) of the operations: tests compare both. */
+N_Vector lfi_ode_nvec_new_variant(int n, SUNContext ctx, int avx2);
 
 /* Fill a serial vector's operation table with the project's arithmetic. */
-void lf_nvec_set_ops_generic(N_Vector_Ops o);
+void lfi_ode_nvec_set_ops_generic(N_Vector_Ops o);
 #ifdef LF_AVX2_VARIANTS
-void lf_nvec_set_ops_avx2(N_Vector_Ops o);
+void lfi_ode_nvec_set_ops_avx2(N_Vector_Ops o);
 #endif
 
 #endif

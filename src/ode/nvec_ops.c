@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* The arithmetic of the project's serial N_Vectors (nvec.h). Compiled twice,
- * like the strip kernel: as it is (lf_nvec_set_ops_generic) and, on x86-64,
- * by nvec_ops_avx2.c with -mavx2 (lf_nvec_set_ops_avx2); nvec.c chooses at
+ * like the strip kernel: as it is (lfi_ode_nvec_set_ops_generic) and, on x86-64,
+ * by nvec_ops_avx2.c with -mavx2 (lfi_ode_nvec_set_ops_avx2); nvec.c chooses at
  * run time. Both give the same bits (element-wise operations, no FMA
  * contraction, sums in element order).
  *
@@ -253,7 +253,7 @@ static double nv_minquotient(N_Vector num, N_Vector den)
     return min;
 }
 
-void LF_NV_CAT(lf_nvec_set_ops, LF_NVEC_SUFFIX)(N_Vector_Ops o)
+void LF_NV_CAT(lfi_ode_nvec_set_ops, LF_NVEC_SUFFIX)(N_Vector_Ops o)
 {
     o->nvlinearsum = nv_linearsum;
     o->nvconst = nv_const;

@@ -1,17 +1,17 @@
 /* SPDX-License-Identifier: MIT */
-/* CVODE (SUNDIALS 6.x) behind the lf_ode interface. The files of src/ode/
+/* CVODE (SUNDIALS 6.x) behind the lfi_ode interface. The files of src/ode/
  * (this one and nvec.c) are the only ones of the project that include
  * SUNDIALS headers.
  *
  * Choices (see docs/numerics.md):
- *  - each lf_ode owns its SUNContext, vectors, matrix, linear solver and
+ *  - each lfi_ode owns its SUNContext, vectors, matrix, linear solver and
  *    CVODE memory, so integrators in different threads share nothing;
  *  - Adams or BDF, with Newton iteration (dense linear solver, difference-
  *    quotient Jacobian: robust when a stiff ground-contact spring appears in
- *    otherwise non-stiff mechanics) or fixed-point iteration (lf_ode_opts);
+ *    otherwise non-stiff mechanics) or fixed-point iteration (lfi_ode_opts);
  *  - the state vectors are serial vectors whose arithmetic is compiled with
  *    the project (nvec.h: Debian's SUNDIALS is built without optimisation);
- *  - SUNDIALS' own messages are captured by an error handler into the lf_ode
+ *  - SUNDIALS' own messages are captured by an error handler into the lfi_ode
  *    (the library never prints) and quoted in error messages;
  *  - a right-hand side that returns a non-finite derivative is treated as a
  *    recoverable failure (CVODE retries with a smaller step) and named in the
@@ -32,10 +32,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-struct lf_ode {
+struct lfi_ode {
     int n;
-    lf_ode_rhs_fn rhs;
-    lf_ode_root_fn roots;
+    lfi_ode_rhs_fn rhs;
+    lfi_ode_root_fn roots;
     void *user;
     int nroots;
     int method;
@@ -71,7 +71,7 @@ struct lf_ode {
 static void err_handler(int error_code, const char *module, const char *function, char *msg,
                         void *data)
 {
-    lf_ode *ode = data;
+    lfi_ode *ode = data;
     (void)error_code;
     snprintf(ode->cv_msg, sizeof ode->cv_msg, "%s: %s", function ? function : "?", msg ? msg : "");
     (void)module;
@@ -79,7 +79,7 @@ static void err_handler(int error_code, const char *module, const char *function
 
 static int rhs_wrap(sunrealtype t, N_Vector y, N_Vector ydot, void *data)
 {
-    lf_ode *ode = data;
+    lfi_ode *ode = data;
     double *yd = N_VGetArrayPointer(ydot);
     int rc = ode->rhs(t, N_VGetArrayPointer(y), yd, ode->user);
     if (rc != 0) {
@@ -104,14 +104,14 @@ static int rhs_wrap(sunrealtype t, N_Vector y, N_Vector ydot, void *data)
 
 static int root_wrap(sunrealtype t, N_Vector y, sunrealtype *g, void *data)
 {
-    lf_ode *ode = data;
+    lfi_ode *ode = data;
     return ode->roots(t, N_VGetArrayPointer(y), g, ode->user);
 }
 
 /* ---- helpers ---------------------------------------------------------- */
 
 /* Fill err with a message naming the time, the CVODE flag and its detail. */
-static lf_status cv_fail(lf_ode *ode, lf_error *err, const char *what, double t, int flag)
+static lf_status cv_fail(lfi_ode *ode, lf_error *err, const char *what, double t, int flag)
 {
     char *name = CVodeGetReturnFlagName(flag); /* malloc'ed by SUNDIALS 6 */
     char detail[320] = "";
@@ -139,7 +139,7 @@ static lf_status cv_fail(lf_ode *ode, lf_error *err, const char *what, double t,
     return LF_ESOLVER;
 }
 
-static lf_status check_opts(const lf_ode_opts *o, lf_error *err)
+static lf_status check_opts(const lfi_ode_opts *o, lf_error *err)
 {
     if (!(o->rtol > 0.0 && o->rtol <= 0.1))
         return lf_error_set(err, LF_EINVAL, "ODE rtol = %g is out of range (0, 0.1]", o->rtol);
@@ -154,9 +154,9 @@ static lf_status check_opts(const lf_ode_opts *o, lf_error *err)
     if (o->max_steps < 1)
         return lf_error_set(err, LF_EINVAL, "ODE max_steps = %ld is out of range [1, inf)",
                             o->max_steps);
-    if (o->method != LF_ODE_BDF && o->method != LF_ODE_ADAMS)
+    if (o->method != LFI_ODE_BDF && o->method != LFI_ODE_ADAMS)
         return lf_error_set(err, LF_EINVAL,
-                            "ODE method = %d is not LF_ODE_BDF (0) or LF_ODE_ADAMS (1)",
+                            "ODE method = %d is not LFI_ODE_BDF (0) or LFI_ODE_ADAMS (1)",
                             (int)o->method);
     if (!(o->nonlin_conv_coef >= 0.0 && isfinite(o->nonlin_conv_coef)))
         return lf_error_set(err, LF_EINVAL,
@@ -190,7 +190,7 @@ static lf_status check_state(int n, const double *y, double t, lf_error *err)
 
 /* ---- public ----------------------------------------------------------- */
 
-void lf_ode_opts_default(lf_ode_opts *o)
+void lfi_ode_opts_default(lfi_ode_opts *o)
 {
     memset(o, 0, sizeof *o);
     o->rtol = 1e-9;
@@ -198,13 +198,13 @@ void lf_ode_opts_default(lf_ode_opts *o)
     o->max_step = 0.0;
     o->init_step = 0.0;
     o->max_steps = 100000;
-    o->method = LF_ODE_ADAMS;
+    o->method = LFI_ODE_ADAMS;
     o->nroots = 0;
     o->roots = NULL;
     o->root_dir = NULL;
 }
 
-void lf_ode_free(lf_ode *ode)
+void lfi_ode_free(lfi_ode *ode)
 {
     if (!ode)
         return;
@@ -225,12 +225,12 @@ void lf_ode_free(lf_ode *ode)
     free(ode);
 }
 
-lf_ode *lf_ode_create(int n, lf_ode_rhs_fn rhs, void *user, const lf_ode_opts *opts, double t0,
+lfi_ode *lfi_ode_create(int n, lfi_ode_rhs_fn rhs, void *user, const lfi_ode_opts *opts, double t0,
                       const double *y0, lf_error *err)
 {
-    lf_ode_opts def;
+    lfi_ode_opts def;
     if (!opts) {
-        lf_ode_opts_default(&def);
+        lfi_ode_opts_default(&def);
         opts = &def;
     }
     if (n < 1) {
@@ -245,7 +245,7 @@ lf_ode *lf_ode_create(int n, lf_ode_rhs_fn rhs, void *user, const lf_ode_opts *o
     if (check_opts(opts, err) != LF_OK || check_state(n, y0, t0, err) != LF_OK)
         return NULL;
 
-    lf_ode *ode = calloc(1, sizeof *ode);
+    lfi_ode *ode = calloc(1, sizeof *ode);
     if (!ode) {
         lf_error_set(err, LF_ENOMEM, "ODE: out of memory allocating the integrator");
         return NULL;
@@ -265,12 +265,12 @@ lf_ode *lf_ode_create(int n, lf_ode_rhs_fn rhs, void *user, const lf_ode_opts *o
     if (SUNContext_Create(NULL, &ode->ctx) != 0)
         goto fail_mem;
     stage = "N_VNew_Serial";
-    ode->y = lf_nvec_new(n, ode->ctx);
+    ode->y = lfi_ode_nvec_new(n, ode->ctx);
     if (!ode->y)
         goto fail_mem;
     memcpy(N_VGetArrayPointer(ode->y), y0, (size_t)n * sizeof(double));
     stage = "CVodeCreate";
-    ode->mem = CVodeCreate(opts->method == LF_ODE_BDF ? CV_BDF : CV_ADAMS, ode->ctx);
+    ode->mem = CVodeCreate(opts->method == LFI_ODE_BDF ? CV_BDF : CV_ADAMS, ode->ctx);
     if (!ode->mem)
         goto fail_mem;
     /* From here on SUNDIALS reports through err_handler, never to stderr. */
@@ -288,7 +288,7 @@ lf_ode *lf_ode_create(int n, lf_ode_rhs_fn rhs, void *user, const lf_ode_opts *o
     flag = CVodeSStolerances(ode->mem, opts->rtol, opts->atol);
     if (flag != CV_SUCCESS)
         goto fail_flag;
-    if (opts->iteration == LF_ODE_FIXEDPOINT) {
+    if (opts->iteration == LFI_ODE_FIXEDPOINT) {
         stage = "SUNNonlinSol_FixedPoint";
         ode->NLS = SUNNonlinSol_FixedPoint(ode->y, 0, ode->ctx);
         if (!ode->NLS)
@@ -357,17 +357,17 @@ lf_ode *lf_ode_create(int n, lf_ode_rhs_fn rhs, void *user, const lf_ode_opts *o
 fail_mem:
     lf_error_set(err, LF_ENOMEM, "ODE: %s failed (out of memory) creating a %d-state integrator",
                  stage, n);
-    lf_ode_free(ode);
+    lfi_ode_free(ode);
     return NULL;
 fail_flag:
     cv_fail(ode, err, stage, t0, flag);
-    lf_ode_free(ode);
+    lfi_ode_free(ode);
     return NULL;
 }
 
 /* Make CVODE's stop time @p ts (NAN: none). 6.4.1 has no CVodeClearStopTime,
  * so "none" is a stop time out of reach in the direction of integration. */
-static int apply_stop(lf_ode *ode, double ts, double dir)
+static int apply_stop(lfi_ode *ode, double ts, double dir)
 {
     if (isnan(ts)) {
         if (!ode->tstop_set)
@@ -379,7 +379,7 @@ static int apply_stop(lf_ode *ode, double ts, double dir)
     return CVodeSetStopTime(ode->mem, ts);
 }
 
-static lf_status advance_impl(lf_ode *ode, double tout, double *t, double *y, int *event,
+static lf_status advance_impl(lfi_ode *ode, double tout, double *t, double *y, int *event,
                               int *events, lf_error *err, int one_step)
 {
     if (event)
@@ -443,20 +443,20 @@ static lf_status advance_impl(lf_ode *ode, double tout, double *t, double *y, in
     return LF_OK;
 }
 
-lf_status lf_ode_advance(lf_ode *ode, double tout, double *t, double *y, int *event, int *events,
+lf_status lfi_ode_advance(lfi_ode *ode, double tout, double *t, double *y, int *event, int *events,
                          lf_error *err)
 {
     return advance_impl(ode, tout, t, y, event, events, err, 0);
 }
 
-lf_status lf_ode_step(lf_ode *ode, double tout, double *t, double *y, int *event, int *events,
+lf_status lfi_ode_step(lfi_ode *ode, double tout, double *t, double *y, int *event, int *events,
                       lf_error *err)
 {
     return advance_impl(ode, tout, t, y, event, events, err, 1);
 }
 
 /* ---- added by the performance engineer ---- */
-lf_status lf_ode_set_tolerances(lf_ode *ode, double rtol, const double *atol, lf_error *err)
+lf_status lfi_ode_set_tolerances(lfi_ode *ode, double rtol, const double *atol, lf_error *err)
 {
     if (!ode || !atol)
         return lf_error_set(err, LF_EINVAL, "ODE tolerances: integrator and atol must not be NULL");
@@ -478,7 +478,7 @@ lf_status lf_ode_set_tolerances(lf_ode *ode, double rtol, const double *atol, lf
     return LF_OK;
 }
 
-lf_status lf_ode_reinit(lf_ode *ode, double t0, const double *y0, lf_error *err)
+lf_status lfi_ode_reinit(lfi_ode *ode, double t0, const double *y0, lf_error *err)
 {
     if (!ode || !y0)
         return lf_error_set(err, LF_EINVAL, "ODE reinit: integrator and y0 must not be NULL");
@@ -500,7 +500,7 @@ lf_status lf_ode_reinit(lf_ode *ode, double t0, const double *y0, lf_error *err)
     return LF_OK;
 }
 
-void lf_ode_stats(const lf_ode *ode, long *nsteps, long *nrhs)
+void lfi_ode_stats(const lfi_ode *ode, long *nsteps, long *nrhs)
 {
     long nst = 0, nfe = 0, nfeLS = 0;
     if (ode) {
@@ -514,7 +514,7 @@ void lf_ode_stats(const lf_ode *ode, long *nsteps, long *nrhs)
         *nrhs = ode ? ode->nfe_base + nfe + nfeLS : 0;
 }
 
-lf_status lf_ode_set_max_step(lf_ode *ode, double max_step_s, lf_error *err)
+lf_status lfi_ode_set_max_step(lfi_ode *ode, double max_step_s, lf_error *err)
 {
     if (!ode)
         return lf_error_set(err, LF_EINVAL, "ODE set_max_step: integrator must not be NULL");
@@ -527,7 +527,7 @@ lf_status lf_ode_set_max_step(lf_ode *ode, double max_step_s, lf_error *err)
     return LF_OK;
 }
 
-lf_status lf_ode_set_stop_time(lf_ode *ode, double tstop_s, lf_error *err)
+lf_status lfi_ode_set_stop_time(lfi_ode *ode, double tstop_s, lf_error *err)
 {
     if (!ode)
         return lf_error_set(err, LF_EINVAL, "ODE set_stop_time: integrator must not be NULL");
@@ -538,7 +538,7 @@ lf_status lf_ode_set_stop_time(lf_ode *ode, double tstop_s, lf_error *err)
     return LF_OK;
 }
 
-lf_status lf_rk4(int n, lf_ode_rhs_fn rhs, void *user, double t0, double t1, int nsteps, double *y,
+lf_status lfi_ode_rk4(int n, lfi_ode_rhs_fn rhs, void *user, double t0, double t1, int nsteps, double *y,
                  lf_error *err)
 {
     if (n < 1)

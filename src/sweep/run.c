@@ -63,7 +63,7 @@ static void run_case(const lf_sweep *s, const lf_case_eval *ev, long i, void *ob
     for (int k = 0; k < ev->nmetrics; k++) {
         metrics[k] = NAN;
     }
-    lf_status st = obj ? lfs_case_object(s, i, obj, &e)
+    lf_status st = obj ? lfi_sweep_case_object(s, i, obj, &e)
                        : lf_error_set(&e, LF_ENOMEM, "out of memory for the case's model");
     if (st == LF_OK) {
         st = ev->fn((const lf_model *)obj, ev->user, metrics, ev->nmetrics, &e);
@@ -111,7 +111,7 @@ static lf_status run_many(const lf_sweep *s, const lf_case_eval *ev, long first,
     if (nt > count) {
         nt = (int)count;
     }
-    size_t size = lfs_object_size(s);
+    size_t size = lfi_sweep_object_size(s);
     int nm = ev->nmetrics;
 #pragma omp parallel num_threads(nt)
     {

@@ -29,7 +29,7 @@ typedef struct axis {
 struct lf_sweep {
     void *base; /* the base struct (a model) */
     size_t size;
-    lfs_bind_fn bind;
+    lfi_sweep_bind_fn bind;
     lf_config cfg; /* bound to base */
     int naxes;
     axis ax[LF_SWEEP_MAX_AXES];
@@ -48,7 +48,7 @@ static lf_status bind_model(void *obj, lf_config *cfg, lf_error *err)
     return lf_model_bind(obj, cfg, err);
 }
 
-lf_status lfs_create_generic(const void *base, size_t size, lfs_bind_fn bind, lf_sweep **out,
+lf_status lfi_sweep_create_generic(const void *base, size_t size, lfi_sweep_bind_fn bind, lf_sweep **out,
                              lf_error *err)
 {
     *out = NULL;
@@ -75,7 +75,7 @@ lf_status lfs_create_generic(const void *base, size_t size, lfs_bind_fn bind, lf
 
 lf_status lf_sweep_create(const lf_model *base, lf_sweep **out, lf_error *err)
 {
-    return lfs_create_generic(base, sizeof *base, bind_model, out, err);
+    return lfi_sweep_create_generic(base, sizeof *base, bind_model, out, err);
 }
 
 static void axis_free(axis *x)
@@ -417,7 +417,7 @@ lf_status lf_sweep_case_value(const lf_sweep *s, long i, int a, char *text, size
     return LF_OK;
 }
 
-lf_status lfs_case_object(const lf_sweep *s, long i, void *obj, lf_error *err)
+lf_status lfi_sweep_case_object(const lf_sweep *s, long i, void *obj, lf_error *err)
 {
     if (!s->prepared || i < 0 || i >= s->ncases) {
         return lf_error_set(err, LF_EINVAL, "sweep: no case %ld (%ld cases)", i, s->ncases);
@@ -439,7 +439,7 @@ lf_status lf_sweep_case_model(const lf_sweep *s, long i, lf_model *m, lf_error *
     if (s->size != sizeof *m) {
         return lf_error_set(err, LF_EINVAL, "sweep: not a sweep over models");
     }
-    return lfs_case_object(s, i, m, err);
+    return lfi_sweep_case_object(s, i, m, err);
 }
 
 /* ---- preparation ---------------------------------------------------------- */
@@ -517,7 +517,7 @@ static lf_status build_lhs(lf_sweep *s, lf_error *err)
     /* One stream for the whole design, axes in order: for each axis a
      * Fisher-Yates shuffle of the strata 0..N-1 (i from N-1 down to 1, swap
      * with a uniform j in [0, i]), then N offsets. */
-    lfs_rng rng = {s->seed};
+    lfi_sweep_rng rng = {s->seed};
     for (int a = 0; a < s->naxes; a++) {
         long *p = s->perm + (size_t)a * n;
         double *o = s->offset + (size_t)a * n;
@@ -525,13 +525,13 @@ static lf_status build_lhs(lf_sweep *s, lf_error *err)
             p[i] = (long)i;
         }
         for (size_t i = n - 1; i > 0; i--) {
-            size_t j = (size_t)lfs_rng_below(&rng, (uint64_t)i + 1);
+            size_t j = (size_t)lfi_sweep_rng_below(&rng, (uint64_t)i + 1);
             long t = p[i];
             p[i] = p[j];
             p[j] = t;
         }
         for (size_t i = 0; i < n; i++) {
-            o[i] = lfs_rng_uniform(&rng);
+            o[i] = lfi_sweep_rng_uniform(&rng);
         }
     }
     return LF_OK;
@@ -598,7 +598,7 @@ lf_status lf_sweep_prepare(lf_sweep *s, lf_error *err)
 
 /* ---- accessors ------------------------------------------------------------ */
 
-size_t lfs_object_size(const lf_sweep *s)
+size_t lfi_sweep_object_size(const lf_sweep *s)
 {
     return s->size;
 }
@@ -738,7 +738,7 @@ char *lf_sweep_definition(const lf_sweep *s, const lf_case_eval *ev)
 uint64_t lf_sweep_hash(const lf_sweep *s, const lf_case_eval *ev)
 {
     char *d = lf_sweep_definition(s, ev);
-    uint64_t h = d ? lfs_fnv1a(LFS_FNV_OFFSET, d, strlen(d)) : 0;
+    uint64_t h = d ? lfi_sweep_fnv1a(LFI_SWEEP_FNV_OFFSET, d, strlen(d)) : 0;
     free(d);
     return h;
 }
