@@ -210,8 +210,7 @@ int cli_make_outdir(const cli_opts *o)
             char saved = path[k];
             path[k] = '\0';
             if (mkdir(path, 0777) != 0 && errno != EEXIST) {
-                cli_error(o->cmd, "cannot create output directory %s: %s", path,
-                             strerror(errno));
+                cli_error(o->cmd, "cannot create output directory %s: %s", path, strerror(errno));
                 return -1;
             }
             path[k] = saved;

@@ -18,8 +18,8 @@ enum { CLI_EXIT_OK = 0, CLI_EXIT_FAIL = 1, CLI_EXIT_USAGE = 2 };
 
 /* Options every simulation command takes. */
 typedef struct cli_opts {
-    const char *cmd;                         /* subcommand name, for messages */
-    const char *config_path;                 /* the last --config FILE, or NULL for defaults */
+    const char *cmd;                      /* subcommand name, for messages */
+    const char *config_path;              /* the last --config FILE, or NULL for defaults */
     const char *configs[CLI_MAX_CONFIGS]; /* every --config FILE, in order */
     int nconfigs;
     const char *sets[CLI_MAX_SETS]; /* --set section.key=value, in order */

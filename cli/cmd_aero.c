@@ -87,8 +87,7 @@ static int write_main_csv(const cli_opts *o, const series_buf *b)
     return cli_out_commit(f);
 }
 
-static int write_strip_csv(const cli_opts *o, const series_buf *b, const double *y,
-                           const double *c)
+static int write_strip_csv(const cli_opts *o, const series_buf *b, const double *y, const double *c)
 {
     cli_outfile *f = cli_out_open(o->outdir, "aero_strips.csv");
     if (!f) {
@@ -138,9 +137,9 @@ static int write_figures(const cli_opts *o, const series_buf *b, const lf_aero_c
     ylab[1] = coeffs ? "thrust coefficient C_T [1]" : "thrust T [N]";
     cli_path(o, "aero_coefficients.svg", path, sizeof path);
     if (cli_plot_panels(path,
-                       coeffs ? "Lift and thrust coefficients vs time (MST)"
-                              : "Lift and thrust vs time (MST, U = 0)",
-                       "time t [s]", 2, ylab, s, first, count, err, errlen) != 0) {
+                        coeffs ? "Lift and thrust coefficients vs time (MST)"
+                               : "Lift and thrust vs time (MST, U = 0)",
+                        "time t [s]", 2, ylab, s, first, count, err, errlen) != 0) {
         return -1;
     }
     /* span loads: lift and thrust per unit span of one wing, cycle mean and four phases */
@@ -233,28 +232,28 @@ int cli_cmd_aero(int argc, char **argv)
     lf_wing_get_info(w, &info);
     static const char *const pnames[] = {"elliptical", "rectangular", "tapered", "table", "strips"};
     cli_info(&o,
-                "planform %s: span %.4g m, area %.5g m^2 (both wings), aspect ratio %.4f, root "
-                "chord %.4g m, tip chord %.4g m, mean chord %.4g m, MAC %.4g m, %d strips of %.4g "
-                "m per wing",
-                pnames[m.wing.planform], info.span_m, info.area_m2, info.aspect_ratio,
-                info.root_chord_m, info.tip_chord_m, info.mean_chord_m, info.mac_m, info.strips,
-                info.strip_width_m);
+             "planform %s: span %.4g m, area %.5g m^2 (both wings), aspect ratio %.4f, root "
+             "chord %.4g m, tip chord %.4g m, mean chord %.4g m, MAC %.4g m, %d strips of %.4g "
+             "m per wing",
+             pnames[m.wing.planform], info.span_m, info.area_m2, info.aspect_ratio,
+             info.root_chord_m, info.tip_chord_m, info.mean_chord_m, info.mac_m, info.strips,
+             info.strip_width_m);
     const lf_aero_case_def *c = &m.aerocase;
     cli_info(&o,
-                "U = %g m/s, f = %g Hz, amplitude %.4g deg, theta_a %.4g deg, dynamic_stall %s, "
-                "%d cycles x %d steps",
-                c->speed_m_s, m.wing.frequency_hz, m.wing.amplitude_rad * DEG,
-                m.wing.theta_a_rad * DEG, m.mst.dynamic_stall ? "on" : "off", c->cycles,
-                c->steps_per_cycle);
+             "U = %g m/s, f = %g Hz, amplitude %.4g deg, theta_a %.4g deg, dynamic_stall %s, "
+             "%d cycles x %d steps",
+             c->speed_m_s, m.wing.frequency_hz, m.wing.amplitude_rad * DEG,
+             m.wing.theta_a_rad * DEG, m.mst.dynamic_stall ? "on" : "off", c->cycles,
+             c->steps_per_cycle);
     const int n = lf_aero_run_samples(c), N = info.strips;
     /* the series is held in memory: refuse one that would not fit in 1 GiB */
     const double bytes = (double)n * (7.0 + 2.0 * N * LF_STRIP_NCOMP + N) * sizeof(double);
     if (!(bytes <= 1073741824.0)) {
         lf_wing_free(w);
         cli_error("aero",
-                     "[sim] cycles = %d times steps_per_cycle = %d gives %d samples of %d strips "
-                     "(%.3g GB; the limit is 1 GiB of samples): fewer cycles or steps",
-                     c->cycles, c->steps_per_cycle, n, N, bytes / 1e9);
+                  "[sim] cycles = %d times steps_per_cycle = %d gives %d samples of %d strips "
+                  "(%.3g GB; the limit is 1 GiB of samples): fewer cycles or steps",
+                  c->cycles, c->steps_per_cycle, n, N, bytes / 1e9);
         return CLI_EXIT_USAGE;
     }
     series_buf b;
@@ -277,7 +276,7 @@ int cli_cmd_aero(int argc, char **argv)
     int coeffs = sum.dynamic_pressure_area_N > 0;
     if (!coeffs) {
         cli_info(&o, "U = 0: the coefficients C_L, C_T are undefined and written as 0; see "
-                        "the forces in newtons");
+                     "the forces in newtons");
     }
     if (cli_make_outdir(&o) != 0) {
         free(b.mem);
@@ -352,9 +351,9 @@ int cli_cmd_aero(int argc, char **argv)
         cli_json_str(files, "strips", cli_path(&o, "aero_strips.csv", path, sizeof path));
         if (figs) {
             cli_json_str(files, "coefficients_figure",
-                        cli_path(&o, "aero_coefficients.svg", path, sizeof path));
+                         cli_path(&o, "aero_coefficients.svg", path, sizeof path));
             cli_json_str(files, "span_loads_figure",
-                        cli_path(&o, "aero_span_loads.svg", path, sizeof path));
+                         cli_path(&o, "aero_span_loads.svg", path, sizeof path));
         }
         cli_json_print(j, stdout);
         cli_json_free(j);

@@ -55,9 +55,9 @@ int cli_cmd_export(int argc, char **argv)
                 strcmp(file, "..") == 0 || isspace((unsigned char)file[0]) ||
                 isspace((unsigned char)file[len ? len - 1 : 0])) {
                 cli_error(o.cmd,
-                             "--file '%s': give a plain file name, without a directory (that is "
-                             "--out) and without leading or trailing blanks",
-                             file);
+                          "--file '%s': give a plain file name, without a directory (that is "
+                          "--out) and without leading or trailing blanks",
+                          file);
                 return CLI_EXIT_USAGE;
             }
         } else if (argv[i][0] != '-' && !what) {

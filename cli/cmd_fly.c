@@ -92,10 +92,10 @@ int cli_cmd_fly(int argc, char **argv)
     const double nwant = m.flight.t_end_s / dts;
     if (!(nwant * (double)sizeof(lf_flight_sample) <= max_bytes)) {
         cli_error("fly",
-                     "%s = %g s over [flight] t_end_s = %g s gives %.3g samples (%.3g GB; the "
-                     "limit is 1 GiB of samples): raise the sample spacing",
-                     dt > 0 ? "--dt" : "[flight] output_dt_s", dts, m.flight.t_end_s, nwant,
-                     nwant * (double)sizeof(lf_flight_sample) / 1e9);
+                  "%s = %g s over [flight] t_end_s = %g s gives %.3g samples (%.3g GB; the "
+                  "limit is 1 GiB of samples): raise the sample spacing",
+                  dt > 0 ? "--dt" : "[flight] output_dt_s", dts, m.flight.t_end_s, nwant,
+                  nwant * (double)sizeof(lf_flight_sample) / 1e9);
         return CLI_EXIT_USAGE;
     }
     size_t cap = cli_fo_samples_capacity(&m, dt);
@@ -106,8 +106,8 @@ int cli_cmd_fly(int argc, char **argv)
     }
     static const char *const starts[] = {"leap", "given", "ground"};
     cli_info(&o, "flight from %s, %g s, %g Hz, theta_a %.3g deg", starts[m.flight.start],
-                m.flight.t_end_s, m.drive.schedule ? m.wing.frequency_hz : 0.0,
-                m.wing.theta_a_rad * 57.29577951308232);
+             m.flight.t_end_s, m.drive.schedule ? m.wing.frequency_hz : 0.0,
+             m.wing.theta_a_rad * 57.29577951308232);
     lf_pipeline_opts po;
     lf_pipeline_opts_default(&po);
     po.samples = smp;

@@ -248,7 +248,7 @@ static int figures(const cli_opts *o, const lf_leap_chain *c, const lf_leap_samp
         int first[3] = {0, 1, 2}, count[3] = {1, 1, 1};
         cli_path(o, "leap_fig10.svg", path, sizeof path);
         if (cli_plot_panels(path, "Leap without aerodynamics (cf. paper Fig. 10 a-c)", "time t [s]",
-                           3, yl, ser, first, count, e, sizeof e) != 0) {
+                            3, yl, ser, first, count, e, sizeof e) != 0) {
             cli_error(o->cmd, "%s", e); /* e names the file */
             rc = -1;
         }
@@ -271,15 +271,15 @@ static int figures(const cli_opts *o, const lf_leap_chain *c, const lf_leap_samp
     ae.xlabel = "time t [s]";
     ae.ylabel = "energy [J]";
     cli_series se[3] = {{f.t, f.ke, (int)n, "kinetic", 0},
-                       {f.t, f.spe, (int)n, "spring", 1},
-                       {f.t, f.ge, (int)n, "gravitational", 2}};
+                        {f.t, f.spe, (int)n, "spring", 1},
+                        {f.t, f.ge, (int)n, "gravitational", 2}};
     rc |= plot_lines(o, "leap_energy.svg", &ae, se, 3);
     cli_axes ag = {0};
     ag.title = "Ground reaction in the stance";
     ag.xlabel = "time t [ms]";
     ag.ylabel = "ground reaction [body weights]";
     cli_series sg[2] = {{f.tms, f.gn, (int)f.ns, "normal", 0},
-                       {f.tms, f.gt, (int)f.ns, "tangential", 1}};
+                        {f.tms, f.gt, (int)f.ns, "tangential", 1}};
     rc |= plot_lines(o, "leap_grf.svg", &ag, sg, 2);
     rc |= plot_stance(o, c, s, f.ns);
     fig_free(&f);
@@ -303,9 +303,9 @@ static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_de
     cli_json_bool(j, "lifted_off", r->lifted_off);
     cli_json_str(j, "reason", r->reason);
     cli_json_str(j, "liftoff_cause",
-                r->cause == LF_LIFTOFF_NORMAL ? "normal_force_zero"
-                : r->cause == LF_LIFTOFF_STOP ? "stop"
-                                              : "none");
+                 r->cause == LF_LIFTOFF_NORMAL ? "normal_force_zero"
+                 : r->cause == LF_LIFTOFF_STOP ? "stop"
+                                               : "none");
     num_or_null(j, "liftoff_time_s", ok, r->t_s);
     num_or_null(j, "liftoff_speed_m_s", ok, r->liftoff_speed_m_s);
     num_or_null(j, "liftoff_angle_deg", ok, r->liftoff_angle_rad / DEG);
@@ -448,7 +448,7 @@ int cli_cmd_leap(int argc, char **argv)
     memset(&sz, 0, sizeof sz);
     if (m.leap.target_speed_m_s > 0.0) {
         cli_info(&o, "sizing the spring for a lift-off speed of %g m/s ...",
-                    m.leap.target_speed_m_s);
+                 m.leap.target_speed_m_s);
         lf_spring_def sized;
         lf_status s = lf_leap_size_spring(&m.leg, &m.body, &m.spring, &m.leap,
                                           m.leap.target_speed_m_s, &sized, &sz, &err);

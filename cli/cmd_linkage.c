@@ -33,7 +33,7 @@ const char *cli_link_branch_name(int br)
 /* An option the caller did not handle: --help prints @p usage, a common option is
  * consumed, anything else is an error. Returns -1 to go on parsing, else the exit code. */
 int cli_link_other_opt(int argc, char **argv, int *i, cli_opts *o, void (*usage)(FILE *),
-                  const char *help)
+                       const char *help)
 {
     if (strcmp(argv[*i], "--help") == 0 || strcmp(argv[*i], "-h") == 0) {
         usage(stdout);
@@ -52,7 +52,7 @@ int cli_link_other_opt(int argc, char **argv, int *i, cli_opts *o, void (*usage)
 
 /* Exactly @p n comma-separated numbers; 0, or -1 with a message naming @p what. */
 int cli_link_parse_fixed(const char *cmd, const char *opt, const char *v, double *out, int n,
-                    const char *what)
+                         const char *what)
 {
     int k = cli_parse_list(cmd, opt, v, out, n);
     if (k == n) {
@@ -72,9 +72,9 @@ int cli_link_check_length(const char *cmd, const char *opt, const char *what, do
     }
     if (!(v >= LFI_LINK_LENGTH_MIN && v <= LFI_LINK_LENGTH_MAX)) {
         cli_error(cmd,
-                     "%s: %s length = %g: must lie in [%g, %g] (lengths are in any one unit: "
-                     "choose one that brings them into this range)",
-                     opt, what, v, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
+                  "%s: %s length = %g: must lie in [%g, %g] (lengths are in any one unit: "
+                  "choose one that brings them into this range)",
+                  opt, what, v, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
         return -1;
     }
     return 0;
@@ -84,9 +84,9 @@ int cli_link_check_coord(const char *cmd, const char *opt, double v)
 {
     if (!isfinite(v) || !(fabs(v) <= LFI_LINK_LENGTH_MAX)) {
         cli_error(cmd,
-                     "%s: coordinate %g: must be finite with magnitude at most %g (lengths are "
-                     "in any one unit: choose one that brings them into this range)",
-                     opt, v, LFI_LINK_LENGTH_MAX);
+                  "%s: coordinate %g: must be finite with magnitude at most %g (lengths are "
+                  "in any one unit: choose one that brings them into this range)",
+                  opt, v, LFI_LINK_LENGTH_MAX);
         return -1;
     }
     return 0;
@@ -175,9 +175,9 @@ static int interval_of(const lf_fourbar_range *r, double t)
 }
 
 int cli_link_figure(const cli_opts *o, const char *name, const char *title, const lf_fourbar *fb,
-               const double origin[2], double phi, int npose, const double *theta2,
-               const lf_branch *br, const char *const *labels, double p, double delta,
-               const double (*marks)[2], int nmarks, char *path, size_t pathlen)
+                    const double origin[2], double phi, int npose, const double *theta2,
+                    const lf_branch *br, const char *const *labels, double p, double delta,
+                    const double (*marks)[2], int nmarks, char *path, size_t pathlen)
 {
     enum { MAXP = 8 };
     if (npose > MAXP) {
@@ -373,10 +373,10 @@ static int write_csv(const cli_opts *o, const lf_fourbar *fb, int steps, double 
         /* every row was a toggle (a chain that barely moves): no file with a header only */
         cli_out_abort(f);
         cli_error(o->cmd,
-                     "linkage.csv not written: all %d crank angles of the range are toggles, "
-                     "where the rates are unbounded (the chain is flat or nearly so and cannot "
-                     "move); give --input-deg for a pose",
-                     *nskip);
+                  "linkage.csv not written: all %d crank angles of the range are toggles, "
+                  "where the rates are unbounded (the chain is flat or nearly so and cannot "
+                  "move); give --input-deg for a pose",
+                  *nskip);
         return CLI_EXIT_USAGE;
     }
     return cli_out_commit(f) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAIL;
@@ -408,12 +408,12 @@ static int check_movable(const cli_opts *o, const lf_fourbar *fb, const lf_fourb
     int il = longest_link(fb, &others);
     if (r->nintervals == 0) {
         cli_error(o->cmd,
-                     "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) cannot "
-                     "be assembled at any crank angle: its longest link, the %s (%.6g), is "
-                     "longer than the other three together (%.6g); nothing written%s",
-                     fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
-                     lf_fourbar_length(fb, il), others,
-                     have_input ? "" : " (no linkage.csv, no linkage.svg)");
+                  "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) cannot "
+                  "be assembled at any crank angle: its longest link, the %s (%.6g), is "
+                  "longer than the other three together (%.6g); nothing written%s",
+                  fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
+                  lf_fourbar_length(fb, il), others,
+                  have_input ? "" : " (no linkage.csv, no linkage.svg)");
         return CLI_EXIT_USAGE;
     }
     int moves = 0;
@@ -423,13 +423,13 @@ static int check_movable(const cli_opts *o, const lf_fourbar *fb, const lf_fourb
     if (!moves && !have_input) {
         double at = r->lo_rad[0] / DEG + 0.0; /* + 0.0: 0, not -0 */
         cli_error(o->cmd,
-                     "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) is flat: "
-                     "its longest link, the %s (%.6g), equals the other three together, so it "
-                     "assembles only at crank angle %.6g deg, locked at a toggle, and cannot "
-                     "move; no linkage.csv or linkage.svg written (--input-deg %.6g gives that "
-                     "pose)",
-                     fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
-                     lf_fourbar_length(fb, il), at, at);
+                  "the four-bar (ground %.6g, crank %.6g, coupler %.6g, rocker %.6g) is flat: "
+                  "its longest link, the %s (%.6g), equals the other three together, so it "
+                  "assembles only at crank angle %.6g deg, locked at a toggle, and cannot "
+                  "move; no linkage.csv or linkage.svg written (--input-deg %.6g gives that "
+                  "pose)",
+                  fb->ground_m, fb->crank_m, fb->coupler_m, fb->rocker_m, k_link_names[il],
+                  lf_fourbar_length(fb, il), at, at);
         return CLI_EXIT_USAGE;
     }
     return CLI_EXIT_OK;
@@ -668,8 +668,8 @@ int cli_cmd_linkage(int argc, char **argv)
             }
             t2fig[nfig] = t2;
             brfig[nfig] = (lf_branch)b;
-            snprintf(labbuf[nfig], sizeof labbuf[nfig], "%s, crank %.4g deg", cli_link_branch_name(b),
-                     input_deg);
+            snprintf(labbuf[nfig], sizeof labbuf[nfig], "%s, crank %.4g deg",
+                     cli_link_branch_name(b), input_deg);
             labfig[nfig] = labbuf[nfig];
             nfig++;
         }
@@ -689,8 +689,7 @@ int cli_cmd_linkage(int argc, char **argv)
         cli_json_int(j, "csv_rows", nrows);
         cli_info(&o, "wrote %s (%d rows)", path, nrows);
         if (nskip > 0) {
-            cli_info(&o, "%d rows at toggles left out of the CSV (rates unbounded there)",
-                        nskip);
+            cli_info(&o, "%d rows at toggles left out of the CSV (rates unbounded there)", nskip);
         }
         /* figure: four poses spread over the range on the chosen branch */
         for (int q = 0; q < r.nintervals; q++) {
@@ -712,8 +711,8 @@ int cli_cmd_linkage(int argc, char **argv)
             return CLI_EXIT_USAGE;
         }
         if (cli_link_figure(&o, "linkage.svg", "Four-bar at its poses with the coupler curve", &fb,
-                       origin, 0.0, nfig, t2fig, brfig, labfig, p, delta, NULL, 0, path,
-                       sizeof path) == 0) {
+                            origin, 0.0, nfig, t2fig, brfig, labfig, p, delta, NULL, 0, path,
+                            sizeof path) == 0) {
             cli_json_str(j, "figure", path);
             cli_info(&o, "wrote %s", path);
         } else {

@@ -496,9 +496,9 @@ int cli_cmd_run(int argc, char **argv)
             cli_json_num(leg, "grashof_margin_m", cls.grashof_margin_m);
             cli_json_str(leg, "barker_code", cls.barker_code);
             cli_info(&o, "leg: %.2f / %.2f / %.2f / %.2f mm, %s (%s, margin %+.3f mm)",
-                        base.leg.ground_m * 1e3, base.leg.crank_m * 1e3, base.leg.coupler_m * 1e3,
-                        base.leg.rocker_m * 1e3, cls.name, cls.barker_code,
-                        cls.grashof_margin_m * 1e3);
+                     base.leg.ground_m * 1e3, base.leg.crank_m * 1e3, base.leg.coupler_m * 1e3,
+                     base.leg.rocker_m * 1e3, cls.name, cls.barker_code,
+                     cls.grashof_margin_m * 1e3);
         }
         if (lf_leg_masses(&base.leg, &lm, &err) == LF_OK) {
             cli_json_num(leg, "mass_kg", lm.total_kg);
@@ -515,7 +515,7 @@ int cli_cmd_run(int argc, char **argv)
         }
         cli_json_num(v, "wing_amplitude_deg", base.wing.amplitude_rad * RAD2DEG);
         cli_json_str(v, "liftoff_rotation",
-                    base.flight.liftoff_rotation == LF_ROTATION_NONE ? "none" : "leap");
+                     base.flight.liftoff_rotation == LF_ROTATION_NONE ? "none" : "leap");
     }
 
     /* 1. the leap with the wings off */
@@ -605,7 +605,7 @@ int cli_cmd_run(int argc, char **argv)
             }
             if (!o.no_figures && bal.n >= 2) {
                 if (cli_fo_figures(&o, "run_ballistic", "wings off", bal.s, bal.n,
-                               bal.res.mass_kg * LF_G0, perr, sizeof perr) == 0) {
+                                   bal.res.mass_kg * LF_G0, perr, sizeof perr) == 0) {
                     cli_json_push_str(files, "run_ballistic_displacement.svg");
                     cli_json_push_str(files, "run_ballistic_speed.svg");
                     if (cli_fo_has_handover(bal.s, bal.n)) {
@@ -625,7 +625,7 @@ int cli_cmd_run(int argc, char **argv)
     memset(&nl, 0, sizeof nl);
     if (rd->no_leap) {
         cli_info(&o, "case no_leap: wings flapping at rest, %d frequencies %.3g..%.3g Hz",
-                    rd->no_leap_count, rd->no_leap_min_hz, rd->no_leap_max_hz);
+                 rd->no_leap_count, rd->no_leap_min_hz, rd->no_leap_max_hz);
         run_noleap(&base, &nl);
         cli_json *c = cli_json_push_object(cases);
         cli_json_str(c, "id", "no_leap");
@@ -726,7 +726,7 @@ int cli_cmd_run(int argc, char **argv)
         if (cr->alt_ran) {
             cli_json *a = cli_json_child(cj, "other_liftoff_rotation");
             cli_json_str(a, "liftoff_rotation",
-                        base.flight.liftoff_rotation == LF_ROTATION_NONE ? "leap" : "none");
+                         base.flight.liftoff_rotation == LF_ROTATION_NONE ? "leap" : "none");
             cli_json_str(a, "outcome", lf_flight_outcome_name(cr->alt.flight.outcome));
             cli_json_str(a, "reason", cr->alt.flight.reason);
         }
@@ -794,7 +794,7 @@ int cli_cmd_run(int argc, char **argv)
             char prefix[32];
             snprintf(prefix, sizeof prefix, "run_%s", pc->id);
             if (cli_fo_figures(&o, prefix, k_case_fig[k], c->s, c->n, cr->weight_N, perr,
-                           sizeof perr) == 0) {
+                               sizeof perr) == 0) {
                 static const char *const suf[] = {"_displacement.svg", "_speed.svg",
                                                   "_handover.svg"};
                 for (int s = 0; s < 3; s++) {

@@ -90,21 +90,19 @@ int cli_cmd_size(int argc, char **argv)
     }
     if (speed >= 0 && (weight > 0 || mass > 0)) {
         cli_error("size",
-                     "give --speed (the weight carried is computed) or --%s (the speed "
-                     "needed is computed), not both",
-                     weight > 0 ? "weight" : "mass");
+                  "give --speed (the weight carried is computed) or --%s (the speed "
+                  "needed is computed), not both",
+                  weight > 0 ? "weight" : "mass");
         return CLI_EXIT_USAGE;
     }
     /* the same limits as the wing area a planform can have and the weight a key can hold */
     const double area_max = 1000, mass_max = 1e6 / LF_G0;
     if (area > area_max) {
-        cli_error("size", "--area = %g m^2: out of range (allowed: (0, %g] m^2)", area,
-                     area_max);
+        cli_error("size", "--area = %g m^2: out of range (allowed: (0, %g] m^2)", area, area_max);
         return CLI_EXIT_USAGE;
     }
     if (mass > mass_max) {
-        cli_error("size", "--mass = %g kg: out of range (allowed: (0, %.6g] kg)", mass,
-                     mass_max);
+        cli_error("size", "--mass = %g kg: out of range (allowed: (0, %.6g] kg)", mass, mass_max);
         return CLI_EXIT_USAGE;
     }
     static lf_model m;
@@ -153,7 +151,7 @@ int cli_cmd_size(int argc, char **argv)
         lf_wing_free(w);
         area = info.area_m2;
         cli_info(&o, "wing area %.6g m^2 from the [wing] planform (span %.4g m, AR %.4f)", area,
-                    info.span_m, info.aspect_ratio);
+                 info.span_m, info.aspect_ratio);
     }
     const int solve_speed = weight > 0;
     lf_status st = solve_speed ? lf_size_speed(cl, rho, weight, area, &speed, &err)

@@ -187,7 +187,7 @@ static int parse_args(sweep_ctx *c, int argc, char **argv)
     }
     if (c->nvary == 0) {
         cli_error(cmd, "nothing to vary: give at least one --vary SECTION.KEY=START:STOP:COUNT "
-                          "(see leapflap sweep --help)");
+                       "(see leapflap sweep --help)");
         return CLI_EXIT_USAGE;
     }
     return CLI_EXIT_OK;
@@ -264,9 +264,9 @@ static int plan_maps(sweep_ctx *c)
         }
         if (c->maps[m].mi < 0) {
             cli_error(cmd,
-                         "--map %s: not a metric of --stage %s (its metrics: see "
-                         "docs/sweep.md or the header of sweep.csv)",
-                         c->maps[m].metric, c->ev.stage);
+                      "--map %s: not a metric of --stage %s (its metrics: see "
+                      "docs/sweep.md or the header of sweep.csv)",
+                      c->maps[m].metric, c->ev.stage);
             return CLI_EXIT_USAGE;
         }
     }
@@ -283,9 +283,9 @@ static int plan_maps(sweep_ctx *c)
                 double d = v > prev ? 1 : -1;
                 if (v == prev || (dir != 0 && d != dir)) {
                     cli_error(cmd,
-                                 "--map: the values of %s are not in increasing or "
-                                 "decreasing order",
-                                 lf_sweep_axis_name(c->s, a));
+                              "--map: the values of %s are not in increasing or "
+                              "decreasing order",
+                              lf_sweep_axis_name(c->s, a));
                     return CLI_EXIT_USAGE;
                 }
                 dir = d;
@@ -668,7 +668,7 @@ static int write_maps(sweep_ctx *c, cli_json *files)
             ax.xlabel = lf_sweep_axis_name(c->s, c->xa);
             ax.ylabel = lf_sweep_axis_name(c->s, c->ya);
             if (cli_plot_map(path, &ax, c->maps[m].metric, x, (int)nx, y, (int)ny, z, perr,
-                            sizeof perr) != 0) {
+                             sizeof perr) != 0) {
                 /* a figure that cannot be drawn (e.g. no case succeeded) is reported, the
                  * sweep's results stand */
                 cli_info(&c->o, "note: map %s not drawn: %s", name, perr);
@@ -747,10 +747,11 @@ static int run_sweep(sweep_ctx *c)
     if (c->par.rank == 0) {
         char *def = lf_sweep_definition(c->s, &c->ev);
         int rc =
-            !def ? CLI_EXIT_FAIL
-                 : (cli_make_outdir(&c->o) != 0
-                        ? CLI_EXIT_USAGE
-                        : cli_store_open(&st, cmd, c->o.outdir, lf_sweep_hash(c->s, &c->ev),
+            !def
+                ? CLI_EXIT_FAIL
+                : (cli_make_outdir(&c->o) != 0
+                       ? CLI_EXIT_USAGE
+                       : cli_store_open(&st, cmd, c->o.outdir, lf_sweep_hash(c->s, &c->ev),
                                         lf_sweep_ncases(c->s), c->chunk, def, c->header, &resumed));
         free(def);
         if (rc == CLI_EXIT_OK) {
@@ -775,20 +776,20 @@ static int run_sweep(sweep_ctx *c)
     if (c->par.rank != 0) {
         /* the same directory, as rank 0 opened it */
         cli_store_attach(&st, cmd, c->o.outdir, lf_sweep_hash(c->s, &c->ev), lf_sweep_ncases(c->s),
-                        shared[1]);
+                         shared[1]);
     }
     long before = shared[2];
     if (c->par.rank == 0) {
         if (resumed && c->chunk > 0 && c->chunk != st.chunk) {
             cli_info(&c->o, "resuming with the manifest's chunk size %ld (not --chunk %ld)",
-                        st.chunk, c->chunk);
+                     st.chunk, c->chunk);
         }
         cli_info(&c->o,
-                    "%ld cases (%s, stage %s) in %ld chunks of %ld; %ld done before%s; %d "
-                    "thread%s x %d process%s",
-                    st.ncases, lf_sweep_is_lhs(c->s) ? "Latin hypercube" : "grid", c->ev.stage,
-                    st.nchunks, st.chunk, before, resumed ? " (resumed)" : "", c->threads,
-                    c->threads == 1 ? "" : "s", c->par.size, c->par.size == 1 ? "" : "es");
+                 "%ld cases (%s, stage %s) in %ld chunks of %ld; %ld done before%s; %d "
+                 "thread%s x %d process%s",
+                 st.ncases, lf_sweep_is_lhs(c->s) ? "Latin hypercube" : "grid", c->ev.stage,
+                 st.nchunks, st.chunk, before, resumed ? " (resumed)" : "", c->threads,
+                 c->threads == 1 ? "" : "s", c->par.size, c->par.size == 1 ? "" : "es");
     }
     progress p = {now_s(), now_s(), st.ncases, before, 0, {0}, {0}, 0, 0};
     long computed = 0;
@@ -823,7 +824,7 @@ static int run_sweep(sweep_ctx *c)
                 result[0] = CLI_EXIT_FAIL;
             }
             cli_info(&c->o, "%ld cases: %ld ok, %ld failed; %ld computed now, %ld before -> %s",
-                        st.ncases, c->n_ok, c->n_failed, computed, before, csv);
+                     st.ncases, c->n_ok, c->n_failed, computed, before, csv);
             if (c->o.json && result[0] == CLI_EXIT_OK) {
                 fill_json(c, j, &st, csv, computed, before, elapsed);
                 if (report) {

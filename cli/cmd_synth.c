@@ -93,7 +93,7 @@ static int parse_rows(const char *cmd, const char *opt, const char *s, int width
         }
         if (k != width) {
             cli_error(cmd, "%s: entry %d '%s' has %d numbers, expected %d", opt, n + 1, tok, k,
-                         width);
+                      width);
             return -1;
         }
         memcpy(out + (size_t)n * width, v, sizeof(double) * width);
@@ -184,7 +184,7 @@ static int finish_figure(cli_opts *o, cli_json *j, const char *name, const char 
         labels[i] = lab[i];
     }
     if (cli_link_figure(o, name, title, fb, origin, phi, n, t2, br, labels, p, delta, marks, nmarks,
-                   path, sizeof path) != 0) {
+                        path, sizeof path) != 0) {
         return CLI_EXIT_FAIL;
     }
     cli_json_str(j, "figure", path);
@@ -236,7 +236,7 @@ static int synth_function(int argc, char **argv)
     }
     if (nin != nout) {
         cli_error(o.cmd, "%d input angles but %d output angles: give one output per input", nin,
-                     nout);
+                  nout);
         return CLI_EXIT_USAGE;
     }
     if (nin < 3) {
@@ -330,15 +330,15 @@ static int synth_function(int argc, char **argv)
     }
     if (g.crank_flipped) {
         cli_info(&o,
-                    "note: K1 < 0: the crank is a real link of length %.6g whose angle datum "
-                    "is turned by 180 deg (physical crank angle = input + 180 deg)",
-                    g.fb.crank_m);
+                 "note: K1 < 0: the crank is a real link of length %.6g whose angle datum "
+                 "is turned by 180 deg (physical crank angle = input + 180 deg)",
+                 g.fb.crank_m);
     }
     if (g.rocker_flipped) {
         cli_info(&o,
-                    "note: K2 < 0: the rocker is a real link of length %.6g whose angle datum "
-                    "is turned by 180 deg (physical rocker angle = output + 180 deg)",
-                    g.fb.rocker_m);
+                 "note: K2 < 0: the rocker is a real link of length %.6g whose angle datum "
+                 "is turned by 180 deg (physical rocker angle = output + 180 deg)",
+                 g.fb.rocker_m);
     }
     if (g.branch < 0) {
         fprintf(stderr,
@@ -382,8 +382,8 @@ static int synth_motion(int argc, char **argv)
             }
             have_fix = 1;
         } else if ((r = cli_opt_value(argc, argv, &i, "--free-deg", &v)) != 0) {
-            if (r < 0 ||
-                cli_link_parse_fixed(o.cmd, "--free-deg", v, fr, 4, "four angles b2,b3,g2,g3 [deg]")) {
+            if (r < 0 || cli_link_parse_fixed(o.cmd, "--free-deg", v, fr, 4,
+                                              "four angles b2,b3,g2,g3 [deg]")) {
                 return CLI_EXIT_USAGE;
             }
             have_free = 1;
@@ -393,8 +393,8 @@ static int synth_motion(int argc, char **argv)
     }
     if (nposes != 3) {
         cli_error(o.cmd, nposes < 0 ? "--poses is required: three poses \"x,y,deg;x,y,deg;x,y,"
-                                         "deg\""
-                                       : "--poses: exactly three poses are needed");
+                                      "deg\""
+                                    : "--poses: exactly three poses are needed");
         return CLI_EXIT_USAGE;
     }
     if (have_mov + have_fix + have_free != 1) {
@@ -474,9 +474,9 @@ static int synth_motion(int argc, char **argv)
         cli_json_num(q, "coupler_deg", m.theta3_rad[i] / DEG);
         cli_json_num(q, "rocker_deg", m.theta4_rad[i] / DEG);
         cli_json_num(q, "crank_fixed_frame_deg",
-                    remainder(m.theta2_rad[i] + m.ground_angle_rad, 2 * PI_) / DEG);
+                     remainder(m.theta2_rad[i] + m.ground_angle_rad, 2 * PI_) / DEG);
         cli_json_num(q, "rocker_fixed_frame_deg",
-                    remainder(m.theta4_rad[i] + m.ground_angle_rad, 2 * PI_) / DEG);
+                     remainder(m.theta4_rad[i] + m.ground_angle_rad, 2 * PI_) / DEG);
         cli_json_str(q, "branch", cli_link_branch_name(m.branch[i]));
         cli_json_num_array(q, "A", m.a_m[i], 2);
         cli_json_num_array(q, "B", m.b_m[i], 2);

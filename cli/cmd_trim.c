@@ -71,7 +71,7 @@ static int floquet_figure(const cli_opts *o, const lf_trim_result *t, char *err,
         cy[i] = sin(i * 2 * 3.14159265358979323846 / 180);
     }
     cli_series s[2] = {{cx, cy, 181, "unit circle", 1},
-                      {t->mult_re, t->mult_im, t->nmult, "Floquet multipliers", 3}};
+                       {t->mult_re, t->mult_im, t->nmult, "Floquet multipliers", 3}};
     cli_axes ax;
     memset(&ax, 0, sizeof ax);
     ax.title = t->stable ? "Floquet multipliers of the trim (stable)"
@@ -103,10 +103,9 @@ int cli_cmd_trim(int argc, char **argv)
     static lf_trim_result t;
     static const char *const cn[] = {"level", "climb", "speed", "speed_climb"};
     cli_info(&o,
-                "trim (%s): %d flap periods from the guess, Newton (at most %d iterations), then "
-                "%d periods to verify",
-                cn[m.trim.condition], m.trim.settle_periods, m.trim.max_iter,
-                m.trim.verify_periods);
+             "trim (%s): %d flap periods from the guess, Newton (at most %d iterations), then "
+             "%d periods to verify",
+             cn[m.trim.condition], m.trim.settle_periods, m.trim.max_iter, m.trim.verify_periods);
     lf_status st = lf_trim_run(&m, &t, &err);
     if (st != LF_OK && st != LF_EMODEL) {
         return cli_fail("trim", &err);
@@ -135,7 +134,7 @@ int cli_cmd_trim(int argc, char **argv)
         if (!o.no_figures) {
             char perr[512] = "";
             if (cli_fo_figures(&o, "trim_orbit", "trimmed orbit (two periods)", smp, n, 0.0, perr,
-                           sizeof perr) != 0 ||
+                               sizeof perr) != 0 ||
                 floquet_figure(&o, &t, perr, sizeof perr) != 0) {
                 cli_error("trim", "figure: %s", perr);
                 free(smp);

@@ -98,7 +98,7 @@ static int cols_fill(cols *c, const lf_flight_sample *s, size_t n, double weight
 }
 
 int cli_fo_figures(const cli_opts *o, const char *prefix, const char *what,
-               const lf_flight_sample *s, size_t n, double weight_N, char *err, size_t errlen)
+                   const lf_flight_sample *s, size_t n, double weight_N, char *err, size_t errlen)
 {
     if (n < 2) {
         snprintf(err, errlen, "%s: fewer than two samples, no figure", what);
@@ -150,8 +150,8 @@ int cli_fo_figures(const cli_opts *o, const char *prefix, const char *what,
         }
         int nm = (int)m;
         cli_series sr[3] = {{c.t, c.leg, nm, "leg (ground) force", 0},
-                           {c.t, c.aero, nm, "aerodynamic force (wings, tail, body)", 0},
-                           {c.t, c.w, nm, "weight m g", 1}};
+                            {c.t, c.aero, nm, "aerodynamic force (wings, tail, body)", 0},
+                            {c.t, c.w, nm, "weight m g", 1}};
         const char *yl[2] = {"leg force, vertical [N]", "aero force, vertical [N]"};
         const int first[2] = {0, 1}, count[2] = {1, 2};
         snprintf(title, sizeof title, "%s: hand-over leg -> wings", what);

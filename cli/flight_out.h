@@ -28,7 +28,7 @@ int cli_fo_write_csv(const cli_opts *o, const char *name, const lf_flight_sample
  * stance, PREFIX_handover.svg (leg and aerodynamic vertical force against the
  * weight around lift-off). @p what names the case in the titles. 0 or -1. */
 int cli_fo_figures(const cli_opts *o, const char *prefix, const char *what,
-               const lf_flight_sample *s, size_t n, double weight_N, char *err, size_t errlen);
+                   const lf_flight_sample *s, size_t n, double weight_N, char *err, size_t errlen);
 
 /* 1 when the samples hold a stance followed by flight (a hand-over figure is drawn). */
 int cli_fo_has_handover(const lf_flight_sample *s, size_t n);

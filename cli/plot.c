@@ -548,7 +548,7 @@ static int axes_ranges(const char *path, const cli_axes *ax, range *xr, range *y
 }
 
 int cli_plot_lines(const char *path, const cli_axes *ax, const cli_series *s, int ns, char *err,
-                  size_t errlen)
+                   size_t errlen)
 {
     static const cli_axes none;
     lines_ctx c = {ax ? ax : &none, s, ns, {0, 0, 0}, {0, 0, 0}};
@@ -612,8 +612,8 @@ static void draw_panels(void *p)
 }
 
 int cli_plot_panels(const char *path, const char *title, const char *xlabel, int npanels,
-                   const char *const *ylabels, const cli_series *series, const int *first,
-                   const int *count, char *err, size_t errlen)
+                    const char *const *ylabels, const cli_series *series, const int *first,
+                    const int *count, char *err, size_t errlen)
 {
     if (npanels < 1 || npanels > 12) {
         set_err(err, errlen, "figure %s: npanels = %d is out of range [1, 12]", path ? path : "",
@@ -725,7 +725,7 @@ static int monotonic(const double *v, int n)
 }
 
 int cli_plot_map(const char *path, const cli_axes *ax, const char *zlabel, const double *x, int nx,
-                const double *y, int ny, const double *z, char *err, size_t errlen)
+                 const double *y, int ny, const double *z, char *err, size_t errlen)
 {
     static const cli_axes none;
     if (!ax)

@@ -39,18 +39,18 @@ typedef struct cli_axes {
 
 /* Line plot of @p ns series. */
 int cli_plot_lines(const char *path, const cli_axes *ax, const cli_series *s, int ns, char *err,
-                  size_t errlen);
+                   size_t errlen);
 
 /* Several stacked panels sharing the x axis (e.g. x(t), z(t) and lift(t)).
  * Panel p shows series[first[p] .. first[p]+count[p]-1] with ylabel[p]. */
 int cli_plot_panels(const char *path, const char *title, const char *xlabel, int npanels,
-                   const char *const *ylabels, const cli_series *series, const int *first,
-                   const int *count, char *err, size_t errlen);
+                    const char *const *ylabels, const cli_series *series, const int *first,
+                    const int *count, char *err, size_t errlen);
 
 /* Filled contour / heat map of z over a regular grid x[nx] by y[ny];
  * z is row-major z[iy*nx + ix]; NaN cells are left blank. */
 int cli_plot_map(const char *path, const cli_axes *ax, const char *zlabel, const double *x, int nx,
-                const double *y, int ny, const double *z, char *err, size_t errlen);
+                 const double *y, int ny, const double *z, char *err, size_t errlen);
 
 /* The last step of every figure, public for the tests: write @p n bytes of
  * @p data to @p fp, flush and close it (@p fp is closed in every case).

@@ -123,8 +123,8 @@ static void put_config(cli_report *r)
     lf_config_dump(&cfg, f);
     fclose(f);
     cli_rep_puts(&r->body,
-             "<details><summary>Show the effective configuration (INI, SI units, "
-             "with each key's unit, range and meaning)</summary>\n<pre class=\"config\">");
+                 "<details><summary>Show the effective configuration (INI, SI units, "
+                 "with each key's unit, range and meaning)</summary>\n<pre class=\"config\">");
     cli_rep_esc(&r->body, text ? text : "");
     cli_rep_puts(&r->body, "</pre></details>\n");
     free(text);
@@ -134,13 +134,13 @@ static void page(cli_report *r, cli_rep_buf *p)
 {
     const char *cfgname = r->o->config_path ? r->o->config_path : "(built-in defaults)";
     cli_rep_puts(p, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-                "<title>leapflap report: ");
+                    "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+                    "<title>leapflap report: ");
     cli_rep_esc(p, cfgname);
     cli_rep_puts(p, "</title>\n<style>\n");
     cli_rep_puts(p, k_css);
     cli_rep_puts(p, "</style>\n</head>\n<body>\n<main>\n<header class=\"top\">\n"
-                "<h1>Leaping ornithopter <small>leapflap ");
+                    "<h1>Leaping ornithopter <small>leapflap ");
     cli_rep_esc(p, lf_version());
     cli_rep_puts(p, " report</small></h1>\n<p class=\"meta\">Configuration: <code>");
     cli_rep_esc(p, cfgname);
@@ -151,28 +151,28 @@ static void page(cli_report *r, cli_rep_buf *p)
         cli_rep_puts(p, "</code>");
     }
     cli_rep_puts(p, ". The paper: <i>Autonomous ornithopter using leaping mechanism for "
-                "launching</i> (a spring-driven four-bar leg, DeLaurier Modified Strip Theory "
-                "wings, longitudinal flight). SI units; angles in degrees where marked.</p>\n");
+                    "launching</i> (a spring-driven four-bar leg, DeLaurier Modified Strip Theory "
+                    "wings, longitudinal flight). SI units; angles in degrees where marked.</p>\n");
     cli_rep_puts(p, "</header>\n<nav class=\"toc\"><b>Contents</b><ul>\n"
-                "<li><a href=\"#reproduction\">1. Reproduction of the paper</a></li>\n");
+                    "<li><a href=\"#reproduction\">1. Reproduction of the paper</a></li>\n");
     if (r->toc.s) {
         cli_rep_puts(p, r->toc.s);
     }
     cli_rep_puts(p, "</ul></nav>\n");
     if (r->stage_failed) {
         cli_rep_printf(p,
-                   "<p class=\"notice fail\">%d stage(s) of the model failed for this "
-                   "configuration; their sections say why.</p>\n",
-                   r->stage_failed);
+                       "<p class=\"notice fail\">%d stage(s) of the model failed for this "
+                       "configuration; their sections say why.</p>\n",
+                       r->stage_failed);
     }
     cli_rep_puts(p, "<section id=\"reproduction\">\n<h2>1. Reproduction of the paper</h2>\n"
-                "<p class=\"intro\">Each number and figure the paper reports, our simulated "
-                "value beside it, the difference and a verdict: <b>reproduced</b> (within the "
-                "stated criterion), <b>differs</b> (computed, outside it; the note says why), "
-                "<b>cannot be reproduced</b> (the paper's value contradicts its own other "
-                "numbers or lacks the data needed; see <code>ERRATA.md</code>), or <b>not "
-                "computed</b> (our stage failed; the note says why). The same table is in "
-                "<code>reproduction.csv</code> and <code>reproduction.md</code>.</p>\n");
+                    "<p class=\"intro\">Each number and figure the paper reports, our simulated "
+                    "value beside it, the difference and a verdict: <b>reproduced</b> (within the "
+                    "stated criterion), <b>differs</b> (computed, outside it; the note says why), "
+                    "<b>cannot be reproduced</b> (the paper's value contradicts its own other "
+                    "numbers or lacks the data needed; see <code>ERRATA.md</code>), or <b>not "
+                    "computed</b> (our stage failed; the note says why). The same table is in "
+                    "<code>reproduction.csv</code> and <code>reproduction.md</code>.</p>\n");
     cli_rep_repro_html(r, p);
     cli_rep_puts(p, "</section>\n");
     if (r->body.s) {
@@ -180,8 +180,8 @@ static void page(cli_report *r, cli_rep_buf *p)
     }
     cli_rep_puts(p, "<footer><p>Made by <code>leapflap report</code>");
     cli_rep_puts(p, ". Figures drawn with PLplot (SVG), inlined; the page needs no network. "
-                "<span id=\"selfcheck\" data-status=\"pending\">page self-check: not run "
-                "(JavaScript off)</span></p></footer>\n</main>\n<script>\n");
+                    "<span id=\"selfcheck\" data-status=\"pending\">page self-check: not run "
+                    "(JavaScript off)</span></p></footer>\n</main>\n<script>\n");
     cli_rep_puts(p, k_selfcheck_js);
     cli_rep_puts(p, "</script>\n</body>\n</html>\n");
 }
@@ -206,7 +206,7 @@ static void remove_tmpdir(cli_report *r)
 /* ---- entry points -------------------------------------------------------------- */
 
 int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *sweep_path,
-                          cli_json *parent, const cli_report_cases *cases)
+                           cli_json *parent, const cli_report_cases *cases)
 {
     cli_report r;
     memset(&r, 0, sizeof r);
@@ -242,9 +242,9 @@ int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *swe
         }
     }
     cli_rep_section_begin(&r, "configuration", "Configuration",
-                      "Every parameter in effect for this report, as <code>leapflap config "
-                      "dump</code> prints it; the file can be read back with "
-                      "<code>--config</code>.");
+                          "Every parameter in effect for this report, as <code>leapflap config "
+                          "dump</code> prints it; the file can be read back with "
+                          "<code>--config</code>.");
     put_config(&r);
     cli_rep_section_end(&r);
 
@@ -263,7 +263,7 @@ int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *swe
             errno = 0;
             if (fwrite(html.s, 1, html.len, cli_out_fp(of)) != html.len) {
                 cli_error(o->cmd, "writing %s failed: %s", cli_out_path(of),
-                             strerror(errno ? errno : EIO));
+                          strerror(errno ? errno : EIO));
                 cli_out_abort(of);
                 rc = CLI_EXIT_FAIL;
             } else if (cli_out_commit(of) != 0) {
@@ -271,14 +271,14 @@ int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *swe
             }
         }
     }
-    if (rc != CLI_EXIT_USAGE &&
-        (cli_rep_repro_write_csv(&r, o->outdir) != 0 || cli_rep_repro_write_md(&r, o->outdir) != 0)) {
+    if (rc != CLI_EXIT_USAGE && (cli_rep_repro_write_csv(&r, o->outdir) != 0 ||
+                                 cli_rep_repro_write_md(&r, o->outdir) != 0)) {
         rc = CLI_EXIT_FAIL;
     }
     remove_tmpdir(&r);
     if (rc == CLI_EXIT_OK) {
         cli_info(o, "wrote %s/index.html (%d figures, %d rows in the reproduction table)",
-                    o->outdir, r.nfig_ok, r.nrows);
+                 o->outdir, r.nfig_ok, r.nrows);
     }
     if (parent && rc != CLI_EXIT_USAGE) {
         cli_json *j = cli_json_child(parent, "report");
@@ -307,7 +307,7 @@ int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *swe
 }
 
 int cli_report_write_json(const cli_opts *o, const lf_model *m, const char *sweep_path,
-                         cli_json *parent)
+                          cli_json *parent)
 {
     return cli_report_write_cases(o, m, sweep_path, parent, NULL);
 }

@@ -35,7 +35,7 @@ int cli_report_write(const cli_opts *o, const lf_model *m, const char *sweep_pat
 /* The same, adding a "report" object (files written, figure count, the
  * reproduction table and its verdict counts) to @p parent when non-NULL. */
 int cli_report_write_json(const cli_opts *o, const lf_model *m, const char *sweep_path,
-                         cli_json *parent);
+                          cli_json *parent);
 
 /* The paper's leap cases flown once (lf_paper_case_run), to be shared: `leapflap
  * run` flies them for its summary and hands them to the report, which then
@@ -58,7 +58,7 @@ void cli_report_case_free(cli_report_case *c);
 /* cli_report_write_json with the leap cases already flown (@p cases, from
  * cli_report_case_fly on the same model, or NULL: the report flies them). */
 int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *sweep_path,
-                          cli_json *parent, const cli_report_cases *cases);
+                           cli_json *parent, const cli_report_cases *cases);
 
 /* ---- internal to cli/report*.c ---------------------------------------------- */
 
@@ -84,8 +84,8 @@ const char *cli_rep_num(char *buf, size_t n, double v, int sig);
 typedef enum cli_rep_verdict {
     CLI_REP_REPRODUCED = 0, /* ours agrees with the paper within the row's criterion */
     CLI_REP_DIFFERS = 1,    /* computed, outside the criterion; the note says why */
-    CLI_REP_CANNOT = 2,     /* the paper's value cannot be reproduced (inconsistent or missing data) */
-    CLI_REP_NOT_RUN = 3     /* our stage failed or is unavailable; the note says why */
+    CLI_REP_CANNOT = 2, /* the paper's value cannot be reproduced (inconsistent or missing data) */
+    CLI_REP_NOT_RUN = 3 /* our stage failed or is unavailable; the note says why */
 } cli_rep_verdict;
 
 #define CLI_REP_NVERDICTS 4
@@ -94,21 +94,21 @@ typedef enum cli_rep_verdict {
  * are kept beside their text for the CSV and JSON (NaN = none, written empty
  * or null, never as "nan"). */
 typedef struct cli_rep_row {
-    char id[16];         /* "R01" ... in order of the paper */
-    char source[64];     /* where the paper says it: "§6.1, Fig. 10(b)" */
-    char what[200];      /* the quantity */
-    char unit[24];       /* unit of paper_v / ours_v ("" for a qualitative row) */
-    char paper[96];      /* the paper's value as text */
-    double paper_v;      /* and as a number (NaN if qualitative) */
-    char ours[160];      /* our value as text */
-    double ours_v;       /* and as a number (NaN if qualitative or not computed) */
-    char diff[64];       /* ours - paper, absolute and relative, as text ("" if none) */
-    double diff_v;       /* ours - paper (NaN if none) */
-    double rel_v;        /* (ours - paper) / |paper| (NaN if none) */
-    char criterion[64];  /* what counts as reproduced, e.g. "within 5 %" */
+    char id[16];             /* "R01" ... in order of the paper */
+    char source[64];         /* where the paper says it: "§6.1, Fig. 10(b)" */
+    char what[200];          /* the quantity */
+    char unit[24];           /* unit of paper_v / ours_v ("" for a qualitative row) */
+    char paper[96];          /* the paper's value as text */
+    double paper_v;          /* and as a number (NaN if qualitative) */
+    char ours[160];          /* our value as text */
+    double ours_v;           /* and as a number (NaN if qualitative or not computed) */
+    char diff[64];           /* ours - paper, absolute and relative, as text ("" if none) */
+    double diff_v;           /* ours - paper (NaN if none) */
+    double rel_v;            /* (ours - paper) / |paper| (NaN if none) */
+    char criterion[64];      /* what counts as reproduced, e.g. "within 5 %" */
     cli_rep_verdict verdict; /* computed */
-    char note[1400];     /* why it differs, ERRATA item, assumptions */
-    char fig[40];        /* anchor of our figure that shows it ("" for none) */
+    char note[1400];         /* why it differs, ERRATA item, assumptions */
+    char fig[40];            /* anchor of our figure that shows it ("" for none) */
 } cli_rep_row;
 
 /* A figure registered in the report. */
@@ -148,7 +148,7 @@ typedef struct cli_report {
     int stage_failed; /* number of stages that failed (reported in the page) */
     char tmpdir[4096];
     char err[LF_ERROR_MSG_SIZE];
-    cli_rep_leap leap;                /* the ballistic leap (cli_rep_leap_compute) */
+    cli_rep_leap leap;             /* the ballistic leap (cli_rep_leap_compute) */
     const cli_report_cases *cases; /* the leap cases already flown, or NULL */
 } cli_report;
 
@@ -174,13 +174,13 @@ int cli_rep_section_sweep(cli_report *r, const char *sweep_path);
  * @p caption names what is shown with units. Return 0 on success, -1 when the
  * figure could not be drawn (the page then says why in its place). */
 int cli_rep_fig_lines(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
-                  const cli_series *s, int ns);
+                      const cli_series *s, int ns);
 int cli_rep_fig_panels(cli_report *r, const char *id, const char *caption, const char *title,
-                   const char *xlabel, int npanels, const char *const *ylabels,
-                   const cli_series *series, const int *first, const int *count);
+                       const char *xlabel, int npanels, const char *const *ylabels,
+                       const cli_series *series, const int *first, const int *count);
 int cli_rep_fig_map(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
-                const char *zlabel, const double *x, int nx, const double *y, int ny,
-                const double *z);
+                    const char *zlabel, const double *x, int nx, const double *y, int ny,
+                    const double *z);
 /* Open / close a row of figures side by side (two per row on wide screens). */
 void cli_rep_figs_begin(cli_report *r);
 void cli_rep_figs_end(cli_report *r);
@@ -193,7 +193,8 @@ void cli_rep_kv_end(cli_report *r);
 /* Read an SVG file and append it to @p b as inline SVG (XML prolog and
  * DOCTYPE dropped, fixed size replaced by a responsive width, ids made
  * unique with @p idprefix). 0 on success, -1 with a message in err. */
-int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err, size_t errlen);
+int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err,
+                       size_t errlen);
 
 /* Reproduction rows. */
 cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit);
@@ -202,12 +203,12 @@ cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what
  * @p otherwise, CLI_REP_DIFFERS or CLI_REP_CANNOT). A non-finite @p ours gives
  * CLI_REP_NOT_RUN. @p sig: significant digits shown. */
 void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
-                     cli_rep_verdict otherwise);
+                         cli_rep_verdict otherwise);
 void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* A row for a result the paper only plots: verdict "cannot be reproduced",
  * ours shown in figure @p fig and summarised by @p ours. */
-cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what, const char *fig,
-                         const char *ours);
+cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
+                                 const char *fig, const char *ours);
 const char *cli_rep_verdict_name(cli_rep_verdict v);
 
 /* Render the table as HTML into r->body, and write CSV / Markdown files. */
@@ -221,7 +222,7 @@ void cli_rep_repro_json(const cli_report *r, cli_json *obj);
 #define CLI_REP_ANIM_NPTS 7 /* leg polyline: toe, heel, O2, A, B, O4, O2 */
 typedef struct cli_rep_anim_frame {
     double t_s;
-    double x_m, z_m, pitch_rad;    /* body CoM and pitch */
+    double x_m, z_m, pitch_rad;        /* body CoM and pitch */
     double leg_x_m[CLI_REP_ANIM_NPTS]; /* the leg, world */
     double leg_z_m[CLI_REP_ANIM_NPTS];
     double beta_rad; /* flapping angle (0 while the wings are held) */
@@ -230,6 +231,7 @@ typedef struct cli_rep_anim_frame {
 
 /* Append the animation section (inline SVG, frame data, a few lines of JS). */
 void cli_rep_anim_write(cli_report *r, const cli_rep_anim_frame *f, int n, double span_m,
-                    double root_chord_m, double hinge_x_m, double hinge_z_m, const char *caption);
+                        double root_chord_m, double hinge_x_m, double hinge_z_m,
+                        const char *caption);
 
 #endif

@@ -96,7 +96,8 @@ static const char k_anim_js[] =
     "draw(0);document.getElementById('anim').setAttribute('data-frames',String(n));\n"
     "window.requestAnimationFrame(tick);})();\n";
 
-static void put_array(cli_rep_buf *b, const char *name, const cli_rep_anim_frame *f, int n, int what)
+static void put_array(cli_rep_buf *b, const char *name, const cli_rep_anim_frame *f, int n,
+                      int what)
 {
     cli_rep_printf(b, "%s:[", name);
     for (int i = 0; i < n; i++) {
@@ -125,7 +126,8 @@ static void put_leg(cli_rep_buf *b, const char *name, const cli_rep_anim_frame *
 }
 
 void cli_rep_anim_write(cli_report *r, const cli_rep_anim_frame *f, int n, double span_m,
-                    double root_chord_m, double hinge_x_m, double hinge_z_m, const char *caption)
+                        double root_chord_m, double hinge_x_m, double hinge_z_m,
+                        const char *caption)
 {
     if (n < 1) {
         cli_rep_notice(r, "fail", "No animation frames.");
@@ -149,8 +151,8 @@ void cli_rep_anim_write(cli_report *r, const cli_rep_anim_frame *f, int n, doubl
         cli_rep_printf(b, "%s%d", i ? "," : "", f[i].phase);
     }
     /* hinge in body axes: x forward, FRD z down */
-    cli_rep_printf(b, "],\nspan:%.6g,chord:%.6g,hx:%.6g,hz:%.6g};\n", span_m, root_chord_m, hinge_x_m,
-               hinge_z_m);
+    cli_rep_printf(b, "],\nspan:%.6g,chord:%.6g,hx:%.6g,hz:%.6g};\n", span_m, root_chord_m,
+                   hinge_x_m, hinge_z_m);
     cli_rep_puts(b, k_anim_js);
     cli_rep_puts(b, "</script>\n");
 }

@@ -88,9 +88,9 @@ static void inputs_note(cli_rep_row *w, const fcase *c)
     if (c->ndiff) {
         w->verdict = CLI_REP_NOT_RUN;
         cli_rep_row_note(w,
-                     "Not the paper's case: the inputs differ (%s), so the paper's value is "
-                     "not compared.",
-                     c->differ);
+                         "Not the paper's case: the inputs differ (%s), so the paper's value is "
+                         "not compared.",
+                         c->differ);
     }
 }
 
@@ -103,20 +103,21 @@ static void outcome_note(cli_rep_row *w, const fcase *c)
     const lf_flight_result *f = &c->res.flight;
     char a[32], b[32];
     cli_rep_row_note(w, "Lift-off at %s m/s (spring sized to k = %s N·m/rad); outcome: %s.",
-                 cli_rep_num(a, sizeof a, c->res.liftoff_speed_m_s, 3),
-                 cli_rep_num(b, sizeof b, c->sz.value, 3), f->reason);
+                     cli_rep_num(a, sizeof a, c->res.liftoff_speed_m_s, 3),
+                     cli_rep_num(b, sizeof b, c->sz.value, 3), f->reason);
     if (f->outcome == LF_OUT_TIME_LIMIT) {
         cli_rep_row_note(w, "No steady state: the value is the mean over the last flap cycle.");
     }
     if (c->wing_ok && c->res.mass_kg > 0) {
         double wt = c->res.mass_kg * LF_G0;
         cli_rep_row_note(w,
-                     "Why, in the model's numbers: the wings alone at the paper's U = %s m/s, "
-                     "f = %s Hz, theta_a = %.1f° give a cycle-mean lift of %.3f N, %.0f %% of "
-                     "the %.3f N weight, and a mean thrust of %.3f N.",
-                     cli_rep_num(a, sizeof a, c->paper_speed_m_s, 3), cli_rep_num(b, sizeof b, c->hz, 3),
-                     c->theta_a_rad * DEG, c->wing.mean_lift_N, 100.0 * c->wing.mean_lift_N / wt,
-                     wt, c->wing.mean_thrust_N);
+                         "Why, in the model's numbers: the wings alone at the paper's U = %s m/s, "
+                         "f = %s Hz, theta_a = %.1f° give a cycle-mean lift of %.3f N, %.0f %% of "
+                         "the %.3f N weight, and a mean thrust of %.3f N.",
+                         cli_rep_num(a, sizeof a, c->paper_speed_m_s, 3),
+                         cli_rep_num(b, sizeof b, c->hz, 3), c->theta_a_rad * DEG,
+                         c->wing.mean_lift_N, 100.0 * c->wing.mean_lift_N / wt, wt,
+                         c->wing.mean_thrust_N);
     }
 }
 
@@ -128,10 +129,10 @@ static void paper_arithmetic_note(cli_rep_row *w, double V, double climb)
     const double W = 0.660, L = 0.5 * 1.25 * V * V * 0.0121 * 0.873;
     double gamma = asin(climb / V);
     cli_rep_row_note(w,
-                 "By the paper's own numbers: its eq. (11) gives a lift of %.3f N at %.1f m/s "
-                 "(%.0f %% of its 0.660 N weight), and a steady climb at %.1f m/s (path angle "
-                 "%.0f°) needs a thrust of at least W sin(gamma) = %.2f N beyond the drag.",
-                 L, V, 100.0 * L / W, climb, gamma * DEG, W * sin(gamma));
+                     "By the paper's own numbers: its eq. (11) gives a lift of %.3f N at %.1f m/s "
+                     "(%.0f %% of its 0.660 N weight), and a steady climb at %.1f m/s (path angle "
+                     "%.0f°) needs a thrust of at least W sin(gamma) = %.2f N beyond the drag.",
+                     L, V, 100.0 * L / W, climb, gamma * DEG, W * sin(gamma));
 }
 
 /* Compare a flight outcome; a case that ran but did not fly on is "differs"
@@ -148,7 +149,7 @@ static void flight_compare(cli_rep_row *w, const fcase *c, double paper, double 
                      f->event_time_s);
             w->verdict = CLI_REP_NOT_RUN;
             cli_rep_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
-                            "lengthen [run] t_end_s.");
+                                "lengthen [run] t_end_s.");
             return;
         }
         snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
@@ -169,7 +170,7 @@ static void case_rows(cli_report *r, const fcase *cs)
     if (c1->wanted) {
         case_outcome(c1, &sp, &cl, &st);
         w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
-                        "flight speed after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
+                            "flight speed after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
         if (w) {
             flight_compare(w, c1, c1->paper_speed_m_s, sp);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
@@ -179,7 +180,7 @@ static void case_rows(cli_report *r, const fcase *cs)
             cli_rep_row_note(w, "%s", why_model);
         }
         w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
-                        "climb rate after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
+                            "climb rate after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
         if (w) {
             flight_compare(w, c1, c1->paper_climb_m_s, cl);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
@@ -187,7 +188,8 @@ static void case_rows(cli_report *r, const fcase *cs)
             inputs_note(w, c1);
         }
         w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
-                        "\"a constant increase in height and distance\" (1 Hz, 8.8 m/s leap)", "");
+                            "\"a constant increase in height and distance\" (1 Hz, 8.8 m/s leap)",
+                            "");
         if (w) {
             snprintf(w->paper, sizeof w->paper, "height and distance keep increasing");
             if (c1->ran && c1->res.lifted_off) {
@@ -218,25 +220,27 @@ static void case_rows(cli_report *r, const fcase *cs)
         {
             char fig[40];
             snprintf(fig, sizeof fig, "flight-%s-lift", c1->id);
-            cli_rep_row_plotted(r, "§6.2, Fig. 13(b)",
-                            "lift at 1 Hz: \"limited fluctuation in amplitude due to low theta_a\"",
-                            fig, "lift over time in the figure");
+            cli_rep_row_plotted(
+                r, "§6.2, Fig. 13(b)",
+                "lift at 1 Hz: \"limited fluctuation in amplitude due to low theta_a\"", fig,
+                "lift over time in the figure");
         }
     }
     if (c1b->wanted) {
         case_outcome(c1b, &sp, &cl, &st);
-        w = cli_rep_row_add(r, "Fig. 13 caption", "flight speed after a 10 m/s leap, 1 Hz (caption)",
-                        "m/s");
+        w = cli_rep_row_add(r, "Fig. 13 caption",
+                            "flight speed after a 10 m/s leap, 1 Hz (caption)", "m/s");
         if (w) {
             flight_compare(w, c1b, c1b->paper_speed_m_s, sp);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1b->id);
-            cli_rep_row_note(w, "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
-                            "8.8 m/s; we run both, the paper's outcome is stated for the text's.");
+            cli_rep_row_note(w,
+                             "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
+                             "8.8 m/s; we run both, the paper's outcome is stated for the text's.");
             outcome_note(w, c1b);
             inputs_note(w, c1b);
         }
         w = cli_rep_row_add(r, "Fig. 13 caption", "climb rate after a 10 m/s leap, 1 Hz (caption)",
-                        "m/s");
+                            "m/s");
         if (w) {
             flight_compare(w, c1b, c1b->paper_climb_m_s, cl);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1b->id);
@@ -247,7 +251,7 @@ static void case_rows(cli_report *r, const fcase *cs)
     if (c2->wanted) {
         case_outcome(c2, &sp, &cl, &st);
         w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "steady flight speed after a 9.2 m/s leap, 5 Hz",
-                        "m/s");
+                            "m/s");
         if (w) {
             flight_compare(w, c2, c2->paper_speed_m_s, sp);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c2->id);
@@ -257,7 +261,7 @@ static void case_rows(cli_report *r, const fcase *cs)
             cli_rep_row_note(w, "%s", why_model);
         }
         w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "steady climb rate after a 9.2 m/s leap, 5 Hz",
-                        "m/s");
+                            "m/s");
         if (w) {
             flight_compare(w, c2, c2->paper_climb_m_s, cl);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c2->id);
@@ -265,7 +269,7 @@ static void case_rows(cli_report *r, const fcase *cs)
             inputs_note(w, c2);
         }
         w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "a steady state is reached (5 Hz, 9.2 m/s leap)",
-                        "");
+                            "");
         if (w) {
             snprintf(w->paper, sizeof w->paper, "steady flight");
             if (c2->ran) {
@@ -284,20 +288,21 @@ static void case_rows(cli_report *r, const fcase *cs)
             char fig[40];
             snprintf(fig, sizeof fig, "flight-%s-lift", c2->id);
             cli_rep_row_plotted(r, "§6.2, Fig. 14(b)", "lift at 5 Hz after a 9.2 m/s leap", fig,
-                            "lift over time in the figure");
+                                "lift over time in the figure");
         }
     }
     w = cli_rep_row_add(r, "abstract; ERRATA #14",
-                    "abstract's cases: 45°, 12 m/s leap against 5 Hz with an 11 m/s leap", "");
+                        "abstract's cases: 45°, 12 m/s leap against 5 Hz with an 11 m/s leap", "");
     if (w) {
         snprintf(w->paper, sizeof w->paper,
                  "\"attains a steady-state flight which almost equals "
                  "its initial velocity\"");
         snprintf(w->ours, sizeof w->ours, "not run (the text's cases are run instead)");
         w->verdict = CLI_REP_CANNOT;
-        cli_rep_row_note(w, "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
-                        "text (8.8 m/s at 1 Hz, 9.2 m/s at 5 Hz), which is where outcomes are "
-                        "reported; run them with --set run.case2_liftoff_m_s=11 if wanted.");
+        cli_rep_row_note(w,
+                         "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
+                         "text (8.8 m/s at 1 Hz, 9.2 m/s at 5 Hz), which is where outcomes are "
+                         "reported; run them with --set run.case2_liftoff_m_s=11 if wanted.");
     }
 }
 
@@ -352,7 +357,8 @@ static void noleap_run(const lf_model *base, noleap *nl)
 
 static void noleap_row(cli_report *r, const noleap *nl)
 {
-    cli_rep_row *w = cli_rep_row_add(r, "§6.1", "wings flapping, no leap: lift-off at some frequency?", "");
+    cli_rep_row *w =
+        cli_rep_row_add(r, "§6.1", "wings flapping, no leap: lift-off at some frequency?", "");
     if (!w) {
         return;
     }
@@ -374,10 +380,10 @@ static void noleap_row(cli_report *r, const noleap *nl)
     snprintf(w->criterion, sizeof w->criterion, "no frequency lifts off");
     w->verdict = nl->lifted == 0 ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
     cli_rep_row_note(w,
-                 "Vehicle at rest on the ground, wings flapping from t = 0; the largest "
-                 "cycle-mean vertical aerodynamic force was %.2f of the weight. The paper ran "
-                 "up to 18 Hz (its sweep range).",
-                 cmax);
+                     "Vehicle at rest on the ground, wings flapping from t = 0; the largest "
+                     "cycle-mean vertical aerodynamic force was %.2f of the weight. The paper ran "
+                     "up to 18 Hz (its sweep range).",
+                     cmax);
     if (nl->why[0]) {
         cli_rep_row_note(w, "Stopped early: %.300s", nl->why);
     }
@@ -385,8 +391,8 @@ static void noleap_row(cli_report *r, const noleap *nl)
 
 static void sweep_range_row(cli_report *r)
 {
-    cli_rep_row *w =
-        cli_rep_row_add(r, "§6.2", "design space swept: f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°", "");
+    cli_rep_row *w = cli_rep_row_add(
+        r, "§6.2", "design space swept: f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°", "");
     if (!w) {
         return;
     }
@@ -418,10 +424,11 @@ static void sweep_range_row(cli_report *r)
     snprintf(w->ours, sizeof w->ours, "accepted: %s, %s, %s %s", txt[0], txt[1], txt[2], "rad");
     snprintf(w->criterion, sizeof w->criterion, "the ranges are valid inputs");
     w->verdict = okc ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
-    cli_rep_row_note(w, "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
-                    "flight.speed0_m_s=0.05:20:100 --vary wing.theta_a_deg=0:10:11` runs the "
-                    "paper's full grid (docs/sweep.md); give its output to `report --sweep` for "
-                    "maps.");
+    cli_rep_row_note(w,
+                     "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
+                     "flight.speed0_m_s=0.05:20:100 --vary wing.theta_a_deg=0:10:11` runs the "
+                     "paper's full grid (docs/sweep.md); give its output to `report --sweep` for "
+                     "maps.");
 }
 
 /* ---- figures -------------------------------------------------------------------- */
@@ -518,11 +525,12 @@ static void speeds_figure(cli_report *r, const fcase *cs)
     if (nv > 0) {
         const char *yl[2] = {"airspeed [m/s]", "climb rate [m/s]"};
         int first[2] = {0, nv}, count[2] = {nv, nser - nv};
-        cli_rep_fig_panels(r, "flight-speeds",
-                       "Airspeed and climb rate (vertical speed of the CG) over time for the "
-                       "paper's leap cases; the paper reports 7.8 m/s and 4.8 m/s climb at 1 Hz, "
-                       "8.2 m/s and 4.5 m/s climb at 5 Hz.",
-                       "Airspeed and climb rate", "time t [s]", 2, yl, s, first, count);
+        cli_rep_fig_panels(
+            r, "flight-speeds",
+            "Airspeed and climb rate (vertical speed of the CG) over time for the "
+            "paper's leap cases; the paper reports 7.8 m/s and 4.8 m/s climb at 1 Hz, "
+            "8.2 m/s and 4.5 m/s climb at 5 Hz.",
+            "Airspeed and climb rate", "time t [s]", 2, yl, s, first, count);
     }
     for (int c = 0; c < NCASES; c++) {
         free(mem[c]);
@@ -577,7 +585,8 @@ static void handover_figures(cli_report *r, const fcase *cs)
             wl[2] = wl[3] = 1.0;
             first[np] = k;
             if (fig == 0) {
-                s[k++] = (cli_series){t, leg, n, np == 0 ? "leg (ground) force, vertical" : NULL, 0};
+                s[k++] =
+                    (cli_series){t, leg, n, np == 0 ? "leg (ground) force, vertical" : NULL, 0};
             }
             s[k++] = (cli_series){t, aero, n, np == 0 ? "aerodynamic force, vertical" : NULL, 0};
             s[k++] = (cli_series){wl, wl + 2, 2, np == 0 ? "weight" : NULL, 2};
@@ -587,13 +596,14 @@ static void handover_figures(cli_report *r, const fcase *cs)
             np++;
         }
         if (np > 0 && fig == 0) {
-            cli_rep_fig_panels(r, "flight-handover",
-                           "The hand-over, stance: the vertical force of the leg on the vehicle "
-                           "(the ground reaction through the leg) and the vertical aerodynamic "
-                           "force of wings, tail and body, in vehicle weights, from the crouch "
-                           "to just after lift-off (time in ms), one panel per leap case. The "
-                           "wings are held in the stance unless [drive] start = stance.",
-                           "Hand-over: the stance", "time t [ms]", np, yl, s, first, count);
+            cli_rep_fig_panels(
+                r, "flight-handover",
+                "The hand-over, stance: the vertical force of the leg on the vehicle "
+                "(the ground reaction through the leg) and the vertical aerodynamic "
+                "force of wings, tail and body, in vehicle weights, from the crouch "
+                "to just after lift-off (time in ms), one panel per leap case. The "
+                "wings are held in the stance unless [drive] start = stance.",
+                "Hand-over: the stance", "time t [ms]", np, yl, s, first, count);
         } else if (np > 0) {
             char cap[700];
             size_t used = (size_t)snprintf(
@@ -613,7 +623,7 @@ static void handover_figures(cli_report *r, const fcase *cs)
                 }
             }
             cli_rep_fig_panels(r, "flight-carry", cap, "Hand-over: the wings after lift-off",
-                           "time t [s]", np, yl, s, first, count);
+                               "time t [s]", np, yl, s, first, count);
         }
         for (int c = 0; c < NCASES; c++) {
             free(mem[c]);
@@ -634,10 +644,10 @@ static void noleap_figure(cli_report *r, const noleap *nl)
     const char *yl[2] = {"aero force / weight [1]", "highest CG rise [m]"};
     int first[2] = {0, 2}, count[2] = {2, 1};
     cli_rep_fig_panels(r, "flight-noleap",
-                   "Wings flapping with the vehicle at rest on the ground and no leap: the "
-                   "largest cycle-mean vertical aerodynamic force as a fraction of the weight, "
-                   "and the highest rise of the CG, against the flapping frequency.",
-                   "Wings on, no leap", "flapping frequency f [Hz]", 2, yl, s, first, count);
+                       "Wings flapping with the vehicle at rest on the ground and no leap: the "
+                       "largest cycle-mean vertical aerodynamic force as a fraction of the weight, "
+                       "and the highest rise of the CG, against the flapping frequency.",
+                       "Wings on, no leap", "flapping frequency f [Hz]", 2, yl, s, first, count);
 }
 
 /* ---- animation ------------------------------------------------------------------- */
@@ -761,10 +771,11 @@ static void animation(cli_report *r, const fcase *c)
                  "%.2f s of flight. Side view following the vehicle (ground ticks every 0.1 m) "
                  "and, right, a front view of the wings.",
                  c->label, t_lo, c->hz, t_stop - t_lo);
-        cli_rep_anim_write(r, fr, nf, span, chord, m->flight.hinge_x_m, m->flight.hinge_z_m, caption);
+        cli_rep_anim_write(r, fr, nf, span, chord, m->flight.hinge_x_m, m->flight.hinge_z_m,
+                           caption);
     } else {
         cli_rep_notice(r, "fail", "No animation: the leap of %s did not lift off (%s).", c->label,
-                   err.msg[0] ? err.msg : lr.reason);
+                       err.msg[0] ? err.msg : lr.reason);
     }
     free(ls);
     free(fr);
@@ -840,8 +851,8 @@ void cli_rep_section_flight(cli_report *r)
     sweep_range_row(r);
 
     cli_rep_puts(&r->body, "<div class=\"tablewrap\"><table><thead><tr><th>case</th><th>lift-off "
-                       "speed</th><th>spring k</th><th>outcome</th><th>speed</th><th>climb "
-                       "rate</th><th>range</th><th>highest CG</th></tr></thead><tbody>\n");
+                           "speed</th><th>spring k</th><th>outcome</th><th>speed</th><th>climb "
+                           "rate</th><th>range</th><th>highest CG</th></tr></thead><tbody>\n");
     for (int c = 0; c < NCASES; c++) {
         const fcase *q = &cs[c];
         if (!q->wanted) {
@@ -860,13 +871,13 @@ void cli_rep_section_flight(cli_report *r)
         int st;
         case_outcome(q, &sp, &cl, &st);
         char a[32], b[32];
-        cli_rep_printf(&r->body,
-                   "</td><td>%.2f m/s</td><td>%.3g N·m/rad</td><td>%s</td><td>%s m/s%s</td>"
-                   "<td>%s m/s</td><td>%.1f m</td><td>%.2f m</td></tr>\n",
-                   q->res.liftoff_speed_m_s, q->sz.value,
-                   lf_flight_outcome_name(q->res.flight.outcome), cli_rep_num(a, sizeof a, sp, 3),
-                   st ? " (steady)" : " (last cycle)", cli_rep_num(b, sizeof b, cl, 3),
-                   q->res.flight.range_m, q->res.flight.max_z_m);
+        cli_rep_printf(
+            &r->body,
+            "</td><td>%.2f m/s</td><td>%.3g N·m/rad</td><td>%s</td><td>%s m/s%s</td>"
+            "<td>%s m/s</td><td>%.1f m</td><td>%.2f m</td></tr>\n",
+            q->res.liftoff_speed_m_s, q->sz.value, lf_flight_outcome_name(q->res.flight.outcome),
+            cli_rep_num(a, sizeof a, sp, 3), st ? " (steady)" : " (last cycle)",
+            cli_rep_num(b, sizeof b, cl, 3), q->res.flight.range_m, q->res.flight.max_z_m);
     }
     cli_rep_puts(&r->body, "</tbody></table></div>\n");
     for (int c = 0; c < NCASES; c++) {

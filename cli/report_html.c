@@ -255,7 +255,8 @@ static void put_body(cli_rep_buf *b, const char *s, size_t n, const char *idpref
     }
 }
 
-int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err, size_t errlen)
+int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err,
+                       size_t errlen)
 {
     size_t len = 0;
     char *s = slurp(path, &len, err, errlen);
@@ -328,7 +329,7 @@ static int fig_finish(cli_report *r, cli_rep_fig *f, const char *path, const cha
 }
 
 int cli_rep_fig_lines(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
-                  const cli_series *s, int ns)
+                      const cli_series *s, int ns)
 {
     char path[4200], perr[512] = "";
     cli_rep_fig *f = fig_new(r, id, path, sizeof path);
@@ -340,8 +341,8 @@ int cli_rep_fig_lines(cli_report *r, const char *id, const char *caption, const 
 }
 
 int cli_rep_fig_panels(cli_report *r, const char *id, const char *caption, const char *title,
-                   const char *xlabel, int npanels, const char *const *ylabels,
-                   const cli_series *series, const int *first, const int *count)
+                       const char *xlabel, int npanels, const char *const *ylabels,
+                       const cli_series *series, const int *first, const int *count)
 {
     char path[4200], perr[512] = "";
     cli_rep_fig *f = fig_new(r, id, path, sizeof path);
@@ -349,13 +350,13 @@ int cli_rep_fig_panels(cli_report *r, const char *id, const char *caption, const
         return -1;
     }
     int rc = cli_plot_panels(path, title, xlabel, npanels, ylabels, series, first, count, perr,
-                            sizeof perr);
+                             sizeof perr);
     return fig_finish(r, f, path, caption, rc, perr);
 }
 
 int cli_rep_fig_map(cli_report *r, const char *id, const char *caption, const cli_axes *ax,
-                const char *zlabel, const double *x, int nx, const double *y, int ny,
-                const double *z)
+                    const char *zlabel, const double *x, int nx, const double *y, int ny,
+                    const double *z)
 {
     char path[4200], perr[512] = "";
     cli_rep_fig *f = fig_new(r, id, path, sizeof path);

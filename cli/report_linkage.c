@@ -110,33 +110,37 @@ static void linkage_rows(cli_report *r)
                  k.K3);
         w->verdict = CLI_REP_CANNOT;
         cli_rep_row_note(w, "ERRATA #1: with the printed products eqs. (2)-(4) do not yield link "
-                        "lengths; we implement the standard (Norton) form K1 = d/a, K2 = d/c, "
-                        "K3 = (a²-b²+c²+d²)/(2ac), shown here for the analytical linkage.");
+                            "lengths; we implement the standard (Norton) form K1 = d/a, K2 = d/c, "
+                            "K3 = (a²-b²+c²+d²)/(2ac), shown here for the analytical linkage.");
     }
 
-    w = cli_rep_row_add(r, "§3.2.1", "graphical linkage 35/30.10/53.11/48.01 mm: Grashof class", "mm");
+    w = cli_rep_row_add(r, "§3.2.1", "graphical linkage 35/30.10/53.11/48.01 mm: Grashof class",
+                        "mm");
     if (w) {
         describe_class(&k_graphical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
         snprintf(w->paper, sizeof w->paper, "Grashof type III");
         snprintf(w->ours, sizeof w->ours, "%s", txt);
         w->ours_v = margin;
-        w->verdict = grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_CANNOT : CLI_REP_NOT_RUN);
-        cli_rep_row_note(w, "ERRATA #2: s+l = 83.21 mm > p+q = 83.01 mm, so the printed lengths form a "
-                        "non-Grashof triple rocker; the label \"Grashof type III\" contradicts "
-                        "them. We classify by computation, never by label.");
+        w->verdict =
+            grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_CANNOT : CLI_REP_NOT_RUN);
+        cli_rep_row_note(
+            w, "ERRATA #2: s+l = 83.21 mm > p+q = 83.01 mm, so the printed lengths form a "
+               "non-Grashof triple rocker; the label \"Grashof type III\" contradicts "
+               "them. We classify by computation, never by label.");
     }
 
     w = cli_rep_row_add(r, "§3.2.2", "analytical linkage 35.0/30.08/53.06/48.15 mm: Grashof class",
-                    "mm");
+                        "mm");
     if (w) {
         describe_class(&k_analytical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
         snprintf(w->paper, sizeof w->paper, "verifies the graphical linkage (Grashof type III)");
         snprintf(w->ours, sizeof w->ours, "%s", txt);
         w->ours_v = margin;
-        w->verdict = grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_DIFFERS : CLI_REP_NOT_RUN);
+        w->verdict =
+            grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_DIFFERS : CLI_REP_NOT_RUN);
         cli_rep_row_note(w, "ERRATA #3: s+l = 83.14 mm < p+q = 83.15 mm, Grashof by 0.01 mm, "
-                        "practically a change-point linkage; the two printed sets differ by up "
-                        "to 0.14 mm (rocker) and straddle the Grashof boundary.");
+                            "practically a change-point linkage; the two printed sets differ by up "
+                            "to 0.14 mm (rocker) and straddle the Grashof boundary.");
     }
 }
 
@@ -241,8 +245,8 @@ static void world_poses(cli_report *r, const stroke *st)
  * equation and with three-position motion generation, through the three
  * poses of the configured leg (the paper does not print its precision
  * positions): a table in the page and one row of the reproduction table. */
-static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const stroke *st, double cp,
-                      double cd)
+static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const stroke *st,
+                      double cp, double cd)
 {
     double th2[3], th4[3];
     lf_pose poses[3];
@@ -252,7 +256,7 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
         if (lf_fourbar_position(fb, br, st->pose_rad[p], &k, NULL) != LF_OK ||
             lf_fourbar_link_point(fb, &k, LF_COUPLER, cp, cd, &pt, NULL) != LF_OK) {
             cli_rep_notice(r, "fail", "The %s pose cannot be assembled; no synthesis.",
-                       st->pose_name[p]);
+                           st->pose_name[p]);
             return;
         }
         th2[p] = k.theta_rad[LF_CRANK];
@@ -268,21 +272,21 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     int okf = lf_fgen_synth(th2, th4, 3, fb->ground_m, LF_FGEN_NORTON, &fg, &e1) == LF_OK;
     int okm = lf_mgen_inversion(poses, fixed, &mg, &e2) == LF_OK;
     cli_rep_puts(&r->body, "<h3>Synthesis through the three poses</h3>\n<div class=\"tablewrap\">"
-                       "<table><thead><tr><th>method</th><th>precision positions</th>"
-                       "<th>ground d</th><th>crank a</th><th>coupler b</th><th>rocker c</th>"
-                       "<th>check</th></tr></thead><tbody>\n");
+                           "<table><thead><tr><th>method</th><th>precision positions</th>"
+                           "<th>ground d</th><th>crank a</th><th>coupler b</th><th>rocker c</th>"
+                           "<th>check</th></tr></thead><tbody>\n");
     cli_rep_printf(&r->body,
-               "<tr><td>paper §3.2.2 (analytical)</td><td>not printed</td><td>35.00 mm</td>"
-               "<td>30.08 mm</td><td>53.06 mm</td><td>48.15 mm</td><td></td></tr>\n");
+                   "<tr><td>paper §3.2.2 (analytical)</td><td>not printed</td><td>35.00 mm</td>"
+                   "<td>30.08 mm</td><td>53.06 mm</td><td>48.15 mm</td><td></td></tr>\n");
     if (okf) {
         cli_rep_printf(&r->body,
-                   "<tr><td>Freudenstein function generation, K1 = d/a, K2 = d/c, K3 = "
-                   "(a²-b²+c²+d²)/(2ac)</td><td>(theta2, theta4) = (%.2f, %.2f), (%.2f, %.2f), "
-                   "(%.2f, %.2f) deg</td><td>%.2f mm</td><td>%.3f mm</td><td>%.3f mm</td>"
-                   "<td>%.3f mm</td><td>K1 = %.4f, K2 = %.4f, K3 = %.4f</td></tr>\n",
-                   th2[0] * DEG, th4[0] * DEG, th2[1] * DEG, th4[1] * DEG, th2[2] * DEG,
-                   th4[2] * DEG, 1e3 * fg.fb.ground_m, 1e3 * fg.fb.crank_m, 1e3 * fg.fb.coupler_m,
-                   1e3 * fg.fb.rocker_m, fg.K1, fg.K2, fg.K3);
+                       "<tr><td>Freudenstein function generation, K1 = d/a, K2 = d/c, K3 = "
+                       "(a²-b²+c²+d²)/(2ac)</td><td>(theta2, theta4) = (%.2f, %.2f), (%.2f, %.2f), "
+                       "(%.2f, %.2f) deg</td><td>%.2f mm</td><td>%.3f mm</td><td>%.3f mm</td>"
+                       "<td>%.3f mm</td><td>K1 = %.4f, K2 = %.4f, K3 = %.4f</td></tr>\n",
+                       th2[0] * DEG, th4[0] * DEG, th2[1] * DEG, th4[1] * DEG, th2[2] * DEG,
+                       th4[2] * DEG, 1e3 * fg.fb.ground_m, 1e3 * fg.fb.crank_m,
+                       1e3 * fg.fb.coupler_m, 1e3 * fg.fb.rocker_m, fg.K1, fg.K2, fg.K3);
     } else {
         cli_rep_puts(&r->body, "<tr><td>Freudenstein function generation</td><td colspan=\"6\">");
         cli_rep_esc(&r->body, e1.msg);
@@ -290,12 +294,12 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     }
     if (okm) {
         cli_rep_printf(&r->body,
-                   "<tr><td>three-position motion generation (inversion, fixed pivots O2, O4)"
-                   "</td><td>body CoM (x, y) and coupler angle at the three poses</td>"
-                   "<td>%.2f mm</td><td>%.3f mm</td><td>%.3f mm</td><td>%.3f mm</td>"
-                   "<td>pose error %.1e mm</td></tr>\n",
-                   1e3 * mg.fb.ground_m, 1e3 * mg.fb.crank_m, 1e3 * mg.fb.coupler_m,
-                   1e3 * mg.fb.rocker_m, 1e3 * mg.pose_error_m);
+                       "<tr><td>three-position motion generation (inversion, fixed pivots O2, O4)"
+                       "</td><td>body CoM (x, y) and coupler angle at the three poses</td>"
+                       "<td>%.2f mm</td><td>%.3f mm</td><td>%.3f mm</td><td>%.3f mm</td>"
+                       "<td>pose error %.1e mm</td></tr>\n",
+                       1e3 * mg.fb.ground_m, 1e3 * mg.fb.crank_m, 1e3 * mg.fb.coupler_m,
+                       1e3 * mg.fb.rocker_m, 1e3 * mg.pose_error_m);
     } else {
         cli_rep_puts(&r->body, "<tr><td>three-position motion generation</td><td colspan=\"6\">");
         cli_rep_esc(&r->body, e2.msg);
@@ -303,7 +307,8 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     }
     cli_rep_puts(&r->body, "</tbody></table></div>\n");
 
-    cli_rep_row *w = cli_rep_row_add(r, "§3.2.2", "analytical synthesis: crank / coupler / rocker", "mm");
+    cli_rep_row *w =
+        cli_rep_row_add(r, "§3.2.2", "analytical synthesis: crank / coupler / rocker", "mm");
     if (!w) {
         return;
     }
@@ -325,12 +330,12 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     snprintf(w->criterion, sizeof w->criterion, "each within 0.05 mm");
     w->verdict = dmax <= 0.05 ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
     cli_rep_row_note(w,
-                 "Function generation with the corrected Freudenstein equation through the "
-                 "(theta2, theta4) pairs of the configured leg's crouch, mid-stroke and "
-                 "lift-off poses (ground d = %.2f mm). The paper does not print its precision "
-                 "positions, so this shows that its lengths follow from three poses of its "
-                 "stroke; it does not recover the paper's own poses.",
-                 1e3 * fb->ground_m);
+                     "Function generation with the corrected Freudenstein equation through the "
+                     "(theta2, theta4) pairs of the configured leg's crouch, mid-stroke and "
+                     "lift-off poses (ground d = %.2f mm). The paper does not print its precision "
+                     "positions, so this shows that its lengths follow from three poses of its "
+                     "stroke; it does not recover the paper's own poses.",
+                     1e3 * fb->ground_m);
 }
 
 void cli_rep_section_linkage(cli_report *r)
@@ -359,7 +364,7 @@ void cli_rep_section_linkage(cli_report *r)
     int have_mass = lf_leg_masses(leg, &lm, &err) == LF_OK;
     cli_rep_kv_begin(r);
     cli_rep_kv(r, "ground / crank / coupler / rocker", "%.2f / %.2f / %.2f / %.2f mm",
-           1e3 * fb.ground_m, 1e3 * fb.crank_m, 1e3 * fb.coupler_m, 1e3 * fb.rocker_m);
+               1e3 * fb.ground_m, 1e3 * fb.crank_m, 1e3 * fb.coupler_m, 1e3 * fb.rocker_m);
     cli_rep_kv(r, cls.name ? cls.name : "class", "%s (type %d)", cls.barker_code, cls.barker_type);
     cli_rep_kv(r, "Grashof margin s+l-(p+q)", "%+.3f mm", 1e3 * cls.grashof_margin_m);
     if (have_mass) {
@@ -378,9 +383,9 @@ void cli_rep_section_linkage(cli_report *r)
     lf_branch br = leg->branch == 1 ? LF_BRANCH_CROSSED : LF_BRANCH_OPEN;
     if (!st.from_leap) {
         cli_rep_notice(r, "info",
-                   "The leap stage could not place the leg (%s); the poses below are spread "
-                   "over the assemblable range instead of the crouch and lift-off.",
-                   r->leap.why[0] ? r->leap.why : "no chain");
+                       "The leap stage could not place the leg (%s); the poses below are spread "
+                       "over the assemblable range instead of the crouch and lift-off.",
+                       r->leap.why[0] ? r->leap.why : "no chain");
     }
     /* the body's centre of mass on the coupler (polar from A along A->B) */
     double cp = hypot(r->m->body.com_x_m, r->m->body.com_y_m);
@@ -435,12 +440,13 @@ void cli_rep_section_linkage(cli_report *r)
     ax.xlabel = "x [mm] (along the foot link O2-O4)";
     ax.ylabel = "y [mm]";
     ax.equal_aspect = 1;
-    cli_rep_fig_lines(r, "linkage-coupler",
-                  "The four-bar in the frame of its ground link (the foot; O2 at the origin, O4 "
-                  "on +x) at the three poses, with the coupler curve traced by the body's "
-                  "centre of mass (dotted: the whole assemblable range; solid: the stroke from "
-                  "crouch to lift-off), in mm.",
-                  &ax, s, ns);
+    cli_rep_fig_lines(
+        r, "linkage-coupler",
+        "The four-bar in the frame of its ground link (the foot; O2 at the origin, O4 "
+        "on +x) at the three poses, with the coupler curve traced by the body's "
+        "centre of mass (dotted: the whole assemblable range; solid: the stroke from "
+        "crouch to lift-off), in mm.",
+        &ax, s, ns);
     /* transmission angle over the stroke, degrees (the crossed branch is the
      * mirror image of the open one: the same folded mu) */
     double thd[NCURVE], mu[NCURVE];
@@ -487,12 +493,13 @@ void cli_rep_section_linkage(cli_report *r)
     ax2.have_xrange = 1;
     ax2.xmin = lo - pad;
     ax2.xmax = hi + pad;
-    cli_rep_fig_lines(r, "linkage-transmission",
-                  "Transmission angle mu (coupler against rocker, folded into 0-90 deg; the same "
-                  "on both assembly branches) over the stroke of the crank from the crouch to "
-                  "lift-off, with the three poses marked; near 0 the leg is at a toggle and "
-                  "transmits no torque.",
-                  &ax2, m, nm);
+    cli_rep_fig_lines(
+        r, "linkage-transmission",
+        "Transmission angle mu (coupler against rocker, folded into 0-90 deg; the same "
+        "on both assembly branches) over the stroke of the crank from the crouch to "
+        "lift-off, with the three poses marked; near 0 the leg is at a toggle and "
+        "transmits no torque.",
+        &ax2, m, nm);
     cli_rep_figs_end(r);
     cli_rep_section_end(r);
 }

@@ -9,8 +9,8 @@
 #include "outfile.h"
 #include "report.h"
 
-static const char *const k_verdict_name[CLI_REP_NVERDICTS] = {"reproduced", "differs",
-                                                          "cannot be reproduced", "not computed"};
+static const char *const k_verdict_name[CLI_REP_NVERDICTS] = {
+    "reproduced", "differs", "cannot be reproduced", "not computed"};
 static const char *const k_verdict_class[CLI_REP_NVERDICTS] = {"ok", "diff", "cannot", "notrun"};
 
 const char *cli_rep_verdict_name(cli_rep_verdict v)
@@ -40,8 +40,8 @@ cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what
     return row;
 }
 
-cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what, const char *fig,
-                         const char *ours)
+cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
+                                 const char *fig, const char *ours)
 {
     cli_rep_row *w = cli_rep_row_add(r, source, what, "");
     if (w) {
@@ -49,9 +49,10 @@ cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *
         snprintf(w->ours, sizeof w->ours, "%s", ours);
         snprintf(w->fig, sizeof w->fig, "%s", fig);
         w->verdict = CLI_REP_CANNOT;
-        cli_rep_row_note(w, "The figure's values are not in the paper's text and its image is not "
-                        "available, so only what the text says about it can be compared; ours is "
-                        "in the figure.");
+        cli_rep_row_note(w,
+                         "The figure's values are not in the paper's text and its image is not "
+                         "available, so only what the text says about it can be compared; ours is "
+                         "in the figure.");
     }
     return w;
 }
@@ -73,7 +74,7 @@ void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...)
 }
 
 void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
-                     cli_rep_verdict otherwise)
+                         cli_rep_verdict otherwise)
 {
     char a[48], b[48];
     const char *u = row->unit[0] && strcmp(row->unit, "1") != 0 ? row->unit : "";
@@ -120,16 +121,17 @@ void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
     cli_rep_puts(b, "<p class=\"tally\">");
     for (int v = 0; v < CLI_REP_NVERDICTS; v++) {
         cli_rep_printf(b, "<span class=\"badge %s\">%d %s</span> ", k_verdict_class[v], count[v],
-                   k_verdict_name[v]);
+                       k_verdict_name[v]);
     }
     cli_rep_printf(b, "of %d results the paper reports.</p>\n", r->nrows);
-    cli_rep_puts(b, "<div class=\"tablewrap\"><table class=\"repro\" id=\"repro-table\">\n"
-                "<colgroup><col style=\"width:3.5%\"><col style=\"width:7.5%\">"
-                "<col style=\"width:16%\"><col style=\"width:12.5%\"><col style=\"width:15%\">"
-                "<col style=\"width:9%\"><col style=\"width:11.5%\"><col style=\"width:25%\">"
-                "</colgroup>\n<thead><tr><th>#</th><th>where</th><th>quantity</th><th>paper</th>"
-                "<th>ours</th><th>difference</th><th>verdict</th><th>why / note</th></tr>"
-                "</thead>\n<tbody>\n");
+    cli_rep_puts(b,
+                 "<div class=\"tablewrap\"><table class=\"repro\" id=\"repro-table\">\n"
+                 "<colgroup><col style=\"width:3.5%\"><col style=\"width:7.5%\">"
+                 "<col style=\"width:16%\"><col style=\"width:12.5%\"><col style=\"width:15%\">"
+                 "<col style=\"width:9%\"><col style=\"width:11.5%\"><col style=\"width:25%\">"
+                 "</colgroup>\n<thead><tr><th>#</th><th>where</th><th>quantity</th><th>paper</th>"
+                 "<th>ours</th><th>difference</th><th>verdict</th><th>why / note</th></tr>"
+                 "</thead>\n<tbody>\n");
     for (int i = 0; i < r->nrows; i++) {
         const cli_rep_row *w = &r->rows[i];
         cli_rep_printf(b, "<tr class=\"%s\"><td>%s</td><td>", k_verdict_class[w->verdict], w->id);
@@ -145,8 +147,8 @@ void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
         cli_rep_esc(b, w->ours);
         cli_rep_puts(b, "</td><td class=\"num\">");
         cli_rep_esc(b, w->diff);
-        cli_rep_printf(b, "</td><td><span class=\"badge %s\">%s</span>", k_verdict_class[w->verdict],
-                   k_verdict_name[w->verdict]);
+        cli_rep_printf(b, "</td><td><span class=\"badge %s\">%s</span>",
+                       k_verdict_class[w->verdict], k_verdict_name[w->verdict]);
         if (w->criterion[0]) {
             cli_rep_puts(b, "<br><small>");
             cli_rep_esc(b, w->criterion);

@@ -312,7 +312,8 @@ static void maps(cli_report *r, const sweep_csv *c)
     int ax0 = 1, ax1 = 2, nx, ny;
     double *xs = distinct(c, ax0, &nx), *ys = distinct(c, ax1, &ny);
     if (!xs || !ys || nx < 2 || ny < 2 || (long)nx * ny > c->nrows) {
-        cli_rep_notice(r, "info", "The first two axes do not form a grid of at least 2 x 2 values.");
+        cli_rep_notice(r, "info",
+                       "The first two axes do not form a grid of at least 2 x 2 values.");
         free(xs);
         free(ys);
         return;
@@ -379,8 +380,8 @@ static void maps(cli_report *r, const sweep_csv *c)
     cli_rep_figs_end(r);
     if (nmaps == 0) {
         cli_rep_notice(r, "info",
-                   "No metric of the sweep has a value on the grid of its first two "
-                   "axes.");
+                       "No metric of the sweep has a value on the grid of its first two "
+                       "axes.");
     }
     free(z);
     free(xs);
@@ -443,9 +444,10 @@ int cli_rep_section_sweep(cli_report *r, const char *sweep_path)
         csv_free(&c);
         return 0;
     }
-    cli_rep_section_begin(r, "sweep", "Sweep maps",
-                      "Outcomes of a design-space sweep (<code>leapflap sweep</code>), one cell "
-                      "or marker per case.");
+    cli_rep_section_begin(
+        r, "sweep", "Sweep maps",
+        "Outcomes of a design-space sweep (<code>leapflap sweep</code>), one cell "
+        "or marker per case.");
     cli_rep_kv_begin(r);
     cli_rep_kv(r, "cases", "%ld", c.nrows);
     cli_rep_kv(r, "failed cases", "%ld", c.nfail);

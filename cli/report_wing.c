@@ -146,51 +146,58 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
         }
         cli_rep_row_compare(w, PAPER_WEIGHT_N, wt, 0.01, 4, CLI_REP_DIFFERS);
         cli_rep_row_note(w,
-                     "With the configured C_L = %s ([size] lift_coefficient), rho = %s kg/m³, "
-                     "V = %s m/s and S = %s m² (paper: 0.873, 1.25, 10, 0.0121).",
-                     cli_rep_num(a, sizeof a, m->size.lift_coefficient, 4),
-                     cli_rep_num(b, sizeof b, m->air.density_kg_m3, 4),
-                     cli_rep_num(c, sizeof c, m->aerocase.speed_m_s, 4), cli_rep_num(d, sizeof d, area, 4));
+                         "With the configured C_L = %s ([size] lift_coefficient), rho = %s kg/m³, "
+                         "V = %s m/s and S = %s m² (paper: 0.873, 1.25, 10, 0.0121).",
+                         cli_rep_num(a, sizeof a, m->size.lift_coefficient, 4),
+                         cli_rep_num(b, sizeof b, m->air.density_kg_m3, 4),
+                         cli_rep_num(c, sizeof c, m->aerocase.speed_m_s, 4),
+                         cli_rep_num(d, sizeof d, area, 4));
     }
     w = cli_rep_row_add(r, "§5", "lift coefficient at the angle of attack 1/22.5 rad", "1");
     if (w) {
         cli_rep_row_compare(w, PAPER_CL, 2.0 * M_PI * PAPER_AOA_RAD, 0.05, 3, CLI_REP_CANNOT);
         snprintf(w->ours, sizeof w->ours, "2 pi alpha = %.3f (thin aerofoil)",
                  2.0 * M_PI * PAPER_AOA_RAD);
-        cli_rep_row_note(w, "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
-                        "0.279); the weight 0.660 N follows from 0.873, which we take as a given "
-                        "cruise coefficient.");
+        cli_rep_row_note(w,
+                         "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
+                         "0.279); the weight 0.660 N follows from 0.873, which we take as a given "
+                         "cruise coefficient.");
     }
-    w = cli_rep_row_add(r, "Table 1; §6.2", "aspect ratio of the wing (span 0.45 m, area 0.0121 m²)",
-                    "1");
+    w = cli_rep_row_add(r, "Table 1; §6.2",
+                        "aspect ratio of the wing (span 0.45 m, area 0.0121 m²)", "1");
     if (w) {
         cli_rep_row_compare(w, PAPER_MST_AR, PAPER_SPAN_M * PAPER_SPAN_M / PAPER_AREA_M2, 0.01, 3,
-                        CLI_REP_CANNOT);
+                            CLI_REP_CANNOT);
         snprintf(w->ours, sizeof w->ours, "b²/S = %.1f from the paper's own span and area",
                  PAPER_SPAN_M * PAPER_SPAN_M / PAPER_AREA_M2);
-        cli_rep_row_note(w,
-                     "ERRATA #11: AR 4.8 with S = 0.0121 m² needs b = 0.241 m. The planform "
-                     "is defined by independent inputs; the Fig. 12 case below keeps S and "
-                     "AR 4.8 (b = %s m).",
-                     cli_rep_num(a, sizeof a, ok ? wr->info.span_m : sqrt(PAPER_MST_AR * 0.0121), 3));
+        cli_rep_row_note(
+            w,
+            "ERRATA #11: AR 4.8 with S = 0.0121 m² needs b = 0.241 m. The planform "
+            "is defined by independent inputs; the Fig. 12 case below keeps S and "
+            "AR 4.8 (b = %s m).",
+            cli_rep_num(a, sizeof a, ok ? wr->info.span_m : sqrt(PAPER_MST_AR * 0.0121), 3));
     }
     w = cli_rep_row_add(r, "Table 1", "mean chord", "m");
     if (w) {
-        cli_rep_row_compare(w, PAPER_CHORD_M, PAPER_AREA_M2 / PAPER_SPAN_M, 0.01, 3, CLI_REP_CANNOT);
+        cli_rep_row_compare(w, PAPER_CHORD_M, PAPER_AREA_M2 / PAPER_SPAN_M, 0.01, 3,
+                            CLI_REP_CANNOT);
         snprintf(w->ours, sizeof w->ours, "S/b = %.4f m from the paper's own span and area",
                  PAPER_AREA_M2 / PAPER_SPAN_M);
         cli_rep_row_note(w,
-                     "ERRATA #11: b x c = 0.0338 m², not 0.0121 m²; no planform matches all "
-                     "three numbers. Ours, Fig. 12 case: mean chord %s m, root chord %s m.",
-                     cli_rep_num(a, sizeof a, ok ? wr->info.mean_chord_m : NAN, 3),
-                     cli_rep_num(b, sizeof b, ok ? wr->info.root_chord_m : NAN, 3));
+                         "ERRATA #11: b x c = 0.0338 m², not 0.0121 m²; no planform matches all "
+                         "three numbers. Ours, Fig. 12 case: mean chord %s m, root chord %s m.",
+                         cli_rep_num(a, sizeof a, ok ? wr->info.mean_chord_m : NAN, 3),
+                         cli_rep_num(b, sizeof b, ok ? wr->info.root_chord_m : NAN, 3));
     }
-    w = cli_rep_row_add(r, "§6.2", "aerodynamic force inputs: 8 per strip, 12 strips per wing", "1");
+    w = cli_rep_row_add(r, "§6.2", "aerodynamic force inputs: 8 per strip, 12 strips per wing",
+                        "1");
     if (w) {
-        cli_rep_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4,
+                            CLI_REP_DIFFERS);
         snprintf(w->criterion, sizeof w->criterion, "exactly 2 x 12 x 8");
-        cli_rep_row_note(w, "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
-                        "dTs, dDc, dDf, dN, dL, dT (figure: the components of one strip).");
+        cli_rep_row_note(w,
+                         "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
+                         "dTs, dDc, dDf, dN, dL, dT (figure: the components of one strip).");
         snprintf(w->fig, sizeof w->fig, "wing-strip");
     }
     if (!ok) {
@@ -204,10 +211,11 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
         return;
     }
     const lf_aero_summary *s = &wr->sum;
-    w = cli_rep_row_add(r, "§6.2, Fig. 12",
-                    "lift amplitude larger on the downstroke than on the upstroke (15 Hz, 10 m/s, "
-                    "AR 4.8, 12 strips)",
-                    "N");
+    w = cli_rep_row_add(
+        r, "§6.2, Fig. 12",
+        "lift amplitude larger on the downstroke than on the upstroke (15 Hz, 10 m/s, "
+        "AR 4.8, 12 strips)",
+        "N");
     if (w) {
         snprintf(w->paper, sizeof w->paper, "downstroke > upstroke");
         snprintf(w->ours, sizeof w->ours, "downstroke %.3f N, upstroke %.3f N (ratio %.2f)",
@@ -218,14 +226,14 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
         w->verdict = s->lift_down_amp_N > s->lift_up_amp_N ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
         snprintf(w->fig, sizeof w->fig, "wing-coefficients");
         cli_rep_row_note(w, "Amplitudes about the cycle mean (%s N), over the last of %d cycles.",
-                     cli_rep_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
+                         cli_rep_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
     }
     double down, up;
     stroke_attachment(wr, &down, &up);
     w = cli_rep_row_add(r, "§6.2, Fig. 12",
-                    "trough on the upstroke in attached flow, crest on the downstroke in stall "
-                    "(mean attached fraction of the strips)",
-                    "1");
+                        "trough on the upstroke in attached flow, crest on the downstroke in stall "
+                        "(mean attached fraction of the strips)",
+                        "1");
     if (w) {
         snprintf(w->paper, sizeof w->paper, "downstroke stalled, upstroke attached");
         snprintf(w->ours, sizeof w->ours, "downstroke %.2f, upstroke %.2f attached", down, up);
@@ -233,17 +241,18 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
         snprintf(w->criterion, sizeof w->criterion, "less attached on the downstroke");
         w->verdict = down < up ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
         cli_rep_row_note(w,
-                     "Separation state of the extension ([mst] dynamic_stall = %s), 1 = fully "
-                     "attached; smallest attached fraction of any strip over the cycle %.2f.",
-                     m->mst.dynamic_stall ? "on" : "off", s->min_attached_fraction);
+                         "Separation state of the extension ([mst] dynamic_stall = %s), 1 = fully "
+                         "attached; smallest attached fraction of any strip over the cycle %.2f.",
+                         m->mst.dynamic_stall ? "on" : "off", s->min_attached_fraction);
     }
     {
         char ours[160];
         snprintf(ours, sizeof ours, "mean C_L %.3f, C_T %.3f; C_L from %.2f to %.2f", s->CL_mean,
                  s->CT_mean, s->lift_min_N / s->dynamic_pressure_area_N,
                  s->lift_max_N / s->dynamic_pressure_area_N);
-        cli_rep_row_plotted(r, "§6.2, Fig. 12", "C_L(t) and C_T(t) over time (values of the figure)",
-                        "wing-coefficients", ours);
+        cli_rep_row_plotted(r, "§6.2, Fig. 12",
+                            "C_L(t) and C_T(t) over time (values of the figure)",
+                            "wing-coefficients", ours);
     }
 }
 
@@ -255,7 +264,7 @@ static void wing_figures(cli_report *r, const wing_run *wr)
     cli_rep_figs_begin(r);
     {
         cli_series s[2] = {{wr->t, wr->cl, n, "lift coefficient C_L", 0},
-                          {wr->t, wr->ct, n, "thrust coefficient C_T", 0}};
+                           {wr->t, wr->ct, n, "thrust coefficient C_T", 0}};
         cli_axes ax = {0};
         ax.title = "Lift and thrust coefficients (paper Fig. 12)";
         ax.xlabel = "time t [s]";
@@ -387,7 +396,7 @@ void cli_rep_section_wing(cli_report *r)
     }
     cli_rep_kv(r, "reduced frequency (root)", "%.3f", s->reduced_frequency_root);
     cli_rep_kv(r, "span / area / AR", "%.3f m / %.4f m² / %.2f", wr.info.span_m, wr.info.area_m2,
-           wr.info.aspect_ratio);
+               wr.info.aspect_ratio);
     cli_rep_kv_end(r);
     wing_figures(r, &wr);
     wing_run_free(&wr);

@@ -60,9 +60,9 @@ int cli_par_init(cli_par *p, const char *cmd)
 #else
     if (world > 1) {
         cli_error(cmd,
-                     "started by mpirun with %d processes, but this leapflap was built "
-                     "without MPI (rebuild with Open MPI installed, -DLEAPFLAP_MPI=ON)",
-                     world);
+                  "started by mpirun with %d processes, but this leapflap was built "
+                  "without MPI (rebuild with Open MPI installed, -DLEAPFLAP_MPI=ON)",
+                  world);
         return -1;
     }
     return 0;

@@ -86,8 +86,8 @@ static int read_manifest(const char *path, unsigned long long *hash, long *ncase
     return (have == 15 && format == 1 && *ncases > 0 && *chunk > 0) ? 0 : -1;
 }
 
-void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
-                     long chunk)
+void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64_t hash,
+                      long ncases, long chunk)
 {
     memset(st, 0, sizeof *st);
     st->cmd = cmd;
@@ -100,7 +100,7 @@ void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64
 }
 
 int cli_store_open(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
-                  long chunk, const char *definition, const char *header, int *resumed)
+                   long chunk, const char *definition, const char *header, int *resumed)
 {
     cli_store_attach(st, cmd, outdir, hash, ncases, 0);
     *resumed = 0;
@@ -112,17 +112,17 @@ int cli_store_open(cli_store *st, const char *cmd, const char *outdir, uint64_t 
         long n = 0, c = 0;
         if (read_manifest(path, &h, &n, &c) != 0) {
             cli_error(cmd,
-                         "%s is not a leapflap sweep manifest; give another --out (nothing "
-                         "was changed)",
-                         path);
+                      "%s is not a leapflap sweep manifest; give another --out (nothing "
+                      "was changed)",
+                      path);
             return CLI_EXIT_USAGE;
         }
         if (h != (unsigned long long)hash || n != ncases) {
             cli_error(cmd,
-                         "%s holds a different sweep (manifest hash %016llx, %ld cases; this "
-                         "sweep %016llx, %ld cases): give another --out, or delete that "
-                         "directory to start over; nothing was changed",
-                         outdir, h, n, (unsigned long long)hash, ncases);
+                      "%s holds a different sweep (manifest hash %016llx, %ld cases; this "
+                      "sweep %016llx, %ld cases): give another --out, or delete that "
+                      "directory to start over; nothing was changed",
+                      outdir, h, n, (unsigned long long)hash, ncases);
             return CLI_EXIT_USAGE;
         }
         cli_store_attach(st, cmd, outdir, hash, ncases, c);
@@ -130,14 +130,14 @@ int cli_store_open(cli_store *st, const char *cmd, const char *outdir, uint64_t 
     } else {
         if (file_exists(csv) || has_chunk_files(st->chunkdir)) {
             cli_error(cmd,
-                         "%s holds sweep results but no sweep.manifest, so they cannot be "
-                         "checked against this sweep: give another --out (nothing was "
-                         "changed)",
-                         outdir);
+                      "%s holds sweep results but no sweep.manifest, so they cannot be "
+                      "checked against this sweep: give another --out (nothing was "
+                      "changed)",
+                      outdir);
             return CLI_EXIT_USAGE;
         }
         cli_store_attach(st, cmd, outdir, hash, ncases,
-                        chunk > 0 ? chunk : cli_store_default_chunk(ncases));
+                         chunk > 0 ? chunk : cli_store_default_chunk(ncases));
     }
     if (mkdir(st->chunkdir, 0777) != 0 && errno != EEXIST) {
         cli_error(cmd, "cannot create %s: %s", st->chunkdir, strerror(errno));
@@ -217,7 +217,7 @@ static void trailer(const cli_store *st, long k, char *buf, size_t n)
 }
 
 int cli_store_write_chunk(const cli_store *st, long k, const lf_sweep *s, const lf_case_eval *ev,
-                         const lf_case_result *res, const double *metrics)
+                          const lf_case_result *res, const double *metrics)
 {
     char name[64], end[160];
     long first, count;
@@ -350,7 +350,7 @@ int cli_store_chunk_done(const cli_store *st, long k)
 }
 
 int cli_store_merge(const cli_store *st, const char *header, cli_store_row_fn fn, void *user,
-                   long *missing)
+                    long *missing)
 {
     *missing = 0;
     char *line = malloc(LINE_MAX_BYTES), *work = malloc(LINE_MAX_BYTES);
@@ -372,9 +372,9 @@ int cli_store_merge(const cli_store *st, const char *header, cli_store_row_fn fn
     if (*missing) {
         cli_out_abort(f);
         cli_error(st->cmd,
-                     "%ld of %ld chunks are missing or incomplete in %s; run the same command "
-                     "again to compute them",
-                     *missing, st->nchunks, st->chunkdir);
+                  "%ld of %ld chunks are missing or incomplete in %s; run the same command "
+                  "again to compute them",
+                  *missing, st->nchunks, st->chunkdir);
         return -1;
     }
     return cli_out_commit(f);

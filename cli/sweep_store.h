@@ -39,8 +39,8 @@ long cli_store_default_chunk(long ncases);
 
 /* Fill @p st for the directory @p outdir without touching it (a process other
  * than the one that opened it, with the chunk size that one found). */
-void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
-                     long chunk);
+void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64_t hash,
+                      long ncases, long chunk);
 
 /* Create DIR and DIR/chunks, then read DIR/sweep.manifest (resume) or write
  * it (new sweep). A manifest with another hash, or sweep files without a
@@ -48,7 +48,7 @@ void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64
  * nothing touched. *resumed = 1 when the manifest was already there; then the
  * manifest's chunk size is used. Returns CLI_EXIT_OK or an exit code. */
 int cli_store_open(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
-                  long chunk, const char *definition, const char *header, int *resumed);
+                   long chunk, const char *definition, const char *header, int *resumed);
 
 /* Remove stale claim and temporary files of earlier, killed runs. */
 void cli_store_clean(const cli_store *st);
@@ -67,7 +67,7 @@ void cli_store_chunk_cases(const cli_store *st, long k, long *first, long *count
 
 /* Write chunk k's rows (results of its cases) atomically. 0 or -1 (printed). */
 int cli_store_write_chunk(const cli_store *st, long k, const lf_sweep *s, const lf_case_eval *ev,
-                         const lf_case_result *res, const double *metrics);
+                          const lf_case_result *res, const double *metrics);
 
 /* What the merge tells its caller about each row. */
 typedef void (*cli_store_row_fn)(long i, char **fields, int nfields, void *user);
@@ -76,7 +76,7 @@ typedef void (*cli_store_row_fn)(long i, char **fields, int nfields, void *user)
  * row's fields. 0 on success; -1 with a message if a chunk is missing or
  * damaged (*missing counts them) or the file cannot be written. */
 int cli_store_merge(const cli_store *st, const char *header, cli_store_row_fn fn, void *user,
-                   long *missing);
+                    long *missing);
 
 /* Remove the claim files once the sweep is complete. */
 void cli_store_release(const cli_store *st);

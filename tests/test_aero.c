@@ -190,7 +190,7 @@ static void test_glide(void)
     LF_CHECK_NEAR(CD, 0.006370, 5e-7);
     double ar = 4.8, CLlin = 2 * LFI_AERO_PI * ar / (ar + 2) * 4 * DEG;
     LF_CHECK_NEAR(CLlin, 0.30963, 5e-6);
-    LF_CHECK_REL(CL, CLlin, 3e-4);                   /* equal to leading order */
+    LF_CHECK_REL(CL, CLlin, 3e-4);                        /* equal to leading order */
     LF_CHECK_REL(CD, CL * CL / (LFI_AERO_PI * ar), 3e-3); /* elliptic induced drag */
     /* theta_bar 3 deg, alpha0 2 deg, eta_s 1: CL 0.38666, CD 0.009929 vs 0.009914 */
     glide(0, 3 * DEG, 2 * DEG, 1, &CL, &CD);

@@ -88,12 +88,12 @@ static void rig_init(rig *k, int aero)
     k->fd.atol = 1e-12;
     k->si = (standin){1.225, 0.0121, 4.8, 2 * PI * 4.8 / 6.8, 0.02, 4 * PI / 180, 0.0, 0.03, 0.12};
     k->wm = (lfi_flight_wingmodel){.ctx = &k->si,
-                           .nstates = 0,
-                           .eval = si_eval,
-                           .init_states = si_init,
-                           .flap = si_flap,
-                           .area_m2 = 0.0121,
-                           .aspect_ratio = 4.8};
+                                   .nstates = 0,
+                                   .eval = si_eval,
+                                   .init_states = si_init,
+                                   .flap = si_flap,
+                                   .area_m2 = 0.0121,
+                                   .aspect_ratio = 4.8};
     k->s.fd = &k->fd;
     k->s.td = &k->td;
     k->s.wing = aero ? &k->wm : NULL;
@@ -247,7 +247,8 @@ static void test_glide_standin(void)
     lf_flight_result r;
     k.fd.steady_tol_m_s = 1e-4;
     k.fd.steady_window_s = 0.5;
-    LF_CHECK(rig_run(&k, 0, 1000, V * 1.3, 0.0, pitch, 60.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) == LF_OK);
+    LF_CHECK(rig_run(&k, 0, 1000, V * 1.3, 0.0, pitch, 60.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) ==
+             LF_OK);
     double u = r.final[LFI_FLIGHT_U], ww = r.final[LFI_FLIGHT_W];
     double th = r.final[LFI_FLIGHT_TH];
     double vx = u * cos(th) + ww * sin(th), vz = u * sin(th) - ww * cos(th);
@@ -326,7 +327,8 @@ static void test_convergence(void)
         k.fd.rtol = tols[i];
         k.fd.atol = tols[i] * 1e-2;
         lf_flight_result r;
-        LF_CHECK(rig_run(&k, 0, 50, 8.0, 0.0, 0.05, 2.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) == LF_OK);
+        LF_CHECK(rig_run(&k, 0, 50, 8.0, 0.0, 0.05, 2.0, LFI_FLIGHT_MODE_AIR, &r, NULL, 0) ==
+                 LF_OK);
         memcpy(fin[i], r.final, sizeof fin[i]);
     }
     double dmax = 0.0;
@@ -369,8 +371,8 @@ static void test_split_wing(void)
             k.wm.cache_bytes = 0;
         }
         k.s.drive = (lfi_flight_drive){LF_DRIVE_CONSTANT, 0.0, 9.0, 9.0, 1.0};
-        LF_CHECK(rig_run(&k, 0.0, 50.0, 10.0, 0.0, 0.0, 0.5, LFI_FLIGHT_MODE_AIR, &r[pass], NULL, 0) ==
-                 LF_OK);
+        LF_CHECK(rig_run(&k, 0.0, 50.0, 10.0, 0.0, 0.0, 0.5, LFI_FLIGHT_MODE_AIR, &r[pass], NULL,
+                         0) == LF_OK);
     }
     LF_CHECK(r[0].nsteps == r[1].nsteps && r[0].nsteps > 100);
     LF_CHECK(memcmp(r[0].final, r[1].final, sizeof r[0].final) == 0);

@@ -234,7 +234,7 @@ static void test_panels(void)
     check_svg(path, want);
     out_path(path, sizeof path, "panels.png");
     LF_CHECK(cli_plot_panels(path, "Panel title", "time t [s]", 3, yl, s, first, count, err,
-                            sizeof err) == 0);
+                             sizeof err) == 0);
     check_png(path, 800, 140 + 190 * 3);
 
     /* a panel whose only series is all NaN is an error naming the panel */
@@ -328,7 +328,7 @@ static void test_errors(void)
     LF_CHECK(strstr(err, nodir) != NULL);
     LF_CHECK(!exists(nodir));
     LF_CHECK(cli_plot_map("/nonexistent-leapflap-dir/m.png", &ax, "z", tt, 2, tt, 2, yc, err,
-                         sizeof err) == -1);
+                          sizeof err) == -1);
     /* a directory in the way of the final name: the temporary file is removed */
     out_path(path, sizeof path, "isadir.svg");
     LF_CHECK(mkdir(path, 0755) == 0 || errno == EEXIST);

@@ -57,8 +57,8 @@ static void test_against_libm(void)
     }
     printf("vmath (%s): largest difference from libm in ulp: atan2 %g, sin %g, cos %g, exp %g, "
            "log %g\n",
-           lfi_num_vmath_vectorised() ? "libmvec AVX2" : "libm", worst[0], worst[1], worst[2], worst[3],
-           worst[4]);
+           lfi_num_vmath_vectorised() ? "libmvec AVX2" : "libm", worst[0], worst[1], worst[2],
+           worst[3], worst[4]);
     for (int k = 0; k < 5; k++) {
         LF_CHECK(worst[k] <= 4.0);
     }
@@ -119,8 +119,9 @@ static void make_strips(strips40 *t, int degenerate)
     for (int i = 0; i < NS; i++) {
         t->c[i] = 0.05 + 0.004 * i;
         t->X[i] = i % 3 == 0 ? 1.0 : 0.1 * i - 0.3;
-        lfi_aero_kin ki = {6.0 + 0.3 * i, 2 * LFI_AERO_PI * 15,     0.1, 0.12,           0.12 + 0.02 * sin(i),
-                      3.0 * cos(i),  50.0 * cos(0.7 * i), 1.5, -2.0 + 0.4 * i, 30.0 * sin(0.5 * i)};
+        lfi_aero_kin ki = {
+            6.0 + 0.3 * i, 2 * LFI_AERO_PI * 15, 0.1, 0.12,           0.12 + 0.02 * sin(i),
+            3.0 * cos(i),  50.0 * cos(0.7 * i),  1.5, -2.0 + 0.4 * i, 30.0 * sin(0.5 * i)};
         if (degenerate && i % 5 == 1) {
             lfi_aero_kin still = {0, 2 * LFI_AERO_PI * 15, 0.1, 0.12, 0.12, 0, 0, 0, 0, 0};
             ki = still;

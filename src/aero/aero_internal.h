@@ -106,54 +106,60 @@ typedef struct lfi_aero_blk_frame {
 } lfi_aero_blk_frame;
 
 /* Strip i of @p b from its chord, kinematics and trigonometry. */
-void lfi_aero_blk_set(lfi_aero_blk *b, int i, double c, const lfi_aero_kin *s, const lfi_aero_trig *tr);
+void lfi_aero_blk_set(lfi_aero_blk *b, int i, double c, const lfi_aero_kin *s,
+                      const lfi_aero_trig *tr);
 /* The first part; @p X: NULL or b->n separation states. */
 void lfi_aero_blk_pre(const lfi_aero_consts *k, lfi_aero_blk *b, const double *X);
 /* The second part at the pitch accelerations thetaddot[i]. */
-void lfi_aero_blk_post(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot, lfi_aero_blk_out *o);
+void lfi_aero_blk_post(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot,
+                       lfi_aero_blk_out *o);
 /* Each strip's contributions to the wing's sums, and DL, DT (after lfi_aero_blk_post);
  * @p y: the strips' spanwise positions. */
-void lfi_aero_blk_wing(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *b, const double *y,
-                  lfi_aero_blk_out *o);
+void lfi_aero_blk_wing(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *b,
+                       const double *y, lfi_aero_blk_out *o);
 /* Strip i of @p o as an lfi_aero_strip. */
 void lfi_aero_blk_get(const lfi_aero_blk_out *o, int i, lfi_aero_strip *s);
 
 /* The two compilations of strip_block.c behind the three above (tests compare them); the
- * _avx2 ones exist when LF_AVX2_VARIANTS is defined and run only where lfi_num_vmath_vectorised(). */
+ * _avx2 ones exist when LF_AVX2_VARIANTS is defined and run only where lfi_num_vmath_vectorised().
+ */
 void lfi_aero_blk_pre_generic(const lfi_aero_consts *k, lfi_aero_blk *b, const double *X);
-void lfi_aero_blk_post_generic(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot,
-                          lfi_aero_blk_out *o);
-void lfi_aero_blk_wing_generic(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *b,
-                          const double *y, lfi_aero_blk_out *o);
+void lfi_aero_blk_post_generic(const lfi_aero_consts *k, const lfi_aero_blk *b,
+                               const double *thetaddot, lfi_aero_blk_out *o);
+void lfi_aero_blk_wing_generic(const lfi_aero_consts *k, const lfi_aero_blk_frame *f,
+                               const lfi_aero_blk *b, const double *y, lfi_aero_blk_out *o);
 #ifdef LF_AVX2_VARIANTS
 void lfi_aero_blk_pre_avx2(const lfi_aero_consts *k, lfi_aero_blk *b, const double *X);
-void lfi_aero_blk_post_avx2(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot,
-                       lfi_aero_blk_out *o);
-void lfi_aero_blk_wing_avx2(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *b,
-                       const double *y, lfi_aero_blk_out *o);
+void lfi_aero_blk_post_avx2(const lfi_aero_consts *k, const lfi_aero_blk *b,
+                            const double *thetaddot, lfi_aero_blk_out *o);
+void lfi_aero_blk_wing_avx2(const lfi_aero_consts *k, const lfi_aero_blk_frame *f,
+                            const lfi_aero_blk *b, const double *y, lfi_aero_blk_out *o);
 #endif
 
 /* Fill @p k from the definitions for whole-wing aspect ratio @p ar. */
-void lfi_aero_consts_init(lfi_aero_consts *k, const lf_air_def *air, const lf_mst_def *mst, double ar);
+void lfi_aero_consts_init(lfi_aero_consts *k, const lf_air_def *air, const lf_mst_def *mst,
+                          double ar);
 
 /* One strip of chord c and width dy. @p X: the separation state (NULL: the quasi-static X0).
  * Off mode needs U > 0 (the caller checks). */
-void lfi_aero_strip_eval(const lfi_aero_consts *k, double c, double dy, const lfi_aero_kin *s, const double *X,
-                    lfi_aero_strip *o);
+void lfi_aero_strip_eval(const lfi_aero_consts *k, double c, double dy, const lfi_aero_kin *s,
+                         const double *X, lfi_aero_strip *o);
 
 /* The same for @p n strips (in blocks): chords c[i], kinematics s[i] (with their
  * thetaddot), trig tr[i], states X[i] (X NULL: none). Strip i's result is exactly what
  * lfi_aero_strip_eval gives for it. */
-void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, double dy, const lfi_aero_kin *s,
-                     const lfi_aero_trig *tr, const double *X, lfi_aero_strip *o);
+void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, double dy,
+                          const lfi_aero_kin *s, const lfi_aero_trig *tr, const double *X,
+                          lfi_aero_strip *o);
 
 /* Derived planform: strip centres and chords. Returns LF_OK or LF_EINVAL with a message. */
 lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
-                       lf_error *err);
+                            lf_error *err);
 
 /* lf_wing_eval that also returns the attached fraction of each strip (N values, may be NULL). */
-lf_status lfi_aero_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
-                        lf_aero_loads *out, double *strips, double *attached, lf_error *err);
+lf_status lfi_aero_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x,
+                             double *xdot, lf_aero_loads *out, double *strips, double *attached,
+                             lf_error *err);
 
 /* Both wings prepared at one instant up to the body's pitch acceleration (the only
  * input the apparent-mass coupling changes): lfi_aero_wing_prepare checks the input and does
@@ -174,9 +180,9 @@ typedef struct lfi_aero_wing_cache {
 } lfi_aero_wing_cache;
 
 lf_status lfi_aero_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
-                           lfi_aero_wing_cache *cache, lf_error *err);
+                                lfi_aero_wing_cache *cache, lf_error *err);
 void lfi_aero_wing_finish(const lf_wing *w, const lfi_aero_wing_cache *cache, double qdot_rad_s2,
-                     double *xdot, lf_aero_loads *out, double *strips, double *attached);
+                          double *xdot, lf_aero_loads *out, double *strips, double *attached);
 
 /* x wrapped into (-pi, pi]. */
 double lfi_aero_wrap_pi(double x);
@@ -198,7 +204,8 @@ static inline double lfi_aero_sep_curve(double a, double amin, double amax, doub
     const int sharp = width <= 0;
     const double wd = sharp ? 1 : width;
     const double sw = (a >= amin && a <= amax) ? 1.0 : 0.0;
-    const double sm = (1 - lfi_aero_smoothstep((a - amax) / wd)) * (1 - lfi_aero_smoothstep((amin - a) / wd));
+    const double sm =
+        (1 - lfi_aero_smoothstep((a - amax) / wd)) * (1 - lfi_aero_smoothstep((amin - a) / wd));
     return sharp ? sw : sm;
 }
 

@@ -76,7 +76,8 @@ void lf_jones_ck(const lf_mst_def *mst, double aspect_ratio, double k, double *F
     }
 }
 
-void lfi_aero_consts_init(lfi_aero_consts *k, const lf_air_def *air, const lf_mst_def *mst, double ar)
+void lfi_aero_consts_init(lfi_aero_consts *k, const lf_air_def *air, const lf_mst_def *mst,
+                          double ar)
 {
     k->ext = mst->dynamic_stall ? 1 : 0;
     k->nstate = k->ext && mst->tau1 > 0;
@@ -112,9 +113,9 @@ void lfi_aero_consts_init(lfi_aero_consts *k, const lf_air_def *air, const lf_ms
  * array functions of numeric/vmath.h are vectorised too (one switch for the whole vector
  * path), else the baseline one. They give the same bits. */
 #ifdef LF_AVX2_VARIANTS
-#define LFI_AERO_BLK_DISPATCH(fn, ...)                                                                  \
+#define LFI_AERO_BLK_DISPATCH(fn, ...)                                                             \
     do {                                                                                           \
-        if (lfi_num_vmath_vectorised()) {                                                               \
+        if (lfi_num_vmath_vectorised()) {                                                          \
             fn##_avx2(__VA_ARGS__);                                                                \
         } else {                                                                                   \
             fn##_generic(__VA_ARGS__);                                                             \
@@ -133,18 +134,20 @@ void lfi_aero_blk_pre(const lfi_aero_consts *k, lfi_aero_blk *b, const double *X
     }
 }
 
-void lfi_aero_blk_post(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot, lfi_aero_blk_out *o)
+void lfi_aero_blk_post(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot,
+                       lfi_aero_blk_out *o)
 {
     LFI_AERO_BLK_DISPATCH(lfi_aero_blk_post, k, b, thetaddot, o);
 }
 
-void lfi_aero_blk_wing(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *b, const double *y,
-                  lfi_aero_blk_out *o)
+void lfi_aero_blk_wing(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *b,
+                       const double *y, lfi_aero_blk_out *o)
 {
     LFI_AERO_BLK_DISPATCH(lfi_aero_blk_wing, k, f, b, y, o);
 }
 
-void lfi_aero_blk_set(lfi_aero_blk *b, int i, double c, const lfi_aero_kin *s, const lfi_aero_trig *tr)
+void lfi_aero_blk_set(lfi_aero_blk *b, int i, double c, const lfi_aero_kin *s,
+                      const lfi_aero_trig *tr)
 {
     b->c[i] = c;
     b->U[i] = s->U;
@@ -178,8 +181,9 @@ void lfi_aero_blk_get(const lfi_aero_blk_out *o, int i, lfi_aero_strip *s)
     s->alpha_eff = o->alpha_eff[i];
 }
 
-void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, double dy, const lfi_aero_kin *s,
-                     const lfi_aero_trig *tr, const double *X, lfi_aero_strip *o)
+void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, double dy,
+                          const lfi_aero_kin *s, const lfi_aero_trig *tr, const double *X,
+                          lfi_aero_strip *o)
 {
     for (int b = 0; b < n; b += LFI_AERO_BLOCK) {
         const int m = n - b < LFI_AERO_BLOCK ? n - b : LFI_AERO_BLOCK;
@@ -200,10 +204,10 @@ void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, doub
     }
 }
 
-void lfi_aero_strip_eval(const lfi_aero_consts *k, double c, double dy, const lfi_aero_kin *s, const double *X,
-                    lfi_aero_strip *o)
+void lfi_aero_strip_eval(const lfi_aero_consts *k, double c, double dy, const lfi_aero_kin *s,
+                         const double *X, lfi_aero_strip *o)
 {
     lfi_aero_trig tr = {cos(s->theta), sin(s->theta), cos(s->theta - s->theta_a),
-                   sin(s->theta - s->theta_a)};
+                        sin(s->theta - s->theta_a)};
     lfi_aero_strips_eval(k, 1, &c, dy, s, &tr, X, o);
 }

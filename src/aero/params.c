@@ -54,14 +54,14 @@ static const lf_param k_wing_rows[] = {
                   "flapping frequency f (the paper's MST case: 15 Hz)"),
     LF_P_DOUBLE("wing", "mean_dihedral_rad", "rad", 0, -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_,
                 mean_dihedral_rad, "mean flapping angle beta0 (sine law)"),
-    LF_P_DLIST("wing", "flap_table_rad", "rad", -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_, flap_table_rad, nflap,
-               LF_WING_MAX_FLAP,
+    LF_P_DLIST("wing", "flap_table_rad", "rad", -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_,
+               flap_table_rad, nflap, LF_WING_MAX_FLAP,
                "flap = table: beta at t = j/(n f), j = 0..n-1 (e.g. from the linkage), "
                "trigonometric interpolation"),
     LF_P_DOUBLE("wing", "theta_a_rad", "rad", 4.5 * DEG, -LFI_AERO_PI, LFI_AERO_PI, W_, theta_a_rad,
                 "flapping-axis pitch: to U in `aero`, to body x in flight (+ body AoA)"),
-    LF_P_DOUBLE("wing", "mean_pitch_rad", "rad", 0, -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_, mean_pitch_rad,
-                "mean chord pitch relative to the flapping axis theta_bar_w"),
+    LF_P_DOUBLE("wing", "mean_pitch_rad", "rad", 0, -LFI_AERO_PI / 2, LFI_AERO_PI / 2, W_,
+                mean_pitch_rad, "mean chord pitch relative to the flapping axis theta_bar_w"),
     LF_P_DOUBLE("wing", "twist_rad_per_m", "rad/m", 0, -100, 100, W_, twist_rad_per_m,
                 "linear dynamic twist tau_w: theta_w = -tau_w y sin(2 pi f t) (0: rigid wing, as "
                 "in the paper)"),

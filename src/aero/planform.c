@@ -65,7 +65,7 @@ static double ellipse_cum(double eta)
 }
 
 lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
-                       lf_error *err)
+                            lf_error *err)
 {
     if (wd->planform < 0 || wd->planform > LF_PLANFORM_STRIPS) {
         return lf_error_set(err, LF_EINVAL, "wing.planform = %d is not one of 0..%d", wd->planform,
@@ -272,11 +272,11 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
                             wd->frequency_hz);
     }
     CHECK(check_range(err, "wing.amplitude_rad", wd->amplitude_rad, 0, LFI_AERO_PI / 2, "rad"));
-    CHECK(check_range(err, "wing.mean_dihedral_rad", wd->mean_dihedral_rad, -LFI_AERO_PI / 2, LFI_AERO_PI / 2,
-                      "rad"));
+    CHECK(check_range(err, "wing.mean_dihedral_rad", wd->mean_dihedral_rad, -LFI_AERO_PI / 2,
+                      LFI_AERO_PI / 2, "rad"));
     CHECK(check_range(err, "wing.theta_a_rad", wd->theta_a_rad, -LFI_AERO_PI, LFI_AERO_PI, "rad"));
-    CHECK(check_range(err, "wing.mean_pitch_rad", wd->mean_pitch_rad, -LFI_AERO_PI / 2, LFI_AERO_PI / 2,
-                      "rad"));
+    CHECK(check_range(err, "wing.mean_pitch_rad", wd->mean_pitch_rad, -LFI_AERO_PI / 2,
+                      LFI_AERO_PI / 2, "rad"));
     CHECK(check_range(err, "wing.twist_rad_per_m", wd->twist_rad_per_m, -100, 100, "rad/m"));
     CHECK(check_range(err, "wing.axis_chord_frac", wd->axis_chord_frac, 0, 1, "(fraction)"));
     if (wd->flap != LF_FLAP_SINE && wd->flap != LF_FLAP_TABLE) {

@@ -52,18 +52,19 @@ static double friction_cdf(const lfi_aero_consts *k, double re)
 
 /* The strips' force terms before blending (spec 1.7, 1.8, 1.10), by strip. */
 typedef struct parts {
-    double q[LFI_AERO_BLOCK];                   /* dynamic pressure times strip area, N */
+    double q[LFI_AERO_BLOCK];                        /* dynamic pressure times strip area, N */
     double dNc[LFI_AERO_BLOCK], dNa[LFI_AERO_BLOCK]; /* attached normal forces */
     double dTs[LFI_AERO_BLOCK], dDc[LFI_AERO_BLOCK]; /* attached chordwise forces */
-    double dNa_s[LFI_AERO_BLOCK];               /* separated flow: apparent mass */
-    const double *dDf;                     /* friction drag */
-    const double *dNc_s;                   /* separated flow: normal force */
+    double dNa_s[LFI_AERO_BLOCK];                    /* separated flow: apparent mass */
+    const double *dDf;                               /* friction drag */
+    const double *dNc_s;                             /* separated flow: normal force */
 } parts;
 
 /* Moments and input power (spec 1.12), then the attached/separated blend with attached
  * fractions X (0 or 1 in DeLaurier's model). */
-static void finish(const lfi_aero_consts *k, const lfi_aero_blk *restrict b, const double *restrict thdd,
-                   const parts *restrict p, const double *restrict Xv, lfi_aero_blk_out *restrict o)
+static void finish(const lfi_aero_consts *k, const lfi_aero_blk *restrict b,
+                   const double *restrict thdd, const parts *restrict p, const double *restrict Xv,
+                   lfi_aero_blk_out *restrict o)
 {
     const int n = b->n;
     const double rho = k->rho, dy = b->dy;
@@ -162,11 +163,13 @@ static void post_delaurier(const lfi_aero_consts *k, const lfi_aero_blk *restric
  * chord's pitch acceleration (exact relative flow at 3/4 chord and its rates, the C'(k)
  * lag, the dynamic flow angle, the friction, the separated-flow normal force, the
  * separation state). */
-void LFI_AERO_FN(lfi_aero_blk_pre)(const lfi_aero_consts *k, lfi_aero_blk *restrict b, const double *restrict Xin)
+void LFI_AERO_FN(lfi_aero_blk_pre)(const lfi_aero_consts *k, lfi_aero_blk *restrict b,
+                                   const double *restrict Xin)
 {
     const int n = b->n;
     const double rho = k->rho, dy = b->dy;
-    double ya[LFI_AERO_BLOCK], xa[LFI_AERO_BLOCK], re[LFI_AERO_BLOCK], ang[LFI_AERO_BLOCK], l[LFI_AERO_BLOCK];
+    double ya[LFI_AERO_BLOCK], xa[LFI_AERO_BLOCK], re[LFI_AERO_BLOCK], ang[LFI_AERO_BLOCK],
+        l[LFI_AERO_BLOCK];
     if (n <= 0) {
         /* (also tells the compiler that the loops fill the array functions' inputs:
          * -Wmaybe-uninitialized at -O1 otherwise) */
@@ -260,13 +263,14 @@ void LFI_AERO_FN(lfi_aero_blk_pre)(const lfi_aero_consts *k, lfi_aero_blk *restr
 }
 
 /* The extension, second part, at the chords' pitch accelerations thdd[i]. */
-static void post_ext(const lfi_aero_consts *k, const lfi_aero_blk *restrict b, const double *restrict thdd,
-                     lfi_aero_blk_out *restrict o)
+static void post_ext(const lfi_aero_consts *k, const lfi_aero_blk *restrict b,
+                     const double *restrict thdd, lfi_aero_blk_out *restrict o)
 {
     const int n = b->n;
     const double rho = k->rho, dy = b->dy;
     parts p;
-    double agd[LFI_AERO_BLOCK], ae[LFI_AERO_BLOCK], a[LFI_AERO_BLOCK], sv[LFI_AERO_BLOCK], cv[LFI_AERO_BLOCK];
+    double agd[LFI_AERO_BLOCK], ae[LFI_AERO_BLOCK], a[LFI_AERO_BLOCK], sv[LFI_AERO_BLOCK],
+        cv[LFI_AERO_BLOCK];
     double ya[LFI_AERO_BLOCK], xa[LFI_AERO_BLOCK], X[LFI_AERO_BLOCK];
     if (n <= 0) {
         return; /* as in lfi_aero_blk_pre */
@@ -329,7 +333,7 @@ static void post_ext(const lfi_aero_consts *k, const lfi_aero_blk *restrict b, c
 }
 
 void LFI_AERO_FN(lfi_aero_blk_post)(const lfi_aero_consts *k, const lfi_aero_blk *restrict b,
-                          const double *restrict thdd, lfi_aero_blk_out *restrict o)
+                                    const double *restrict thdd, lfi_aero_blk_out *restrict o)
 {
     if (k->ext) {
         post_ext(k, b, thdd, o);
@@ -338,8 +342,9 @@ void LFI_AERO_FN(lfi_aero_blk_post)(const lfi_aero_consts *k, const lfi_aero_blk
     }
 }
 
-void LFI_AERO_FN(lfi_aero_blk_wing)(const lfi_aero_consts *k, const lfi_aero_blk_frame *f, const lfi_aero_blk *restrict b,
-                          const double *restrict y, lfi_aero_blk_out *restrict o)
+void LFI_AERO_FN(lfi_aero_blk_wing)(const lfi_aero_consts *k, const lfi_aero_blk_frame *f,
+                                    const lfi_aero_blk *restrict b, const double *restrict y,
+                                    lfi_aero_blk_out *restrict o)
 {
     const double cb = f->cb, sb = f->sb, ctha = f->ctha, stha = f->stha, xf = f->axis_chord_frac;
     for (int i = 0; i < b->n; i++) {

@@ -384,9 +384,9 @@ static void prepare_block(const lf_wing *w, const lfi_aero_wing_level *lv, const
 }
 
 /* The same strips finished at body pitch acceleration qdot and added to the sums. */
-static void finish_block(const lf_wing *w, const lfi_aero_wing_level *lv, int b, const lfi_aero_blk *blk,
-                         const double *thwdd, double qdot, double *xdot, wing_acc *a,
-                         double *strips, double *attached)
+static void finish_block(const lf_wing *w, const lfi_aero_wing_level *lv, int b,
+                         const lfi_aero_blk *blk, const double *thwdd, double qdot, double *xdot,
+                         wing_acc *a, double *strips, double *attached)
 {
     double thdd[LFI_AERO_BLOCK];
     lfi_aero_blk_out o;
@@ -407,8 +407,9 @@ static int block_len(int n, int b)
     return n - b < LFI_AERO_BLOCK ? n - b : LFI_AERO_BLOCK;
 }
 
-lf_status lfi_aero_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x, double *xdot,
-                        lf_aero_loads *out, double *strips, double *attached, lf_error *err)
+lf_status lfi_aero_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *x,
+                             double *xdot, lf_aero_loads *out, double *strips, double *attached,
+                             lf_error *err)
 {
     lfi_aero_wing_level lv;
     lf_status st = wing_begin(w, in, x, &lv, err);
@@ -428,7 +429,7 @@ lf_status lfi_aero_wing_eval(const lf_wing *w, const lf_aero_input *in, const do
 }
 
 lf_status lfi_aero_wing_prepare(const lf_wing *w, const lf_aero_input *in, const double *x,
-                           lfi_aero_wing_cache *cache, lf_error *err)
+                                lfi_aero_wing_cache *cache, lf_error *err)
 {
     lf_status st = wing_begin(w, in, x, &cache->lv, err);
     if (st != LF_OK) {
@@ -443,12 +444,12 @@ lf_status lfi_aero_wing_prepare(const lf_wing *w, const lf_aero_input *in, const
 }
 
 void lfi_aero_wing_finish(const lf_wing *w, const lfi_aero_wing_cache *cache, double qdot_rad_s2,
-                     double *xdot, lf_aero_loads *out, double *strips, double *attached)
+                          double *xdot, lf_aero_loads *out, double *strips, double *attached)
 {
     wing_acc a = {0};
     for (int b = 0; b < cache->n; b += LFI_AERO_BLOCK) {
-        finish_block(w, &cache->lv, b, &cache->blk[b / LFI_AERO_BLOCK], cache->thwdd + b, qdot_rad_s2,
-                     xdot, &a, strips, attached);
+        finish_block(w, &cache->lv, b, &cache->blk[b / LFI_AERO_BLOCK], cache->thwdd + b,
+                     qdot_rad_s2, xdot, &a, strips, attached);
     }
     wing_sum(w, &cache->lv, &a, out);
 }

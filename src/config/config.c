@@ -1133,7 +1133,7 @@ lf_status lfi_cfg_check_struct(const lf_param_table *t, const void *base, lf_err
 }
 
 lf_status lfi_cfg_check_value(const lf_param_table *t, const char *key, double v, const char *what,
-                          lf_error *err)
+                              lf_error *err)
 {
     for (size_t i = 0; i < t->nrows; i++) {
         const lf_param *p = &t->rows[i];

@@ -19,6 +19,6 @@ lf_status lfi_cfg_check_struct(const lf_param_table *t, const void *base, lf_err
 /* Check the double @p v against the range of row @p key of @p t; @p what
  * names the value in the message (NULL: "[section] key"). */
 lf_status lfi_cfg_check_value(const lf_param_table *t, const char *key, double v, const char *what,
-                          lf_error *err);
+                              lf_error *err);
 
 #endif

@@ -21,14 +21,15 @@ typedef struct lfi_flight_case {
 
 /* Prepare @p c from @p m for a vehicle of @p mass_kg and @p inertia_kg_m2,
  * the drive starting at absolute time @p t_drive_s (plus [drive] delay_s). */
-lf_status lfi_flight_case_init(lfi_flight_case *c, const lf_model *m, double mass_kg, double inertia_kg_m2,
-                       double t_drive_s, lf_error *err);
+lf_status lfi_flight_case_init(lfi_flight_case *c, const lf_model *m, double mass_kg,
+                               double inertia_kg_m2, double t_drive_s, lf_error *err);
 void lfi_flight_case_free(lfi_flight_case *c);
 
 /* The vehicle's mass and pitch inertia: [flight] mass_kg / pitch_inertia_kg_m2
  * when given, else the leap stage's vehicle (body + legs, leg locked at the
  * lift-off pose). */
-lf_status lfi_flight_vehicle_mass(const lf_model *m, double *mass_kg, double *inertia_kg_m2, lf_error *err);
+lf_status lfi_flight_vehicle_mass(const lf_model *m, double *mass_kg, double *inertia_kg_m2,
+                                  lf_error *err);
 
 /* The paper's own inputs of its leap case @p k (LF_PAPER_CASE1 ...; §6.2,
  * ERRATA #13), whatever [run] says, and where the paper gives them. */

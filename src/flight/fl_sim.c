@@ -14,7 +14,8 @@
 
 #include "ode/ode.h"
 
-_Static_assert(sizeof(lfi_flight_loads) % sizeof(double) == 0, "lfi_flight_loads must hold doubles only");
+_Static_assert(sizeof(lfi_flight_loads) % sizeof(double) == 0,
+               "lfi_flight_loads must hold doubles only");
 
 /* ---- drive -------------------------------------------------------------------- */
 
@@ -23,8 +24,8 @@ static int drive_active(const lfi_flight_drive *d)
     return d->schedule != LF_DRIVE_OFF && d->f_hz > 0.0;
 }
 
-void lfi_flight_drive_at(const lfi_flight_drive *d, double t, double *f_hz, double *tau, double *taud,
-                 double *taudd)
+void lfi_flight_drive_at(const lfi_flight_drive *d, double t, double *f_hz, double *tau,
+                         double *taud, double *taudd)
 {
     *f_hz = 0.0;
     *tau = *taud = *taudd = 0.0;
@@ -74,8 +75,8 @@ double lfi_flight_drive_cycle_time(const lfi_flight_drive *d, long k)
     return d->t0_s + (-2.0 * c) / (b + disc);
 }
 
-void lfi_flight_drive_beta(const lfi_flight_drive *d, const lfi_flight_wingmodel *w, double t, double *b, double *bd,
-                   double *bdd, double *f_hz, double *t_ph)
+void lfi_flight_drive_beta(const lfi_flight_drive *d, const lfi_flight_wingmodel *w, double t,
+                           double *b, double *bd, double *bdd, double *f_hz, double *t_ph)
 {
     double f, tau, taud, taudd;
     lfi_flight_drive_at(d, t, &f, &tau, &taud, &taudd);
@@ -144,7 +145,8 @@ static double body_cda(const lfi_flight_sim *sim)
 
 /* The wings' input at (t, y): the drive, the hinge velocity rotated into the
  * flapping-axis frame (everything but the pitch acceleration). */
-static void wing_frame(const lfi_flight_sim *sim, double t, const double *y, lfi_flight_wing_frame *f)
+static void wing_frame(const lfi_flight_sim *sim, double t, const double *y,
+                       lfi_flight_wing_frame *f)
 {
     const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
@@ -174,8 +176,8 @@ static void wing_frame(const lfi_flight_sim *sim, double t, const double *y, lfi
 /* Loads at a given pitch acceleration qd. reuse = 1: the previous call was at this (t, y),
  * so sim->wframe, the wing's split-evaluation cache and the trigonometry of the state
  * (sim->cth, sim->tail_*) already hold it (the wing is only finished at qd). */
-static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, lfi_flight_loads *L, double *wdot,
-                    int reuse)
+static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, lfi_flight_loads *L,
+                    double *wdot, int reuse)
 {
     const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
@@ -286,7 +288,8 @@ static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, l
     return 0;
 }
 
-static void loads_lerp(lfi_flight_loads *L, const lfi_flight_loads *a, const lfi_flight_loads *b, double r)
+static void loads_lerp(lfi_flight_loads *L, const lfi_flight_loads *a, const lfi_flight_loads *b,
+                       double r)
 {
     const double *pa = (const double *)a, *pb = (const double *)b;
     double *pl = (double *)L;
@@ -295,11 +298,13 @@ static void loads_lerp(lfi_flight_loads *L, const lfi_flight_loads *a, const lfi
     }
 }
 
-int lfi_flight_sim_loads(lfi_flight_sim *sim, double t, const double *y, lfi_flight_loads *L, double *wdot)
+int lfi_flight_sim_loads(lfi_flight_sim *sim, double t, const double *y, lfi_flight_loads *L,
+                         double *wdot)
 {
     const lfi_flight_setup *s = &sim->s;
     int nw = s->wing ? s->wing->nstates : 0;
-    int coupled = sim->mode == LFI_FLIGHT_MODE_AIR && s->fd->added_mass_coupling && s->wing && s->aero;
+    int coupled =
+        sim->mode == LFI_FLIGHT_MODE_AIR && s->fd->added_mass_coupling && s->wing && s->aero;
     if (!coupled) {
         if (loads_at(sim, t, y, 0.0, L, wdot, 0)) {
             return -1;
@@ -411,8 +416,8 @@ static void base_state(double x, double z, double vx, double vz, double pitch, d
     y[LFI_FLIGHT_Q] = q;
 }
 
-void lfi_flight_sim_state(const lfi_flight_sim *sim, double x, double z, double vx, double vz, double pitch,
-                  double q, double *y)
+void lfi_flight_sim_state(const lfi_flight_sim *sim, double x, double z, double vx, double vz,
+                          double pitch, double q, double *y)
 {
     base_state(x, z, vx, vz, pitch, q, y);
     if (sim->s.wing && sim->s.wing->nstates > 0) {
@@ -423,12 +428,14 @@ void lfi_flight_sim_state(const lfi_flight_sim *sim, double x, double z, double 
 double lfi_flight_sim_energy(const lfi_flight_sim *sim, const double *y)
 {
     const lfi_flight_setup *s = &sim->s;
-    return 0.5 * s->mass_kg * (y[LFI_FLIGHT_U] * y[LFI_FLIGHT_U] + y[LFI_FLIGHT_W] * y[LFI_FLIGHT_W]) +
-           0.5 * s->inertia_kg_m2 * y[LFI_FLIGHT_Q] * y[LFI_FLIGHT_Q] + s->mass_kg * s->g_m_s2 * y[LFI_FLIGHT_Z];
+    return 0.5 * s->mass_kg *
+               (y[LFI_FLIGHT_U] * y[LFI_FLIGHT_U] + y[LFI_FLIGHT_W] * y[LFI_FLIGHT_W]) +
+           0.5 * s->inertia_kg_m2 * y[LFI_FLIGHT_Q] * y[LFI_FLIGHT_Q] +
+           s->mass_kg * s->g_m_s2 * y[LFI_FLIGHT_Z];
 }
 
-int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
-                        double pitch, double q, lfi_flight_loads *L)
+int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double z, double vx,
+                                double vz, double pitch, double q, lfi_flight_loads *L)
 {
     double y[LFI_FLIGHT_NBASE];
     base_state(x, z, vx, vz, pitch, q, y);
@@ -475,9 +482,9 @@ static void fill_sample(lfi_flight_sim *sim, double t, const double *y, const lf
     smp->power_W = L->wing.power_W;
 }
 
-void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
-                          double pitch, double q, double leg_fx_N, double leg_fz_N,
-                          lf_flight_sample *smp)
+void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, double z, double vx,
+                                  double vz, double pitch, double q, double leg_fx_N,
+                                  double leg_fz_N, lf_flight_sample *smp)
 {
     lfi_flight_loads L;
     double y[LFI_FLIGHT_NBASE];
@@ -505,7 +512,7 @@ void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_fl
     }
     smp->phase = sim->mode == LFI_FLIGHT_MODE_AIR     ? LF_PHASE_AIR
                  : sim->mode == LFI_FLIGHT_MODE_SLIDE ? LF_PHASE_SLIDE
-                                              : LF_PHASE_SIT;
+                                                      : LF_PHASE_SIT;
 }
 
 /* ---- events ---------------------------------------------------------------------- */
@@ -706,8 +713,8 @@ static int touchdown(run_state *rs, double t, double *y)
     return 0;
 }
 
-lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_run_opts *o, lf_flight_result *r,
-                     lf_error *err)
+lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_run_opts *o,
+                             lf_flight_result *r, lf_error *err)
 {
     const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
@@ -783,7 +790,9 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     memcpy(yb, y, sizeof yb);
     int cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR, cycle_ground = !cycle_air;
     cyc_ring ring = {
-        0, fd->steady_cycles < LFI_FLIGHT_RING_MAX ? fd->steady_cycles : LFI_FLIGHT_RING_MAX, 0, {0}, {0}, {0}};
+        0,   fd->steady_cycles < LFI_FLIGHT_RING_MAX ? fd->steady_cycles : LFI_FLIGHT_RING_MAX,
+        0,   {0},
+        {0}, {0}};
     int alpha_count = 0;
     long ncycles = 0;
     int same_t_events = 0;
@@ -792,12 +801,12 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
 
     /* cycle boundaries: flap cycles while the drive runs, windows of
      * steady_window_s before it starts */
-#define LFI_FLIGHT_NEXT_BOUNDARY()                                                                         \
+#define LFI_FLIGHT_NEXT_BOUNDARY()                                                                 \
     do {                                                                                           \
         if (active && tb_prev >= d->t0_s - 1e-12) {                                                \
             do {                                                                                   \
                 kcyc++;                                                                            \
-                tb_next = lfi_flight_drive_cycle_time(d, kcyc);                                            \
+                tb_next = lfi_flight_drive_cycle_time(d, kcyc);                                    \
             } while (tb_next <= tb_prev + 1e-9);                                                   \
         } else {                                                                                   \
             tb_next = tb_prev + fd->steady_window_s;                                               \
@@ -856,7 +865,8 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             cycle_air = 0;
         }
         r->max_z_m = fmax(r->max_z_m, y[LFI_FLIGHT_Z]);
-        if (sim->mode == LFI_FLIGHT_MODE_AIR && y[LFI_FLIGHT_Z] - s->ground_z_m > fd->liftoff_height_m) {
+        if (sim->mode == LFI_FLIGHT_MODE_AIR &&
+            y[LFI_FLIGHT_Z] - s->ground_z_m > fd->liftoff_height_m) {
             rs.airborne = rs.ever_airborne = 1;
         }
         if (ev >= 0) {
@@ -881,12 +891,14 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                     finish(r, LF_OUT_DIVERGED, t,
                            "diverged: the vehicle tumbled (pitch %.1f deg, beyond the +-%.0f deg "
                            "limit) at t = %.3f s",
-                           y[LFI_FLIGHT_TH] * 180 / LFI_FLIGHT_PI, fd->pitch_limit_rad * 180 / LFI_FLIGHT_PI, t);
+                           y[LFI_FLIGHT_TH] * 180 / LFI_FLIGHT_PI,
+                           fd->pitch_limit_rad * 180 / LFI_FLIGHT_PI, t);
                     rs.done = 1;
                 }
             } else if (sim->mode == LFI_FLIGHT_MODE_SLIDE) {
                 if (evs[0] < 0) {
-                    sim->mode = LFI_FLIGHT_MODE_AIR; /* the aerodynamic force lifts it off the ground */
+                    sim->mode =
+                        LFI_FLIGHT_MODE_AIR; /* the aerodynamic force lifts it off the ground */
                     handled = 1;
                 } else if (evs[1] != 0) {
                     y[LFI_FLIGHT_U] = y[LFI_FLIGHT_W] = 0.0; /* sliding stopped */
@@ -977,7 +989,8 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                     finish(r, LF_OUT_STALL, t,
                            "stalled: the cycle-mean body angle of attack stayed beyond %.0f deg "
                            "(%.1f deg) for %d cycles, until t = %.3f s",
-                           fd->stall_alpha_rad * 180 / LFI_FLIGHT_PI, Am * 180 / LFI_FLIGHT_PI, alpha_count, t);
+                           fd->stall_alpha_rad * 180 / LFI_FLIGHT_PI, Am * 180 / LFI_FLIGHT_PI,
+                           alpha_count, t);
                     rs.done = 1;
                 }
             }
@@ -1002,7 +1015,8 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                            "the wings carry at most %.1f %% of the weight (cycle mean)",
                            ring.n, t, 100.0 * r->max_carry_fraction);
                     rs.done = 1;
-                } else if (settled && whole_ground && rs.recorded && sim->mode == LFI_FLIGHT_MODE_SIT) {
+                } else if (settled && whole_ground && rs.recorded &&
+                           sim->mode == LFI_FLIGHT_MODE_SIT) {
                     rs.done = 1; /* at rest after the touchdown */
                 }
             }
@@ -1049,7 +1063,8 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                "(flight-path angle %.1f deg)",
                r->steady.time_s, r->steady.speed_m_s, r->steady.climb_rate_m_s,
                r->steady.path_angle_rad * 180 / LFI_FLIGHT_PI);
-    } else if (isnan(r->last_speed_m_s) && (!rs.ever_airborne || sim->mode == LFI_FLIGHT_MODE_AIR)) {
+    } else if (isnan(r->last_speed_m_s) &&
+               (!rs.ever_airborne || sim->mode == LFI_FLIGHT_MODE_AIR)) {
         /* no cycle boundary reached: no cycle means to quote */
         char cyc[64] = "";
         if (active && d->f_hz > 0) {

@@ -60,16 +60,16 @@ typedef struct lfi_flight_drive {
 } lfi_flight_drive;
 
 /* Frequency, tau, tau', tau'' at absolute time t (tau = 0 before t0). */
-void lfi_flight_drive_at(const lfi_flight_drive *d, double t, double *f_hz, double *tau, double *taud,
-                 double *taudd);
+void lfi_flight_drive_at(const lfi_flight_drive *d, double t, double *f_hz, double *tau,
+                         double *taud, double *taudd);
 /* Absolute time at which the drive completes cycle k (k >= 1); t0 for k = 0. */
 double lfi_flight_drive_cycle_time(const lfi_flight_drive *d, long k);
 /* Flapping angle and derivatives at absolute time t; also the instantaneous
  * frequency and a phase time t_ph with 2 pi f t_ph = the drive's phase (what
  * the wing's twist law and reduced frequency see; f = 1e-6 Hz, t_ph = 0 while
  * the wings are held). */
-void lfi_flight_drive_beta(const lfi_flight_drive *d, const lfi_flight_wingmodel *w, double t, double *b, double *bd,
-                   double *bdd, double *f_hz, double *t_ph);
+void lfi_flight_drive_beta(const lfi_flight_drive *d, const lfi_flight_wingmodel *w, double t,
+                           double *b, double *bd, double *bdd, double *f_hz, double *t_ph);
 
 /* The aero stage's wing as a wing model (fl_wing.c); @p w stays owned by the caller. */
 struct lf_wing;
@@ -117,7 +117,7 @@ enum { LFI_FLIGHT_MODE_AIR = 0, LFI_FLIGHT_MODE_SLIDE = 1, LFI_FLIGHT_MODE_SIT =
 
 /* Loads at one instant. */
 typedef struct lfi_flight_loads {
-    lfi_flight_aero_out wing;         /* wing loads (body axes after the flapping-axis rotation) */
+    lfi_flight_aero_out wing; /* wing loads (body axes after the flapping-axis rotation) */
     double fx_N, fz_N, my_Nm; /* all aerodynamic force on the body (axes FRD) and moment about CG */
     double aero_power_W;      /* rate of work of the aerodynamic forces on the vehicle */
     double tail_lift_N;
@@ -141,8 +141,8 @@ typedef struct lfi_flight_sim {
     int mode;
     int slide_dir;
     double pitch_hold_rad;
-    double *xd0, *xd1;    /* scratch for the wing-state derivatives */
-    void *wcache;         /* the wing model's split-evaluation cache (NULL: none) */
+    double *xd0, *xd1;            /* scratch for the wing-state derivatives */
+    void *wcache;                 /* the wing model's split-evaluation cache (NULL: none) */
     lfi_flight_wing_frame wframe; /* the wings' input of the last loads_at without reuse */
     /* trigonometry of the state of the last loads_at without reuse: the pitch, and the
      * tail's relative flow (its speed, angle, and the angle's cos and sin) */
@@ -157,27 +157,28 @@ void lfi_flight_sim_free(lfi_flight_sim *sim);
 
 /* Loads at (t, y) in the current mode, pitch acceleration solved consistently;
  * wdot (may be NULL) receives the wing-state derivatives. 0 or -1 (rhs_err). */
-int lfi_flight_sim_loads(lfi_flight_sim *sim, double t, const double *y, lfi_flight_loads *L, double *wdot);
+int lfi_flight_sim_loads(lfi_flight_sim *sim, double t, const double *y, lfi_flight_loads *L,
+                         double *wdot);
 
 /* Right-hand side for the ODE wrapper (user = lfi_flight_sim *). */
 int lfi_flight_sim_rhs(double t, const double *y, double *ydot, void *user);
 
 /* Initial state vector from position/velocity (world) and attitude. */
-void lfi_flight_sim_state(const lfi_flight_sim *sim, double x, double z, double vx, double vz, double pitch,
-                  double q, double *y);
+void lfi_flight_sim_state(const lfi_flight_sim *sim, double x, double z, double vx, double vz,
+                          double pitch, double q, double *y);
 
 /* Mechanical energy of state y. */
 double lfi_flight_sim_energy(const lfi_flight_sim *sim, const double *y);
 
 /* Loads on the body during the leap's stance (legs out, wings' separation
  * quasi-static, qdot = 0), from the body state in world axes. */
-int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
-                        double pitch, double q, lfi_flight_loads *L);
+int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double z, double vx,
+                                double vz, double pitch, double q, lfi_flight_loads *L);
 
 /* A sample of the stance from a body state, its loads and the leg force. */
-void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, double z, double vx, double vz,
-                          double pitch, double q, double leg_fx_N, double leg_fz_N,
-                          lf_flight_sample *smp);
+void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, double z, double vx,
+                                  double vz, double pitch, double q, double leg_fx_N,
+                                  double leg_fz_N, lf_flight_sample *smp);
 
 /* Options of one flight run. */
 typedef struct lfi_flight_run_opts {
@@ -192,8 +193,8 @@ typedef struct lfi_flight_run_opts {
 
 /* Integrate from y0 (length sim->n) at opts->t0_s; fills r; y0 is updated to
  * the final state. Returns LF_OK whatever the outcome, LF_ESOLVER on failure. */
-lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y0, const lfi_flight_run_opts *o, lf_flight_result *r,
-                     lf_error *err);
+lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y0, const lfi_flight_run_opts *o,
+                             lf_flight_result *r, lf_error *err);
 
 /* Convert a state into a sample (loads evaluated at it). */
 void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_flight_sample *smp);

@@ -64,7 +64,7 @@ lf_status lfi_flight_validate(const lf_model *m, int with_start, lf_error *err)
     if (!fd->aero && dd->schedule != LF_DRIVE_OFF) {
         /* ballistic, but the drive still sets the flap cycles the flight is measured over */
         lf_status s = lfi_cfg_check_value(&lf_wing_table, "frequency_hz", m->wing.frequency_hz,
-                                      "[wing] frequency_hz", err);
+                                          "[wing] frequency_hz", err);
         if (s != LF_OK) {
             return s;
         }
@@ -143,8 +143,8 @@ lf_status lfi_flight_validate(const lf_model *m, int with_start, lf_error *err)
 
 /* ---- cases ------------------------------------------------------------------------ */
 
-lf_status lfi_flight_case_init(lfi_flight_case *c, const lf_model *m, double mass_kg, double inertia_kg_m2,
-                       double t_drive_s, lf_error *err)
+lf_status lfi_flight_case_init(lfi_flight_case *c, const lf_model *m, double mass_kg,
+                               double inertia_kg_m2, double t_drive_s, lf_error *err)
 {
     memset(c, 0, sizeof *c);
     const lf_flight_def *fd = &m->flight;
@@ -185,7 +185,8 @@ void lfi_flight_case_free(lfi_flight_case *c)
     }
 }
 
-lf_status lfi_flight_vehicle_mass(const lf_model *m, double *mass_kg, double *inertia_kg_m2, lf_error *err)
+lf_status lfi_flight_vehicle_mass(const lf_model *m, double *mass_kg, double *inertia_kg_m2,
+                                  lf_error *err)
 {
     if (m->flight.mass_kg > 0) {
         *mass_kg = m->flight.mass_kg;
@@ -244,7 +245,7 @@ static int stance_hook(double t, const lf_leap_body_state *b, double *fx_N, doub
     hook_ctx *h = user;
     lfi_flight_loads L;
     if (lfi_flight_sim_stance_loads(h->sim, t, b->x_m, b->z_m, b->vx_m_s, b->vz_m_s, b->pitch_rad,
-                            b->q_rad_s, &L)) {
+                                    b->q_rad_s, &L)) {
         return -1;
     }
     *fx_N = L.fwx_N;
@@ -310,8 +311,8 @@ static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, lfi_flig
             if (*used < o->samples_cap) {
                 /* the vehicle CoM (continuous with the flight), the body's pitch */
                 lfi_flight_sim_stance_sample(&hs, q->t_s, q->com_x_m, q->com_z_m, q->com_vx_m_s,
-                                     q->com_vz_m_s, q->pitch_rad, q->q_rad_s, q->grf_t_N,
-                                     q->grf_n_N, &o->samples[*used]);
+                                             q->com_vz_m_s, q->pitch_rad, q->q_rad_s, q->grf_t_N,
+                                             q->grf_n_N, &o->samples[*used]);
                 (*used)++;
             }
             r->nsamples_total++;

@@ -396,7 +396,8 @@ static lf_status newton(shoot *sh, double *z, double *F, int max_iter, int *iter
 lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
 {
     memset(r, 0, sizeof *r);
-    lf_status s = lfi_flight_validate(m, 0, err); /* a trim has no start: [flight] start is not used */
+    lf_status s =
+        lfi_flight_validate(m, 0, err); /* a trim has no start: [flight] start is not used */
     if (s != LF_OK) {
         return s;
     }

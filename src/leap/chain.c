@@ -71,7 +71,7 @@ static double refine_min(const lf_fourbar *fb, lf_branch br, double th, double s
 }
 
 lf_status lfi_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lfi_leap_stroke *st,
-                            lf_error *err)
+                             lf_error *err)
 {
     memset(st, 0, sizeof *st);
     lf_fourbar fb;
@@ -291,9 +291,9 @@ void lf_leap_spring_angle(const lf_leap_chain *c, const lf_fourbar_kin *kin, dou
 
 /* ---- chain build ----------------------------------------------------------------------------- */
 
-lf_status lfi_leap_setup(const lf_leg_def *leg, const lf_body_def *body, const lf_spring_def *spring,
-                        const lf_leap_def *leap, lf_leap_chain *c, lfi_leap_stroke *st,
-                        lf_error *err)
+lf_status lfi_leap_setup(const lf_leg_def *leg, const lf_body_def *body,
+                         const lf_spring_def *spring, const lf_leap_def *leap, lf_leap_chain *c,
+                         lfi_leap_stroke *st, lf_error *err)
 {
     lf_status s = lfi_leap_check_defs(leg, body, spring, leap, err);
     if (s == LF_OK) {
@@ -451,7 +451,7 @@ int lfi_leap_heel_lift_dir(const lf_leap_chain *c)
 }
 
 lf_status lfi_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2, double wpsi,
-                       lfi_leap_ev *e, lf_error *err)
+                        lfi_leap_ev *e, lf_error *err)
 {
     lf_status s = check_chain(c, err);
     if (s != LF_OK) {

@@ -42,16 +42,16 @@ typedef struct lfi_leap_stroke {
 } lfi_leap_stroke;
 
 lf_status lfi_leap_stroke_of(const lf_leg_def *leg, const lf_leap_def *leap, lfi_leap_stroke *st,
-                            lf_error *err);
+                             lf_error *err);
 
 /* Range checks of the four definitions against their tables (params.c). */
 lf_status lfi_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
-                             const lf_spring_def *spring, const lf_leap_def *leap, lf_error *err);
+                              const lf_spring_def *spring, const lf_leap_def *leap, lf_error *err);
 
 /* Chain build with the stroke it used. */
-lf_status lfi_leap_setup(const lf_leg_def *leg, const lf_body_def *body, const lf_spring_def *spring,
-                        const lf_leap_def *leap, lf_leap_chain *c, lfi_leap_stroke *st,
-                        lf_error *err);
+lf_status lfi_leap_setup(const lf_leg_def *leg, const lf_body_def *body,
+                         const lf_spring_def *spring, const lf_leap_def *leap, lf_leap_chain *c,
+                         lfi_leap_stroke *st, lf_error *err);
 
 /* Kinematics of one rigid body of the chain in the world. Generalised
  * coordinates q = (th2, psi): crank angle, foot rotation about the toe. */
@@ -80,15 +80,17 @@ typedef struct lfi_leap_ev {
 
 /* Kinematics and the ext-free generalised forces at (th2, psi, w2, wpsi). */
 lf_status lfi_leap_eval(const lf_leap_chain *c, double th2, double psi, double w2, double wpsi,
-                       lfi_leap_ev *e, lf_error *err);
+                        lfi_leap_ev *e, lf_error *err);
 /* The body state seen by the external-force hook. */
 void lfi_leap_ev_body_state(const lfi_leap_ev *e, lf_leap_body_state *s);
 /* Add an external load on the body (fx_N, fz_N, my_Nm). */
 void lfi_leap_ev_add_ext(lfi_leap_ev *e, const double ext[3]);
 /* Accelerations: free = 0 foot held (psi'' = 0), 1 foot free about the toe. */
-lf_status lfi_leap_ev_accel(const lfi_leap_ev *e, int free, double *a2, double *apsi, lf_error *err);
+lf_status lfi_leap_ev_accel(const lfi_leap_ev *e, int free, double *a2, double *apsi,
+                            lf_error *err);
 /* Ground reaction on the foot (world) for the accelerations. */
-double complex lfi_leap_ev_grf(const lfi_leap_ev *e, const lf_leap_chain *c, double a2, double apsi);
+double complex lfi_leap_ev_grf(const lfi_leap_ev *e, const lf_leap_chain *c, double a2,
+                               double apsi);
 /* Generalised force the heel must supply on psi when the foot is held. */
 double lfi_leap_ev_heel(const lfi_leap_ev *e, double a2);
 

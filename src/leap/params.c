@@ -194,7 +194,7 @@ static lf_status check_table(const lf_spring_def *s, lf_error *err)
 }
 
 lf_status lfi_leap_check_defs(const lf_leg_def *leg, const lf_body_def *body,
-                             const lf_spring_def *spring, const lf_leap_def *leap, lf_error *err)
+                              const lf_spring_def *spring, const lf_leap_def *leap, lf_error *err)
 {
     if (!leg || !body || !spring || !leap) {
         return lf_error_set(err, LF_EINVAL, "leap: a definition (leg, body, spring, leap) is NULL");

@@ -32,7 +32,8 @@ lf_status lf_chebyshev_points(double xs, double xf, int n, double *x, lf_error *
                             xs, xf, DBL_MAX);
     }
     for (int j = 1; j <= n; j++) {
-        x[j - 1] = 0.5 * (xs + xf) - 0.5 * (xf - xs) * cos((2.0 * j - 1.0) * LFI_LINK_PI / (2.0 * n));
+        x[j - 1] =
+            0.5 * (xs + xf) - 0.5 * (xf - xs) * cos((2.0 * j - 1.0) * LFI_LINK_PI / (2.0 * n));
     }
     return LF_OK;
 }
@@ -170,7 +171,8 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     if (k1zero || k2zero) {
         int shifted = 1; /* th4 - th2 the same for every pair */
         for (int q = 1; q < n; q++) {
-            shifted &= fabs(lfi_link_wrap_pi((t4[q] - theta2_rad[q]) - (t4[0] - theta2_rad[0]))) < 1e-9;
+            shifted &=
+                fabs(lfi_link_wrap_pi((t4[q] - theta2_rad[q]) - (t4[0] - theta2_rad[0]))) < 1e-9;
         }
         char hint[96] = "";
         if (shifted) {
@@ -225,7 +227,8 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
     res->rocker_flipped = c < 0.0;
 
     /* Which branch generates the pairs: analyse the physical linkage. */
-    double off2 = res->crank_flipped ? LFI_LINK_PI : 0.0, off4 = res->rocker_flipped ? LFI_LINK_PI : 0.0;
+    double off2 = res->crank_flipped ? LFI_LINK_PI : 0.0,
+           off4 = res->rocker_flipped ? LFI_LINK_PI : 0.0;
     double maxerr[2] = {0.0, 0.0};
     int ok[2] = {1, 1};
     lf_branch *pb = malloc(sizeof(lf_branch) * (size_t)n);

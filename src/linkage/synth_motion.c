@@ -123,7 +123,8 @@ static lf_status finish(const lf_pose poses[3], const double o2[2], const double
     res->ground_angle_rad = phi;
     double ang_a1 = atan2(b1[1] - a1[1], b1[0] - a1[0]);
     res->coupler_p_m = hypot(poses[0].x_m - a1[0], poses[0].y_m - a1[1]);
-    res->coupler_delta_rad = lfi_link_wrap_pi(atan2(poses[0].y_m - a1[1], poses[0].x_m - a1[0]) - ang_a1);
+    res->coupler_delta_rad =
+        lfi_link_wrap_pi(atan2(poses[0].y_m - a1[1], poses[0].x_m - a1[0]) - ang_a1);
     double cphi = cos(phi), sphi = sin(phi);
     for (int j = 0; j < 3; j++) {
         const double *A = res->a_m[j], *B = res->b_m[j];
@@ -147,7 +148,7 @@ static lf_status finish(const lf_pose poses[3], const double o2[2], const double
         double ep = hypot(px - poses[j].x_m, py - poses[j].y_m);
         /* the coupler line turns with the coupler */
         double ea = fabs(lfi_link_wrap_pi((k.theta_rad[LF_COUPLER] + phi - ang_a1) -
-                                    (poses[j].angle_rad - poses[0].angle_rad)));
+                                          (poses[j].angle_rad - poses[0].angle_rad)));
         res->pose_error_m = fmax(res->pose_error_m, ep);
         res->pose_error_rad = fmax(res->pose_error_rad, ea);
     }

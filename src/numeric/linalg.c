@@ -53,7 +53,7 @@ static lf_status check_vector(const char *what, int n, const double *b, lf_error
 }
 
 lf_status lfi_num_linsolve(int n, const double *A_rowmajor, const double *b, double *x,
-                      double pivot_rtol, double *det_out, lf_error *err)
+                           double pivot_rtol, double *det_out, lf_error *err)
 {
     if (n < 1) {
         return lf_error_set(err, LF_EINVAL, "linear solve: n = %d: must be >= 1", n);
@@ -122,7 +122,7 @@ lf_status lfi_num_linsolve(int n, const double *A_rowmajor, const double *b, dou
 }
 
 lf_status lfi_num_lstsq(int m, int n, const double *A_rowmajor, const double *b, double *x,
-                   double rcond_min, double *cond_out, lf_error *err)
+                        double rcond_min, double *cond_out, lf_error *err)
 {
     if (n < 1 || m < n) {
         return lf_error_set(err, LF_EINVAL,

@@ -25,7 +25,7 @@
  * the factors whenever the factorisation ran. LF_EINVAL for n < 1 or a
  * non-finite entry of A or b. */
 lf_status lfi_num_linsolve(int n, const double *A_rowmajor, const double *b, double *x,
-                      double pivot_rtol, double *det_out, lf_error *err);
+                           double pivot_rtol, double *det_out, lf_error *err);
 
 /* Linear least squares min |A x - b|_2 for an m x n matrix, m >= n >= 1, by
  * the singular value decomposition (GSL Golub-Reinsch SVD). LF_ESINGULAR (x
@@ -34,14 +34,15 @@ lf_status lfi_num_linsolve(int n, const double *A_rowmajor, const double *b, dou
  * s_min = 0) whenever the decomposition ran. LF_EINVAL for m < n, n < 1 or a
  * non-finite entry; LF_ENOMEM. */
 lf_status lfi_num_lstsq(int m, int n, const double *A_rowmajor, const double *b, double *x,
-                   double rcond_min, double *cond_out, lf_error *err);
+                        double rcond_min, double *cond_out, lf_error *err);
 
 /* Eigenvalues re[i] + j im[i] (i < n, in GSL's order) of a real nonsymmetric
  * n x n matrix, balanced first (GSL nonsymm: balancing, Hessenberg
  * reduction, Francis double-shift QR). LF_EINVAL for n < 1 or a non-finite
  * entry, LF_ENOMEM, LF_ESOLVER when the QR iteration does not converge (see
  * above). */
-lf_status lfi_num_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im, lf_error *err);
+lf_status lfi_num_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im,
+                             lf_error *err);
 
 /* The one process-wide setting the CLI makes, from main() before any
  * command: GSL's error handler off, so that a GSL error that cannot be

@@ -96,7 +96,7 @@ void lfi_num_vatan2(int n, const double *y, const double *x, double *out)
 
 #ifdef LF_VMATH_X86
 #define LF_VDISPATCH(vfn)                                                                          \
-    if (lfi_num_vmath_vectorised()) {                                                                   \
+    if (lfi_num_vmath_vectorised()) {                                                              \
         vfn(n, a, out);                                                                            \
         return;                                                                                    \
     }

@@ -226,7 +226,7 @@ void lfi_ode_free(lfi_ode *ode)
 }
 
 lfi_ode *lfi_ode_create(int n, lfi_ode_rhs_fn rhs, void *user, const lfi_ode_opts *opts, double t0,
-                      const double *y0, lf_error *err)
+                        const double *y0, lf_error *err)
 {
     lfi_ode_opts def;
     if (!opts) {
@@ -444,13 +444,13 @@ static lf_status advance_impl(lfi_ode *ode, double tout, double *t, double *y, i
 }
 
 lf_status lfi_ode_advance(lfi_ode *ode, double tout, double *t, double *y, int *event, int *events,
-                         lf_error *err)
+                          lf_error *err)
 {
     return advance_impl(ode, tout, t, y, event, events, err, 0);
 }
 
 lf_status lfi_ode_step(lfi_ode *ode, double tout, double *t, double *y, int *event, int *events,
-                      lf_error *err)
+                       lf_error *err)
 {
     return advance_impl(ode, tout, t, y, event, events, err, 1);
 }
@@ -538,8 +538,8 @@ lf_status lfi_ode_set_stop_time(lfi_ode *ode, double tstop_s, lf_error *err)
     return LF_OK;
 }
 
-lf_status lfi_ode_rk4(int n, lfi_ode_rhs_fn rhs, void *user, double t0, double t1, int nsteps, double *y,
-                 lf_error *err)
+lf_status lfi_ode_rk4(int n, lfi_ode_rhs_fn rhs, void *user, double t0, double t1, int nsteps,
+                      double *y, lf_error *err)
 {
     if (n < 1)
         return lf_error_set(err, LF_EINVAL, "RK4: state size n = %d is out of range [1, inf)", n);

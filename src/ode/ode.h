@@ -25,18 +25,18 @@ typedef enum lfi_ode_method { LFI_ODE_BDF = 0, LFI_ODE_ADAMS = 1 } lfi_ode_metho
 typedef enum lfi_ode_iteration { LFI_ODE_NEWTON = 0, LFI_ODE_FIXEDPOINT = 1 } lfi_ode_iteration;
 
 typedef struct lfi_ode_opts {
-    double rtol;          /* relative tolerance, default 1e-9 */
-    double atol;          /* absolute tolerance (all components), default 1e-12 */
-    double max_step;      /* largest step, s (0: no limit) */
-    double init_step;     /* first step, s (0: solver's choice) */
-    long max_steps;       /* steps per advance call before giving up (default 100000) */
+    double rtol;           /* relative tolerance, default 1e-9 */
+    double atol;           /* absolute tolerance (all components), default 1e-12 */
+    double max_step;       /* largest step, s (0: no limit) */
+    double init_step;      /* first step, s (0: solver's choice) */
+    long max_steps;        /* steps per advance call before giving up (default 100000) */
     lfi_ode_method method; /* default LFI_ODE_ADAMS (non-stiff mechanics) */
-    int nroots;           /* number of event functions (0: none) */
+    int nroots;            /* number of event functions (0: none) */
     lfi_ode_root_fn roots;
-    const int *root_dir;        /* per event: +1 rising only, -1 falling only, 0 both; NULL: both */
+    const int *root_dir; /* per event: +1 rising only, -1 falling only, 0 both; NULL: both */
     lfi_ode_iteration iteration; /* nonlinear solver of each step, default LFI_ODE_NEWTON */
-    double nonlin_conv_coef;    /* coefficient of the corrector's convergence test relative to
-                                 * the local error test (CVODE nlscoef); 0: CVODE's 0.1 */
+    double nonlin_conv_coef;     /* coefficient of the corrector's convergence test relative to
+                                  * the local error test (CVODE nlscoef); 0: CVODE's 0.1 */
 } lfi_ode_opts;
 
 typedef struct lfi_ode lfi_ode;
@@ -45,7 +45,7 @@ void lfi_ode_opts_default(lfi_ode_opts *o);
 
 /* Create an integrator for @p n states starting at (t0, y0). */
 lfi_ode *lfi_ode_create(int n, lfi_ode_rhs_fn rhs, void *user, const lfi_ode_opts *opts, double t0,
-                      const double *y0, lf_error *err);
+                        const double *y0, lf_error *err);
 void lfi_ode_free(lfi_ode *ode);
 
 /* Integrate towards @p tout. Returns LF_OK with *t == tout, or LF_OK with
@@ -55,11 +55,11 @@ void lfi_ode_free(lfi_ode *ode);
  * function: rising, falling, none). *event is -1 when no event fired.
  * On failure returns LF_ESOLVER with a message naming t and the CVODE flag. */
 lf_status lfi_ode_advance(lfi_ode *ode, double tout, double *t, double *y, int *event, int *events,
-                         lf_error *err);
+                          lf_error *err);
 
 /* One internal step towards @p tout (CV_ONE_STEP); same returns as advance. */
 lf_status lfi_ode_step(lfi_ode *ode, double tout, double *t, double *y, int *event, int *events,
-                      lf_error *err);
+                       lf_error *err);
 
 /* Restart from (t0, y0), e.g. after a discontinuity or an event handled by the caller. */
 lf_status lfi_ode_reinit(lfi_ode *ode, double t0, const double *y0, lf_error *err);
@@ -83,7 +83,7 @@ lf_status lfi_ode_set_tolerances(lfi_ode *ode, double rtol, const double *atol, 
 
 /* Fixed-step classical RK4 (for reference solutions and cheap inner loops):
  * integrate n states from t0 to t1 in nsteps steps, in place. */
-lf_status lfi_ode_rk4(int n, lfi_ode_rhs_fn rhs, void *user, double t0, double t1, int nsteps, double *y,
-                 lf_error *err);
+lf_status lfi_ode_rk4(int n, lfi_ode_rhs_fn rhs, void *user, double t0, double t1, int nsteps,
+                      double *y, lf_error *err);
 
 #endif

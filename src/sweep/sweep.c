@@ -48,8 +48,8 @@ static lf_status bind_model(void *obj, lf_config *cfg, lf_error *err)
     return lf_model_bind(obj, cfg, err);
 }
 
-lf_status lfi_sweep_create_generic(const void *base, size_t size, lfi_sweep_bind_fn bind, lf_sweep **out,
-                             lf_error *err)
+lf_status lfi_sweep_create_generic(const void *base, size_t size, lfi_sweep_bind_fn bind,
+                                   lf_sweep **out, lf_error *err)
 {
     *out = NULL;
     lf_sweep *s = calloc(1, sizeof *s);

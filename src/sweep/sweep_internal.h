@@ -18,8 +18,8 @@ typedef lf_status (*lfi_sweep_bind_fn)(void *obj, lf_config *cfg, lf_error *err)
  * lf_sweep_create is this with lf_model. The case evaluators then receive a
  * pointer to such a copy (converted to const lf_model *; a fixture evaluator
  * converts it back). */
-lf_status lfi_sweep_create_generic(const void *base, size_t size, lfi_sweep_bind_fn bind, lf_sweep **out,
-                             lf_error *err);
+lf_status lfi_sweep_create_generic(const void *base, size_t size, lfi_sweep_bind_fn bind,
+                                   lf_sweep **out, lf_error *err);
 
 /* Size of the swept struct (sizeof(lf_model) for lf_sweep_create). */
 size_t lfi_sweep_object_size(const lf_sweep *s);
