@@ -79,7 +79,8 @@ static const char *const k_cols[] = {"t_s",
                                      "spring_J",
                                      "gravity_J",
                                      "total_J",
-                                     "mu_rad"};
+                                     "mu_rad",
+                                     "h_kg_m2_s"};
 
 static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n)
 {
@@ -121,7 +122,8 @@ static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n)
                       p->spring_J,
                       p->gravity_J,
                       p->total_J,
-                      p->mu_rad};
+                      p->mu_rad,
+                      p->h_kg_m2_s};
         for (size_t c = 0; c < nc; c++) {
             if (c == 1) {
                 fprintf(fp, "%d,", p->phase);
@@ -348,6 +350,14 @@ static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_de
     cli_json_num(l, "mass_kg", r->mass_kg);
     cli_json_num(l, "inertia_kg_m2", r->inertia_kg_m2);
     num_or_null(l, "crank_deg", ok, r->crank_rad / DEG);
+    /* the moving chain just before the lock; the lock keeps these momenta */
+    num_or_null(l, "body_pitch_rate_before_lock_rad_s", ok, r->body_q_rad_s);
+    num_or_null(l, "momentum_x_N_s", ok, r->momentum_x_N_s);
+    num_or_null(l, "momentum_z_N_s", ok, r->momentum_z_N_s);
+    num_or_null(l, "angular_momentum_kg_m2_s", ok, r->angular_momentum_kg_m2_s);
+    num_or_null(l, "kinetic_before_lock_J", ok, r->kinetic_prelock_J);
+    num_or_null(j, "liftoff_pitch_rate_rad_s", ok, r->q_rad_s);
+    num_or_null(j, "liftoff_angular_momentum_kg_m2_s", ok, r->angular_momentum_kg_m2_s);
 }
 
 static void print_result(const lf_leap_result *r)

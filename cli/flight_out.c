@@ -209,6 +209,26 @@ void cli_fo_json_flight(cli_json *j, const lf_pipeline_result *r)
     cli_json_bool(h, "wings_carry_weight", f->carry_time_s >= 0);
     num_or_null(h, "carry_time_s", f->carry_time_s >= 0, f->carry_time_s);
     cli_json_num(h, "max_carry_fraction", f->max_carry_fraction);
+    if (r->handover.valid) {
+        /* momentum and energy from the moving chain at lift-off to the flight's start */
+        const lf_handover *b = &r->handover;
+        cli_json_str(h, "liftoff_rotation", lf_liftoff_rotation_name(b->rotation));
+        cli_json *mb = cli_json_child(h, "before");
+        cli_json_num(mb, "momentum_x_N_s", b->px_before_N_s);
+        cli_json_num(mb, "momentum_z_N_s", b->pz_before_N_s);
+        cli_json_num(mb, "angular_momentum_kg_m2_s", b->h_before_kg_m2_s);
+        cli_json_num(mb, "kinetic_J", b->kinetic_before_J);
+        cli_json_num(mb, "body_pitch_rate_rad_s", b->body_q_before_rad_s);
+        cli_json *ma = cli_json_child(h, "after");
+        cli_json_num(ma, "momentum_x_N_s", b->px_after_N_s);
+        cli_json_num(ma, "momentum_z_N_s", b->pz_after_N_s);
+        cli_json_num(ma, "angular_momentum_kg_m2_s", b->h_after_kg_m2_s);
+        cli_json_num(ma, "kinetic_J", b->kinetic_after_J);
+        cli_json_num(ma, "pitch_rate_rad_s", b->q_after_rad_s);
+        cli_json_num(h, "lock_loss_J", b->lock_loss_J);
+        cli_json_num(h, "rotation_removed_J", b->rotation_removed_J);
+        cli_json_num(h, "kinetic_change_J", b->kinetic_after_J - b->kinetic_before_J);
+    }
     cli_json_num(j, "max_height_m", f->max_z_m);
     cli_json_num(j, "range_m", f->range_m);
     cli_json_num(j, "flight_time_s", f->t_end_s - f->t0_s);

@@ -48,9 +48,15 @@ typedef enum lf_touchdown_action {
 
 /** The pitch rate the flight takes over from the leap. */
 typedef enum lf_liftoff_rotation {
-    LF_ROTATION_LEAP = 0, /**< the locked vehicle's pitch rate from the leap */
-    LF_ROTATION_NONE = 1  /**< zero: the paper's model shows no body rotation (assumption) */
+    LF_ROTATION_LEAP = 0,    /**< the locked vehicle's pitch rate from the leap */
+    LF_ROTATION_NONE = 1,    /**< zero: the paper's assumption (its model shows no rotation) */
+    LF_ROTATION_CONSERVE = 2 /**< recommended: velocity and pitch rate from the linear and
+                                  angular momentum of all bodies (body + leg links) about the
+                                  vehicle CoM at lift-off, computed in the hand-over */
 } lf_liftoff_rotation;
+
+/** Name of a ::lf_liftoff_rotation ("leap", "none", "conserve"; "?" otherwise). */
+LF_API const char *lf_liftoff_rotation_name(int rotation);
 
 /** [flight]: body, ground, run control, steady-state and failure criteria. */
 typedef struct lf_flight_def {
@@ -294,6 +300,27 @@ typedef struct lf_flight_result {
     size_t nsamples_total;         /**< samples produced (may exceed the buffer) */
 } lf_flight_result;
 
+/** Momentum and energy through the hand-over from the leap to the flight
+ *  (lf_pipeline_result::handover; valid when the leap lifted off). "Before":
+ *  the moving chain at the lift-off instant (lf_leap_result::links); "after":
+ *  the flight's initial state, P = M v0, H = I_G q0, T = M |v0|^2 / 2 +
+ *  I_G q0^2 / 2. T_before - T_after = lock_loss_J + rotation_removed_J. */
+typedef struct lf_handover {
+    int valid;                           /**< 1: a leap lifted off and the flight took it over */
+    int rotation;                        /**< ::lf_liftoff_rotation used */
+    double px_before_N_s, pz_before_N_s; /**< linear momentum of all bodies */
+    double h_before_kg_m2_s;             /**< angular momentum about the vehicle CoM */
+    double kinetic_before_J;             /**< kinetic energy of the moving chain */
+    double body_q_before_rad_s;          /**< the body's own pitch rate */
+    double px_after_N_s, pz_after_N_s;   /**< M v0 of the flight's initial state */
+    double h_after_kg_m2_s;              /**< I_G q0 */
+    double kinetic_after_J;              /**< kinetic energy of the flight's initial state */
+    double q_after_rad_s;                /**< q0 */
+    double lock_loss_J;        /**< the legs' relative motion stopped (momentum conserved) */
+    double rotation_removed_J; /**< kinetic energy of the rotation not taken over
+                                    (none: I_G q^2 / 2; else round-off) */
+} lf_handover;
+
 /** Options of a pipeline or flight run (the physics comes from the model). */
 typedef struct lf_pipeline_opts {
     lf_flight_sample *samples; /**< caller buffer for the time series (stance + flight), or NULL */
@@ -323,7 +350,28 @@ typedef struct lf_pipeline_result {
     lf_flight_result flight;  /**< the flight (flight.outcome NO_LIFTOFF if no lift-off) */
     size_t nsamples;          /**< samples written into opts->samples (stance + flight) */
     size_t nsamples_total;    /**< samples produced (may exceed the buffer) */
+    lf_handover handover;     /**< momentum and energy through the hand-over (leap start) */
 } lf_pipeline_result;
+
+/**
+ * Momenta of a set of rigid bodies moving in the x-z plane (docs/flight.md,
+ * "Hand-over"): M = sum m_i, r_G = sum m_i r_i / M, P = sum m_i v_i,
+ * H_G = sum I_i w_i + m_i (r_i - r_G) x v_i, I_G = sum I_i + m_i |r_i - r_G|^2,
+ * T = sum m_i |v_i|^2 / 2 + I_i w_i^2 / 2.
+ */
+typedef struct lf_momenta {
+    double mass_kg;        /**< M */
+    double x_m, z_m;       /**< r_G */
+    double px_N_s, pz_N_s; /**< P */
+    double h_kg_m2_s;      /**< H_G (nose-up +) */
+    double inertia_kg_m2;  /**< I_G */
+    double kinetic_J;      /**< T */
+} lf_momenta;
+
+/** Sum the momenta of @p n bodies. LF_EINVAL (naming the body and the value) for n = 0,
+ *  a negative or non-finite mass or inertia, a non-finite state, or a total mass <= 0. */
+LF_API lf_status lf_momenta_of(const lf_leap_link_state *bodies, size_t n, lf_momenta *out,
+                               lf_error *err);
 
 /**
  * Run the whole pipeline for @p m: the leg design and the leap (with the

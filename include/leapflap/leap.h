@@ -298,7 +298,18 @@ typedef struct lf_leap_sample {
     double kinetic_J, spring_J, gravity_J; /**< energies */
     double total_J;                        /**< their sum */
     double mu_rad;                         /**< transmission angle */
+    double h_kg_m2_s; /**< angular momentum of all bodies about the vehicle CoM (nose-up +) */
 } lf_leap_sample;
+
+/** State of one body of the chain in the world (x forward, z up), for the
+ *  hand-over: mass properties (all legs) and the motion of its CoM. */
+typedef struct lf_leap_link_state {
+    double mass_kg;        /**< mass (leg links: x legs) */
+    double inertia_kg_m2;  /**< pitch inertia about its own CoM */
+    double x_m, z_m;       /**< CoM position */
+    double vx_m_s, vz_m_s; /**< CoM velocity */
+    double omega_rad_s;    /**< angular velocity (counter-clockwise, nose-up +) */
+} lf_leap_link_state;
 
 /** Why the stance ended. */
 typedef enum lf_liftoff_cause {
@@ -329,6 +340,14 @@ typedef struct lf_leap_result {
     double body_dx_m, body_dz_m; /**< body CoM minus vehicle CoM, world axes at lift-off */
     double crank_rad;            /**< locked crank angle */
     double foot_rad;             /**< foot rotation at lift-off (toe mode) */
+    /* the moving chain at the lift-off instant, just before the lock (valid when lifted_off):
+     * index LF_CHAIN_BODY the body, LF_GROUND..LF_ROCKER the leg links (linkage.h) */
+    lf_leap_link_state links[LF_CHAIN_NBODIES];
+    double body_q_rad_s;             /**< the body's own pitch rate just before the lock */
+    double momentum_x_N_s;           /**< linear momentum of all bodies, x (= mass_kg vx_m_s) */
+    double momentum_z_N_s;           /**< ... z */
+    double angular_momentum_kg_m2_s; /**< about the vehicle CoM (= inertia_kg_m2 q_rad_s) */
+    double kinetic_prelock_J;        /**< kinetic energy just before the lock */
     /* summary */
     double stance_time_s;
     double liftoff_speed_m_s;       /**< |vehicle CoM velocity| after the lock */

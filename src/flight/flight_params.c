@@ -15,7 +15,7 @@
 
 static const char *const k_start[] = {"leap", "given", "ground", NULL};
 static const char *const k_touchdown[] = {"stop", "continue", NULL};
-static const char *const k_rotation[] = {"leap", "none", NULL};
+static const char *const k_rotation[] = {"leap", "none", "conserve", NULL};
 static const char *const k_schedule[] = {"off", "constant", "ramp", NULL};
 static const char *const k_drive_start[] = {"liftoff", "stance", NULL};
 static const char *const k_theta_a_mode[] = {"body", "hold", NULL};
@@ -79,8 +79,11 @@ static const lf_param k_flight_rows[] = {
                 "height above ground_z_m that counts as airborne (hops below it are not flight)"),
     LF_P_ENUM("flight", "liftoff_rotation", 0, k_rotation, F_, liftoff_rotation,
               "pitch rate taken over from the leap: leap (the locked vehicle's, e.g. -85 rad/s "
-              "for the paper's flat-foot leg), or none (zero: the paper reports no body "
-              "rotation; the angular momentum is assumed taken up, e.g. by the folding legs)"),
+              "for the paper's flat-foot leg), none (zero: the paper's assumption, it reports "
+              "no body rotation; the angular momentum is assumed taken up, e.g. by the folding "
+              "legs), or conserve (recommended: velocity and pitch rate from the linear and "
+              "angular momentum of body and leg links about the vehicle CoM, reported in the "
+              "hand-over bookkeeping)"),
     LF_P_DOUBLE_F("flight", "t_end_s", "s", 10.0, 0, 3600, F_, t_end_s, LF_PF_MIN_EXCL,
                   "flight duration from its start"),
     LF_P_DOUBLE_F("flight", "output_dt_s", "s", 0.005, 0, 10, F_, output_dt_s, LF_PF_MIN_EXCL,

@@ -213,6 +213,101 @@ lf_status lfi_flight_vehicle_mass(const lf_model *m, double *mass_kg, double *in
     return LF_OK;
 }
 
+const char *lf_liftoff_rotation_name(int rotation)
+{
+    switch (rotation) {
+    case LF_ROTATION_LEAP: return "leap";
+    case LF_ROTATION_NONE: return "none";
+    case LF_ROTATION_CONSERVE: return "conserve";
+    }
+    return "?";
+}
+
+/* ---- the hand-over: momenta of the bodies ------------------------------------------ */
+
+lf_status lf_momenta_of(const lf_leap_link_state *bodies, size_t n, lf_momenta *out, lf_error *err)
+{
+    if (!bodies || !out || n == 0) {
+        return lf_error_set(err, LF_EINVAL, "lf_momenta_of: no bodies (n = %zu, or NULL)", n);
+    }
+    double M = 0.0, mx = 0.0, mz = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        const lf_leap_link_state *b = &bodies[i];
+        const double v[] = {b->x_m, b->z_m, b->vx_m_s, b->vz_m_s, b->omega_rad_s};
+        for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
+            if (!isfinite(v[k])) {
+                return lf_error_set(err, LF_EINVAL,
+                                    "lf_momenta_of: body %zu has a non-finite state (position, "
+                                    "velocity or rate %g)",
+                                    i, v[k]);
+            }
+        }
+        if (!(b->mass_kg >= 0.0) || !isfinite(b->mass_kg) || !(b->inertia_kg_m2 >= 0.0) ||
+            !isfinite(b->inertia_kg_m2)) {
+            return lf_error_set(err, LF_EINVAL,
+                                "lf_momenta_of: body %zu has mass %g kg and inertia %g kg*m^2 "
+                                "(allowed: finite, >= 0)",
+                                i, b->mass_kg, b->inertia_kg_m2);
+        }
+        M += b->mass_kg;
+        mx += b->mass_kg * b->x_m;
+        mz += b->mass_kg * b->z_m;
+    }
+    if (!(M > 0.0)) {
+        return lf_error_set(err, LF_EINVAL, "lf_momenta_of: total mass %g kg (allowed: > 0)", M);
+    }
+    memset(out, 0, sizeof *out);
+    out->mass_kg = M;
+    out->x_m = mx / M;
+    out->z_m = mz / M;
+    for (size_t i = 0; i < n; i++) {
+        const lf_leap_link_state *b = &bodies[i];
+        double dx = b->x_m - out->x_m, dz = b->z_m - out->z_m;
+        out->px_N_s += b->mass_kg * b->vx_m_s;
+        out->pz_N_s += b->mass_kg * b->vz_m_s;
+        /* (r - r_G) x v, y component of the x-z plane with z up: nose-up (counter-clockwise) + */
+        out->h_kg_m2_s +=
+            b->inertia_kg_m2 * b->omega_rad_s + b->mass_kg * (dx * b->vz_m_s - dz * b->vx_m_s);
+        out->inertia_kg_m2 += b->inertia_kg_m2 + b->mass_kg * (dx * dx + dz * dz);
+        out->kinetic_J += 0.5 * b->mass_kg * (b->vx_m_s * b->vx_m_s + b->vz_m_s * b->vz_m_s) +
+                          0.5 * b->inertia_kg_m2 * b->omega_rad_s * b->omega_rad_s;
+    }
+    return LF_OK;
+}
+
+/* The bookkeeping of the hand-over: the chain before the lock against the flight's initial
+ * state (mass, inertia, v0, q0). */
+static lf_status handover_book(const lf_leap_result *lr, int rotation, double mass_kg,
+                               double inertia_kg_m2, double vx0, double vz0, double q0,
+                               lf_handover *h, lf_error *err)
+{
+    lf_momenta b;
+    lf_status s = lf_momenta_of(lr->links, LF_CHAIN_NBODIES, &b, err);
+    if (s != LF_OK) {
+        return s;
+    }
+    memset(h, 0, sizeof *h);
+    h->valid = 1;
+    h->rotation = rotation;
+    h->px_before_N_s = b.px_N_s;
+    h->pz_before_N_s = b.pz_N_s;
+    h->h_before_kg_m2_s = b.h_kg_m2_s;
+    h->kinetic_before_J = b.kinetic_J;
+    h->body_q_before_rad_s = lr->body_q_rad_s;
+    h->px_after_N_s = mass_kg * vx0;
+    h->pz_after_N_s = mass_kg * vz0;
+    h->h_after_kg_m2_s = inertia_kg_m2 * q0;
+    h->q_after_rad_s = q0;
+    h->kinetic_after_J = 0.5 * mass_kg * (vx0 * vx0 + vz0 * vz0) + 0.5 * inertia_kg_m2 * q0 * q0;
+    /* the rigid vehicle with the chain's momenta (what the lock gives) */
+    double rigid =
+        0.5 * (b.px_N_s * b.px_N_s + b.pz_N_s * b.pz_N_s) / b.mass_kg +
+        (b.inertia_kg_m2 > 0.0 ? 0.5 * b.h_kg_m2_s * b.h_kg_m2_s / b.inertia_kg_m2 : 0.0);
+    h->lock_loss_J = b.kinetic_J - rigid;
+    h->rotation_removed_J = rigid - h->kinetic_after_J;
+    return LF_OK;
+}
+
 void lf_pipeline_opts_default(lf_pipeline_opts *o)
 {
     memset(o, 0, sizeof *o);
@@ -396,11 +491,6 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         }
         mass = lr.mass_kg;
         inertia = lr.inertia_kg_m2;
-        c.s.mass_kg = mass;
-        c.s.inertia_kg_m2 = inertia;
-        if (m->drive.start == LF_DRIVE_AT_LIFTOFF) {
-            c.s.drive.t0_s = lr.t_s + m->drive.delay_s;
-        }
         t0 = lr.t_s;
         x0 = lr.x_m;
         z0 = lr.z_m;
@@ -408,6 +498,36 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         vz0 = lr.vz_m_s;
         pitch0 = lr.pitch_rad;
         q0 = fd->liftoff_rotation == LF_ROTATION_NONE ? 0.0 : lr.q_rad_s;
+        if (fd->liftoff_rotation == LF_ROTATION_CONSERVE) {
+            /* the flight's rigid vehicle from the momenta of the moving chain: the leg stays
+             * with the vehicle, P and H_G pass through the hand-over unchanged */
+            lf_momenta mo;
+            s = lf_momenta_of(lr.links, LF_CHAIN_NBODIES, &mo, err);
+            if (s != LF_OK) {
+                lfi_flight_case_free(&c);
+                return s;
+            }
+            mass = mo.mass_kg;
+            inertia = mo.inertia_kg_m2;
+            x0 = mo.x_m;
+            z0 = mo.z_m;
+            vx0 = mo.px_N_s / mo.mass_kg;
+            vz0 = mo.pz_N_s / mo.mass_kg;
+            q0 = mo.inertia_kg_m2 > 0.0 ? mo.h_kg_m2_s / mo.inertia_kg_m2 : 0.0;
+            r->mass_kg = mass;
+            r->inertia_kg_m2 = inertia;
+        }
+        s = handover_book(&lr, fd->liftoff_rotation, mass, inertia, vx0, vz0, q0, &r->handover,
+                          err);
+        if (s != LF_OK) {
+            lfi_flight_case_free(&c);
+            return s;
+        }
+        c.s.mass_kg = mass;
+        c.s.inertia_kg_m2 = inertia;
+        if (m->drive.start == LF_DRIVE_AT_LIFTOFF) {
+            c.s.drive.t0_s = lr.t_s + m->drive.delay_s;
+        }
         if (c.s.ground_z_m > z0) {
             c.s.ground_z_m = z0; /* the leg folds: it touches down no lower than it left */
         }

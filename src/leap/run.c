@@ -208,6 +208,12 @@ static void stance_sample(const run_ctx *x, double t, const double *y, const sta
     }
     rg /= M;
     vg /= M;
+    double h = 0.0;
+    for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
+        const lfi_leap_bk *b = &p->e.b[i];
+        double complex v = b->v0 * w2 + b->v1 * wpsi;
+        h += b->Iz * (b->h * w2 + wpsi) + b->m * cimag(conj(b->r - rg) * v);
+    }
     memset(s, 0, sizeof *s);
     s->t_s = t;
     s->phase = LF_LEAP_STANCE;
@@ -237,6 +243,7 @@ static void stance_sample(const run_ctx *x, double t, const double *y, const sta
     s->gravity_J = p->e.Vg;
     s->total_J = p->e.T + p->e.Vs + p->e.Vg;
     s->mu_rad = p->e.kin.mu_rad;
+    s->h_kg_m2_s = h;
 }
 
 static void track_peaks(lf_leap_result *r, const lf_leap_sample *s)
@@ -278,7 +285,20 @@ static void lock_leg(run_ctx *x, const double *y, const stance_pt *p, lf_leap_re
         H += b->Iz * om + b->m * cimag(conj(d) * v);
         IG += b->Iz + b->m * creal(d * conj(d));
         ke0 += 0.5 * b->m * creal(v * conj(v)) + 0.5 * b->Iz * om * om;
+        lf_leap_link_state *ls = &r->links[i];
+        ls->mass_kg = b->m;
+        ls->inertia_kg_m2 = b->Iz;
+        ls->x_m = creal(b->r);
+        ls->z_m = cimag(b->r);
+        ls->vx_m_s = creal(v);
+        ls->vz_m_s = cimag(v);
+        ls->omega_rad_s = om;
     }
+    r->body_q_rad_s = p->bs.q_rad_s;
+    r->momentum_x_N_s = creal(P);
+    r->momentum_z_N_s = cimag(P);
+    r->angular_momentum_kg_m2_s = H;
+    r->kinetic_prelock_J = ke0;
     double om = IG > 0.0 ? H / IG : 0.0;
     double ke1 = 0.5 * M * creal(vg * conj(vg)) + 0.5 * IG * om * om;
     x->M = M;
@@ -422,6 +442,7 @@ static void flight_sample(const run_ctx *x, double t, const double *y, const fli
     s->kinetic_J =
         0.5 * x->M * (y[F_VX] * y[F_VX] + y[F_VZ] * y[F_VZ]) + 0.5 * x->IG * y[F_Q] * y[F_Q];
     s->gravity_J = x->M * x->c->g_m_s2 * y[F_Z];
+    s->h_kg_m2_s = x->IG * y[F_Q];
     s->total_J = s->kinetic_J + s->spring_J + s->gravity_J;
     (void)r;
 }

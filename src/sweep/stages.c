@@ -83,10 +83,21 @@ static lf_status eval_aero(const lf_model *m, void *user, double *out, int n, lf
 /* ---- leap: stance, lift-off and the ballistic flight after it (lf_leap_run) ---- */
 
 static const char *const k_leap_metrics[] = {
-    "lifted_off",        "liftoff_time_s",    "liftoff_speed_m_s", "liftoff_angle_rad",
-    "stance_time_s",     "peak_grf_bw",       "peak_speed_m_s",    "spring_energy_J",
-    "kinetic_liftoff_J", "energy_efficiency", "apex_height_m",     "range_m",
+    "lifted_off",
+    "liftoff_time_s",
+    "liftoff_speed_m_s",
+    "liftoff_angle_rad",
+    "stance_time_s",
+    "peak_grf_bw",
+    "peak_speed_m_s",
+    "spring_energy_J",
+    "kinetic_liftoff_J",
+    "energy_efficiency",
+    "apex_height_m",
+    "range_m",
     "slipped",
+    "liftoff_pitch_rate_rad_s",
+    "liftoff_angular_momentum_kg_m2_s",
 };
 enum { LEAP_NM = sizeof k_leap_metrics / sizeof k_leap_metrics[0] };
 
@@ -118,6 +129,8 @@ static lf_status eval_leap(const lf_model *m, void *user, double *out, int n, lf
         up && r.apex_reached ? r.apex_height_m : NAN,
         up ? r.range_m : NAN,
         r.slipped,
+        up ? r.q_rad_s : NAN,
+        up ? r.angular_momentum_kg_m2_s : NAN,
     };
     memcpy(out, v, sizeof v);
     snprintf(err->msg, sizeof err->msg, "%s", r.reason);
