@@ -81,6 +81,7 @@ static double normal_force(const mjModel *m, const mjData *d)
 
 typedef struct mj_leap {
     double t_s, speed_m_s, angle_rad, mass_kg;
+    double h_kg_m2_s; /* angular momentum about the vehicle CoM, counter-clockwise + */
     int lifted;
 } mj_leap;
 
@@ -94,12 +95,14 @@ static void simulate(mjModel *m, mj_leap *out)
     LF_CHECK(m->neq >= 2); /* the foot hold(s) and the loop closure */
     out->mass_kg = m->body_subtreemass[foot];
     double Nprev = normal_force(m, d), tprev = d->time;
-    double vprev[2] = {0.0, 0.0};
+    double vprev[2] = {0.0, 0.0}, hprev = 0.0;
     for (long k = 0; k < 200000; k++) {
         mj_step(m, d);
         mj_subtreeVel(m, d);
         double N = normal_force(m, d);
         double v[2] = {d->subtree_linvel[3 * foot + 0], d->subtree_linvel[3 * foot + 2]};
+        /* about the subtree's CoM; the hinges turn about -y, so counter-clockwise is -y */
+        double h = -d->subtree_angmom[3 * foot + 1];
         if (d->time > 1e-4 && N <= 0.0) {
             /* between the last loaded step and this one: interpolate on N */
             double s = Nprev > 0.0 ? Nprev / (Nprev - N) : 1.0;
@@ -107,6 +110,7 @@ static void simulate(mjModel *m, mj_leap *out)
             double vx = vprev[0] + s * (v[0] - vprev[0]), vz = vprev[1] + s * (v[1] - vprev[1]);
             out->speed_m_s = hypot(vx, vz);
             out->angle_rad = atan2(vz, vx);
+            out->h_kg_m2_s = hprev + s * (h - hprev);
             out->lifted = 1;
             break;
         }
@@ -114,6 +118,7 @@ static void simulate(mjModel *m, mj_leap *out)
         tprev = d->time;
         vprev[0] = v[0];
         vprev[1] = v[1];
+        hprev = h;
     }
     mj_deleteData(d);
 }
@@ -143,6 +148,15 @@ static void compare(const char *label, vehicle *v)
     LF_CHECK_REL(q.speed_m_s, r.liftoff_speed_m_s, 1e-3);
     LF_CHECK_REL(q.t_s, r.stance_time_s, 1e-3);
     LF_CHECK_NEAR(q.angle_rad, r.liftoff_angle_rad, 0.05 * M_PI / 180.0);
+    /* the angular momentum about the CoM (the lift-off pitch rate times I_G): within 0.1 %
+     * of the momentum scale m |v| sqrt(I_G / m), the tolerance of the speed */
+    double hscale = r.mass_kg * r.liftoff_speed_m_s * sqrt(r.inertia_kg_m2 / r.mass_kg);
+    LF_CHECK_NEAR(q.h_kg_m2_s, r.angular_momentum_kg_m2_s, 1e-3 * hscale);
+    printf("%s: angular momentum about the CoM leapflap %.5e, MuJoCo %.5e kg m^2/s (%+.4f %% of "
+           "m v r_g); pitch rate %.3f vs %.3f rad/s\n",
+           label, r.angular_momentum_kg_m2_s, q.h_kg_m2_s,
+           100.0 * (q.h_kg_m2_s - r.angular_momentum_kg_m2_s) / hscale, r.q_rad_s,
+           q.h_kg_m2_s / r.inertia_kg_m2);
     printf("%s: lift-off speed leapflap %.5f m/s, MuJoCo %.5f m/s (%+.3f %%); stance "
            "%.4f ms vs %.4f ms (%+.3f %%); angle %.3f vs %.3f deg\n",
            label, r.liftoff_speed_m_s, q.speed_m_s,
@@ -195,6 +209,24 @@ static void test_toe_mode(void)
     compare("toe mode: foot rotating about a pin behind O2", &v);
 }
 
+static void test_liftoff_design(void)
+{
+    /* examples/liftoff.ini's leg: foot pinned 44 mm behind O2, body CoM off the coupler line
+     * and short of B, half the spring: the lift-off pitch rate is a near-cancellation */
+    vehicle v;
+    defaults(&v);
+    v.leap.foot_mode = LF_FOOT_TOE;
+    v.leap.toe_x_m = -0.044;
+    v.leap.heel_x_m = 0.02;
+    v.leap.foot_angle_rad = 6.0 * M_PI / 180.0;
+    v.body.com_x_m = 0.045;
+    v.body.com_y_m = -0.010;
+    v.body.pitch_offset_rad = 10.46 * M_PI / 180.0;
+    v.spring.stiffness_Nm_per_radian = 0.8;
+    v.leg.joint_mass_kg = 1.33298e-3; /* paper.ini's: the leg at Table 1's 11 g */
+    compare("examples/liftoff.ini: body CoM offset, rotating foot", &v);
+}
+
 int main(void)
 {
     printf("MuJoCo %s\n", mj_versionString());
@@ -202,5 +234,6 @@ int main(void)
     LF_RUN(test_spring_at_O4_damped);
     LF_RUN(test_spring_at_B);
     LF_RUN(test_toe_mode);
+    LF_RUN(test_liftoff_design);
     LF_TEST_MAIN_END();
 }
