@@ -23,11 +23,14 @@ static const lf_param body_rows[] = {
          "pitch inertia of the body about its own CoM (not in the paper: a 55 g, 0.15 m "
          "fuselage as a slender rod, m L^2/12 = 1.0e-4)"),
     BODY("com_x_m", "m", 0.05306, -10.0, 10.0, com_x_m,
-         "body CoM in the coupler frame: distance from joint A along A->B (default: at B)"),
+         "body CoM in the coupler frame: distance from joint A along A->B (default: at B); "
+         "with com_y_m and the foot pose a design variable of the lift-off pitch rate "
+         "(examples/liftoff.ini)"),
     BODY("com_y_m", "m", 0.0, -10.0, 10.0, com_y_m,
-         "body CoM in the coupler frame: distance to the left of A->B"),
+         "body CoM in the coupler frame: distance to the left of A->B (right: negative)"),
     BODY("pitch_offset_rad", "rad", 0.0, -LFI_LEAP_PI, LFI_LEAP_PI, pitch_offset_rad,
-         "body axis relative to the coupler line A->B: pitch = coupler world angle + offset"),
+         "body axis relative to the coupler line A->B: pitch = coupler world angle + offset "
+         "(+ foot rotation); changes no dynamics, only the pitch the flight starts from"),
     BODY("drag_area_m2", "m^2", 0.0, 0.0, 10.0, drag_area_m2,
          "body drag area Cd*A in the ballistic phase (0: none, the paper's ballistic leap)"),
 };
