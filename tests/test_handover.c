@@ -14,6 +14,9 @@
  *    without turning it, so the ground force passes through the CG and the
  *    pitch rate is zero throughout the stance and at lift-off; a massless
  *    leg on the paper's linkage hands over the body's own rate;
+ *  - the angular momentum about the CoM through the stance of the rotating
+ *    foot = the time integral of the sampled ground force's moment about the
+ *    sampled CoM (the toe pin takes no moment, gravity acts at the CoM);
  *  - examples/liftoff.ini leaves at |q| <= 5 rad/s, about 8 m/s and 45 deg;
  *  - lf_momenta_of rejects bad input with words. */
 #include <complex.h>
@@ -302,6 +305,52 @@ static void test_conserve_rotating_foot(void)
            r.handover.kinetic_before_J, r.handover.kinetic_after_J, r.handover.lock_loss_J);
 }
 
+static void test_ground_moment_balance(void)
+{
+    /* examples/liftoff.ini: the heel lifts at once, so the ground acts on the foot only at
+     * the toe pin, which takes no moment. Gravity acts at the CoM, so the angular momentum
+     * about the CoM is the time integral of the ground force's moment about it:
+     *   H_G(t) = int_0^t (r_toe - r_G) x F_ground dt
+     * from the sampled force and CoM (trapezoids), against the sampled H_G. The pitch rate
+     * at lift-off is small because this integral nearly cancels. */
+    const char *sets[] = {"flight.aero=off", "leap.stance_dt_s=2e-6", "leap.max_stance_time_s=0.02",
+                          "leap.max_flight_time_s=0", NULL};
+    model("examples/liftoff.ini", sets);
+    size_t cap = lf_leap_samples_bound(&g_m.leap);
+    lf_leap_sample *s = malloc(cap * sizeof *s);
+    lf_leap_opts o;
+    lf_leap_opts_default(&o);
+    o.stance_only = 1;
+    o.samples = s;
+    o.samples_cap = cap;
+    lf_leap_result lr;
+    lf_error err;
+    LF_CHECK(lf_leap_run(&g_m.leg, &g_m.body, &g_m.spring, &g_m.leap, &o, &lr, &err) == LF_OK);
+    LF_CHECK(lr.lifted_off && lr.heel_lifted && lr.heel_lift_time_s == 0.0);
+    const double toe_x = g_m.leap.toe_x_m, toe_z = 0.0;
+    double H = 0.0, scale = 0.0, worst = 0.0, mprev = 0.0;
+    for (size_t i = 0; i < lr.nsamples; i++) {
+        const lf_leap_sample *p = &s[i];
+        /* (r_toe - r_G) x F, F = (grf_t, grf_n) */
+        double m = (toe_x - p->com_x_m) * p->grf_n_N - (toe_z - p->com_z_m) * p->grf_t_N;
+        if (i > 0) {
+            double dt = p->t_s - s[i - 1].t_s;
+            H += 0.5 * (m + mprev) * dt;
+            scale += 0.5 * (fabs(m) + fabs(mprev)) * dt;
+        }
+        mprev = m;
+        worst = fmax(worst, fabs(H - p->h_kg_m2_s));
+    }
+    /* the integral of |moment| is ~350x the final H: the balance is checked against it */
+    LF_CHECK(scale > 100.0 * fabs(lr.angular_momentum_kg_m2_s));
+    LF_CHECK(worst <= 1e-5 * scale);
+    LF_CHECK_NEAR(H, lr.angular_momentum_kg_m2_s, 1e-5 * scale);
+    printf("ground moment about the CoM, integrated: H_G = %.4e vs %.4e kg m^2/s at lift-off "
+           "(worst difference %.2e, integral of |moment| %.3e)\n",
+           H, lr.angular_momentum_kg_m2_s, worst, scale);
+    free(s);
+}
+
 static void test_liftoff_example(void)
 {
     /* the design of examples/liftoff.ini, as the example runs it (wings held in the stance) */
@@ -440,6 +489,7 @@ int main(void)
 {
     LF_RUN(test_conserve_flat_foot);
     LF_RUN(test_conserve_rotating_foot);
+    LF_RUN(test_ground_moment_balance);
     LF_RUN(test_liftoff_example);
     LF_RUN(test_parallelogram_no_rotation);
     LF_RUN(test_massless_leg_hands_over_body_rate);
