@@ -23,6 +23,8 @@ pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+# NLopt (Debian libnlopt-dev) for `leapflap optimize`; only src/optim/nlopt_iface.c includes it
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(M_LIB m)
@@ -82,7 +84,7 @@ target_include_directories(leapflap_obj PUBLIC
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(leapflap_obj PRIVATE LEAPFLAP_BUILD)
 target_compile_options(leapflap_obj PRIVATE ${LF_WARN} -fvisibility=hidden)
-target_link_libraries(leapflap_obj PUBLIC PkgConfig::GSL PkgConfig::INIH
+target_link_libraries(leapflap_obj PUBLIC PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT
   SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
 
 add_library(leapflap SHARED $<TARGET_OBJECTS:leapflap_obj>)
@@ -91,7 +93,7 @@ foreach(t leapflap leapflap_static)
   target_include_directories(${t} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(${t} PRIVATE PkgConfig::GSL PkgConfig::INIH
+  target_link_libraries(${t} PRIVATE PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT
     SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
 endforeach()
 set_target_properties(leapflap PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME leapflap)
@@ -105,7 +107,8 @@ target_include_directories(leapflap_cli PRIVATE ${PROJECT_SOURCE_DIR}/cli ${PROJ
 target_compile_options(leapflap_cli PRIVATE ${LF_WARN})
 target_compile_definitions(leapflap_cli PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(leapflap_cli PRIVATE leapflap_static PkgConfig::CJSON PkgConfig::PLPLOT
-  PkgConfig::GSL PkgConfig::INIH SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
+  PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT SUNDIALS::cvode SUNDIALS::nvecserial
+  OpenMP::OpenMP_C ${M_LIB})
 if(LEAPFLAP_MPI)
   find_package(MPI COMPONENTS C)
   if(MPI_C_FOUND)

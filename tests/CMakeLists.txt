@@ -10,7 +10,7 @@ foreach(src ${LF_TEST_SOURCES})
     LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     LF_CLI_PATH="$<TARGET_FILE:leapflap_cli>")
   target_link_libraries(${name} PRIVATE leapflap_static PkgConfig::GSL PkgConfig::INIH
-    SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
+    PkgConfig::NLOPT SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS unit)
 endforeach()
