@@ -14,6 +14,7 @@ int cli_cmd_fly(int argc, char **argv);
 int cli_cmd_trim(int argc, char **argv);
 int cli_cmd_run(int argc, char **argv);
 int cli_cmd_sweep(int argc, char **argv);
+int cli_cmd_optimize(int argc, char **argv);
 int cli_cmd_report(int argc, char **argv);
 
 #endif

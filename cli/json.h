@@ -27,4 +27,26 @@ int cli_json_print(const cli_json *j, FILE *out);
 /* Malloc'd compact text (caller frees with free()). */
 char *cli_json_to_string(const cli_json *j);
 
+/* Reading (leapflap optimize: metrics of a run, its journal). */
+typedef enum cli_json_kind {
+    LF_JSON_ABSENT = 0, /* no such item */
+    LF_JSON_NULL,       /* null (e.g. a steady-state speed when none was reached) */
+    LF_JSON_NUMBER,
+    LF_JSON_BOOL,
+    LF_JSON_OTHER /* string, object or array */
+} cli_json_kind;
+cli_json *cli_json_parse(const char *text); /* a new root, or NULL if the text is not JSON */
+/* The item at a dotted path of objects ("steady.climb_rate_m_s"): its kind and, for a
+ * number or a boolean (1/0), its value in *v. */
+cli_json_kind cli_json_lookup(const cli_json *j, const char *path, double *v);
+/* The numbers of the array under @p key into v[0..cap-1]: their count, or -1 when the
+ * item is absent, not an array, longer than cap or holds anything but numbers. */
+int cli_json_get_nums(const cli_json *j, const char *key, double *v, int cap);
+/* The string under @p key, or NULL. */
+const char *cli_json_get_str(const cli_json *j, const char *key);
+/* Call fn for every number, boolean or null inside nested objects, with its dotted
+ * path, in document order (arrays are not entered). */
+void cli_json_leaves(const cli_json *j,
+                     void (*fn)(const char *path, cli_json_kind kind, void *user), void *user);
+
 #endif

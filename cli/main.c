@@ -28,6 +28,8 @@ static const command k_commands[] = {
     {"fly", cli_cmd_fly, "longitudinal flight from an initial state or from the leap"},
     {"trim", cli_cmd_trim, "periodic trim (shooting) and its Floquet stability"},
     {"sweep", cli_cmd_sweep, "design-space sweep over parameters (threads, MPI, resumable)"},
+    {"optimize", cli_cmd_optimize,
+     "design optimisation on NLopt: free keys, objective, constraints"},
     {"report", cli_cmd_report,
      "self-contained HTML report with every figure and the paper beside ours"},
     {"config", cli_cmd_config,
