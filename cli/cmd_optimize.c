@@ -178,15 +178,6 @@ static int parse_nonneg(const char *opt, const char *v, double *out)
     return 0;
 }
 
-/* The sweep's messages name its option: say --free, which is what was typed. */
-static void say_free(char *msg)
-{
-    char *p;
-    while ((p = strstr(msg, "--vary")) != NULL) {
-        memcpy(p, "--free", 6);
-    }
-}
-
 static uint64_t fnv1a(uint64_t h, const char *s, size_t n)
 {
     for (size_t i = 0; i < n; i++) {
@@ -349,41 +340,72 @@ static int parse_args(opt_ctx *q, int argc, char **argv)
 
 /* ---- free keys ------------------------------------------------------------------ */
 
+/* Names in lines of at most 90 columns after a heading. */
+static void print_names(const char *heading, const char *const *names, int n)
+{
+    fprintf(stderr, "  %s\n   ", heading);
+    int col = 3;
+    for (int k = 0; k < n; k++) {
+        int w = (int)strlen(names[k]) + 1;
+        if (col + w > 90 && col > 3) {
+            fputs("\n   ", stderr);
+            col = 3;
+        }
+        fprintf(stderr, " %s", names[k]);
+        col += w;
+    }
+    fputc('\n', stderr);
+}
+
 /* "unknown key": the real-valued keys of its section, or the sections. */
 static void list_keys(const opt_ctx *q, const char *section)
 {
-    int found = 0;
-    fprintf(stderr, "  real-valued keys of [%s]:", section);
+    const char *names[512];
+    int n = 0, nsec = 0;
+    const char *secs[64];
     for (int t = 0; t < q->cfg.nbind; t++) {
         const lf_param_table *tab = q->cfg.table[t];
         for (size_t r = 0; r < tab->nrows; r++) {
-            if (strcmp(tab->rows[r].section, section) == 0 && tab->rows[r].type == LF_PT_DOUBLE) {
-                fprintf(stderr, "%s %s", found % 6 == 5 ? "\n   " : "", tab->rows[r].key);
-                found++;
+            const lf_param *p = &tab->rows[r];
+            if (strcmp(p->section, section) == 0 && p->type == LF_PT_DOUBLE && n < 512) {
+                names[n++] = p->key;
             }
-        }
-    }
-    if (found) {
-        fputc('\n', stderr);
-        return;
-    }
-    fprintf(stderr, " none: there is no section [%s]; the sections:", section);
-    const char *seen[64];
-    int nseen = 0;
-    for (int t = 0; t < q->cfg.nbind; t++) {
-        const lf_param_table *tab = q->cfg.table[t];
-        for (size_t r = 0; r < tab->nrows; r++) {
             int dup = 0;
-            for (int k = 0; k < nseen; k++) {
-                dup |= strcmp(seen[k], tab->rows[r].section) == 0;
+            for (int k = 0; k < nsec; k++) {
+                dup |= strcmp(secs[k], p->section) == 0;
             }
-            if (!dup && nseen < 64) {
-                seen[nseen++] = tab->rows[r].section;
-                fprintf(stderr, " %s", tab->rows[r].section);
+            if (!dup && nsec < 64) {
+                secs[nsec++] = p->section;
             }
         }
     }
-    fputc('\n', stderr);
+    char h[160];
+    if (n > 0) {
+        snprintf(h, sizeof h, "the real-valued keys of [%s] (SI spellings):", section);
+        print_names(h, names, n);
+    } else {
+        snprintf(h, sizeof h, "there is no section [%s]; the sections:", section);
+        print_names(h, secs, nsec);
+    }
+}
+
+/* The sweep's messages name its option and its spellings: say what --free takes. */
+static void say_free(char *msg, size_t cap)
+{
+    static const char *const from[] = {"--vary", "(expected start:stop:count or a,b,c)",
+                                       ": start '", ": stop '"};
+    static const char *const to[] = {"--free", "(expected LO:HI)", ": LO '", ": HI '"};
+    for (size_t r = 0; r < sizeof from / sizeof from[0]; r++) {
+        char *p;
+        while ((p = strstr(msg, from[r])) != NULL) {
+            size_t lf = strlen(from[r]), lt = strlen(to[r]), rest = strlen(p + lf);
+            if ((size_t)(p - msg) + lt + rest + 1 > cap) {
+                break;
+            }
+            memmove(p + lt, p + lf, rest + 1);
+            memcpy(p, to[r], lt);
+        }
+    }
 }
 
 static int setup_free(opt_ctx *q)
@@ -407,7 +429,7 @@ static int setup_free(opt_ctx *q)
             return CLI_EXIT_USAGE;
         }
         if (lf_sweep_add_vary(q->sweep, spec, &err) != LF_OK) {
-            say_free(err.msg);
+            say_free(err.msg, sizeof err.msg);
             cli_error(cmd, "%s", err.msg);
             if (err.code == LF_ENOTFOUND) {
                 char sec[64] = "";
@@ -458,7 +480,7 @@ static int setup_free(opt_ctx *q)
     long samples = q->starts > 1 ? q->starts - 1 : 1;
     if (lf_sweep_set_lhs(q->sweep, samples, q->s.seed, &err) != LF_OK ||
         lf_sweep_prepare(q->sweep, &err) != LF_OK) {
-        say_free(err.msg);
+        say_free(err.msg, sizeof err.msg);
         cli_error(cmd, "%s", err.msg);
         return CLI_EXIT_USAGE;
     }
@@ -509,22 +531,17 @@ static cli_json_kind schema_kind(const schema *s, const char *path)
 
 static void list_metrics(const schema *s, int with_bools)
 {
-    fprintf(stderr, "  the %s of `leapflap fly --json` for this configuration:\n   ",
-            with_bools ? "numbers and booleans" : "numbers");
-    int col = 3;
+    const char *names[256];
+    int n = 0;
     for (int k = 0; k < s->n; k++) {
-        if (s->kind[k] == LF_JSON_BOOL && !with_bools) {
-            continue;
+        if (s->kind[k] != LF_JSON_BOOL || with_bools) {
+            names[n++] = s->path[k];
         }
-        int w = (int)strlen(s->path[k]) + 1;
-        if (col + w > 90) {
-            fputs("\n   ", stderr);
-            col = 3;
-        }
-        fprintf(stderr, " %s", s->path[k]);
-        col += w;
     }
-    fputc('\n', stderr);
+    print_names(with_bools ? "the numbers and booleans of `leapflap fly --json` for this "
+                             "configuration:"
+                           : "the numbers of `leapflap fly --json` for this configuration:",
+                names, n);
 }
 
 static int parse_requirement(const char *text, const schema *sc, requirement *rq)
