@@ -445,8 +445,15 @@ static int setup_free(opt_ctx *q)
         }
         snprintf(v->name, sizeof v->name, "%s", lf_sweep_axis_name(q->sweep, k));
         const char *dot = strchr(v->name, '.');
-        snprintf(v->section, sizeof v->section, "%.*s", (int)(dot - v->name), v->name);
-        snprintf(v->key, sizeof v->key, "%s", dot + 1);
+        /* "section.key" as the sweep checked it: both parts fit their buffers */
+        size_t ls = (size_t)(dot - v->name), lk = strlen(dot + 1);
+        if (ls >= sizeof v->section || lk >= sizeof v->key) {
+            cli_error(cmd, "--free %s: the key name is too long", v->name);
+            return CLI_EXIT_USAGE;
+        }
+        memcpy(v->section, v->name, ls);
+        v->section[ls] = '\0';
+        memcpy(v->key, dot + 1, lk + 1);
         const lf_param *p = lf_config_find(&q->cfg, v->section, v->key, NULL, NULL);
         if (!p || p->type != LF_PT_DOUBLE) {
             cli_error(cmd,
@@ -601,7 +608,7 @@ static int parse_requirement(const char *text, const schema *sc, requirement *rq
                   text);
         return CLI_EXIT_USAGE;
     }
-    snprintf(rq->path, sizeof rq->path, "%s", buf);
+    memcpy(rq->path, buf, strlen(buf) + 1); /* fits: checked above */
     cli_json_kind kind = schema_kind(sc, rq->path);
     if (kind == LF_JSON_ABSENT) {
         cli_error(cmd, "--require '%s': unknown metric '%s'", text, rq->path);
