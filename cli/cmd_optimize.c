@@ -513,17 +513,23 @@ static void collect(const char *path, cli_json_kind kind, void *user)
 
 /* The names fly's JSON holds for this model: its builder fed a result in which every
  * quantity exists (lift-off, steady state, carried weight), so none is null. */
-static void build_schema(const opt_ctx *q, schema *s)
+static int build_schema(const opt_ctx *q, schema *s)
 {
-    static lf_pipeline_result r;
-    memset(&r, 0, sizeof r);
-    r.leap_run = q->base->flight.start == LF_START_LEAP;
-    r.lifted_off = 1;
-    r.flight.steady.reached = 1;
-    cli_json *j = cli_json_object();
-    cli_fo_json_flight(j, &r);
+    lf_pipeline_result *r = calloc(1, sizeof *r);
+    cli_json *j = r ? cli_json_object() : NULL;
+    if (!j) {
+        free(r);
+        cli_error("optimize", "out of memory listing the metrics");
+        return CLI_EXIT_FAIL;
+    }
+    r->leap_run = q->base->flight.start == LF_START_LEAP;
+    r->lifted_off = 1;
+    r->flight.steady.reached = 1;
+    cli_fo_json_flight(j, r);
     cli_json_leaves(j, collect, s);
     cli_json_free(j);
+    free(r);
+    return CLI_EXIT_OK;
 }
 
 static cli_json_kind schema_kind(const schema *s, const char *path)
@@ -661,7 +667,9 @@ static int setup_metrics(opt_ctx *q)
     sc.kind = kinds;
     sc.n = 0;
     sc.cap = 256;
-    build_schema(q, &sc);
+    if (build_schema(q, &sc) != CLI_EXIT_OK) {
+        return CLI_EXIT_FAIL;
+    }
     cli_json_kind k = schema_kind(&sc, q->metric);
     if (k != LF_JSON_NUMBER) {
         cli_error("optimize", "--%s %s: %s", q->maximize ? "maximize" : "minimize", q->metric,
