@@ -35,7 +35,8 @@
 static const char k_usage[] =
     "usage: leapflap optimize --free SECTION.KEY=LO:HI [--free ...]\n"
     "                         (--minimize METRIC | --maximize METRIC) [--require EXPR ...]\n"
-    "                         [--algorithm NAME] [--max-evals N] [--starts N] [--seed S]\n"
+    "                         [--algorithm NAME] [--max-evals N] [--max-failures N]\n"
+    "                         [--starts N] [--seed S]\n"
     "                         [--threads N] [--xtol X] [--ftol X] [--ctol X] [--command fly]\n"
     "                         [common options]\n"
     "\n"
@@ -63,6 +64,7 @@ static const char k_usage[] =
     "                         constraints by augmented Lagrangian), isres (global, constraints),\n"
     "                         crs2, mlsl (global; constraints by augmented Lagrangian)\n"
     "  --max-evals N          evaluations per start (default 100; NLopt may do a few more)\n"
+    "  --max-failures N       stop a start after N failed evaluations (default 0: never)\n"
     "  --starts N             multistart: start 1 from the configured values (the middle of\n"
     "                         a range that does not hold them), starts 2..N from a Latin\n"
     "                         hypercube of the ranges (the sweep engine's, from --seed);\n"
@@ -298,6 +300,10 @@ static int parse_args(opt_ctx *q, int argc, char **argv)
                 return CLI_EXIT_USAGE;
             }
             q->s.seed = (uint64_t)sd;
+        } else if ((r = cli_opt_value(argc, argv, &i, "--max-failures", &v)) != 0) {
+            if (r < 0 || parse_long("--max-failures", v, 0, 100000000L, &q->s.max_failures)) {
+                return CLI_EXIT_USAGE;
+            }
         } else if ((r = cli_opt_value(argc, argv, &i, "--xtol", &v)) != 0) {
             if (r < 0 || parse_nonneg("--xtol", v, &q->s.xtol)) {
                 return CLI_EXIT_USAGE;

@@ -133,6 +133,9 @@ rc_is 1 "never met: steady.reached == true" "$CLI" optimize --free "$k=1.6:3.5" 
 jq_ok out.txt "not j['feasible']" "j['constraints'][0]['never_met']"
 rc_is 1 "steady.climb_rate_m_s is null in this run (diverged" "$CLI" optimize \
     --free "$k=1.6:3.5" --maximize steady.climb_rate_m_s --max-evals 10 --out nul
+rc_is 1 "every one of the 3 evaluations failed" "$CLI" optimize --free "$k=1.6:3.5" \
+    --maximize steady.climb_rate_m_s --max-evals 10 --max-failures 3 --out nul3 --json
+jq_ok out.txt "j['evaluations'] == 3" "j['starts'][0]['stop'] == 'FORCED_STOP'"
 python3 - nul/journal.jsonl <<'EOF' && ok || bad "failed evaluations in the journal"
 import json, sys
 recs = [json.loads(l) for l in open(sys.argv[1]).read().splitlines()[1:]]
