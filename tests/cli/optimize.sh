@@ -91,7 +91,7 @@ rc_is 0 "" "$CLI" optimize "${long[@]}" --out ref --json
 cp out.txt ref.json
 "$CLI" optimize "${long[@]}" --out killed --json >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 400); do
+for _ in $(seq 1 1500); do
     n=$( (wc -l <killed/journal.jsonl) 2>/dev/null || echo 0)
     [ "$n" -ge 40 ] && break
     sleep 0.02
