@@ -101,7 +101,8 @@ set_target_properties(leapflap_static PROPERTIES OUTPUT_NAME leapflap EXPORT_NAM
 file(GLOB LF_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
 add_executable(leapflap_cli ${LF_CLI_SOURCES})
 set_target_properties(leapflap_cli PROPERTIES OUTPUT_NAME leapflap)
-target_include_directories(leapflap_cli PRIVATE ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/src)
+# the CLI is a client of the public API only (include/leapflap): src/ is not on its path
+target_include_directories(leapflap_cli PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_options(leapflap_cli PRIVATE ${LF_WARN})
 target_compile_definitions(leapflap_cli PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(leapflap_cli PRIVATE leapflap_static PkgConfig::CJSON PkgConfig::PLPLOT

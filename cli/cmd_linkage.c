@@ -15,7 +15,6 @@
 #include "json.h"
 #include "leapflap/linkage.h"
 #include "leapflap/model.h"
-#include "linkage/linkage_internal.h"
 #include "linkage_cli.h"
 #include "outfile.h"
 #include "plot.h"
@@ -70,11 +69,11 @@ int cli_link_check_length(const char *cmd, const char *opt, const char *what, do
         cli_error(cmd, "%s: %s length = %g: must be finite and > 0", opt, what, v);
         return -1;
     }
-    if (!(v >= LFI_LINK_LENGTH_MIN && v <= LFI_LINK_LENGTH_MAX)) {
+    if (!(v >= LF_LENGTH_MIN && v <= LF_LENGTH_MAX)) {
         cli_error(cmd,
                   "%s: %s length = %g: must lie in [%g, %g] (lengths are in any one unit: "
                   "choose one that brings them into this range)",
-                  opt, what, v, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
+                  opt, what, v, LF_LENGTH_MIN, LF_LENGTH_MAX);
         return -1;
     }
     return 0;
@@ -82,11 +81,11 @@ int cli_link_check_length(const char *cmd, const char *opt, const char *what, do
 
 int cli_link_check_coord(const char *cmd, const char *opt, double v)
 {
-    if (!isfinite(v) || !(fabs(v) <= LFI_LINK_LENGTH_MAX)) {
+    if (!isfinite(v) || !(fabs(v) <= LF_LENGTH_MAX)) {
         cli_error(cmd,
                   "%s: coordinate %g: must be finite with magnitude at most %g (lengths are "
                   "in any one unit: choose one that brings them into this range)",
-                  opt, v, LFI_LINK_LENGTH_MAX);
+                  opt, v, LF_LENGTH_MAX);
         return -1;
     }
     return 0;

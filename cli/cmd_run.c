@@ -14,12 +14,12 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "flight/fl_case.h"
 #include "flight_out.h"
 #include "json.h"
 #include "leapflap/aero.h"
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
+#include "leapflap/repro.h"
 #include "outfile.h"
 #include "plot.h"
 #include "report.h"
@@ -692,11 +692,11 @@ int cli_cmd_run(int argc, char **argv)
             continue;
         }
         /* the values flown, and whether they are still the paper's case */
-        lfi_flight_paper_inputs pin;
-        lfi_flight_paper_case_inputs(k, &pin);
+        lf_paper_inputs pin;
+        lf_paper_case_inputs(k, &pin);
         char label[256], differ[256];
-        lfi_flight_paper_case_label(k, pc, label, sizeof label);
-        int ndiff = lfi_flight_paper_case_differs(k, pc, differ, sizeof differ);
+        lf_paper_case_label(k, pc, label, sizeof label);
+        int ndiff = lf_paper_case_differs(k, pc, differ, sizeof differ);
         cli_info(&o, "case %s: %s", pc->id, label);
         cli_report_case_fly(&base, 1, c);
         const lf_paper_case_result *cr = &c->r;

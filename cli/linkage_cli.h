@@ -22,9 +22,9 @@ int cli_link_other_opt(int argc, char **argv, int *i, cli_opts *o, void (*usage)
 int cli_link_parse_fixed(const char *cmd, const char *opt, const char *v, double *out, int n,
                          const char *what);
 /* A link length given as option @p opt (naming link @p what): finite, > 0 and within
- * [LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX] of linkage_internal.h. 0, or -1 with a message. */
+ * [LF_LENGTH_MIN, LF_LENGTH_MAX] of linkage_internal.h. 0, or -1 with a message. */
 int cli_link_check_length(const char *cmd, const char *opt, const char *what, double v);
-/* A coordinate given as option @p opt: finite and |v| <= LFI_LINK_LENGTH_MAX. 0, or -1 with a
+/* A coordinate given as option @p opt: finite and |v| <= LF_LENGTH_MAX. 0, or -1 with a
  * message. */
 int cli_link_check_coord(const char *cmd, const char *opt, double v);
 

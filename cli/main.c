@@ -6,7 +6,6 @@
 #include "cli.h"
 #include "commands.h"
 #include "leapflap/common.h"
-#include "numeric/linalg.h"
 
 typedef struct command {
     const char *name;
@@ -63,8 +62,8 @@ static const command *find(const char *name)
 int main(int argc, char **argv)
 {
     /* the one process-wide setting the CLI makes: a GSL error that cannot be
-     * checked beforehand returns its code instead of aborting (linalg.h) */
-    lfi_num_linalg_cli_init();
+     * checked beforehand returns its code instead of aborting (common.h) */
+    lf_linalg_cli_init();
     if (argc < 2) {
         usage(stderr);
         return CLI_EXIT_USAGE;

@@ -19,6 +19,7 @@
 #include "json.h"
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
+#include "leapflap/repro.h"
 #include "plot.h"
 
 /* ---- called by other commands ---------------------------------------------- */

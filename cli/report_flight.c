@@ -14,10 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "flight/fl_case.h"
 #include "leapflap/aero.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
+#include "leapflap/repro.h"
 #include "report.h"
 
 #define DEG (180.0 / M_PI)
@@ -828,7 +828,7 @@ void cli_rep_section_flight(cli_report *r)
         f->n = q->n;
         f->wing_ok = q->r.wing_ok;
         f->wing = q->r.wing;
-        f->ndiff = lfi_flight_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
+        f->ndiff = lf_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
     }
     noleap nl;
     memset(&nl, 0, sizeof nl);

@@ -21,6 +21,7 @@
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
+#include "leapflap/repro.h"
 #include "lf_test.h"
 
 #ifdef _OPENMP

@@ -78,6 +78,15 @@ LF_API const char *lf_status_name(lf_status code);
 /** The library's version string, e.g. "0.1.0". */
 LF_API const char *lf_version(void);
 
+/** The one process-wide setting a program using libleapflap should make, once,
+ *  from main() before any other call and before any thread starts: GSL's
+ *  error handler off, so that the two GSL errors the library cannot check
+ *  beforehand (an allocation failure inside the nonsymmetric eigensolver, a
+ *  QR iteration that does not converge) come back as LF_ENOMEM / LF_ESOLVER
+ *  instead of calling abort(). Not thread-safe (it changes a global of GSL);
+ *  the library itself never calls it. Cannot fail. */
+LF_API void lf_linalg_cli_init(void);
+
 /** Standard gravity used throughout unless a stage says otherwise, m/s^2. */
 #define LF_G0 9.81
 

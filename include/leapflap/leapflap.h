@@ -5,4 +5,5 @@
 #include "leapflap/common.h"
 #include "leapflap/config.h"
 #include "leapflap/model.h"
+#include "leapflap/repro.h"
 #endif

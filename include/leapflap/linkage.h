@@ -45,6 +45,16 @@ enum { LF_GROUND = 1, LF_CRANK = 2, LF_COUPLER = 3, LF_ROCKER = 4 };
 /** Assembly branch. */
 typedef enum lf_branch { LF_BRANCH_OPEN = 0, LF_BRANCH_CROSSED = 1 } lf_branch;
 
+/** Allowed link lengths (any one unit) and the largest ratio longest/shortest, checked by
+ *  lf_fourbar_check and for the ground of function generation; a front end names its options
+ *  against the same bounds. Inside the range the analysis is scale-free (lengths of extreme
+ *  magnitude are normalised by a power of two); the bounds keep derived lengths, squares and
+ *  sums finite, and a larger ratio is a degenerate chain whose short link is below the
+ *  closure tolerances. */
+#define LF_LENGTH_MIN 1e-100
+#define LF_LENGTH_MAX 1e100
+#define LF_LENGTH_RATIO_MAX 1e12
+
 /** A four-bar by its link lengths (any consistent unit; > 0). */
 typedef struct lf_fourbar {
     double ground_m;  /**< d, O2->O4 */

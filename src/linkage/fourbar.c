@@ -46,11 +46,11 @@ lf_status lf_fourbar_check(const lf_fourbar *fb, lf_error *err)
             return lf_error_set(err, LF_EINVAL, "four-bar: %s length = %g: must be finite and > 0",
                                 lfi_link_name(k), L);
         }
-        if (!(L >= LFI_LINK_LENGTH_MIN && L <= LFI_LINK_LENGTH_MAX)) {
+        if (!(L >= LF_LENGTH_MIN && L <= LF_LENGTH_MAX)) {
             return lf_error_set(err, LF_EINVAL,
                                 "four-bar: %s length = %g: must lie in [%g, %g] (any one length "
                                 "unit; choose a unit that brings the lengths into this range)",
-                                lfi_link_name(k), L, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
+                                lfi_link_name(k), L, LF_LENGTH_MIN, LF_LENGTH_MAX);
         }
         if (L < lf_fourbar_length(fb, is)) {
             is = k;
@@ -60,12 +60,12 @@ lf_status lf_fourbar_check(const lf_fourbar *fb, lf_error *err)
         }
     }
     double ratio = lf_fourbar_length(fb, il) / lf_fourbar_length(fb, is);
-    if (!(ratio <= LFI_LINK_LENGTH_RATIO_MAX)) {
+    if (!(ratio <= LF_LENGTH_RATIO_MAX)) {
         return lf_error_set(err, LF_EINVAL,
                             "four-bar: the longest link (%s %g) is %.3g times the shortest (%s "
                             "%g): the ratio must be at most %g (a degenerate chain)",
                             lfi_link_name(il), lf_fourbar_length(fb, il), ratio, lfi_link_name(is),
-                            lf_fourbar_length(fb, is), LFI_LINK_LENGTH_RATIO_MAX);
+                            lf_fourbar_length(fb, is), LF_LENGTH_RATIO_MAX);
     }
     return LF_OK;
 }

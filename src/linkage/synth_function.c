@@ -81,11 +81,11 @@ lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int 
                             "function generation: ground length = %g: must be finite and > 0",
                             ground_m);
     }
-    if (!(ground_m >= LFI_LINK_LENGTH_MIN && ground_m <= LFI_LINK_LENGTH_MAX)) {
+    if (!(ground_m >= LF_LENGTH_MIN && ground_m <= LF_LENGTH_MAX)) {
         return lf_error_set(err, LF_EINVAL,
                             "function generation: ground length = %g: must lie in [%g, %g] (any "
                             "one length unit; choose a unit that brings it into this range)",
-                            ground_m, LFI_LINK_LENGTH_MIN, LFI_LINK_LENGTH_MAX);
+                            ground_m, LF_LENGTH_MIN, LF_LENGTH_MAX);
     }
     if (form != LF_FGEN_NORTON && form != LF_FGEN_UICKER) {
         return lf_error_set(err, LF_EINVAL,

@@ -227,7 +227,7 @@ lf_status lfi_num_eig_nonsym(int n, const double *A_rowmajor, double *re, double
     return LF_OK;
 }
 
-void lfi_num_linalg_cli_init(void)
+void lf_linalg_cli_init(void)
 {
     gsl_set_error_handler_off();
 }

@@ -10,7 +10,7 @@
  * Two GSL error paths cannot be checked beforehand: an allocation failure
  * inside gsl_eigen_nonsymm_alloc and a QR iteration that does not converge on
  * a finite matrix (eigenvalues, SVD). The CLI turns GSL's handler off once at
- * start-up (lfi_num_linalg_cli_init), so there those come back as LF_ENOMEM /
+ * start-up (lf_linalg_cli_init, include/leapflap/common.h), so there those come back as LF_ENOMEM /
  * LF_ESOLVER too. All functions are thread-safe and leave their inputs
  * untouched. Matrices are row-major, n x n (or m x n) doubles. */
 #ifndef LF_NUMERIC_LINALG_H
@@ -43,11 +43,5 @@ lf_status lfi_num_lstsq(int m, int n, const double *A_rowmajor, const double *b,
  * above). */
 lf_status lfi_num_eig_nonsym(int n, const double *A_rowmajor, double *re, double *im,
                              lf_error *err);
-
-/* The one process-wide setting the CLI makes, from main() before any
- * command: GSL's error handler off, so that a GSL error that cannot be
- * checked beforehand (see above) returns its code instead of aborting. Not
- * for library code (it changes a global of GSL). */
-void lfi_num_linalg_cli_init(void);
 
 #endif

@@ -11,8 +11,8 @@
 #include <string.h>
 
 #include "config/config_internal.h"
-#include "flight/fl_case.h"
 #include "leapflap/model.h"
+#include "leapflap/repro.h"
 
 /* What the paper reports for its flights (/work/shared/paper, §6.2). */
 #define PAPER_C1_SPEED_M_S 7.8 /* "a flying speed U of 7.8 m/s" (1 Hz, 8.8 m/s leap) */
@@ -63,9 +63,9 @@ int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
     return wanted;
 }
 
-void lfi_flight_paper_case_inputs(int k, lfi_flight_paper_inputs *in)
+void lf_paper_case_inputs(int k, lf_paper_inputs *in)
 {
-    static const lfi_flight_paper_inputs tab[LF_PAPER_NCASES] = {
+    static const lf_paper_inputs tab[LF_PAPER_NCASES] = {
         [LF_PAPER_CASE1] = {PAPER_C1_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
                             "paper 6.2, Fig. 13 text"},
         [LF_PAPER_CASE1B] = {PAPER_C1B_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
@@ -82,10 +82,10 @@ static int same_input(double v, double paper)
     return fabs(v - paper) <= 1e-9 * fmax(1.0, fabs(paper));
 }
 
-int lfi_flight_paper_case_differs(int k, const lf_paper_case *pc, char *buf, size_t len)
+int lf_paper_case_differs(int k, const lf_paper_case *pc, char *buf, size_t len)
 {
-    lfi_flight_paper_inputs in;
-    lfi_flight_paper_case_inputs(k, &in);
+    lf_paper_inputs in;
+    lf_paper_case_inputs(k, &in);
     int n = 0;
     size_t used = 0;
     if (buf && len) {
@@ -113,10 +113,10 @@ int lfi_flight_paper_case_differs(int k, const lf_paper_case *pc, char *buf, siz
     return n;
 }
 
-void lfi_flight_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len)
+void lf_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len)
 {
-    lfi_flight_paper_inputs in;
-    lfi_flight_paper_case_inputs(k, &in);
+    lf_paper_inputs in;
+    lf_paper_case_inputs(k, &in);
     const double deg = 180.0 / 3.14159265358979323846;
     int w = snprintf(buf, len, "%.4g m/s leap, %.4g Hz, theta_a %.4g deg", pc->liftoff_m_s,
                      pc->frequency_hz, pc->theta_a_rad * deg);
@@ -124,7 +124,7 @@ void lfi_flight_paper_case_label(int k, const lf_paper_case *pc, char *buf, size
     if (used >= len) {
         return;
     }
-    if (lfi_flight_paper_case_differs(k, pc, NULL, 0) == 0) {
+    if (lf_paper_case_differs(k, pc, NULL, 0) == 0) {
         snprintf(buf + used, len - used, " (%s)", in.source);
     } else {
         snprintf(buf + used, len - used,
