@@ -206,13 +206,13 @@ static void remove_tmpdir(cli_report *r)
 /* ---- entry points -------------------------------------------------------------- */
 
 int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *sweep_path,
-                           cli_json *parent, const cli_report_cases *cases)
+                           cli_json *parent, const lf_repro_results *res)
 {
     cli_report r;
     memset(&r, 0, sizeof r);
     r.o = o;
     r.m = m;
-    r.cases = cases;
+    r.res = res;
     r.nsection = 1; /* section 1 is the reproduction table, placed first */
     /* bad input is found before anything is computed or written */
     if (sweep_path && cli_rep_section_sweep(NULL, sweep_path) != 0) {

@@ -38,28 +38,12 @@ int cli_report_write(const cli_opts *o, const lf_model *m, const char *sweep_pat
 int cli_report_write_json(const cli_opts *o, const lf_model *m, const char *sweep_path,
                           cli_json *parent);
 
-/* The paper's leap cases flown once (lf_paper_case_run), to be shared: `leapflap
- * run` flies them for its summary and hands them to the report, which then
- * draws them instead of flying them again. */
-typedef struct cli_report_case {
-    lf_paper_case pc;       /* the case (lf_paper_cases) */
-    int wanted;             /* lift-off speed > 0 */
-    lf_model *m;            /* the case's model (sized spring, case drive); malloc'd */
-    lf_paper_case_result r; /* what it gave; r.why when !r.ran */
-    lf_flight_sample *s;    /* its time series (malloc'd), r.res.nsamples of them */
-    size_t n;
-} cli_report_case;
-typedef struct cli_report_cases {
-    cli_report_case c[LF_PAPER_NCASES];
-} cli_report_cases;
-/* Fly case @p c->pc of @p base (with the other lift-off rotation too when
- * @p other_rotation). Failures are left in c->r.why; returns c->r.ran. */
-int cli_report_case_fly(const lf_model *base, int other_rotation, cli_report_case *c);
-void cli_report_case_free(cli_report_case *c);
-/* cli_report_write_json with the leap cases already flown (@p cases, from
- * cli_report_case_fly on the same model, or NULL: the report flies them). */
+/* cli_report_write_json with the paper's cases already run (@p res, from the
+ * library's lf_repro_* functions on the same model, include/leapflap/repro.h:
+ * `leapflap run` runs them for its summary and hands them over, and the report
+ * draws them instead of running them again), or NULL: the report runs them. */
 int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *sweep_path,
-                           cli_json *parent, const cli_report_cases *cases);
+                           cli_json *parent, const lf_repro_results *res);
 
 /* ---- internal to cli/report*.c ---------------------------------------------- */
 
@@ -81,35 +65,27 @@ void cli_rep_esc(cli_rep_buf *b, const char *s);
 /* A number with @p sig significant digits, never "nan": non-finite gives "—". */
 const char *cli_rep_num(char *buf, size_t n, double v, int sig);
 
-/* Verdict of one reproduction row. */
-typedef enum cli_rep_verdict {
-    CLI_REP_REPRODUCED = 0, /* ours agrees with the paper within the row's criterion */
-    CLI_REP_DIFFERS = 1,    /* computed, outside the criterion; the note says why */
-    CLI_REP_CANNOT = 2, /* the paper's value cannot be reproduced (inconsistent or missing data) */
-    CLI_REP_NOT_RUN = 3 /* our stage failed or is unavailable; the note says why */
-} cli_rep_verdict;
-
-#define CLI_REP_NVERDICTS 4
+/* Verdicts: the library's one vocabulary (lf_verdict, lf_verdict_name; repro.h). */
 
 /* One row of the reproduction table. Every text is complete prose; numbers
  * are kept beside their text for the CSV and JSON (NaN = none, written empty
  * or null, never as "nan"). */
 typedef struct cli_rep_row {
-    char id[16];             /* "R01" ... in order of the paper */
-    char source[64];         /* where the paper says it: "§6.1, Fig. 10(b)" */
-    char what[200];          /* the quantity */
-    char unit[24];           /* unit of paper_v / ours_v ("" for a qualitative row) */
-    char paper[96];          /* the paper's value as text */
-    double paper_v;          /* and as a number (NaN if qualitative) */
-    char ours[160];          /* our value as text */
-    double ours_v;           /* and as a number (NaN if qualitative or not computed) */
-    char diff[64];           /* ours - paper, absolute and relative, as text ("" if none) */
-    double diff_v;           /* ours - paper (NaN if none) */
-    double rel_v;            /* (ours - paper) / |paper| (NaN if none) */
-    char criterion[64];      /* what counts as reproduced, e.g. "within 5 %" */
-    cli_rep_verdict verdict; /* computed */
-    char note[1400];         /* why it differs, ERRATA item, assumptions */
-    char fig[40];            /* anchor of our figure that shows it ("" for none) */
+    char id[16];        /* "R01" ... in order of the paper */
+    char source[64];    /* where the paper says it: "§6.1, Fig. 10(b)" */
+    char what[200];     /* the quantity */
+    char unit[24];      /* unit of paper_v / ours_v ("" for a qualitative row) */
+    char paper[96];     /* the paper's value as text */
+    double paper_v;     /* and as a number (NaN if qualitative) */
+    char ours[160];     /* our value as text */
+    double ours_v;      /* and as a number (NaN if qualitative or not computed) */
+    char diff[64];      /* ours - paper, absolute and relative, as text ("" if none) */
+    double diff_v;      /* ours - paper (NaN if none) */
+    double rel_v;       /* (ours - paper) / |paper| (NaN if none) */
+    char criterion[64]; /* what counts as reproduced, e.g. "within 5 %" */
+    lf_verdict verdict; /* computed */
+    char note[1400];    /* why it differs, ERRATA item, assumptions */
+    char fig[40];       /* anchor of our figure that shows it ("" for none) */
 } cli_rep_row;
 
 /* A figure registered in the report. */
@@ -120,16 +96,18 @@ typedef struct cli_rep_fig {
 
 #define CLI_REP_MAX_FIGS 64
 
-/* The ballistic leap of the configured vehicle (wings off), computed once
- * and used by the leg, leap and animation sections. */
+/* The ballistic leap of the configured vehicle (wings off), run once by the
+ * library (lf_repro_ballistic_run) and used by the leg, leap and animation
+ * sections. */
 typedef struct cli_rep_leap {
     int ran;                     /* lf_leap_run returned LF_OK (whatever the outcome) */
     lf_leap_result res;          /* its result */
-    lf_leap_sample *s;           /* its samples (malloc'd) */
+    const lf_leap_sample *s;     /* its samples (of bal) */
     size_t n;                    /* number of samples */
     int have_chain;              /* chain built (poses can be drawn) */
     lf_leap_chain chain;         /* the vehicle as a mechanical chain */
     char why[LF_ERROR_MSG_SIZE]; /* why it did not run */
+    lf_repro_ballistic own;      /* the report's own run, when none was handed over */
 } cli_rep_leap;
 
 /* Everything the report carries while it is built. */
@@ -149,8 +127,8 @@ typedef struct cli_report {
     int stage_failed; /* number of stages that failed (reported in the page) */
     char tmpdir[4096];
     char err[LF_ERROR_MSG_SIZE];
-    cli_rep_leap leap;             /* the ballistic leap (cli_rep_leap_compute) */
-    const cli_report_cases *cases; /* the leap cases already flown, or NULL */
+    cli_rep_leap leap;           /* the ballistic leap (cli_rep_leap_compute) */
+    const lf_repro_results *res; /* the paper's cases already run, or NULL */
 } cli_report;
 
 /* Sections (each appends to r->body and r->rows; a stage failure is written
@@ -201,16 +179,15 @@ int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, c
 cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit);
 /* Compare ours with the paper's number: fills paper/ours/diff texts and the
  * verdict (reproduced when |ours - paper| <= rtol |paper|; otherwise
- * @p otherwise, CLI_REP_DIFFERS or CLI_REP_CANNOT). A non-finite @p ours gives
- * CLI_REP_NOT_RUN. @p sig: significant digits shown. */
+ * @p otherwise, LF_VERDICT_DIFFERS or LF_VERDICT_CANNOT). A non-finite @p ours gives
+ * LF_VERDICT_NOT_COMPUTED. @p sig: significant digits shown. */
 void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
-                         cli_rep_verdict otherwise);
+                         lf_verdict otherwise);
 void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* A row for a result the paper only plots: verdict "cannot be reproduced",
  * ours shown in figure @p fig and summarised by @p ours. */
 cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
                                  const char *fig, const char *ours);
-const char *cli_rep_verdict_name(cli_rep_verdict v);
 
 /* Render the table as HTML into r->body, and write CSV / Markdown files. */
 void cli_rep_repro_html(cli_report *r, cli_rep_buf *b);

@@ -4,12 +4,11 @@
  * leap), the animation of the leap and the first wing beats, and their rows
  * of the reproduction table (paper §6.2; ERRATA #13, #14).
  *
- * The cases are those of [run], defined once in the flight stage
- * (lf_paper_cases, lf_paper_case_run): for each leap case the spring is sized
- * for the case's lift-off speed, the wings flap at the case's frequency and
- * theta_a, and the whole pipeline leap -> flight runs. `leapflap run` flies
- * them itself and hands them over (cli_report_write_cases); otherwise they are
- * flown here. */
+ * The cases are those of [run], defined once in the library
+ * (include/leapflap/repro.h: lf_paper_cases, lf_repro_case_fly): for each leap case the spring is
+ * sized for the case's lift-off speed, the wings flap at the case's frequency and theta_a, and the
+ * whole pipeline leap -> flight runs. `leapflap run` flies them itself and hands them over
+ * (cli_report_write_cases); otherwise they are flown here. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,11 +21,11 @@
 
 #define DEG (180.0 / M_PI)
 
-#define FLIGHT_RTOL 0.10 /* our criterion for a flight outcome: within 10 % */
+#define FLIGHT_RTOL LF_REPRO_RTOL /* our criterion for a flight outcome: within 10 % */
 
 enum { CASE1 = LF_PAPER_CASE1, CASE1B = LF_PAPER_CASE1B, CASE2 = LF_PAPER_CASE2, NCASES = 3 };
 
-/* One leap case as the section draws it (a view of an cli_report_case). */
+/* One leap case as the section draws it (a view of an lf_repro_case). */
 typedef struct fcase {
     const char *id;    /* figure ids: flight-<id>-... */
     const char *label; /* legend text */
@@ -48,32 +47,6 @@ typedef struct fcase {
     char differ[256];                        /* ... in words */
 } fcase;
 
-int cli_report_case_fly(const lf_model *base, int other_rotation, cli_report_case *c)
-{
-    memset(&c->r, 0, sizeof c->r);
-    c->m = malloc(sizeof *c->m);
-    size_t cap = lf_paper_case_samples_bound(base);
-    c->s = c->m ? calloc(cap, sizeof *c->s) : NULL;
-    c->n = 0;
-    if (!c->m || !c->s) {
-        snprintf(c->r.why, sizeof c->r.why, "out of memory for %zu flight samples", cap);
-        return 0;
-    }
-    lf_paper_case_opts po = {c->s, cap, other_rotation};
-    if (lf_paper_case_run(base, &c->pc, &po, c->m, &c->r, NULL) == LF_OK) {
-        c->n = c->r.res.nsamples;
-    }
-    return c->r.ran;
-}
-
-void cli_report_case_free(cli_report_case *c)
-{
-    free(c->m);
-    free(c->s);
-    c->m = NULL;
-    c->s = NULL;
-}
-
 /* Speed and climb rate the case settled to: the steady state if reached,
  * else the mean over the last flap cycle (lf_paper_case_outcome). */
 static void case_outcome(const fcase *c, double *speed, double *climb, int *steady)
@@ -86,7 +59,7 @@ static void case_outcome(const fcase *c, double *speed, double *climb, int *stea
 static void inputs_note(cli_rep_row *w, const fcase *c)
 {
     if (c->ndiff) {
-        w->verdict = CLI_REP_NOT_RUN;
+        w->verdict = LF_VERDICT_INPUTS_DIFFER;
         cli_rep_row_note(w,
                          "Not the paper's case: the inputs differ (%s), so the paper's value is "
                          "not compared.",
@@ -126,7 +99,8 @@ static void outcome_note(cli_rep_row *w, const fcase *c)
  * its weight 0.660 N, and the thrust a steady climb needs, W sin(gamma). */
 static void paper_arithmetic_note(cli_rep_row *w, double V, double climb)
 {
-    const double W = 0.660, L = 0.5 * 1.25 * V * V * 0.0121 * 0.873;
+    const double W = LF_PAPER_WEIGHT_N,
+                 L = 0.5 * LF_PAPER_RHO_KG_M3 * V * V * LF_PAPER_AREA_M2 * LF_PAPER_CL;
     double gamma = asin(climb / V);
     cli_rep_row_note(w,
                      "By the paper's own numbers: its eq. (11) gives a lift of %.3f N at %.1f m/s "
@@ -139,7 +113,7 @@ static void paper_arithmetic_note(cli_rep_row *w, double V, double climb)
  * with the outcome in words (never a made-up number). */
 static void flight_compare(cli_rep_row *w, const fcase *c, double paper, double ours)
 {
-    cli_rep_row_compare(w, paper, ours, FLIGHT_RTOL, 3, CLI_REP_DIFFERS);
+    cli_rep_row_compare(w, paper, ours, FLIGHT_RTOL, 3, LF_VERDICT_DIFFERS);
     if (c->ran && !isfinite(ours)) {
         const lf_flight_result *f = &c->res.flight;
         if (c->res.lifted_off && f->outcome == LF_OUT_TIME_LIMIT) {
@@ -147,14 +121,14 @@ static void flight_compare(cli_rep_row *w, const fcase *c, double paper, double 
              * mean to compare, which says nothing about the flight */
             snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
                      f->event_time_s);
-            w->verdict = CLI_REP_NOT_RUN;
+            w->verdict = LF_VERDICT_NOT_COMPUTED;
             cli_rep_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
                                 "lengthen [run] t_end_s.");
             return;
         }
         snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
                  lf_flight_outcome_name(f->outcome), f->event_time_s);
-        w->verdict = CLI_REP_DIFFERS;
+        w->verdict = LF_VERDICT_DIFFERS;
     }
 }
 
@@ -196,21 +170,21 @@ static void case_rows(cli_report *r, const fcase *cs)
                 const lf_flight_result *f = &c1->res.flight;
                 int climbing =
                     cl > 0 && (f->outcome == LF_OUT_STEADY || f->outcome == LF_OUT_TIME_LIMIT);
-                w->verdict = climbing ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+                w->verdict = climbing ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
                 if (isfinite(cl)) {
                     snprintf(w->ours, sizeof w->ours, "%s at t = %.2f s; climb %.2f m/s at the end",
                              lf_flight_outcome_name(f->outcome), f->event_time_s, cl);
                 } else if (f->outcome == LF_OUT_TIME_LIMIT) {
                     snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
                              f->event_time_s);
-                    w->verdict = CLI_REP_NOT_RUN;
+                    w->verdict = LF_VERDICT_NOT_COMPUTED;
                 } else {
                     snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
                              lf_flight_outcome_name(f->outcome), f->event_time_s);
                 }
             } else {
                 snprintf(w->ours, sizeof w->ours, "not computed");
-                w->verdict = CLI_REP_NOT_RUN;
+                w->verdict = LF_VERDICT_NOT_COMPUTED;
             }
             snprintf(w->criterion, sizeof w->criterion, "airborne and climbing at the end");
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
@@ -275,10 +249,10 @@ static void case_rows(cli_report *r, const fcase *cs)
             if (c2->ran) {
                 const lf_flight_result *f = &c2->res.flight;
                 snprintf(w->ours, sizeof w->ours, "%s", lf_flight_outcome_name(f->outcome));
-                w->verdict = f->steady.reached ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+                w->verdict = f->steady.reached ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
             } else {
                 snprintf(w->ours, sizeof w->ours, "not computed");
-                w->verdict = CLI_REP_NOT_RUN;
+                w->verdict = LF_VERDICT_NOT_COMPUTED;
             }
             snprintf(w->criterion, sizeof w->criterion, "steady-state criterion of docs/flight.md");
             outcome_note(w, c2);
@@ -298,7 +272,7 @@ static void case_rows(cli_report *r, const fcase *cs)
                  "\"attains a steady-state flight which almost equals "
                  "its initial velocity\"");
         snprintf(w->ours, sizeof w->ours, "not run (the text's cases are run instead)");
-        w->verdict = CLI_REP_CANNOT;
+        w->verdict = LF_VERDICT_CANNOT;
         cli_rep_row_note(w,
                          "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
                          "text (8.8 m/s at 1 Hz, 9.2 m/s at 5 Hz), which is where outcomes are "
@@ -308,54 +282,7 @@ static void case_rows(cli_report *r, const fcase *cs)
 
 /* ---- wings flapping, no leap -------------------------------------------------- */
 
-typedef struct noleap {
-    int n, ran, lifted;
-    double f[200], carry[200], height[200];
-    char why[LF_ERROR_MSG_SIZE];
-} noleap;
-
-static void noleap_run(const lf_model *base, noleap *nl)
-{
-    memset(nl, 0, sizeof *nl);
-    const lf_run_def *rn = &base->run;
-    lf_model *m = malloc(sizeof *m);
-    if (!m) {
-        snprintf(nl->why, sizeof nl->why, "out of memory");
-        return;
-    }
-    int n = rn->no_leap_count < 200 ? rn->no_leap_count : 200;
-    for (int i = 0; i < n; i++) {
-        *m = *base;
-        double f =
-            n > 1 ? rn->no_leap_min_hz + (rn->no_leap_max_hz - rn->no_leap_min_hz) * i / (n - 1)
-                  : rn->no_leap_min_hz;
-        m->wing.frequency_hz = f;
-        m->flight.start = LF_START_GROUND;
-        m->flight.t_end_s = rn->no_leap_time_s;
-        if (m->drive.schedule == LF_DRIVE_OFF) {
-            m->drive.schedule = LF_DRIVE_CONSTANT; /* the case is about flapping wings */
-        }
-        m->drive.start = LF_DRIVE_AT_LIFTOFF; /* no stance: the drive starts at t = 0 */
-        lf_pipeline_result res;
-        lf_error err;
-        lf_error_clear(&err);
-        if (lf_pipeline_run(m, NULL, &res, &err) != LF_OK) {
-            snprintf(nl->why, sizeof nl->why, "at %.2f Hz: %.400s", f, err.msg);
-            break;
-        }
-        nl->f[nl->n] = f;
-        nl->carry[nl->n] = res.flight.max_carry_fraction;
-        nl->height[nl->n] = res.flight.max_z_m - m->flight.ground_z_m;
-        if (nl->height[nl->n] > m->flight.liftoff_height_m) {
-            nl->lifted++;
-        }
-        nl->n++;
-    }
-    nl->ran = nl->n > 0;
-    free(m);
-}
-
-static void noleap_row(cli_report *r, const noleap *nl)
+static void noleap_row(cli_report *r, const lf_repro_noleap *nl)
 {
     cli_rep_row *w =
         cli_rep_row_add(r, "§6.1", "wings flapping, no leap: lift-off at some frequency?", "");
@@ -366,7 +293,7 @@ static void noleap_row(cli_report *r, const noleap *nl)
     snprintf(w->fig, sizeof w->fig, "flight-noleap");
     if (!nl->ran) {
         snprintf(w->ours, sizeof w->ours, "not computed");
-        w->verdict = CLI_REP_NOT_RUN;
+        w->verdict = LF_VERDICT_NOT_COMPUTED;
         cli_rep_row_note(w, "%.500s", nl->why);
         return;
     }
@@ -378,15 +305,12 @@ static void noleap_row(cli_report *r, const noleap *nl)
              nl->n, nl->f[0], nl->f[nl->n - 1]);
     w->ours_v = nl->lifted;
     snprintf(w->criterion, sizeof w->criterion, "no frequency lifts off");
-    w->verdict = nl->lifted == 0 ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+    w->verdict = nl->lifted == 0 ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
     cli_rep_row_note(w,
                      "Vehicle at rest on the ground, wings flapping from t = 0; the largest "
                      "cycle-mean vertical aerodynamic force was %.2f of the weight. The paper ran "
                      "up to 18 Hz (its sweep range).",
                      cmax);
-    if (nl->why[0]) {
-        cli_rep_row_note(w, "Stopped early: %.300s", nl->why);
-    }
 }
 
 static void sweep_range_row(cli_report *r)
@@ -423,7 +347,7 @@ static void sweep_range_row(cli_report *r)
     }
     snprintf(w->ours, sizeof w->ours, "accepted: %s, %s, %s %s", txt[0], txt[1], txt[2], "rad");
     snprintf(w->criterion, sizeof w->criterion, "the ranges are valid inputs");
-    w->verdict = okc ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+    w->verdict = okc ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
     cli_rep_row_note(w,
                      "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
                      "flight.speed0_m_s=0.05:20:100 --vary wing.theta_a_deg=0:10:11` runs the "
@@ -631,7 +555,7 @@ static void handover_figures(cli_report *r, const fcase *cs)
     }
 }
 
-static void noleap_figure(cli_report *r, const noleap *nl)
+static void noleap_figure(cli_report *r, const lf_repro_noleap *nl)
 {
     if (!nl->ran || nl->n < 1) {
         return;
@@ -791,23 +715,29 @@ void cli_rep_section_flight(cli_report *r)
     lf_paper_case pcs[NCASES];
     lf_paper_cases(rn, pcs);
     char lab[NCASES][64];
-    cli_report_cases own;
-    memset(&own, 0, sizeof own);
-    const cli_report_cases *src = r->cases ? r->cases : &own;
+    /* the paper's cases: run by `leapflap run` and handed over, or run here by the same
+     * library functions (repro.h) */
+    lf_repro_results *own = calloc(1, sizeof *own);
+    if (!own) {
+        cli_rep_notice(r, "fail", "The flights: out of memory.");
+        r->stage_failed++;
+        return;
+    }
+    const lf_repro_results *src = r->res ? r->res : own;
     fcase cs[NCASES];
     memset(cs, 0, sizeof cs);
     for (int c = 0; c < NCASES; c++) {
         snprintf(lab[c], sizeof lab[c], "%.3g m/s leap, %.3g Hz", pcs[c].liftoff_m_s,
                  pcs[c].frequency_hz);
-        if (!r->cases) {
-            own.c[c].pc = pcs[c];
-            own.c[c].wanted = pcs[c].liftoff_m_s > 0;
-            if (own.c[c].wanted) {
+        if (!r->res) {
+            own->c[c].pc = pcs[c];
+            own->c[c].wanted = pcs[c].liftoff_m_s > 0;
+            if (own->c[c].wanted) {
                 cli_info(r->o, "report section: flight %s", lab[c]);
-                cli_report_case_fly(m, 0, &own.c[c]);
+                lf_repro_case_fly(m, 0, &own->c[c]);
             }
         }
-        const cli_report_case *q = &src->c[c];
+        const lf_repro_case *q = &src->c[c];
         fcase *f = &cs[c];
         f->id = q->pc.id;
         f->label = lab[c];
@@ -830,11 +760,11 @@ void cli_rep_section_flight(cli_report *r)
         f->wing = q->r.wing;
         f->ndiff = lf_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
     }
-    noleap nl;
-    memset(&nl, 0, sizeof nl);
-    if (rn->no_leap) {
+    const lf_repro_noleap *nl = &src->nl;
+    if (rn->no_leap && !(r->res && r->res->have_noleap)) {
         cli_info(r->o, "report section: wings on, no leap (%d frequencies)", rn->no_leap_count);
-        noleap_run(m, &nl);
+        lf_repro_noleap_run(m, &own->nl, NULL);
+        nl = &own->nl;
     }
 
     cli_rep_section_begin(
@@ -846,7 +776,7 @@ void cli_rep_section_flight(cli_report *r)
         "declared when the cycle-averaged airspeed and climb rate stop changing.");
     case_rows(r, cs);
     if (rn->no_leap) {
-        noleap_row(r, &nl);
+        noleap_row(r, nl);
     }
     sweep_range_row(r);
 
@@ -896,10 +826,10 @@ void cli_rep_section_flight(cli_report *r)
     speeds_figure(r, cs);
     handover_figures(r, cs);
     if (rn->no_leap) {
-        if (nl.ran) {
-            noleap_figure(r, &nl);
+        if (nl->ran) {
+            noleap_figure(r, nl);
         } else {
-            cli_rep_notice(r, "fail", "Wings on, no leap: not computed (%s).", nl.why);
+            cli_rep_notice(r, "fail", "Wings on, no leap: not computed (%s).", nl->why);
         }
     }
     cli_rep_figs_end(r);
@@ -921,6 +851,7 @@ void cli_rep_section_flight(cli_report *r)
     }
     cli_rep_section_end(r);
     for (int c = 0; c < NCASES; c++) {
-        cli_report_case_free(&own.c[c]);
+        lf_repro_case_free(&own->c[c]);
     }
+    free(own);
 }

@@ -12,32 +12,16 @@
 
 #define DEG (180.0 / M_PI)
 
-/* What the paper reports for the leap (§6.1 unless noted). */
-#define PAPER_PEAK_SPEED_M_S 12.2  /* "to a peak of 12.2 m/s", Fig. 10(b) */
-#define PAPER_PEAK_TIME_S 0.25     /* "in a brief time frame of 0.25 seconds" */
-#define PAPER_LEAP_TIME_S 0.005    /* "the time of leaping, which is five milliseconds" */
-#define PAPER_APEX_M 0.86          /* "maximum height of 0.86 metres", Fig. 10(a) */
-#define PAPER_PEAK_KE_J 0.81862    /* "kinetic energy peaks at 0.81862 Newton-meter", Fig. 10(c) */
-#define PAPER_LEAP_ANGLE_DEG 45.0  /* "a 45-degree leap angle" */
-#define PAPER_DESIGN_SPEED_M_S 10. /* "lift-off velocity has been chosen as 10 m/s" */
-#define PAPER_K_NM_RAD 1.6         /* "... which yields ... k of 1.6 N*m/rad" */
-#define PAPER_THETA_MAX_RAD 2.6    /* "theta_max is 2.6 radians" */
-#define PAPER_PRELOAD_NM 4.32      /* "the preload torque is 4.32 N*m" */
-#define PAPER_SPRING_J 5.832       /* "E = 1/2 k(theta_max) ... 5.832 joules" */
-#define PAPER_BODY_KG 0.055        /* Table 1 */
-#define PAPER_LEG_KG 0.011         /* Table 1, and "the model weighs about 11 grams" */
-#define PAPER_WEIGHT_N 0.660       /* Table 1 */
-#define PAPER_ABSTRACT_KG 0.030    /* abstract: "the 30-gram flapping-wing aerial vehicle" */
-#define PAPER_GRF_BW 4.0           /* §2: pigeon ground reaction "about quadruple its weight" */
+/* What the paper reports for the leap: LF_PAPER_* (include/leapflap/repro.h). */
 
 /* Criteria: the paper's own arithmetic within 1 %; an outcome of the model
  * (the leap, the sized spring) within 10 %, as `leapflap run` judges them. */
 #define RTOL_ARITH 0.01
-#define RTOL_MODEL 0.10
+#define RTOL_MODEL LF_REPRO_RTOL
 
 void cli_rep_leap_free(cli_rep_leap *l)
 {
-    free(l->s);
+    lf_repro_ballistic_free(&l->own);
     l->s = NULL;
     l->n = 0;
 }
@@ -54,25 +38,22 @@ void cli_rep_leap_compute(cli_report *r)
         return;
     }
     L->have_chain = 1;
-    size_t cap = lf_leap_samples_bound(&m->leap);
-    if (cap > 2000000) {
-        cap = 2000000;
+    /* the ballistic leap, one definition: `leapflap run`'s (handed over) or our own run
+     * of the same library function */
+    const lf_repro_ballistic *b = &L->own;
+    if (r->res && r->res->have_ballistic) {
+        b = &r->res->bal;
+    } else {
+        lf_repro_ballistic_run(m, &L->own, NULL);
     }
-    L->s = calloc(cap ? cap : 1, sizeof *L->s);
-    if (!L->s) {
-        snprintf(L->why, sizeof L->why, "out of memory for %zu leap samples", cap);
-        return;
-    }
-    lf_leap_opts lo;
-    lf_leap_opts_default(&lo);
-    lo.samples = L->s;
-    lo.samples_cap = cap;
-    if (lf_leap_run(&m->leg, &m->body, &m->spring, &m->leap, &lo, &L->res, &err) != LF_OK) {
-        snprintf(L->why, sizeof L->why, "%s", err.msg);
+    if (!b->leap_ran) {
+        snprintf(L->why, sizeof L->why, "%s", b->why);
         return;
     }
     L->ran = 1;
-    L->n = L->res.nsamples;
+    L->res = b->leap;
+    L->s = b->leap_s;
+    L->n = b->leap_n;
 }
 
 /* R^2 of a least-squares line through the stance speed: 1 for constant acceleration. */
@@ -127,8 +108,8 @@ static void leap_rows(cli_report *r)
     double mass = ok ? res->mass_kg : NAN;
     cli_rep_row *w = cli_rep_row_add(r, "Table 1", "vehicle mass: body 55 g + leg 11 g", "g");
     if (w) {
-        cli_rep_row_compare(w, 1e3 * (PAPER_BODY_KG + PAPER_LEG_KG), 1e3 * mass, RTOL_ARITH, 4,
-                            CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, 1e3 * (LF_PAPER_BODY_KG + LF_PAPER_LEG_KG), 1e3 * mass, RTOL_ARITH,
+                            4, LF_VERDICT_DIFFERS);
         cli_rep_row_note(w,
                          "ERRATA #5: the 66 g of Table 1 is the model's mass. Ours: body %s g "
                          "([body] mass_kg) + %g leg(s) of %s g (hollow carbon-fibre tubes and "
@@ -138,22 +119,22 @@ static void leap_rows(cli_report *r)
     }
     w = cli_rep_row_add(r, "Table 1; §6.1", "leg mass (\"the model weighs about 11 grams\")", "g");
     if (w) {
-        cli_rep_row_compare(w, 1e3 * PAPER_LEG_KG, 1e3 * (mass - m->body.mass_kg), 0.05, 3,
-                            CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, 1e3 * LF_PAPER_LEG_KG, 1e3 * (mass - m->body.mass_kg), 0.05, 3,
+                            LF_VERDICT_DIFFERS);
         cli_rep_row_note(w, "Leg links as hollow carbon-fibre tubes with joint masses "
                             "(docs/linkage.md); the paper gives no tube sizes.");
     }
     w = cli_rep_row_add(r, "abstract",
                         "vehicle mass (\"the 30-gram flapping-wing aerial vehicle\")", "g");
     if (w) {
-        cli_rep_row_compare(w, 1e3 * PAPER_ABSTRACT_KG, 1e3 * mass, 0.05, 4, CLI_REP_CANNOT);
+        cli_rep_row_compare(w, 1e3 * LF_PAPER_ABSTRACT_KG, 1e3 * mass, 0.05, 4, LF_VERDICT_CANNOT);
         cli_rep_row_note(w,
                          "ERRATA #5: the abstract's 30 g contradicts Table 1 (55 g + 11 g = 66 g); "
                          "we model Table 1.");
     }
     w = cli_rep_row_add(r, "Table 1", "total weight", "N");
     if (w) {
-        cli_rep_row_compare(w, PAPER_WEIGHT_N, mass * LF_G0, RTOL_ARITH, 4, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, LF_PAPER_WEIGHT_N, mass * LF_G0, RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
         cli_rep_row_note(w, "ERRATA #5: 0.660 N corresponds to 67.3 g, not the 66 g of the same "
                             "table (g = 9.81 m/s²); the weight follows from the mass here.");
     }
@@ -163,7 +144,7 @@ static void leap_rows(cli_report *r)
     w = cli_rep_row_add(r, "§6.1", "spring maximum twist theta_max", "rad");
     if (w) {
         double wind = s0 ? s0->twist_rad : NAN;
-        cli_rep_row_compare(w, PAPER_THETA_MAX_RAD, wind, 0.005, 3, CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_THETA_MAX_RAD, wind, 0.005, 3, LF_VERDICT_CANNOT);
         cli_rep_row_note(w, "ERRATA #4: the printed 2.6 rad contradicts the paper's own 4.32 N·m "
                             "and 5.832 J, which both follow from 2.7 rad with k = 1.6 N·m/rad; 2.7 "
                             "is the default ([spring] windup_rad; --set spring.windup_rad=2.6 runs "
@@ -171,15 +152,15 @@ static void leap_rows(cli_report *r)
     }
     w = cli_rep_row_add(r, "§6.1", "spring preload torque at the crouch", "N*m");
     if (w) {
-        cli_rep_row_compare(w, PAPER_PRELOAD_NM, s0 ? s0->spring_torque_Nm / legs : NAN, RTOL_ARITH,
-                            4, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, LF_PAPER_PRELOAD_NM, s0 ? s0->spring_torque_Nm / legs : NAN,
+                            RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
         cli_rep_row_note(w, "k x twist at the crouch, per leg. 1.6 x 2.6 = 4.16 N·m; 1.6 x 2.7 = "
                             "4.32 N·m (ERRATA #4).");
     }
     w = cli_rep_row_add(r, "§6.1", "elastic energy stored in the spring", "J");
     if (w) {
-        cli_rep_row_compare(w, PAPER_SPRING_J, ok ? res->spring_initial_J / legs : NAN, RTOL_ARITH,
-                            4, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, LF_PAPER_SPRING_J, ok ? res->spring_initial_J / legs : NAN,
+                            RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
         cli_rep_row_note(w, "The printed formula E = ½k(theta_max) lacks the square (ERRATA #4): "
                             "½ 1.6 2.6² = 5.408 J, ½ 1.6 2.7² = 5.832 J. Per leg.");
     }
@@ -195,16 +176,16 @@ static void leap_rows(cli_report *r)
         lf_error_clear(&err);
         memset(&sz, 0, sizeof sz);
         lf_status st = lf_leap_size_spring(&m->leg, &m->body, &m->spring, &ld,
-                                           PAPER_DESIGN_SPEED_M_S, &sized, &sz, &err);
+                                           LF_PAPER_DESIGN_SPEED_M_S, &sized, &sz, &err);
         if (st == LF_OK && sz.found) {
-            cli_rep_row_compare(w, PAPER_K_NM_RAD, sz.value, RTOL_MODEL, 3, CLI_REP_DIFFERS);
+            cli_rep_row_compare(w, LF_PAPER_K_NM_RAD, sz.value, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
             cli_rep_row_note(w,
                              "Our spring sizing (Brent's method on the lift-off speed, windup "
                              "%s rad kept) gives %s m/s with this stiffness.",
                              cli_rep_num(a, sizeof a, s0 ? s0->twist_rad : m->spring.windup_rad, 3),
                              cli_rep_num(b, sizeof b, sz.speed_m_s, 4));
         } else {
-            cli_rep_row_compare(w, PAPER_K_NM_RAD, NAN, RTOL_MODEL, 3, CLI_REP_DIFFERS);
+            cli_rep_row_compare(w, LF_PAPER_K_NM_RAD, NAN, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
             cli_rep_row_note(w, "Sizing failed: %.300s", sz.reason[0] ? sz.reason : err.msg);
         }
     }
@@ -216,7 +197,7 @@ static void leap_rows(cli_report *r)
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(b)", "peak launch velocity (wings off)", "m/s");
     if (w) {
-        cli_rep_row_compare(w, PAPER_PEAK_SPEED_M_S, peak_v, RTOL_MODEL, 3, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, LF_PAPER_PEAK_SPEED_M_S, peak_v, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
         snprintf(w->fig, sizeof w->fig, "leap-speed");
         if (lifted) {
             cli_rep_row_note(
@@ -237,32 +218,33 @@ static void leap_rows(cli_report *r)
     }
     w = cli_rep_row_add(r, "§6.1", "leap angle (direction of the lift-off velocity)", "deg");
     if (w) {
-        cli_rep_row_compare(w, PAPER_LEAP_ANGLE_DEG, lifted ? res->liftoff_angle_rad * DEG : NAN,
-                            RTOL_MODEL, 3, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, LF_PAPER_LEAP_ANGLE_DEG, lifted ? res->liftoff_angle_rad * DEG : NAN,
+                            RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
         cli_rep_row_note(w, "Set by the foot inclination [leap] foot_angle_rad and the leg's "
                             "geometry; the paper does not give its leg pose.");
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(b)", "time to reach the peak velocity", "s");
     if (w) {
-        cli_rep_row_compare(w, PAPER_PEAK_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL, 3,
-                            CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_PEAK_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL,
+                            3, LF_VERDICT_CANNOT);
         cli_rep_row_note(w, "Ours is the stance time, from the crouch to lift-off, out of the "
                             "dynamics. ERRATA #9: 12.2 m/s in 0.25 s is 48.8 m/s² (about 5 g); the "
                             "same paragraph calls the leap 5 ms, so the two cannot both hold.");
     }
     w = cli_rep_row_add(r, "§6.1", "\"time of leaping, which is five milliseconds\"", "s");
     if (w) {
-        cli_rep_row_compare(w, PAPER_LEAP_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL, 3,
-                            CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_LEAP_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL,
+                            3, LF_VERDICT_CANNOT);
         cli_rep_row_note(w, "ERRATA #9: 12.2 m/s in 5 ms would be about 250 g; the stance time "
                             "comes out of the dynamics, it is not set.");
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(a)", "maximum height of the ballistic leap", "m");
     if (w) {
-        cli_rep_row_compare(w, PAPER_APEX_M, lifted && res->apex_reached ? res->apex_height_m : NAN,
-                            RTOL_MODEL, 3, CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_APEX_M,
+                            lifted && res->apex_reached ? res->apex_height_m : NAN, RTOL_MODEL, 3,
+                            LF_VERDICT_CANNOT);
         snprintf(w->fig, sizeof w->fig, "leap-height");
-        double v45 = PAPER_PEAK_SPEED_M_S * sin(45.0 / DEG);
+        double v45 = LF_PAPER_PEAK_SPEED_M_S * sin(45.0 / DEG);
         cli_rep_row_note(w,
                          "ERRATA #8: 12.2 m/s at 45° rises %s m; 0.86 m needs 5.8 m/s. The "
                          "paper's apex contradicts its own lift-off velocity.",
@@ -270,8 +252,8 @@ static void leap_rows(cli_report *r)
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(c)", "peak kinetic energy", "J");
     if (w) {
-        cli_rep_row_compare(w, PAPER_PEAK_KE_J, lifted ? max_kinetic(L) : NAN, RTOL_MODEL, 4,
-                            CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_PEAK_KE_J, lifted ? max_kinetic(L) : NAN, RTOL_MODEL, 4,
+                            LF_VERDICT_CANNOT);
         snprintf(w->fig, sizeof w->fig, "leap-energy");
         cli_rep_row_note(w, "ERRATA #7: ½ 0.066 12.2² = 4.91 J; 0.8186 J corresponds to 4.98 m/s "
                             "for 66 g. The kinetic-energy and velocity figures cannot both hold.");
@@ -283,7 +265,8 @@ static void leap_rows(cli_report *r)
         "1");
     if (w) {
         snprintf(w->paper, sizeof w->paper, "linear (R² = 1)");
-        cli_rep_row_compare(w, 1.0, lifted ? stance_linearity(L) : NAN, 0.02, 4, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, 1.0, lifted ? stance_linearity(L) : NAN, 0.02, 4,
+                            LF_VERDICT_DIFFERS);
         snprintf(w->criterion, sizeof w->criterion, "R² >= 0.98");
         snprintf(w->fig, sizeof w->fig, "leap-stance");
         cli_rep_row_note(w,
@@ -294,8 +277,8 @@ static void leap_rows(cli_report *r)
     w = cli_rep_row_add(r, "§2 (pigeon [11])", "peak ground reaction in body weights", "1");
     if (w) {
         snprintf(w->paper, sizeof w->paper, "about 4 body weights (bird)");
-        cli_rep_row_compare(w, PAPER_GRF_BW, lifted ? res->peak_grf_bw : NAN, 0.25, 3,
-                            CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, LF_PAPER_GRF_BW, lifted ? res->peak_grf_bw : NAN, 0.25, 3,
+                            LF_VERDICT_DIFFERS);
         snprintf(w->fig, sizeof w->fig, "leap-stance");
         cli_rep_row_note(
             w,
@@ -360,7 +343,7 @@ static void leap_figures(cli_report *r)
     /* Fig. 10(a): height */
     {
         double apex_x[1] = {res->apex_time_s}, apex_y[1] = {res->apex_height_m};
-        double paper_y[2] = {PAPER_APEX_M, PAPER_APEX_M};
+        double paper_y[2] = {LF_PAPER_APEX_M, LF_PAPER_APEX_M};
         cli_series s[3] = {{t, z, n, "height of the vehicle CG", 0},
                            {ref_t, paper_y, 2, "paper: maximum height 0.86 m", 2},
                            {apex_x, apex_y, res->apex_reached ? 1 : 0, "apex (event)", 3}};
@@ -391,9 +374,9 @@ static void leap_figures(cli_report *r)
     }
     /* Fig. 10(b): speed */
     {
-        double paper_y[2] = {PAPER_PEAK_SPEED_M_S, PAPER_PEAK_SPEED_M_S};
+        double paper_y[2] = {LF_PAPER_PEAK_SPEED_M_S, LF_PAPER_PEAK_SPEED_M_S};
         double vl[2] = {0.0, res->liftoff_speed_m_s};
-        double ppx[1] = {PAPER_PEAK_TIME_S}, ppy[1] = {PAPER_PEAK_SPEED_M_S};
+        double ppx[1] = {LF_PAPER_PEAK_TIME_S}, ppy[1] = {LF_PAPER_PEAK_SPEED_M_S};
         cli_series s[4] = {{t, v, n, "speed of the vehicle CG", 0},
                            {ref_t, paper_y, 2, "paper: peak 12.2 m/s", 2},
                            {ppx, ppy, 1, "paper: peak reached at 0.25 s", 3},
@@ -411,7 +394,7 @@ static void leap_figures(cli_report *r)
     }
     /* Fig. 10(c): energies */
     {
-        double paper_y[2] = {PAPER_PEAK_KE_J, PAPER_PEAK_KE_J};
+        double paper_y[2] = {LF_PAPER_PEAK_KE_J, LF_PAPER_PEAK_KE_J};
         cli_series s[5] = {{t, ke, n, "kinetic", 0},
                            {t, se, n, "spring", 1},
                            {t, ge, n, "gravitational (from the crouch)", 0},
@@ -440,7 +423,7 @@ static void leap_figures(cli_report *r)
             for (int i = 0; i < ns; i++) {
                 tms[i] = 1e3 * t[i];
             }
-            double bw_x[2] = {tms[0], tms[ns - 1]}, bw_y[2] = {PAPER_GRF_BW, PAPER_GRF_BW};
+            double bw_x[2] = {tms[0], tms[ns - 1]}, bw_y[2] = {LF_PAPER_GRF_BW, LF_PAPER_GRF_BW};
             cli_series s[6] = {{tms, gn, ns, "normal", 0},
                                {tms, gt, ns, "tangential", 1},
                                {bw_x, bw_y, 2, "pigeon: about 4 body weights", 2},

@@ -108,7 +108,7 @@ static void linkage_rows(cli_report *r)
         snprintf(w->paper, sizeof w->paper, "K1 = da, K2 = dc, K3 = 2ac(a²-b²+c²+d²)");
         snprintf(w->ours, sizeof w->ours, "K1 = d/a = %.4f, K2 = d/c = %.4f, K3 = %.4f", k.K1, k.K2,
                  k.K3);
-        w->verdict = CLI_REP_CANNOT;
+        w->verdict = LF_VERDICT_CANNOT;
         cli_rep_row_note(w, "ERRATA #1: with the printed products eqs. (2)-(4) do not yield link "
                             "lengths; we implement the standard (Norton) form K1 = d/a, K2 = d/c, "
                             "K3 = (a²-b²+c²+d²)/(2ac), shown here for the analytical linkage.");
@@ -121,8 +121,8 @@ static void linkage_rows(cli_report *r)
         snprintf(w->paper, sizeof w->paper, "Grashof type III");
         snprintf(w->ours, sizeof w->ours, "%s", txt);
         w->ours_v = margin;
-        w->verdict =
-            grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_CANNOT : CLI_REP_NOT_RUN);
+        w->verdict = grashof == 1 ? LF_VERDICT_REPRODUCED
+                                  : (grashof == 0 ? LF_VERDICT_CANNOT : LF_VERDICT_NOT_COMPUTED);
         cli_rep_row_note(
             w, "ERRATA #2: s+l = 83.21 mm > p+q = 83.01 mm, so the printed lengths form a "
                "non-Grashof triple rocker; the label \"Grashof type III\" contradicts "
@@ -136,8 +136,8 @@ static void linkage_rows(cli_report *r)
         snprintf(w->paper, sizeof w->paper, "verifies the graphical linkage (Grashof type III)");
         snprintf(w->ours, sizeof w->ours, "%s", txt);
         w->ours_v = margin;
-        w->verdict =
-            grashof == 1 ? CLI_REP_REPRODUCED : (grashof == 0 ? CLI_REP_DIFFERS : CLI_REP_NOT_RUN);
+        w->verdict = grashof == 1 ? LF_VERDICT_REPRODUCED
+                                  : (grashof == 0 ? LF_VERDICT_DIFFERS : LF_VERDICT_NOT_COMPUTED);
         cli_rep_row_note(w, "ERRATA #3: s+l = 83.14 mm < p+q = 83.15 mm, Grashof by 0.01 mm, "
                             "practically a change-point linkage; the two printed sets differ by up "
                             "to 0.14 mm (rocker) and straddle the Grashof boundary.");
@@ -328,7 +328,7 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     snprintf(w->diff, sizeof w->diff, "largest %.3f mm", dmax);
     w->diff_v = dmax;
     snprintf(w->criterion, sizeof w->criterion, "each within 0.05 mm");
-    w->verdict = dmax <= 0.05 ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+    w->verdict = dmax <= 0.05 ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
     cli_rep_row_note(w,
                      "Function generation with the corrected Freudenstein equation through the "
                      "(theta2, theta4) pairs of the configured leg's crouch, mid-stroke and "

@@ -9,13 +9,16 @@
 #include "outfile.h"
 #include "report.h"
 
-static const char *const k_verdict_name[CLI_REP_NVERDICTS] = {
-    "reproduced", "differs", "cannot be reproduced", "not computed"};
-static const char *const k_verdict_class[CLI_REP_NVERDICTS] = {"ok", "diff", "cannot", "notrun"};
+/* the verdicts' names are the library's (lf_verdict_name); their CSS classes */
+static const char *const k_verdict_class[LF_NVERDICTS] = {"ok", "diff", "cannot", "notrun",
+                                                          "notrun"};
 
-const char *cli_rep_verdict_name(cli_rep_verdict v)
+/* Whether the tallies list verdict @p v with count @p n: every verdict of the
+ * report's own rows always, "inputs differ" (a case moved off the paper's
+ * inputs) only when it occurs. */
+static int tally_shows(int v, int n)
 {
-    return (v >= 0 && v < CLI_REP_NVERDICTS) ? k_verdict_name[v] : "?";
+    return v != LF_VERDICT_INPUTS_DIFFER || n > 0;
 }
 
 cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit)
@@ -36,7 +39,7 @@ cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what
     snprintf(row->what, sizeof row->what, "%s", what);
     snprintf(row->unit, sizeof row->unit, "%s", unit ? unit : "");
     row->paper_v = row->ours_v = row->diff_v = row->rel_v = NAN;
-    row->verdict = CLI_REP_NOT_RUN;
+    row->verdict = LF_VERDICT_NOT_COMPUTED;
     return row;
 }
 
@@ -48,7 +51,7 @@ cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *
         snprintf(w->paper, sizeof w->paper, "plotted only (no values in the text)");
         snprintf(w->ours, sizeof w->ours, "%s", ours);
         snprintf(w->fig, sizeof w->fig, "%s", fig);
-        w->verdict = CLI_REP_CANNOT;
+        w->verdict = LF_VERDICT_CANNOT;
         cli_rep_row_note(w,
                          "The figure's values are not in the paper's text and its image is not "
                          "available, so only what the text says about it can be compared; ours is "
@@ -74,7 +77,7 @@ void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...)
 }
 
 void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
-                         cli_rep_verdict otherwise)
+                         lf_verdict otherwise)
 {
     char a[48], b[48];
     const char *u = row->unit[0] && strcmp(row->unit, "1") != 0 ? row->unit : "";
@@ -89,7 +92,7 @@ void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rto
         if (!row->ours[0]) {
             snprintf(row->ours, sizeof row->ours, "not computed");
         }
-        row->verdict = CLI_REP_NOT_RUN;
+        row->verdict = LF_VERDICT_NOT_COMPUTED;
         return;
     }
     row->ours_v = ours;
@@ -107,21 +110,24 @@ void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rto
                  cli_rep_num(a, sizeof a, row->diff_v, 3), *u ? " " : "", u);
     }
     double tol = rtol * fabs(paper);
-    row->verdict = fabs(row->diff_v) <= tol ? CLI_REP_REPRODUCED : otherwise;
+    row->verdict = fabs(row->diff_v) <= tol ? LF_VERDICT_REPRODUCED : otherwise;
 }
 
 /* ---- HTML ---------------------------------------------------------------------- */
 
 void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
 {
-    int count[CLI_REP_NVERDICTS] = {0};
+    int count[LF_NVERDICTS] = {0};
     for (int i = 0; i < r->nrows; i++) {
         count[r->rows[i].verdict]++;
     }
     cli_rep_puts(b, "<p class=\"tally\">");
-    for (int v = 0; v < CLI_REP_NVERDICTS; v++) {
+    for (int v = 0; v < LF_NVERDICTS; v++) {
+        if (!tally_shows(v, count[v])) {
+            continue;
+        }
         cli_rep_printf(b, "<span class=\"badge %s\">%d %s</span> ", k_verdict_class[v], count[v],
-                       k_verdict_name[v]);
+                       lf_verdict_name(v));
     }
     cli_rep_printf(b, "of %d results the paper reports.</p>\n", r->nrows);
     cli_rep_puts(b,
@@ -148,7 +154,7 @@ void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
         cli_rep_puts(b, "</td><td class=\"num\">");
         cli_rep_esc(b, w->diff);
         cli_rep_printf(b, "</td><td><span class=\"badge %s\">%s</span>",
-                       k_verdict_class[w->verdict], k_verdict_name[w->verdict]);
+                       k_verdict_class[w->verdict], lf_verdict_name(w->verdict));
         if (w->criterion[0]) {
             cli_rep_puts(b, "<br><small>");
             cli_rep_esc(b, w->criterion);
@@ -214,7 +220,7 @@ int cli_rep_repro_write_csv(const cli_report *r, const char *dir)
         fputc(',', f);
         csv_text(f, w->criterion);
         fputc(',', f);
-        csv_text(f, k_verdict_name[w->verdict]);
+        csv_text(f, lf_verdict_name(w->verdict));
         fputc(',', f);
         csv_text(f, w->note);
         fputc(',', f);
@@ -246,13 +252,17 @@ int cli_rep_repro_write_md(const cli_report *r, const char *dir)
         return -1;
     }
     FILE *f = cli_out_fp(of);
-    int count[CLI_REP_NVERDICTS] = {0};
+    int count[LF_NVERDICTS] = {0};
     for (int i = 0; i < r->nrows; i++) {
         count[r->rows[i].verdict]++;
     }
-    fprintf(f, "%d rows: %d reproduced, %d differ, %d cannot be reproduced, %d not computed.\n\n",
-            r->nrows, count[CLI_REP_REPRODUCED], count[CLI_REP_DIFFERS], count[CLI_REP_CANNOT],
-            count[CLI_REP_NOT_RUN]);
+    fprintf(f, "%d rows: %d reproduced, %d differ, %d cannot be reproduced, %d not computed",
+            r->nrows, count[LF_VERDICT_REPRODUCED], count[LF_VERDICT_DIFFERS],
+            count[LF_VERDICT_CANNOT], count[LF_VERDICT_NOT_COMPUTED]);
+    if (tally_shows(LF_VERDICT_INPUTS_DIFFER, count[LF_VERDICT_INPUTS_DIFFER])) {
+        fprintf(f, ", %d inputs differ", count[LF_VERDICT_INPUTS_DIFFER]);
+    }
+    fputs(".\n\n", f);
     fprintf(f, "| # | where | quantity | paper | ours | difference | verdict | why / note |\n"
                "|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < r->nrows; i++) {
@@ -267,7 +277,7 @@ int cli_rep_repro_write_md(const cli_report *r, const char *dir)
         md_text(f, w->ours);
         fputs(" | ", f);
         md_text(f, w->diff);
-        fprintf(f, " | **%s**", k_verdict_name[w->verdict]);
+        fprintf(f, " | **%s**", lf_verdict_name(w->verdict));
         if (w->criterion[0]) {
             fputs(" (", f);
             md_text(f, w->criterion);
@@ -284,7 +294,7 @@ int cli_rep_repro_write_md(const cli_report *r, const char *dir)
 
 void cli_rep_repro_json(const cli_report *r, cli_json *obj)
 {
-    int count[CLI_REP_NVERDICTS] = {0};
+    int count[LF_NVERDICTS] = {0};
     cli_json *arr = cli_json_array(obj, "reproduction");
     for (int i = 0; i < r->nrows; i++) {
         const cli_rep_row *w = &r->rows[i];
@@ -301,7 +311,7 @@ void cli_rep_repro_json(const cli_report *r, cli_json *obj)
         cli_json_num(o, "difference", w->diff_v);
         cli_json_num(o, "relative_difference", w->rel_v);
         cli_json_str(o, "criterion", w->criterion);
-        cli_json_str(o, "verdict", k_verdict_name[w->verdict]);
+        cli_json_str(o, "verdict", lf_verdict_name(w->verdict));
         cli_json_str(o, "note", w->note);
         if (w->fig[0]) {
             cli_json_str(o, "figure", w->fig);
@@ -310,8 +320,9 @@ void cli_rep_repro_json(const cli_report *r, cli_json *obj)
         }
     }
     cli_json *c = cli_json_child(obj, "verdicts");
-    cli_json_int(c, "reproduced", count[CLI_REP_REPRODUCED]);
-    cli_json_int(c, "differs", count[CLI_REP_DIFFERS]);
-    cli_json_int(c, "cannot_be_reproduced", count[CLI_REP_CANNOT]);
-    cli_json_int(c, "not_computed", count[CLI_REP_NOT_RUN]);
+    cli_json_int(c, "reproduced", count[LF_VERDICT_REPRODUCED]);
+    cli_json_int(c, "differs", count[LF_VERDICT_DIFFERS]);
+    cli_json_int(c, "cannot_be_reproduced", count[LF_VERDICT_CANNOT]);
+    cli_json_int(c, "not_computed", count[LF_VERDICT_NOT_COMPUTED]);
+    cli_json_int(c, "inputs_differ", count[LF_VERDICT_INPUTS_DIFFER]);
 }

@@ -12,19 +12,8 @@
 
 #define DEG (180.0 / M_PI)
 
-/* The paper's MST case (§6.2) and weight determination (§5, Table 1). */
-#define PAPER_MST_HZ 15.0
-#define PAPER_MST_U_M_S 10.0
-#define PAPER_MST_AR 4.8
-#define PAPER_MST_STRIPS 12
-#define PAPER_CL 0.873
-#define PAPER_RHO 1.25
-#define PAPER_V_M_S 10.0
-#define PAPER_AREA_M2 0.0121
-#define PAPER_SPAN_M 0.45
-#define PAPER_CHORD_M 0.0752
-#define PAPER_WEIGHT_N 0.660
-#define PAPER_AOA_RAD (1.0 / 22.5)
+/* The paper's MST case (§6.2) and weight determination (§5, Table 1): LF_PAPER_*
+ * (include/leapflap/repro.h). */
 
 /* The wing run at the Fig. 12 condition. */
 typedef struct wing_run {
@@ -48,13 +37,13 @@ static int wing_run_do(const lf_model *m, wing_run *wr, char *why, size_t n)
 {
     memset(wr, 0, sizeof *wr);
     lf_wing_def wd = m->wing;
-    wd.frequency_hz = PAPER_MST_HZ;
-    wd.strips = PAPER_MST_STRIPS;
+    wd.frequency_hz = LF_PAPER_MST_HZ;
+    wd.strips = LF_PAPER_MST_STRIPS;
     wd.planform = LF_PLANFORM_ELLIPTICAL;
     double area = wd.area_m2 > 0.0 ? wd.area_m2 : wd.span_m * wd.span_m / wd.aspect_ratio;
     wd.area_m2 = area;
-    wd.aspect_ratio = PAPER_MST_AR;
-    wd.span_m = sqrt(PAPER_MST_AR * area);
+    wd.aspect_ratio = LF_PAPER_MST_AR;
+    wd.span_m = sqrt(LF_PAPER_MST_AR * area);
     lf_error err;
     lf_error_clear(&err);
     if (lf_wing_create(&wd, &m->air, &m->mst, &wr->w, &err) != LF_OK) {
@@ -63,7 +52,7 @@ static int wing_run_do(const lf_model *m, wing_run *wr, char *why, size_t n)
     }
     lf_wing_get_info(wr->w, &wr->info);
     wr->c = m->aerocase;
-    wr->c.speed_m_s = PAPER_MST_U_M_S;
+    wr->c.speed_m_s = LF_PAPER_MST_U_M_S;
     if (wr->c.cycles < 3) {
         wr->c.cycles = 3;
     }
@@ -144,7 +133,7 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
                            area, &wt, &err) != LF_OK) {
             wt = NAN;
         }
-        cli_rep_row_compare(w, PAPER_WEIGHT_N, wt, 0.01, 4, CLI_REP_DIFFERS);
+        cli_rep_row_compare(w, LF_PAPER_WEIGHT_N, wt, 0.01, 4, LF_VERDICT_DIFFERS);
         cli_rep_row_note(w,
                          "With the configured C_L = %s ([size] lift_coefficient), rho = %s kg/m³, "
                          "V = %s m/s and S = %s m² (paper: 0.873, 1.25, 10, 0.0121).",
@@ -155,9 +144,10 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
     }
     w = cli_rep_row_add(r, "§5", "lift coefficient at the angle of attack 1/22.5 rad", "1");
     if (w) {
-        cli_rep_row_compare(w, PAPER_CL, 2.0 * M_PI * PAPER_AOA_RAD, 0.05, 3, CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_CL, 2.0 * M_PI * LF_PAPER_AOA_RAD, 0.05, 3,
+                            LF_VERDICT_CANNOT);
         snprintf(w->ours, sizeof w->ours, "2 pi alpha = %.3f (thin aerofoil)",
-                 2.0 * M_PI * PAPER_AOA_RAD);
+                 2.0 * M_PI * LF_PAPER_AOA_RAD);
         cli_rep_row_note(w,
                          "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
                          "0.279); the weight 0.660 N follows from 0.873, which we take as a given "
@@ -166,23 +156,25 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
     w = cli_rep_row_add(r, "Table 1; §6.2",
                         "aspect ratio of the wing (span 0.45 m, area 0.0121 m²)", "1");
     if (w) {
-        cli_rep_row_compare(w, PAPER_MST_AR, PAPER_SPAN_M * PAPER_SPAN_M / PAPER_AREA_M2, 0.01, 3,
-                            CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_MST_AR,
+                            LF_PAPER_SPAN_M * LF_PAPER_SPAN_M / LF_PAPER_AREA_M2, 0.01, 3,
+                            LF_VERDICT_CANNOT);
         snprintf(w->ours, sizeof w->ours, "b²/S = %.1f from the paper's own span and area",
-                 PAPER_SPAN_M * PAPER_SPAN_M / PAPER_AREA_M2);
+                 LF_PAPER_SPAN_M * LF_PAPER_SPAN_M / LF_PAPER_AREA_M2);
         cli_rep_row_note(
             w,
             "ERRATA #11: AR 4.8 with S = 0.0121 m² needs b = 0.241 m. The planform "
             "is defined by independent inputs; the Fig. 12 case below keeps S and "
             "AR 4.8 (b = %s m).",
-            cli_rep_num(a, sizeof a, ok ? wr->info.span_m : sqrt(PAPER_MST_AR * 0.0121), 3));
+            cli_rep_num(a, sizeof a,
+                        ok ? wr->info.span_m : sqrt(LF_PAPER_MST_AR * LF_PAPER_AREA_M2), 3));
     }
     w = cli_rep_row_add(r, "Table 1", "mean chord", "m");
     if (w) {
-        cli_rep_row_compare(w, PAPER_CHORD_M, PAPER_AREA_M2 / PAPER_SPAN_M, 0.01, 3,
-                            CLI_REP_CANNOT);
+        cli_rep_row_compare(w, LF_PAPER_CHORD_M, LF_PAPER_AREA_M2 / LF_PAPER_SPAN_M, 0.01, 3,
+                            LF_VERDICT_CANNOT);
         snprintf(w->ours, sizeof w->ours, "S/b = %.4f m from the paper's own span and area",
-                 PAPER_AREA_M2 / PAPER_SPAN_M);
+                 LF_PAPER_AREA_M2 / LF_PAPER_SPAN_M);
         cli_rep_row_note(w,
                          "ERRATA #11: b x c = 0.0338 m², not 0.0121 m²; no planform matches all "
                          "three numbers. Ours, Fig. 12 case: mean chord %s m, root chord %s m.",
@@ -193,7 +185,7 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
                         "1");
     if (w) {
         cli_rep_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4,
-                            CLI_REP_DIFFERS);
+                            LF_VERDICT_DIFFERS);
         snprintf(w->criterion, sizeof w->criterion, "exactly 2 x 12 x 8");
         cli_rep_row_note(w,
                          "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
@@ -205,7 +197,7 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
         if (w) {
             snprintf(w->paper, sizeof w->paper, "sinusoidal, larger amplitude on the downstroke");
             snprintf(w->ours, sizeof w->ours, "not computed");
-            w->verdict = CLI_REP_NOT_RUN;
+            w->verdict = LF_VERDICT_NOT_COMPUTED;
             cli_rep_row_note(w, "%.600s", why);
         }
         return;
@@ -223,7 +215,8 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
                  s->lift_up_amp_N > 0 ? s->lift_down_amp_N / s->lift_up_amp_N : NAN);
         w->ours_v = s->lift_down_amp_N - s->lift_up_amp_N;
         snprintf(w->criterion, sizeof w->criterion, "downstroke amplitude > upstroke");
-        w->verdict = s->lift_down_amp_N > s->lift_up_amp_N ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+        w->verdict =
+            s->lift_down_amp_N > s->lift_up_amp_N ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
         snprintf(w->fig, sizeof w->fig, "wing-coefficients");
         cli_rep_row_note(w, "Amplitudes about the cycle mean (%s N), over the last of %d cycles.",
                          cli_rep_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
@@ -239,7 +232,7 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
         snprintf(w->ours, sizeof w->ours, "downstroke %.2f, upstroke %.2f attached", down, up);
         w->ours_v = down - up;
         snprintf(w->criterion, sizeof w->criterion, "less attached on the downstroke");
-        w->verdict = down < up ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
+        w->verdict = down < up ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
         cli_rep_row_note(w,
                          "Separation state of the extension ([mst] dynamic_stall = %s), 1 = fully "
                          "attached; smallest attached fraction of any strip over the cycle %.2f.",
@@ -259,7 +252,7 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
 static void wing_figures(cli_report *r, const wing_run *wr)
 {
     int n = wr->n, N = wr->N, per = wr->c.steps_per_cycle;
-    double T = 1.0 / PAPER_MST_HZ;
+    double T = 1.0 / LF_PAPER_MST_HZ;
     char cap[600];
     cli_rep_figs_begin(r);
     {
@@ -274,7 +267,7 @@ static void wing_figures(cli_report *r, const wing_run *wr)
                  "U² S) over %d flapping cycles at f = %g Hz, U = %g m/s, elliptical wing of AR "
                  "%.2f (span %.3f m, area %.4f m²), %d strips per wing, from attached flow at "
                  "t = 0. Cycle means C_L = %.3f, C_T = %.3f.",
-                 wr->c.cycles, PAPER_MST_HZ, PAPER_MST_U_M_S, wr->info.aspect_ratio,
+                 wr->c.cycles, LF_PAPER_MST_HZ, LF_PAPER_MST_U_M_S, wr->info.aspect_ratio,
                  wr->info.span_m, wr->info.area_m2, N, wr->sum.CL_mean, wr->sum.CT_mean);
         cli_rep_fig_lines(r, "wing-coefficients", cap, &ax, s, 2);
     }

@@ -26,6 +26,73 @@ extern "C" {
 
 struct lf_model; /* include/leapflap/model.h */
 
+/* ---- the paper's reported values (/work/shared/paper; ERRATA.md), written once ---- */
+
+/* §6.1, the leap with the wings off (Fig. 10) */
+#define LF_PAPER_PEAK_SPEED_M_S 12.2   /**< "to a peak of 12.2 m/s", Fig. 10(b) */
+#define LF_PAPER_PEAK_TIME_S 0.25      /**< "in a brief time frame of 0.25 seconds" */
+#define LF_PAPER_LEAP_TIME_S 0.005     /**< "the time of leaping, which is five milliseconds" */
+#define LF_PAPER_APEX_M 0.86           /**< "maximum height of 0.86 metres", Fig. 10(a) */
+#define LF_PAPER_PEAK_KE_J 0.81862     /**< "kinetic energy peaks at 0.81862 Newton-meter" */
+#define LF_PAPER_LEAP_ANGLE_DEG 45.0   /**< "a 45-degree leap angle" */
+#define LF_PAPER_DESIGN_SPEED_M_S 10.0 /**< "lift-off velocity has been chosen as 10 m/s" */
+#define LF_PAPER_K_NM_RAD 1.6          /**< "... which yields ... k of 1.6 N*m/rad" */
+#define LF_PAPER_THETA_MAX_RAD 2.6     /**< "theta_max is 2.6 radians" */
+#define LF_PAPER_PRELOAD_NM 4.32       /**< "the preload torque is 4.32 N*m" */
+#define LF_PAPER_SPRING_J 5.832        /**< "E = 1/2 k(theta_max) ... 5.832 joules" */
+#define LF_PAPER_GRF_BW 4.0 /**< §2: pigeon ground reaction "about quadruple its weight" */
+/* Table 1 and the abstract: the vehicle */
+#define LF_PAPER_BODY_KG 0.055     /**< Table 1 */
+#define LF_PAPER_LEG_KG 0.011      /**< Table 1, and "the model weighs about 11 grams" */
+#define LF_PAPER_WEIGHT_N 0.660    /**< Table 1 */
+#define LF_PAPER_ABSTRACT_KG 0.030 /**< abstract: "the 30-gram flapping-wing aerial vehicle" */
+/* §6.2 and Table 1: the wing, eq. (11) and the MST run */
+#define LF_PAPER_MST_HZ 15.0          /**< the MST run's flapping frequency, Hz */
+#define LF_PAPER_MST_U_M_S 10.0       /**< the MST run's airspeed, m/s */
+#define LF_PAPER_MST_AR 4.8           /**< the MST run's aspect ratio */
+#define LF_PAPER_MST_STRIPS 12        /**< the MST run's strips */
+#define LF_PAPER_CL 0.873             /**< eq. (11) lift coefficient */
+#define LF_PAPER_RHO_KG_M3 1.25       /**< eq. (11) air density */
+#define LF_PAPER_V_M_S 10.0           /**< eq. (11) airspeed */
+#define LF_PAPER_AREA_M2 0.0121       /**< eq. (11) wing area */
+#define LF_PAPER_SPAN_M 0.45          /**< Table 1 span */
+#define LF_PAPER_CHORD_M 0.0752       /**< Table 1 chord */
+#define LF_PAPER_AOA_RAD (1.0 / 22.5) /**< eq. (11) angle of attack, rad */
+/* §6.2: the flights the paper reports ... */
+#define LF_PAPER_C1_SPEED_M_S 7.8 /**< "a flying speed U of 7.8 m/s" (1 Hz, 8.8 m/s leap) */
+#define LF_PAPER_C1_CLIMB_M_S 4.8 /**< "climbs at a pace of 4.8 m/s" */
+#define LF_PAPER_C2_SPEED_M_S 8.2 /**< "a steady flying speed of 8.2 m/s" (5 Hz, 9.2 m/s leap) */
+#define LF_PAPER_C2_CLIMB_M_S 4.5 /**< "with an ascension speed of 4.5 m/s" */
+/* ... and the inputs it flew them with (ERRATA #13) */
+#define LF_PAPER_C1_LIFTOFF_M_S 8.8   /**< "the leaping velocity to 8.8 m/s" */
+#define LF_PAPER_C1_HZ 1.0            /**< "the flapping frequency has been reduced to 1 hertz" */
+#define LF_PAPER_C1B_LIFTOFF_M_S 10.0 /**< Fig. 13's caption: "1 Hz and 10 m/s lift-off" */
+#define LF_PAPER_C2_LIFTOFF_M_S 9.2   /**< "an initial leaping speed of 9.2 m/s" */
+#define LF_PAPER_C2_HZ 5.0            /**< "a flapping rate of 5 hertz" */
+/** "theta_a of 4.5 degrees" (case 1); case 2: "considering the constant frequency and theta_a" */
+#define LF_PAPER_THETA_A_RAD (4.5 * 3.14159265358979323846 / 180.0)
+
+/** Our criterion for a flight outcome or a leap number of `leapflap run`: within 10 %. */
+#define LF_REPRO_RTOL 0.10
+
+/* ---- verdicts: one vocabulary for every comparison row ---------------------------- */
+
+/** Verdict of one comparison row. */
+typedef enum lf_verdict {
+    LF_VERDICT_REPRODUCED = 0,   /**< ours agrees with the paper within the row's criterion */
+    LF_VERDICT_DIFFERS = 1,      /**< computed, outside the criterion; the note says why */
+    LF_VERDICT_CANNOT = 2,       /**< the paper's value cannot be reproduced (inconsistent or
+                                      missing data) */
+    LF_VERDICT_NOT_COMPUTED = 3, /**< our result was not obtained; the note says why */
+    LF_VERDICT_INPUTS_DIFFER = 4 /**< the case was not run with the paper's inputs, so no
+                                      agreement is claimed */
+} lf_verdict;
+#define LF_NVERDICTS 5
+
+/** "reproduced", "differs", "cannot be reproduced", "not computed", "inputs differ"; "?"
+ *  for another value. Static storage, thread-safe. */
+LF_API const char *lf_verdict_name(lf_verdict v);
+
 /* ---- the paper's leap cases (leapflap run, leapflap report) ---------------- */
 
 /** The paper's leap cases (§6.2; ERRATA #13), in this order. */
@@ -116,6 +183,115 @@ LF_API int lf_paper_case_differs(int k, const lf_paper_case *pc, char *buf, size
  *  paper's; into @p buf (@p len bytes, terminated, truncated if short). Pure,
  *  thread-safe. */
 LF_API void lf_paper_case_label(int k, const lf_paper_case *pc, char *buf, size_t len);
+
+/* ---- the paper's cases run once: results shared by `run` and `report` ------------- */
+
+/** The ballistic leap (§6.1, Fig. 10): the leap stage's own flight of the
+ *  configured vehicle (lf_leap_run, with its samples), and the pipeline leap ->
+ *  flight with the aerodynamics off for [run] t_end_s. */
+typedef struct lf_repro_ballistic {
+    int leap_ran;                /**< lf_leap_run returned LF_OK (whatever the outcome) */
+    int ran;                     /**< ... and so did the pipeline */
+    char why[LF_ERROR_MSG_SIZE]; /**< why not, when !ran */
+    lf_leap_result leap;         /**< the leap stage's ballistic flight */
+    lf_leap_sample *leap_s;      /**< its samples (owned), leap_n of them */
+    size_t leap_n;
+    lf_pipeline_result res; /**< the pipeline with the aerodynamics off */
+    lf_flight_sample *s;    /**< its samples (owned), n of them */
+    size_t n;
+} lf_repro_ballistic;
+
+/** Run the ballistic leap of @p base into @p b (cleared first; free with
+ *  lf_repro_ballistic_free whatever the result). LF_OK when both runs ran; else
+ *  the error (LF_ENOMEM, or the leap's or pipeline's), said in b->why too.
+ *  Thread-safe on distinct @p b, no printing. */
+LF_API lf_status lf_repro_ballistic_run(const struct lf_model *base, lf_repro_ballistic *b,
+                                        lf_error *err);
+/** Free @p b's samples (NULL-safe, idempotent). */
+LF_API void lf_repro_ballistic_free(lf_repro_ballistic *b);
+
+/** Largest number of no-leap frequencies run ([run] no_leap_count beyond it is cut). */
+#define LF_REPRO_MAX_NOLEAP 200
+
+/** The wings flapping with the vehicle at rest on the ground and no leap (§6.1). */
+typedef struct lf_repro_noleap {
+    int n;                              /**< frequencies run */
+    int ran;                            /**< every frequency ran (whatever its outcome) */
+    int lifted;                         /**< how many lifted off: outcome != LF_OUT_NO_LIFTOFF */
+    char why[LF_ERROR_MSG_SIZE];        /**< why not, when !ran */
+    double f[LF_REPRO_MAX_NOLEAP];      /**< flapping frequency, Hz */
+    double carry[LF_REPRO_MAX_NOLEAP];  /**< largest cycle-mean vertical aero force / weight
+                                             (NAN: no complete cycle) */
+    double height[LF_REPRO_MAX_NOLEAP]; /**< highest CG rise above ground_z_m, m */
+    int outcome[LF_REPRO_MAX_NOLEAP];   /**< ::lf_flight_outcome */
+    char reason[LF_REPRO_MAX_NOLEAP][LF_FLIGHT_REASON_SIZE];
+} lf_repro_noleap;
+
+/** Whether no-leap run @p i of @p nl lifted off: the one definition of a
+ *  lift-off for this case (the flight stage's outcome, not a height). */
+LF_API int lf_repro_noleap_lifted(const lf_repro_noleap *nl, int i);
+
+/** Run [run] no_leap_count frequencies from no_leap_min_hz to no_leap_max_hz
+ *  for no_leap_time_s each, at rest on the ground ([drive] switched on if off,
+ *  from t = 0). LF_OK when all ran; else the first failure's error, said in
+ *  nl->why with its frequency. Thread-safe on distinct @p nl, no printing. */
+LF_API lf_status lf_repro_noleap_run(const struct lf_model *base, lf_repro_noleap *nl,
+                                     lf_error *err);
+
+/** One of the paper's leap cases flown once (lf_paper_case_run), with its
+ *  model and time series kept for drawing. */
+typedef struct lf_repro_case {
+    lf_paper_case pc;       /**< the case (lf_paper_cases) */
+    int wanted;             /**< lift-off speed > 0 */
+    struct lf_model *m;     /**< the case's model (sized spring, case drive); owned */
+    lf_paper_case_result r; /**< what it gave; r.why when !r.ran */
+    lf_flight_sample *s;    /**< its time series (owned), n of them */
+    size_t n;
+} lf_repro_case;
+
+/** Fly case @p c->pc of @p base (with the other lift-off rotation too when
+ *  @p other_rotation). Failures are left in c->r.why; returns c->r.ran. Free
+ *  with lf_repro_case_free whatever the result. Thread-safe on distinct @p c. */
+LF_API int lf_repro_case_fly(const struct lf_model *base, int other_rotation, lf_repro_case *c);
+/** Free @p c's model and samples (NULL-safe, idempotent). */
+LF_API void lf_repro_case_free(lf_repro_case *c);
+
+/** Everything the paper's cases gave, run once and handed to the renderers. */
+typedef struct lf_repro_results {
+    int have_ballistic; /**< bal was run ([run] ballistic) */
+    lf_repro_ballistic bal;
+    int have_noleap; /**< nl was run ([run] no_leap) */
+    lf_repro_noleap nl;
+    lf_repro_case c[LF_PAPER_NCASES]; /**< the leap cases (c[k].wanted: flown) */
+} lf_repro_results;
+
+/* ---- the comparison rows of `leapflap run` ------------------------------------------ */
+
+/** One comparison row: the paper's value, ours, the verdict and why. */
+typedef struct lf_repro_row {
+    char case_id[16];    /**< "ballistic", "no_leap", "case1", ... */
+    char quantity[128];  /**< what is compared, in words */
+    char unit[16];       /**< unit of paper and ours ("" for a qualitative row) */
+    double paper, ours;  /**< NAN: none */
+    char ours_text[200]; /**< ours in words where it is not a number ("" otherwise) */
+    lf_verdict verdict;
+    char criterion[64]; /**< what counts as reproduced */
+    char note[1400];    /**< why it differs, ERRATA item, the model's own numbers */
+} lf_repro_row;
+
+#define LF_REPRO_MAX_ROWS 48
+typedef struct lf_repro_table {
+    lf_repro_row r[LF_REPRO_MAX_ROWS];
+    int n;
+} lf_repro_table;
+
+/** The comparison rows of @p res for @p base (the model the cases were run
+ *  from), in order: the ballistic leap's five rows (when it ran), the no-leap
+ *  row (when it ran), three rows per leap case that ran. @p t is cleared
+ *  first. Pure, thread-safe on distinct @p t, cannot fail (rows beyond
+ *  LF_REPRO_MAX_ROWS are dropped; there are at most 15). */
+LF_API void lf_repro_table_build(const struct lf_model *base, const lf_repro_results *res,
+                                 lf_repro_table *t);
 
 #ifdef __cplusplus
 }

@@ -14,19 +14,7 @@
 #include "leapflap/model.h"
 #include "leapflap/repro.h"
 
-/* What the paper reports for its flights (/work/shared/paper, §6.2). */
-#define PAPER_C1_SPEED_M_S 7.8 /* "a flying speed U of 7.8 m/s" (1 Hz, 8.8 m/s leap) */
-#define PAPER_C1_CLIMB_M_S 4.8 /* "climbs at a pace of 4.8 m/s" */
-#define PAPER_C2_SPEED_M_S 8.2 /* "a steady flying speed of 8.2 m/s" (5 Hz, 9.2 m/s leap) */
-#define PAPER_C2_CLIMB_M_S 4.5 /* "with an ascension speed of 4.5 m/s" */
-/* ... and the inputs it flew them with (§6.2; ERRATA #13) */
-#define PAPER_C1_LIFTOFF_M_S 8.8   /* "the leaping velocity to 8.8 m/s" */
-#define PAPER_C1_HZ 1.0            /* "the flapping frequency has been reduced to 1 hertz" */
-#define PAPER_C1B_LIFTOFF_M_S 10.0 /* Fig. 13's caption: "1 Hz and 10 m/s lift-off" */
-#define PAPER_C2_LIFTOFF_M_S 9.2   /* "an initial leaping speed of 9.2 m/s" */
-#define PAPER_C2_HZ 5.0            /* "a flapping rate of 5 hertz" */
-/* "theta_a of 4.5 degrees" (case 1); case 2: "considering the constant frequency and theta_a" */
-#define PAPER_THETA_A_RAD (4.5 * 3.14159265358979323846 / 180.0)
+/* The paper's values (LF_PAPER_*) are in include/leapflap/repro.h. */
 
 int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
 {
@@ -37,8 +25,8 @@ int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
                         .liftoff_m_s = rd->case1_liftoff_m_s,
                         .frequency_hz = rd->case1_hz,
                         .theta_a_rad = rd->case1_theta_a_rad,
-                        .paper_speed_m_s = PAPER_C1_SPEED_M_S,
-                        .paper_climb_m_s = PAPER_C1_CLIMB_M_S};
+                        .paper_speed_m_s = LF_PAPER_C1_SPEED_M_S,
+                        .paper_climb_m_s = LF_PAPER_C1_CLIMB_M_S};
     cs[LF_PAPER_CASE1B] =
         (lf_paper_case){.id = "case1b",
                         .title = "10 m/s leap, 1 Hz, theta_a 4.5 deg (Fig. 13 caption, ERRATA #13)",
@@ -46,16 +34,16 @@ int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
                         .liftoff_m_s = rd->case1b_liftoff_m_s,
                         .frequency_hz = rd->case1_hz,
                         .theta_a_rad = rd->case1_theta_a_rad,
-                        .paper_speed_m_s = PAPER_C1_SPEED_M_S,
-                        .paper_climb_m_s = PAPER_C1_CLIMB_M_S};
+                        .paper_speed_m_s = LF_PAPER_C1_SPEED_M_S,
+                        .paper_climb_m_s = LF_PAPER_C1_CLIMB_M_S};
     cs[LF_PAPER_CASE2] = (lf_paper_case){.id = "case2",
                                          .title = "9.2 m/s leap, 5 Hz (paper 6.2, Fig. 14)",
                                          .paper_fig = "Fig. 14",
                                          .liftoff_m_s = rd->case2_liftoff_m_s,
                                          .frequency_hz = rd->case2_hz,
                                          .theta_a_rad = rd->case2_theta_a_rad,
-                                         .paper_speed_m_s = PAPER_C2_SPEED_M_S,
-                                         .paper_climb_m_s = PAPER_C2_CLIMB_M_S};
+                                         .paper_speed_m_s = LF_PAPER_C2_SPEED_M_S,
+                                         .paper_climb_m_s = LF_PAPER_C2_CLIMB_M_S};
     int wanted = 0;
     for (int k = 0; k < LF_PAPER_NCASES; k++) {
         wanted += cs[k].liftoff_m_s > 0;
@@ -66,11 +54,11 @@ int lf_paper_cases(const lf_run_def *rd, lf_paper_case cs[LF_PAPER_NCASES])
 void lf_paper_case_inputs(int k, lf_paper_inputs *in)
 {
     static const lf_paper_inputs tab[LF_PAPER_NCASES] = {
-        [LF_PAPER_CASE1] = {PAPER_C1_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
+        [LF_PAPER_CASE1] = {LF_PAPER_C1_LIFTOFF_M_S, LF_PAPER_C1_HZ, LF_PAPER_THETA_A_RAD,
                             "paper 6.2, Fig. 13 text"},
-        [LF_PAPER_CASE1B] = {PAPER_C1B_LIFTOFF_M_S, PAPER_C1_HZ, PAPER_THETA_A_RAD,
+        [LF_PAPER_CASE1B] = {LF_PAPER_C1B_LIFTOFF_M_S, LF_PAPER_C1_HZ, LF_PAPER_THETA_A_RAD,
                              "Fig. 13 caption, ERRATA #13"},
-        [LF_PAPER_CASE2] = {PAPER_C2_LIFTOFF_M_S, PAPER_C2_HZ, PAPER_THETA_A_RAD,
+        [LF_PAPER_CASE2] = {LF_PAPER_C2_LIFTOFF_M_S, LF_PAPER_C2_HZ, LF_PAPER_THETA_A_RAD,
                             "paper 6.2, Fig. 14"},
     };
     *in = tab[k >= 0 && k < LF_PAPER_NCASES ? k : LF_PAPER_CASE1];

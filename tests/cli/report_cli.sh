@@ -221,7 +221,7 @@ if cmp -s "$work/r/index.html" "$work/r2/index.html" && cmp -s "$work/r/reproduc
 # a leap case moved off the paper's inputs is not compared with the paper's value
 "$cli" report --config "$ini" "${short[@]}" --set run.case1_liftoff_m_s=9 --out "$work/moved" --quiet > /dev/null 2>&1
 moved_rows=$(grep -c "Not the paper's case: the inputs differ (lift-off 9 m/s (the paper's 8.8 m/s))" "$work/moved/reproduction.md")
-if [ "$moved_rows" -eq 3 ] && grep "R29 " "$work/moved/reproduction.md" | grep -q "not computed"; then
+if [ "$moved_rows" -eq 3 ] && grep "R29 " "$work/moved/reproduction.md" | grep -q "inputs differ"; then
   ok "moved case: 3 rows not compared"; else bad "moved case: $moved_rows rows with the note"; fi
 
 # a run shorter than one flap cycle at 1 Hz: the 1 Hz rows are 'not computed', never 'differs'

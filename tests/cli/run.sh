@@ -30,7 +30,7 @@ rows = j["comparison"]
 by = {}
 for r in rows:
     by.setdefault(r["case"], []).append(r)
-    assert r["verdict"] in ("agrees", "differs")
+    assert r["verdict"] in ("reproduced", "differs")
     assert r["ours"] is not None or r.get("ours_text")       # a number or words, never NaN
     if r["verdict"] == "differs":
         assert len(r["note"]) > 40, r                        # where we differ, why
