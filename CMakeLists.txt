@@ -97,15 +97,36 @@ endforeach()
 set_target_properties(leapflap PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME leapflap)
 set_target_properties(leapflap_static PROPERTIES OUTPUT_NAME leapflap EXPORT_NAME leapflap_static)
 
-# ---- the command-line tool: every .c under cli/ ------------------------------
+# ---- the command-line tool ----------------------------------------------------
+# Three targets, all clients of the public API only (include/leapflap; src/ is not on
+# their include path):
+# - leapflap_cliutil: the CLI's common options, messages, JSON and atomic output files
+#   (cli/cli.c, json.c, outfile.c);
+# - leapflap_report: the HTML report and the figures (cli/report*.c, cli/plot.c), kept
+#   out of the library's core because of PLplot's global state; it renders the results
+#   and comparison rows of the reproduction module (include/leapflap/repro.h);
+# - the executable: every other .c under cli/ (the commands).
+set(LF_CLIUTIL_SOURCES ${PROJECT_SOURCE_DIR}/cli/cli.c ${PROJECT_SOURCE_DIR}/cli/json.c
+  ${PROJECT_SOURCE_DIR}/cli/outfile.c)
+add_library(leapflap_cliutil STATIC ${LF_CLIUTIL_SOURCES})
+target_include_directories(leapflap_cliutil PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_compile_options(leapflap_cliutil PRIVATE ${LF_WARN})
+target_link_libraries(leapflap_cliutil PUBLIC leapflap_static PkgConfig::CJSON)
+file(GLOB LF_REPORT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/report*.c)
+list(APPEND LF_REPORT_SOURCES ${PROJECT_SOURCE_DIR}/cli/plot.c)
+add_library(leapflap_report STATIC ${LF_REPORT_SOURCES})
+target_compile_options(leapflap_report PRIVATE ${LF_WARN})
+target_link_libraries(leapflap_report PUBLIC leapflap_cliutil PkgConfig::PLPLOT)
 file(GLOB LF_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
+list(REMOVE_ITEM LF_CLI_SOURCES ${LF_CLIUTIL_SOURCES} ${LF_REPORT_SOURCES})
 add_executable(leapflap_cli ${LF_CLI_SOURCES})
 set_target_properties(leapflap_cli PROPERTIES OUTPUT_NAME leapflap)
 # the CLI is a client of the public API only (include/leapflap): src/ is not on its path
 target_include_directories(leapflap_cli PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_options(leapflap_cli PRIVATE ${LF_WARN})
 target_compile_definitions(leapflap_cli PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(leapflap_cli PRIVATE leapflap_static PkgConfig::CJSON PkgConfig::PLPLOT
+target_link_libraries(leapflap_cli PRIVATE leapflap_report leapflap_cliutil leapflap_static
+  PkgConfig::CJSON PkgConfig::PLPLOT
   PkgConfig::GSL PkgConfig::INIH SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
 if(LEAPFLAP_MPI)
   find_package(MPI COMPONENTS C)
