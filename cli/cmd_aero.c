@@ -195,16 +195,30 @@ static int write_figures(const cli_opts *o, const series_buf *b, const lf_aero_c
     return r;
 }
 
-int cli_cmd_aero(int argc, char **argv)
+/* ---- the command, in its parts ------------------------------------------------------ */
+
+static const char *const k_planform_names[] = {"elliptical", "rectangular", "tapered", "table",
+                                               "strips"};
+
+/* What one run of the wing gave. */
+typedef struct aero_run {
+    lf_wing_info info;
+    series_buf b; /* the series (b.mem owned) */
+    lf_aero_summary sum;
+    double y[LF_WING_MAX_STRIPS], ch[LF_WING_MAX_STRIPS]; /* strip positions and chords */
+    int coeffs;                                           /* U > 0: C_L, C_T defined */
+} aero_run;
+
+/* Options. -1 to go on, else the exit code. */
+static int aero_parse(int argc, char **argv, cli_opts *o)
 {
-    cli_opts o;
-    cli_opts_init(&o, "aero");
+    cli_opts_init(o, "aero");
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             usage(stdout);
             return CLI_EXIT_OK;
         }
-        int r = cli_common_opt(argc, argv, &i, &o);
+        int r = cli_common_opt(argc, argv, &i, o);
         if (r < 0) {
             return CLI_EXIT_USAGE;
         }
@@ -213,39 +227,36 @@ int cli_cmd_aero(int argc, char **argv)
             return CLI_EXIT_USAGE;
         }
     }
-    static lf_model m; /* large; one per process */
-    lf_config cfg;
+    return -1;
+}
+
+/* The wing of @p m flapped over [sim] cycles into @p a (progress on stderr). Returns
+ * CLI_EXIT_OK or the exit code (message printed; a->b.mem freed). */
+static int aero_compute(const cli_opts *o, const lf_model *m, aero_run *a)
+{
     lf_error err;
     lf_error_clear(&err);
-    if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return cli_fail("aero", &err);
-    }
-    int rc = cli_load_config(&cfg, &o);
-    if (rc != CLI_EXIT_OK) {
-        return rc;
-    }
     lf_wing *w = NULL;
-    if (lf_wing_create(&m.wing, &m.air, &m.mst, &w, &err) != LF_OK) {
+    if (lf_wing_create(&m->wing, &m->air, &m->mst, &w, &err) != LF_OK) {
         return cli_fail("aero", &err);
     }
-    lf_wing_info info;
-    lf_wing_get_info(w, &info);
-    static const char *const pnames[] = {"elliptical", "rectangular", "tapered", "table", "strips"};
-    cli_info(&o,
+    lf_wing_info *info = &a->info;
+    lf_wing_get_info(w, info);
+    cli_info(o,
              "planform %s: span %.4g m, area %.5g m^2 (both wings), aspect ratio %.4f, root "
              "chord %.4g m, tip chord %.4g m, mean chord %.4g m, MAC %.4g m, %d strips of %.4g "
              "m per wing",
-             pnames[m.wing.planform], info.span_m, info.area_m2, info.aspect_ratio,
-             info.root_chord_m, info.tip_chord_m, info.mean_chord_m, info.mac_m, info.strips,
-             info.strip_width_m);
-    const lf_aero_case_def *c = &m.aerocase;
-    cli_info(&o,
+             k_planform_names[m->wing.planform], info->span_m, info->area_m2, info->aspect_ratio,
+             info->root_chord_m, info->tip_chord_m, info->mean_chord_m, info->mac_m, info->strips,
+             info->strip_width_m);
+    const lf_aero_case_def *c = &m->aerocase;
+    cli_info(o,
              "U = %g m/s, f = %g Hz, amplitude %.4g deg, theta_a %.4g deg, dynamic_stall %s, "
              "%d cycles x %d steps",
-             c->speed_m_s, m.wing.frequency_hz, m.wing.amplitude_rad * DEG,
-             m.wing.theta_a_rad * DEG, m.mst.dynamic_stall ? "on" : "off", c->cycles,
+             c->speed_m_s, m->wing.frequency_hz, m->wing.amplitude_rad * DEG,
+             m->wing.theta_a_rad * DEG, m->mst.dynamic_stall ? "on" : "off", c->cycles,
              c->steps_per_cycle);
-    const int n = lf_aero_run_samples(c), N = info.strips;
+    const int n = lf_aero_run_samples(c), N = info->strips;
     /* the series is held in memory: refuse one that would not fit in 1 GiB */
     const double bytes = (double)n * (7.0 + 2.0 * N * LF_STRIP_NCOMP + N) * sizeof(double);
     if (!(bytes <= 1073741824.0)) {
@@ -256,125 +267,174 @@ int cli_cmd_aero(int argc, char **argv)
                   c->cycles, c->steps_per_cycle, n, N, bytes / 1e9);
         return CLI_EXIT_USAGE;
     }
-    series_buf b;
-    if (series_alloc(&b, n, N) != 0) {
+    series_buf *b = &a->b;
+    if (series_alloc(b, n, N) != 0) {
         lf_wing_free(w);
         cli_error("aero", "out of memory for %d samples of %d strips", n, N);
         return CLI_EXIT_FAIL;
     }
-    lf_aero_series ser = {b.t, b.L, b.T, b.P, b.cl, b.ct, b.beta, b.strips, b.att};
-    lf_aero_summary sum;
-    lf_status st = lf_aero_run(w, c, &sum, &ser, &err);
-    if (st != LF_OK) {
-        free(b.mem);
+    lf_aero_series ser = {b->t, b->L, b->T, b->P, b->cl, b->ct, b->beta, b->strips, b->att};
+    if (lf_aero_run(w, c, &a->sum, &ser, &err) != LF_OK) {
+        free(b->mem);
+        b->mem = NULL;
         lf_wing_free(w);
         return cli_fail("aero", &err);
     }
-    double y[LF_WING_MAX_STRIPS], ch[LF_WING_MAX_STRIPS];
-    lf_wing_strip_geometry(w, y, ch);
+    lf_wing_strip_geometry(w, a->y, a->ch);
     lf_wing_free(w);
-    int coeffs = sum.dynamic_pressure_area_N > 0;
-    if (!coeffs) {
-        cli_info(&o, "U = 0: the coefficients C_L, C_T are undefined and written as 0; see "
-                     "the forces in newtons");
+    a->coeffs = a->sum.dynamic_pressure_area_N > 0;
+    if (!a->coeffs) {
+        cli_info(o, "U = 0: the coefficients C_L, C_T are undefined and written as 0; see "
+                    "the forces in newtons");
     }
-    if (cli_make_outdir(&o) != 0) {
-        free(b.mem);
+    return CLI_EXIT_OK;
+}
+
+/* aero.csv, aero_strips.csv and (unless --no-figures) the figures; *figs: drawn. Returns
+ * CLI_EXIT_OK or the exit code (message printed). */
+static int aero_files(const cli_opts *o, const lf_model *m, const aero_run *a, int *figs)
+{
+    *figs = 0;
+    if (cli_make_outdir(o) != 0) {
         return CLI_EXIT_USAGE;
     }
-    if (write_main_csv(&o, &b) != 0 || write_strip_csv(&o, &b, y, ch) != 0) {
-        free(b.mem);
+    if (write_main_csv(o, &a->b) != 0 || write_strip_csv(o, &a->b, a->y, a->ch) != 0) {
         return CLI_EXIT_FAIL;
     }
-    int figs = 0;
-    if (!o.no_figures) {
+    if (!o->no_figures) {
         char perr[512] = "";
-        if (write_figures(&o, &b, c, y, &info, coeffs, perr, sizeof perr) != 0) {
+        if (write_figures(o, &a->b, &m->aerocase, a->y, &a->info, a->coeffs, perr, sizeof perr) !=
+            0) {
             cli_error("aero", "figure: %s", perr);
-            free(b.mem);
             return CLI_EXIT_FAIL;
         }
-        figs = 1;
+        *figs = 1;
     }
-    free(b.mem);
-    const char *eta_note = sum.efficiency_valid ? NULL
-                                                : "propulsive efficiency T U / P is undefined: "
-                                                  "the mean thrust (or power, or U) is not "
-                                                  "positive";
-    if (o.json) {
-        cli_json *j = cli_json_object();
-        cli_json_str(j, "command", "aero");
-        cli_json *pl = cli_json_child(j, "planform");
-        cli_json_str(pl, "shape", pnames[m.wing.planform]);
-        cli_json_num(pl, "span_m", info.span_m);
-        cli_json_num(pl, "area_m2", info.area_m2);
-        cli_json_num(pl, "aspect_ratio", info.aspect_ratio);
-        cli_json_num(pl, "root_chord_m", info.root_chord_m);
-        cli_json_num(pl, "tip_chord_m", info.tip_chord_m);
-        cli_json_num(pl, "mean_chord_m", info.mean_chord_m);
-        cli_json_num(pl, "mac_m", info.mac_m);
-        cli_json_int(pl, "strips", info.strips);
-        cli_json_num(j, "speed_m_s", sum.speed_m_s);
-        cli_json_num(j, "frequency_hz", sum.frequency_hz);
-        cli_json_num(j, "reduced_frequency_root", sum.reduced_frequency_root);
-        cli_json_bool(j, "dynamic_stall", m.mst.dynamic_stall);
-        cli_json_num(j, "mean_lift_N", sum.mean_lift_N);
-        cli_json_num(j, "mean_thrust_N", sum.mean_thrust_N);
-        cli_json_num(j, "mean_power_W", sum.mean_power_W);
-        if (coeffs) {
-            cli_json_num(j, "CL_mean", sum.CL_mean);
-            cli_json_num(j, "CT_mean", sum.CT_mean);
-        } else {
-            cli_json_null(j, "CL_mean");
-            cli_json_null(j, "CT_mean");
-            cli_json_str(j, "coefficients_note", "U = 0: coefficients undefined");
-        }
-        if (sum.efficiency_valid) {
-            cli_json_num(j, "efficiency", sum.efficiency);
-        } else {
-            cli_json_null(j, "efficiency");
-            cli_json_str(j, "efficiency_note", eta_note);
-        }
-        cli_json_num(j, "lift_max_N", sum.lift_max_N);
-        cli_json_num(j, "lift_min_N", sum.lift_min_N);
-        cli_json_num(j, "lift_downstroke_max_abs_N", sum.lift_down_amp_N);
-        cli_json_num(j, "lift_upstroke_max_abs_N", sum.lift_up_amp_N);
-        cli_json_num(j, "thrust_max_N", sum.thrust_max_N);
-        cli_json_num(j, "thrust_min_N", sum.thrust_min_N);
-        cli_json_num(j, "min_attached_fraction", sum.min_attached_fraction);
-        cli_json_num(j, "cycle_change", sum.cycle_change);
-        cli_json_int(j, "samples", n);
-        cli_json_int(j, "strip_forces", 2 * N * LF_STRIP_NCOMP);
-        cli_json *files = cli_json_child(j, "files");
-        char path[4096];
-        cli_json_str(files, "series", cli_path(&o, "aero.csv", path, sizeof path));
-        cli_json_str(files, "strips", cli_path(&o, "aero_strips.csv", path, sizeof path));
-        if (figs) {
-            cli_json_str(files, "coefficients_figure",
-                         cli_path(&o, "aero_coefficients.svg", path, sizeof path));
-            cli_json_str(files, "span_loads_figure",
-                         cli_path(&o, "aero_span_loads.svg", path, sizeof path));
-        }
-        cli_json_print(j, stdout);
-        cli_json_free(j);
+    return CLI_EXIT_OK;
+}
+
+static const char *const k_eta_note = "propulsive efficiency T U / P is undefined: the mean thrust "
+                                      "(or power, or U) is not positive";
+
+static void aero_json(const cli_opts *o, const lf_model *m, const aero_run *a, int figs)
+{
+    const lf_wing_info *info = &a->info;
+    const lf_aero_summary *sum = &a->sum;
+    const int N = info->strips;
+    cli_json *j = cli_json_object();
+    cli_json_str(j, "command", "aero");
+    cli_json *pl = cli_json_child(j, "planform");
+    cli_json_str(pl, "shape", k_planform_names[m->wing.planform]);
+    cli_json_num(pl, "span_m", info->span_m);
+    cli_json_num(pl, "area_m2", info->area_m2);
+    cli_json_num(pl, "aspect_ratio", info->aspect_ratio);
+    cli_json_num(pl, "root_chord_m", info->root_chord_m);
+    cli_json_num(pl, "tip_chord_m", info->tip_chord_m);
+    cli_json_num(pl, "mean_chord_m", info->mean_chord_m);
+    cli_json_num(pl, "mac_m", info->mac_m);
+    cli_json_int(pl, "strips", info->strips);
+    cli_json_num(j, "speed_m_s", sum->speed_m_s);
+    cli_json_num(j, "frequency_hz", sum->frequency_hz);
+    cli_json_num(j, "reduced_frequency_root", sum->reduced_frequency_root);
+    cli_json_bool(j, "dynamic_stall", m->mst.dynamic_stall);
+    cli_json_num(j, "mean_lift_N", sum->mean_lift_N);
+    cli_json_num(j, "mean_thrust_N", sum->mean_thrust_N);
+    cli_json_num(j, "mean_power_W", sum->mean_power_W);
+    if (a->coeffs) {
+        cli_json_num(j, "CL_mean", sum->CL_mean);
+        cli_json_num(j, "CT_mean", sum->CT_mean);
     } else {
-        printf("mean lift      %.6g N\n", sum.mean_lift_N);
-        printf("mean thrust    %.6g N\n", sum.mean_thrust_N);
-        printf("mean power     %.6g W\n", sum.mean_power_W);
-        if (coeffs) {
-            printf("CL_mean        %.6g\nCT_mean        %.6g\n", sum.CL_mean, sum.CT_mean);
-        } else {
-            printf("CL_mean, CT_mean: undefined at U = 0\n");
-        }
-        if (sum.efficiency_valid) {
-            printf("efficiency     %.4g\n", sum.efficiency);
-        } else {
-            printf("efficiency     undefined (%s)\n", eta_note);
-        }
-        printf("lift |max| on the downstroke %.6g N, on the upstroke %.6g N\n", sum.lift_down_amp_N,
-               sum.lift_up_amp_N);
-        printf("%d strip forces per sample (2 wings x %d strips x %d) in %s/aero_strips.csv\n",
-               2 * N * LF_STRIP_NCOMP, N, LF_STRIP_NCOMP, o.outdir);
+        cli_json_null(j, "CL_mean");
+        cli_json_null(j, "CT_mean");
+        cli_json_str(j, "coefficients_note", "U = 0: coefficients undefined");
+    }
+    if (sum->efficiency_valid) {
+        cli_json_num(j, "efficiency", sum->efficiency);
+    } else {
+        cli_json_null(j, "efficiency");
+        cli_json_str(j, "efficiency_note", k_eta_note);
+    }
+    cli_json_num(j, "lift_max_N", sum->lift_max_N);
+    cli_json_num(j, "lift_min_N", sum->lift_min_N);
+    cli_json_num(j, "lift_downstroke_max_abs_N", sum->lift_down_amp_N);
+    cli_json_num(j, "lift_upstroke_max_abs_N", sum->lift_up_amp_N);
+    cli_json_num(j, "thrust_max_N", sum->thrust_max_N);
+    cli_json_num(j, "thrust_min_N", sum->thrust_min_N);
+    cli_json_num(j, "min_attached_fraction", sum->min_attached_fraction);
+    cli_json_num(j, "cycle_change", sum->cycle_change);
+    cli_json_int(j, "samples", a->b.n);
+    cli_json_int(j, "strip_forces", 2 * N * LF_STRIP_NCOMP);
+    cli_json *files = cli_json_child(j, "files");
+    char path[4096];
+    cli_json_str(files, "series", cli_path(o, "aero.csv", path, sizeof path));
+    cli_json_str(files, "strips", cli_path(o, "aero_strips.csv", path, sizeof path));
+    if (figs) {
+        cli_json_str(files, "coefficients_figure",
+                     cli_path(o, "aero_coefficients.svg", path, sizeof path));
+        cli_json_str(files, "span_loads_figure",
+                     cli_path(o, "aero_span_loads.svg", path, sizeof path));
+    }
+    cli_json_print(j, stdout);
+    cli_json_free(j);
+}
+
+static void aero_text(const cli_opts *o, const aero_run *a)
+{
+    const lf_aero_summary *sum = &a->sum;
+    const int N = a->info.strips;
+    printf("mean lift      %.6g N\n", sum->mean_lift_N);
+    printf("mean thrust    %.6g N\n", sum->mean_thrust_N);
+    printf("mean power     %.6g W\n", sum->mean_power_W);
+    if (a->coeffs) {
+        printf("CL_mean        %.6g\nCT_mean        %.6g\n", sum->CL_mean, sum->CT_mean);
+    } else {
+        printf("CL_mean, CT_mean: undefined at U = 0\n");
+    }
+    if (sum->efficiency_valid) {
+        printf("efficiency     %.4g\n", sum->efficiency);
+    } else {
+        printf("efficiency     undefined (%s)\n", k_eta_note);
+    }
+    printf("lift |max| on the downstroke %.6g N, on the upstroke %.6g N\n", sum->lift_down_amp_N,
+           sum->lift_up_amp_N);
+    printf("%d strip forces per sample (2 wings x %d strips x %d) in %s/aero_strips.csv\n",
+           2 * N * LF_STRIP_NCOMP, N, LF_STRIP_NCOMP, o->outdir);
+}
+
+int cli_cmd_aero(int argc, char **argv)
+{
+    cli_opts o;
+    int rc = aero_parse(argc, argv, &o);
+    if (rc >= 0) {
+        return rc;
+    }
+    static lf_model m; /* large; one per process */
+    lf_config cfg;
+    lf_error err;
+    lf_error_clear(&err);
+    if (lf_model_init(&m, &cfg, &err) != LF_OK) {
+        return cli_fail("aero", &err);
+    }
+    rc = cli_load_config(&cfg, &o);
+    if (rc != CLI_EXIT_OK) {
+        return rc;
+    }
+    static aero_run a; /* the strip geometry arrays; one per process */
+    memset(&a, 0, sizeof a);
+    rc = aero_compute(&o, &m, &a);
+    if (rc != CLI_EXIT_OK) {
+        return rc;
+    }
+    int figs = 0;
+    rc = aero_files(&o, &m, &a, &figs);
+    free(a.b.mem);
+    if (rc != CLI_EXIT_OK) {
+        return rc;
+    }
+    if (o.json) {
+        aero_json(&o, &m, &a, figs);
+    } else {
+        aero_text(&o, &a);
     }
     return CLI_EXIT_OK;
 }

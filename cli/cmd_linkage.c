@@ -434,23 +434,35 @@ static int check_movable(const cli_opts *o, const lf_fourbar *fb, const lf_fourb
     return CLI_EXIT_OK;
 }
 
-int cli_cmd_linkage(int argc, char **argv)
+/* ---- the command, in its parts ------------------------------------------------------ */
+
+/* What the options asked for. */
+typedef struct linkage_args {
+    double len[4];
+    int nlen; /* 0 (lengths from [leg]) or 4 */
+    int have_input, steps, have_rtol, branch, have_cp;
+    double input_deg, rtol, cp[2];
+    const char *rtol_text;
+} linkage_args;
+
+static const char *const k_len_opt[4] = {"--ground", "--crank", "--coupler", "--rocker"};
+
+/* Options and their own checks. -1 to go on, else the exit code. */
+static int linkage_parse(int argc, char **argv, cli_opts *o, linkage_args *a)
 {
-    cli_opts o;
-    cli_opts_init(&o, "linkage");
-    const char *len_opt[4] = {"--ground", "--crank", "--coupler", "--rocker"};
-    double len[4] = {0};
+    cli_opts_init(o, "linkage");
+    memset(a, 0, sizeof *a);
+    a->steps = 361;
+    a->branch = -1;
+    a->rtol_text = "";
     int have_len[4] = {0};
-    int have_input = 0, steps = 361, have_rtol = 0, branch = -1, have_cp = 0;
-    double input_deg = 0, rtol = 0, cp[2] = {0, 0};
-    const char *rtol_text = "";
     for (int i = 1; i < argc; i++) {
         const char *v;
         int r;
         int matched = 0;
         for (int k = 0; k < 4 && !matched; k++) {
-            if ((r = cli_opt_value(argc, argv, &i, len_opt[k], &v)) != 0) {
-                if (r < 0 || cli_parse_double(o.cmd, len_opt[k], v, &len[k]) != 0) {
+            if ((r = cli_opt_value(argc, argv, &i, k_len_opt[k], &v)) != 0) {
+                if (r < 0 || cli_parse_double(o->cmd, k_len_opt[k], v, &a->len[k]) != 0) {
                     return CLI_EXIT_USAGE;
                 }
                 have_len[k] = 1;
@@ -461,264 +473,352 @@ int cli_cmd_linkage(int argc, char **argv)
             continue;
         }
         if ((r = cli_opt_value(argc, argv, &i, "--input-deg", &v)) != 0) {
-            if (r < 0 || cli_parse_double(o.cmd, "--input-deg", v, &input_deg) != 0) {
+            if (r < 0 || cli_parse_double(o->cmd, "--input-deg", v, &a->input_deg) != 0) {
                 return CLI_EXIT_USAGE;
             }
-            have_input = 1;
+            a->have_input = 1;
         } else if ((r = cli_opt_value(argc, argv, &i, "--steps", &v)) != 0) {
-            if (r < 0 || cli_parse_int(o.cmd, "--steps", v, &steps) != 0) {
+            if (r < 0 || cli_parse_int(o->cmd, "--steps", v, &a->steps) != 0) {
                 return CLI_EXIT_USAGE;
             }
-            if (steps < 3 || steps > 100000) {
-                cli_error(o.cmd, "--steps %d: must be in [3, 100000]", steps);
+            if (a->steps < 3 || a->steps > 100000) {
+                cli_error(o->cmd, "--steps %d: must be in [3, 100000]", a->steps);
                 return CLI_EXIT_USAGE;
             }
         } else if ((r = cli_opt_value(argc, argv, &i, "--rtol", &v)) != 0) {
-            if (r < 0 || cli_parse_double(o.cmd, "--rtol", v, &rtol) != 0) {
+            if (r < 0 || cli_parse_double(o->cmd, "--rtol", v, &a->rtol) != 0) {
                 return CLI_EXIT_USAGE;
             }
-            have_rtol = 1;
-            rtol_text = v;
+            a->have_rtol = 1;
+            a->rtol_text = v;
         } else if ((r = cli_opt_value(argc, argv, &i, "--branch", &v)) != 0) {
             if (r < 0) {
                 return CLI_EXIT_USAGE;
             }
             if (strcmp(v, "open") == 0) {
-                branch = LF_BRANCH_OPEN;
+                a->branch = LF_BRANCH_OPEN;
             } else if (strcmp(v, "crossed") == 0) {
-                branch = LF_BRANCH_CROSSED;
+                a->branch = LF_BRANCH_CROSSED;
             } else {
-                cli_error(o.cmd, "--branch '%s': must be open or crossed", v);
+                cli_error(o->cmd, "--branch '%s': must be open or crossed", v);
                 return CLI_EXIT_USAGE;
             }
         } else if ((r = cli_opt_value(argc, argv, &i, "--coupler-point", &v)) != 0) {
             if (r < 0) {
                 return CLI_EXIT_USAGE;
             }
-            if (cli_link_parse_fixed(o.cmd, "--coupler-point", v, cp, 2, "P,DEG") != 0) {
+            if (cli_link_parse_fixed(o->cmd, "--coupler-point", v, a->cp, 2, "P,DEG") != 0) {
                 return CLI_EXIT_USAGE;
             }
-            have_cp = 1;
-        } else if ((r = cli_link_other_opt(argc, argv, &i, &o, usage, "linkage")) >= 0) {
+            a->have_cp = 1;
+        } else if ((r = cli_link_other_opt(argc, argv, &i, o, usage, "linkage")) >= 0) {
             return r;
         }
     }
-    int nlen = have_len[0] + have_len[1] + have_len[2] + have_len[3];
-    if (nlen != 0 && nlen != 4) {
+    a->nlen = have_len[0] + have_len[1] + have_len[2] + have_len[3];
+    if (a->nlen != 0 && a->nlen != 4) {
         for (int k = 0; k < 4; k++) {
             if (!have_len[k]) {
-                cli_error(o.cmd, "%s is missing: give all four lengths or none", len_opt[k]);
+                cli_error(o->cmd, "%s is missing: give all four lengths or none", k_len_opt[k]);
                 return CLI_EXIT_USAGE;
             }
         }
     }
-    for (int k = 0; k < 4 && nlen == 4; k++) {
-        if (cli_link_check_length(o.cmd, len_opt[k], k_link_names[k + 1], len[k]) != 0) {
+    for (int k = 0; k < 4 && a->nlen == 4; k++) {
+        if (cli_link_check_length(o->cmd, k_len_opt[k], k_link_names[k + 1], a->len[k]) != 0) {
             return CLI_EXIT_USAGE;
         }
     }
-    static lf_model model;
+    return -1;
+}
+
+/* The four-bar to analyse and its settings: the configuration, --rtol as [leg]
+ * grashof_rtol, the lengths given or [leg]'s, the branch and the coupler point
+ * (@p p, @p delta). -1 to go on, else the exit code. */
+static int linkage_setup(const cli_opts *o, linkage_args *a, lf_model *model, lf_fourbar *fb,
+                         double *p, double *delta)
+{
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
-    if (lf_model_init(&model, &cfg, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+    if (lf_model_init(model, &cfg, &err) != LF_OK) {
+        return cli_fail(o->cmd, &err);
     }
-    int rc = cli_load_config(&cfg, &o);
+    int rc = cli_load_config(&cfg, o);
     if (rc != CLI_EXIT_OK) {
         return rc;
     }
     /* --rtol stands for [leg] grashof_rtol: the key's range and message */
-    if (have_rtol &&
-        lf_config_apply(&cfg, "leg", "grashof_rtol", rtol_text, "--rtol", &err) != LF_OK) {
-        cli_error(o.cmd, "%s", err.msg);
+    if (a->have_rtol &&
+        lf_config_apply(&cfg, "leg", "grashof_rtol", a->rtol_text, "--rtol", &err) != LF_OK) {
+        cli_error(o->cmd, "%s", err.msg);
         return CLI_EXIT_USAGE;
     }
-    lf_fourbar fb;
-    if (nlen == 4) {
-        fb = (lf_fourbar){len[0], len[1], len[2], len[3]};
+    if (a->nlen == 4) {
+        *fb = (lf_fourbar){a->len[0], a->len[1], a->len[2], a->len[3]};
     } else {
-        if (lf_leg_validate(&model.leg, &err) != LF_OK) {
-            return cli_fail(o.cmd, &err);
+        if (lf_leg_validate(&model->leg, &err) != LF_OK) {
+            return cli_fail(o->cmd, &err);
         }
-        lf_leg_fourbar(&model.leg, &fb);
+        lf_leg_fourbar(&model->leg, fb);
     }
-    if (!have_rtol) {
-        rtol = model.leg.grashof_rtol;
+    if (!a->have_rtol) {
+        a->rtol = model->leg.grashof_rtol;
     }
-    if (branch < 0) {
-        branch = model.leg.branch;
+    if (a->branch < 0) {
+        a->branch = model->leg.branch;
     }
-    if (lf_fourbar_check(&fb, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+    if (lf_fourbar_check(fb, &err) != LF_OK) {
+        return cli_fail(o->cmd, &err);
     }
-    double p = have_cp ? cp[0] : 0.5 * fb.coupler_m, delta = have_cp ? cp[1] * DEG : 0.0;
-    if (!isfinite(p) || !isfinite(delta)) {
-        cli_error(o.cmd, "--coupler-point: values must be finite");
+    *p = a->have_cp ? a->cp[0] : 0.5 * fb->coupler_m;
+    *delta = a->have_cp ? a->cp[1] * DEG : 0.0;
+    if (!isfinite(*p) || !isfinite(*delta)) {
+        cli_error(o->cmd, "--coupler-point: values must be finite");
         return CLI_EXIT_USAGE;
     }
+    return -1;
+}
 
-    cli_json *j = cli_json_object();
-    rc = cli_link_json_class(j, o.cmd, &fb, rtol);
+static void json_masses(cli_json *j, const lf_leg_mass *lm)
+{
+    cli_json *jm = cli_json_child(j, "masses");
+    cli_json_num(jm, "total_kg", lm->total_kg);
+    for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
+        cli_json *l = cli_json_child(jm, k_link_names[k]);
+        cli_json_num(l, "mass_kg", lm->link[k].mass_kg);
+        cli_json_num(l, "tube_kg", lm->link[k].tube_kg);
+        cli_json_num(l, "com_m", lm->link[k].com_x_m);
+        cli_json_num(l, "inertia_kg_m2", lm->link[k].inertia_kg_m2);
+    }
+}
+
+static void json_range(cli_json *j, const lf_fourbar_range *r)
+{
+    cli_json *jr = cli_json_child(j, "range");
+    cli_json_bool(jr, "full_rotation", r->full_rotation);
+    cli_json *iv = cli_json_array(jr, "intervals_deg");
+    for (int q = 0; q < r->nintervals; q++) {
+        cli_json *a = cli_json_push_array(iv);
+        cli_json_push_num(a, r->lo_rad[q] / DEG + 0.0); /* + 0.0: 0, not -0 */
+        cli_json_push_num(a, r->hi_rad[q] / DEG + 0.0);
+    }
+    double tog[4];
+    for (int q = 0; q < r->ntoggles; q++) {
+        tog[q] = r->toggle_rad[q] / DEG + 0.0;
+    }
+    cli_json_num_array(jr, "toggles_deg", tog, r->ntoggles);
+    cli_json *jl = cli_json_array(j, "limits");
+    for (int q = 0; q < r->nlimits; q++) {
+        cli_json *l = cli_json_push_object(jl);
+        cli_json_num(l, "theta2_deg", r->limit_theta2_rad[q] / DEG);
+        cli_json_num(l, "theta4_deg", r->limit_theta4_rad[q] / DEG);
+        cli_json_str(l, "branch", cli_link_branch_name(r->limit_branch[q]));
+        cli_json_str(l, "kind", r->limit_extended[q] ? "extended" : "folded");
+    }
+}
+
+/* The class, the link masses (@p lm when the lengths are [leg]'s, else NULL) and the
+ * range, as text on stdout. */
+static void text_class_range(const lf_fourbar *fb, double rtol, const lf_leg_mass *lm,
+                             const lf_fourbar_range *r)
+{
+    print_class(fb, rtol);
+    for (int k = LF_GROUND; k <= LF_ROCKER && lm; k++) {
+        printf("%-7s mass %.4g g (tube %.4g g), CoM %.4g mm from its base joint, pitch "
+               "inertia %.4g kg m^2\n",
+               k_link_names[k], 1e3 * lm->link[k].mass_kg, 1e3 * lm->link[k].tube_kg,
+               1e3 * lm->link[k].com_x_m, lm->link[k].inertia_kg_m2);
+    }
+    if (lm) {
+        printf("leg mass %.4g g (the paper's Table 1: 11 g)\n", 1e3 * lm->total_kg);
+    }
+    if (r->full_rotation) {
+        printf("range: the crank turns fully\n");
+    }
+    for (int q = 0; q < r->nintervals && !r->full_rotation; q++) {
+        printf("range: crank angle %.6g .. %.6g deg (toggles at the ends)\n", r->lo_rad[q] / DEG,
+               r->hi_rad[q] / DEG);
+    }
+    for (int q = 0; q < r->nlimits; q++) {
+        printf("rocker limit (%s): crank %.6g deg, rocker %.6g deg, %s branch\n",
+               r->limit_extended[q] ? "crank and coupler extended" : "folded",
+               r->limit_theta2_rad[q] / DEG, r->limit_theta4_rad[q] / DEG,
+               cli_link_branch_name(r->limit_branch[q]));
+    }
+}
+
+/* The poses drawn in linkage.svg. */
+typedef struct fig_poses {
+    double t2[8];
+    lf_branch br[8];
+    const char *lab[8];
+    char labbuf[8][48];
+    int n;
+} fig_poses;
+
+/* --input-deg: the pose on both branches (JSON, text, figure poses). */
+static int linkage_pose(const cli_opts *o, const linkage_args *a, const lf_fourbar *fb, double p,
+                        double delta, cli_json *j, fig_poses *fp)
+{
+    lf_error err;
+    lf_error_clear(&err);
+    double t2 = a->input_deg * DEG;
+    cli_json_num(j, "input_deg", a->input_deg);
+    for (int b = 0; b < 2; b++) {
+        lf_fourbar_kin k;
+        if (lf_fourbar_position(fb, (lf_branch)b, t2, &k, &err) != LF_OK) {
+            return cli_fail(o->cmd, &err);
+        }
+        json_pose(cli_json_child(j, cli_link_branch_name(b)), fb, &k, p, delta);
+        if (!o->json) {
+            printf("%-7s at crank %.6g deg: theta3 = %.6g deg, theta4 = %.6g deg, mu = %.6g "
+                   "deg",
+                   cli_link_branch_name(b), a->input_deg, k.theta_rad[LF_COUPLER] / DEG,
+                   k.theta_rad[LF_ROCKER] / DEG, k.mu_rad / DEG);
+            if (k.toggle_margin >= 1e-12) {
+                printf(", h3 = %.6g, h4 = %.6g", k.h[LF_COUPLER], k.h[LF_ROCKER]);
+            } else {
+                printf(" (toggle)");
+            }
+            printf("\n");
+        }
+        fp->t2[fp->n] = t2;
+        fp->br[fp->n] = (lf_branch)b;
+        snprintf(fp->labbuf[fp->n], sizeof fp->labbuf[fp->n], "%s, crank %.4g deg",
+                 cli_link_branch_name(b), a->input_deg);
+        fp->lab[fp->n] = fp->labbuf[fp->n];
+        fp->n++;
+    }
+    return CLI_EXIT_OK;
+}
+
+/* Without --input-deg: linkage.csv over the range, and four poses spread over it on the
+ * chosen branch for the figure. */
+static int linkage_table(const cli_opts *o, const linkage_args *a, const lf_fourbar *fb,
+                         const lf_fourbar_range *r, double p, double delta, cli_json *j,
+                         fig_poses *fp)
+{
+    char path[1024];
+    int nrows = 0, nskip = 0;
+    if (cli_make_outdir(o) != 0) {
+        return CLI_EXIT_USAGE;
+    }
+    int rc = write_csv(o, fb, a->steps, p, delta, path, sizeof path, &nrows, &nskip);
     if (rc != CLI_EXIT_OK) {
-        cli_json_free(j);
+        return rc;
+    }
+    cli_json_str(j, "csv", path);
+    cli_json_int(j, "csv_rows", nrows);
+    cli_info(o, "wrote %s (%d rows)", path, nrows);
+    if (nskip > 0) {
+        cli_info(o, "%d rows at toggles left out of the CSV (rates unbounded there)", nskip);
+    }
+    for (int q = 0; q < r->nintervals; q++) {
+        for (int i = 0; i < 4 / r->nintervals; i++) {
+            double f = (i + 0.5) / (4 / r->nintervals);
+            fp->t2[fp->n] = r->lo_rad[q] + f * (r->hi_rad[q] - r->lo_rad[q]);
+            fp->br[fp->n] = (lf_branch)a->branch;
+            snprintf(fp->labbuf[fp->n], sizeof fp->labbuf[fp->n], "crank %.4g deg",
+                     fp->t2[fp->n] / DEG);
+            fp->lab[fp->n] = fp->labbuf[fp->n];
+            fp->n++;
+        }
+    }
+    return CLI_EXIT_OK;
+}
+
+/* linkage.svg: the poses with the coupler curve. */
+static int linkage_figure(const cli_opts *o, const lf_fourbar *fb, const fig_poses *fp, double p,
+                          double delta, cli_json *j)
+{
+    char path[1024];
+    const double origin[2] = {0, 0};
+    if (cli_make_outdir(o) != 0) {
+        return CLI_EXIT_USAGE;
+    }
+    if (cli_link_figure(o, "linkage.svg", "Four-bar at its poses with the coupler curve", fb,
+                        origin, 0.0, fp->n, fp->t2, fp->br, fp->lab, p, delta, NULL, 0, path,
+                        sizeof path) != 0) {
+        return CLI_EXIT_FAIL;
+    }
+    cli_json_str(j, "figure", path);
+    cli_info(o, "wrote %s", path);
+    return CLI_EXIT_OK;
+}
+
+/* Everything after the setup; the JSON object @p j is filled and printed by the caller
+ * when *complete (everything but the figure succeeded: a failed figure is exit 1 with the
+ * JSON of what was computed). */
+static int linkage_body(const cli_opts *o, const linkage_args *a, const lf_model *model,
+                        const lf_fourbar *fb, double p, double delta, cli_json *j, int *complete)
+{
+    *complete = 0;
+    lf_error err;
+    lf_error_clear(&err);
+    int rc = cli_link_json_class(j, o->cmd, fb, a->rtol);
+    if (rc != CLI_EXIT_OK) {
         return rc;
     }
     lf_leg_mass lm;
-    if (nlen == 0) {
+    if (a->nlen == 0) {
         /* lengths from [leg] (SI): the link masses of its tubes and point masses */
-        if (lf_leg_masses(&model.leg, &lm, &err) != LF_OK) {
-            cli_json_free(j);
-            return cli_fail(o.cmd, &err);
+        if (lf_leg_masses(&model->leg, &lm, &err) != LF_OK) {
+            return cli_fail(o->cmd, &err);
         }
-        cli_json *jm = cli_json_child(j, "masses");
-        cli_json_num(jm, "total_kg", lm.total_kg);
-        for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
-            cli_json *l = cli_json_child(jm, k_link_names[k]);
-            cli_json_num(l, "mass_kg", lm.link[k].mass_kg);
-            cli_json_num(l, "tube_kg", lm.link[k].tube_kg);
-            cli_json_num(l, "com_m", lm.link[k].com_x_m);
-            cli_json_num(l, "inertia_kg_m2", lm.link[k].inertia_kg_m2);
-        }
+        json_masses(j, &lm);
     }
     lf_fourbar_range r;
-    if (lf_fourbar_range_of(&fb, &r, &err) != LF_OK) {
-        cli_json_free(j);
-        return cli_fail(o.cmd, &err);
+    if (lf_fourbar_range_of(fb, &r, &err) != LF_OK) {
+        return cli_fail(o->cmd, &err);
     }
-    rc = check_movable(&o, &fb, &r, have_input);
+    rc = check_movable(o, fb, &r, a->have_input);
     if (rc != CLI_EXIT_OK) {
-        cli_json_free(j);
         return rc;
     }
-    cli_json *jr = cli_json_child(j, "range");
-    cli_json_bool(jr, "full_rotation", r.full_rotation);
-    cli_json *iv = cli_json_array(jr, "intervals_deg");
-    for (int q = 0; q < r.nintervals; q++) {
-        cli_json *a = cli_json_push_array(iv);
-        cli_json_push_num(a, r.lo_rad[q] / DEG + 0.0); /* + 0.0: 0, not -0 */
-        cli_json_push_num(a, r.hi_rad[q] / DEG + 0.0);
+    json_range(j, &r);
+    if (!o->json) {
+        text_class_range(fb, a->rtol, a->nlen == 0 ? &lm : NULL, &r);
     }
-    double tog[4];
-    for (int q = 0; q < r.ntoggles; q++) {
-        tog[q] = r.toggle_rad[q] / DEG + 0.0;
-    }
-    cli_json_num_array(jr, "toggles_deg", tog, r.ntoggles);
-    cli_json *jl = cli_json_array(j, "limits");
-    for (int q = 0; q < r.nlimits; q++) {
-        cli_json *l = cli_json_push_object(jl);
-        cli_json_num(l, "theta2_deg", r.limit_theta2_rad[q] / DEG);
-        cli_json_num(l, "theta4_deg", r.limit_theta4_rad[q] / DEG);
-        cli_json_str(l, "branch", cli_link_branch_name(r.limit_branch[q]));
-        cli_json_str(l, "kind", r.limit_extended[q] ? "extended" : "folded");
-    }
-    if (!o.json) {
-        print_class(&fb, rtol);
-        for (int k = LF_GROUND; k <= LF_ROCKER && nlen == 0; k++) {
-            printf("%-7s mass %.4g g (tube %.4g g), CoM %.4g mm from its base joint, pitch "
-                   "inertia %.4g kg m^2\n",
-                   k_link_names[k], 1e3 * lm.link[k].mass_kg, 1e3 * lm.link[k].tube_kg,
-                   1e3 * lm.link[k].com_x_m, lm.link[k].inertia_kg_m2);
-        }
-        if (nlen == 0) {
-            printf("leg mass %.4g g (the paper's Table 1: 11 g)\n", 1e3 * lm.total_kg);
-        }
-        if (r.full_rotation) {
-            printf("range: the crank turns fully\n");
-        }
-        for (int q = 0; q < r.nintervals && !r.full_rotation; q++) {
-            printf("range: crank angle %.6g .. %.6g deg (toggles at the ends)\n", r.lo_rad[q] / DEG,
-                   r.hi_rad[q] / DEG);
-        }
-        for (int q = 0; q < r.nlimits; q++) {
-            printf("rocker limit (%s): crank %.6g deg, rocker %.6g deg, %s branch\n",
-                   r.limit_extended[q] ? "crank and coupler extended" : "folded",
-                   r.limit_theta2_rad[q] / DEG, r.limit_theta4_rad[q] / DEG,
-                   cli_link_branch_name(r.limit_branch[q]));
-        }
-    }
-
-    double t2fig[8];
-    lf_branch brfig[8];
-    const char *labfig[8];
-    char labbuf[8][48];
-    int nfig = 0;
-    if (have_input) {
-        double t2 = input_deg * DEG;
-        cli_json_num(j, "input_deg", input_deg);
-        for (int b = 0; b < 2; b++) {
-            lf_fourbar_kin k;
-            if (lf_fourbar_position(&fb, (lf_branch)b, t2, &k, &err) != LF_OK) {
-                cli_json_free(j);
-                return cli_fail(o.cmd, &err);
-            }
-            json_pose(cli_json_child(j, cli_link_branch_name(b)), &fb, &k, p, delta);
-            if (!o.json) {
-                printf("%-7s at crank %.6g deg: theta3 = %.6g deg, theta4 = %.6g deg, mu = %.6g "
-                       "deg",
-                       cli_link_branch_name(b), input_deg, k.theta_rad[LF_COUPLER] / DEG,
-                       k.theta_rad[LF_ROCKER] / DEG, k.mu_rad / DEG);
-                if (k.toggle_margin >= 1e-12) {
-                    printf(", h3 = %.6g, h4 = %.6g", k.h[LF_COUPLER], k.h[LF_ROCKER]);
-                } else {
-                    printf(" (toggle)");
-                }
-                printf("\n");
-            }
-            t2fig[nfig] = t2;
-            brfig[nfig] = (lf_branch)b;
-            snprintf(labbuf[nfig], sizeof labbuf[nfig], "%s, crank %.4g deg",
-                     cli_link_branch_name(b), input_deg);
-            labfig[nfig] = labbuf[nfig];
-            nfig++;
-        }
+    fig_poses fp;
+    memset(&fp, 0, sizeof fp);
+    if (a->have_input) {
+        rc = linkage_pose(o, a, fb, p, delta, j, &fp);
     } else if (r.nintervals > 0) {
-        char path[1024];
-        int nrows = 0, nskip = 0;
-        if (cli_make_outdir(&o) != 0) {
-            cli_json_free(j);
-            return CLI_EXIT_USAGE;
-        }
-        rc = write_csv(&o, &fb, steps, p, delta, path, sizeof path, &nrows, &nskip);
-        if (rc != CLI_EXIT_OK) {
-            cli_json_free(j);
+        rc = linkage_table(o, a, fb, &r, p, delta, j, &fp);
+    }
+    if (rc != CLI_EXIT_OK) {
+        return rc;
+    }
+    if (!o->no_figures && fp.n > 0) {
+        rc = linkage_figure(o, fb, &fp, p, delta, j);
+        if (rc == CLI_EXIT_USAGE) {
             return rc;
         }
-        cli_json_str(j, "csv", path);
-        cli_json_int(j, "csv_rows", nrows);
-        cli_info(&o, "wrote %s (%d rows)", path, nrows);
-        if (nskip > 0) {
-            cli_info(&o, "%d rows at toggles left out of the CSV (rates unbounded there)", nskip);
-        }
-        /* figure: four poses spread over the range on the chosen branch */
-        for (int q = 0; q < r.nintervals; q++) {
-            for (int i = 0; i < 4 / r.nintervals; i++) {
-                double f = (i + 0.5) / (4 / r.nintervals);
-                t2fig[nfig] = r.lo_rad[q] + f * (r.hi_rad[q] - r.lo_rad[q]);
-                brfig[nfig] = (lf_branch)branch;
-                snprintf(labbuf[nfig], sizeof labbuf[nfig], "crank %.4g deg", t2fig[nfig] / DEG);
-                labfig[nfig] = labbuf[nfig];
-                nfig++;
-            }
-        }
     }
-    if (!o.no_figures && nfig > 0) {
-        char path[1024];
-        const double origin[2] = {0, 0};
-        if (cli_make_outdir(&o) != 0) {
-            cli_json_free(j);
-            return CLI_EXIT_USAGE;
-        }
-        if (cli_link_figure(&o, "linkage.svg", "Four-bar at its poses with the coupler curve", &fb,
-                            origin, 0.0, nfig, t2fig, brfig, labfig, p, delta, NULL, 0, path,
-                            sizeof path) == 0) {
-            cli_json_str(j, "figure", path);
-            cli_info(&o, "wrote %s", path);
-        } else {
-            rc = CLI_EXIT_FAIL;
-        }
+    *complete = 1;
+    return rc;
+}
+
+int cli_cmd_linkage(int argc, char **argv)
+{
+    cli_opts o;
+    linkage_args a;
+    int rc = linkage_parse(argc, argv, &o, &a);
+    if (rc >= 0) {
+        return rc;
     }
-    if (o.json) {
+    static lf_model model;
+    lf_fourbar fb;
+    double p = 0.0, delta = 0.0;
+    rc = linkage_setup(&o, &a, &model, &fb, &p, &delta);
+    if (rc >= 0) {
+        return rc;
+    }
+    cli_json *j = cli_json_object();
+    int complete = 0;
+    rc = linkage_body(&o, &a, &model, &fb, p, delta, j, &complete);
+    if (o.json && complete) {
         cli_json_print(j, stdout);
     }
     cli_json_free(j);
