@@ -493,7 +493,12 @@ static void run_outputs(run_ctx *x)
     } else {
         x->failures++;
     }
-    lf_repro_table_build(&x->base, &x->res, &x->tab);
+    lf_error err;
+    lf_error_clear(&err);
+    if (lf_repro_table_build(&x->base, &x->res, &x->tab, &err) != LF_OK) {
+        cli_error("run", "%s", err.msg);
+        x->failures++;
+    }
     json_table(x->root, &x->tab);
     cli_json_int(x->root, "failures", x->failures);
     if (write_table_csv(&x->o, &x->tab) == 0) {
@@ -549,6 +554,7 @@ int cli_cmd_run(int argc, char **argv)
     for (int k = 0; k < LF_PAPER_NCASES; k++) {
         lf_repro_case_free(&x->res.c[k]);
     }
+    lf_repro_table_free(&x->tab);
     cli_json_free(x->root);
     rc = x->failures ? CLI_EXIT_FAIL : CLI_EXIT_OK;
     free(x);

@@ -278,7 +278,7 @@ int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *swe
     remove_tmpdir(&r);
     if (rc == CLI_EXIT_OK) {
         cli_info(o, "wrote %s/index.html (%d figures, %d rows in the reproduction table)",
-                 o->outdir, r.nfig_ok, r.nrows);
+                 o->outdir, r.nfig_ok, r.tab.n);
     }
     if (parent && rc != CLI_EXIT_USAGE) {
         cli_json *j = cli_json_child(parent, "report");
@@ -302,7 +302,7 @@ int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *swe
     cli_rep_buf_free(&r.toc);
     cli_rep_buf_free(&r.anim);
     cli_rep_leap_free(&r.leap);
-    free(r.rows);
+    lf_repro_table_free(&r.tab);
     return rc;
 }
 

@@ -62,31 +62,9 @@ void cli_rep_printf(cli_rep_buf *b, const char *fmt, ...) __attribute__((format(
 /* Text with & < > " escaped for HTML element content and attribute values. */
 void cli_rep_esc(cli_rep_buf *b, const char *s);
 
-/* A number with @p sig significant digits, never "nan": non-finite gives "—". */
-const char *cli_rep_num(char *buf, size_t n, double v, int sig);
-
 /* Verdicts: the library's one vocabulary (lf_verdict, lf_verdict_name; repro.h). */
 
-/* One row of the reproduction table. Every text is complete prose; numbers
- * are kept beside their text for the CSV and JSON (NaN = none, written empty
- * or null, never as "nan"). */
-typedef struct cli_rep_row {
-    char id[16];        /* "R01" ... in order of the paper */
-    char source[64];    /* where the paper says it: "§6.1, Fig. 10(b)" */
-    char what[200];     /* the quantity */
-    char unit[24];      /* unit of paper_v / ours_v ("" for a qualitative row) */
-    char paper[96];     /* the paper's value as text */
-    double paper_v;     /* and as a number (NaN if qualitative) */
-    char ours[160];     /* our value as text */
-    double ours_v;      /* and as a number (NaN if qualitative or not computed) */
-    char diff[64];      /* ours - paper, absolute and relative, as text ("" if none) */
-    double diff_v;      /* ours - paper (NaN if none) */
-    double rel_v;       /* (ours - paper) / |paper| (NaN if none) */
-    char criterion[64]; /* what counts as reproduced, e.g. "within 5 %" */
-    lf_verdict verdict; /* computed */
-    char note[1400];    /* why it differs, ERRATA item, assumptions */
-    char fig[40];       /* anchor of our figure that shows it ("" for none) */
-} cli_rep_row;
+/* Rows of the reproduction table: the library's lf_repro_row (repro.h). */
 
 /* A figure registered in the report. */
 typedef struct cli_rep_fig {
@@ -114,11 +92,10 @@ typedef struct cli_rep_leap {
 typedef struct cli_report {
     const cli_opts *o;
     const lf_model *m;
-    cli_rep_buf body;  /* the sections, in order */
-    cli_rep_buf toc;   /* table of contents entries */
-    cli_rep_buf anim;  /* the animation block (SVG + data + JS), placed in its own section */
-    cli_rep_row *rows; /* the reproduction table */
-    int nrows, caprows;
+    cli_rep_buf body;   /* the sections, in order */
+    cli_rep_buf toc;    /* table of contents entries */
+    cli_rep_buf anim;   /* the animation block (SVG + data + JS), placed in its own section */
+    lf_repro_table tab; /* the reproduction table (repro.h) */
     cli_rep_fig figs[CLI_REP_MAX_FIGS];
     int nfigs, nfig_ok;
     int nsection;     /* sections written so far (for numbering) */
@@ -131,7 +108,7 @@ typedef struct cli_report {
     const lf_repro_results *res; /* the paper's cases already run, or NULL */
 } cli_report;
 
-/* Sections (each appends to r->body and r->rows; a stage failure is written
+/* Sections (each appends to r->body and r->tab; a stage failure is written
  * into the page and counted in r->stage_failed, never returned as an error). */
 void cli_rep_section_begin(cli_report *r, const char *anchor, const char *title, const char *intro);
 void cli_rep_section_end(cli_report *r);
@@ -175,19 +152,12 @@ void cli_rep_kv_end(cli_report *r);
 int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err,
                        size_t errlen);
 
-/* Reproduction rows. */
-cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit);
-/* Compare ours with the paper's number: fills paper/ours/diff texts and the
- * verdict (reproduced when |ours - paper| <= rtol |paper|; otherwise
- * @p otherwise, LF_VERDICT_DIFFERS or LF_VERDICT_CANNOT). A non-finite @p ours gives
- * LF_VERDICT_NOT_COMPUTED. @p sig: significant digits shown. */
-void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
-                         lf_verdict otherwise);
-void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-/* A row for a result the paper only plots: verdict "cannot be reproduced",
- * ours shown in figure @p fig and summarised by @p ours. */
-cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
-                                 const char *fig, const char *ours);
+/* Reproduction rows: appended to r->tab (lf_repro_row_add, lf_repro_row_plotted), then
+ * filled with lf_repro_row_compare and lf_repro_row_note (repro.h). */
+lf_repro_row *cli_rep_row_add(cli_report *r, const char *source, const char *what,
+                              const char *unit);
+lf_repro_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
+                                  const char *fig, const char *ours);
 
 /* Render the table as HTML into r->body, and write CSV / Markdown files. */
 void cli_rep_repro_html(cli_report *r, cli_rep_buf *b);

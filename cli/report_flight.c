@@ -56,77 +56,77 @@ static void case_outcome(const fcase *c, double *speed, double *climb, int *stea
 
 /* A case flown with other inputs than the paper's (a [run] key moved) is not the paper's
  * case: no agreement or disagreement is claimed, whatever the numbers. */
-static void inputs_note(cli_rep_row *w, const fcase *c)
+static void inputs_note(lf_repro_row *w, const fcase *c)
 {
     if (c->ndiff) {
         w->verdict = LF_VERDICT_INPUTS_DIFFER;
-        cli_rep_row_note(w,
-                         "Not the paper's case: the inputs differ (%s), so the paper's value is "
-                         "not compared.",
-                         c->differ);
+        lf_repro_row_note(w,
+                          "Not the paper's case: the inputs differ (%s), so the paper's value is "
+                          "not compared.",
+                          c->differ);
     }
 }
 
-static void outcome_note(cli_rep_row *w, const fcase *c)
+static void outcome_note(lf_repro_row *w, const fcase *c)
 {
     if (!c->ran) {
-        cli_rep_row_note(w, "%.500s", c->why);
+        lf_repro_row_note(w, "%.500s", c->why);
         return;
     }
     const lf_flight_result *f = &c->res.flight;
     char a[32], b[32];
-    cli_rep_row_note(w, "Lift-off at %s m/s (spring sized to k = %s N·m/rad); outcome: %s.",
-                     cli_rep_num(a, sizeof a, c->res.liftoff_speed_m_s, 3),
-                     cli_rep_num(b, sizeof b, c->sz.value, 3), f->reason);
+    lf_repro_row_note(w, "Lift-off at %s m/s (spring sized to k = %s N·m/rad); outcome: %s.",
+                      lf_repro_num(a, sizeof a, c->res.liftoff_speed_m_s, 3),
+                      lf_repro_num(b, sizeof b, c->sz.value, 3), f->reason);
     if (f->outcome == LF_OUT_TIME_LIMIT) {
-        cli_rep_row_note(w, "No steady state: the value is the mean over the last flap cycle.");
+        lf_repro_row_note(w, "No steady state: the value is the mean over the last flap cycle.");
     }
     if (c->wing_ok && c->res.mass_kg > 0) {
         double wt = c->res.mass_kg * LF_G0;
-        cli_rep_row_note(w,
-                         "Why, in the model's numbers: the wings alone at the paper's U = %s m/s, "
-                         "f = %s Hz, theta_a = %.1f° give a cycle-mean lift of %.3f N, %.0f %% of "
-                         "the %.3f N weight, and a mean thrust of %.3f N.",
-                         cli_rep_num(a, sizeof a, c->paper_speed_m_s, 3),
-                         cli_rep_num(b, sizeof b, c->hz, 3), c->theta_a_rad * DEG,
-                         c->wing.mean_lift_N, 100.0 * c->wing.mean_lift_N / wt, wt,
-                         c->wing.mean_thrust_N);
+        lf_repro_row_note(w,
+                          "Why, in the model's numbers: the wings alone at the paper's U = %s m/s, "
+                          "f = %s Hz, theta_a = %.1f° give a cycle-mean lift of %.3f N, %.0f %% of "
+                          "the %.3f N weight, and a mean thrust of %.3f N.",
+                          lf_repro_num(a, sizeof a, c->paper_speed_m_s, 3),
+                          lf_repro_num(b, sizeof b, c->hz, 3), c->theta_a_rad * DEG,
+                          c->wing.mean_lift_N, 100.0 * c->wing.mean_lift_N / wt, wt,
+                          c->wing.mean_thrust_N);
     }
 }
 
 /* What the paper's own numbers say about a steady flight at airspeed V with
  * climb rate w: its eq. (11) lift at V (C_L 0.873, rho 1.25, S 0.0121) against
  * its weight 0.660 N, and the thrust a steady climb needs, W sin(gamma). */
-static void paper_arithmetic_note(cli_rep_row *w, double V, double climb)
+static void paper_arithmetic_note(lf_repro_row *w, double V, double climb)
 {
     const double W = LF_PAPER_WEIGHT_N,
                  L = 0.5 * LF_PAPER_RHO_KG_M3 * V * V * LF_PAPER_AREA_M2 * LF_PAPER_CL;
     double gamma = asin(climb / V);
-    cli_rep_row_note(w,
-                     "By the paper's own numbers: its eq. (11) gives a lift of %.3f N at %.1f m/s "
-                     "(%.0f %% of its 0.660 N weight), and a steady climb at %.1f m/s (path angle "
-                     "%.0f°) needs a thrust of at least W sin(gamma) = %.2f N beyond the drag.",
-                     L, V, 100.0 * L / W, climb, gamma * DEG, W * sin(gamma));
+    lf_repro_row_note(w,
+                      "By the paper's own numbers: its eq. (11) gives a lift of %.3f N at %.1f m/s "
+                      "(%.0f %% of its 0.660 N weight), and a steady climb at %.1f m/s (path angle "
+                      "%.0f°) needs a thrust of at least W sin(gamma) = %.2f N beyond the drag.",
+                      L, V, 100.0 * L / W, climb, gamma * DEG, W * sin(gamma));
 }
 
 /* Compare a flight outcome; a case that ran but did not fly on is "differs"
  * with the outcome in words (never a made-up number). */
-static void flight_compare(cli_rep_row *w, const fcase *c, double paper, double ours)
+static void flight_compare(lf_repro_row *w, const fcase *c, double paper, double ours)
 {
-    cli_rep_row_compare(w, paper, ours, FLIGHT_RTOL, 3, LF_VERDICT_DIFFERS);
+    lf_repro_row_compare(w, paper, ours, FLIGHT_RTOL, 3, LF_VERDICT_DIFFERS);
     if (c->ran && !isfinite(ours)) {
         const lf_flight_result *f = &c->res.flight;
         if (c->res.lifted_off && f->outcome == LF_OUT_TIME_LIMIT) {
             /* still flying when the run ended, before one complete flap cycle: no cycle
              * mean to compare, which says nothing about the flight */
-            snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
+            snprintf(w->ours_text, sizeof w->ours_text, "no complete flap cycle by t = %.2f s",
                      f->event_time_s);
             w->verdict = LF_VERDICT_NOT_COMPUTED;
-            cli_rep_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
-                                "lengthen [run] t_end_s.");
+            lf_repro_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
+                                 "lengthen [run] t_end_s.");
             return;
         }
-        snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
+        snprintf(w->ours_text, sizeof w->ours_text, "no sustained flight: %s at t = %.2f s",
                  lf_flight_outcome_name(f->outcome), f->event_time_s);
         w->verdict = LF_VERDICT_DIFFERS;
     }
@@ -137,7 +137,7 @@ static void case_rows(cli_report *r, const fcase *cs)
     const fcase *c1 = &cs[CASE1], *c1b = &cs[CASE1B], *c2 = &cs[CASE2];
     double sp, cl;
     int st;
-    cli_rep_row *w;
+    lf_repro_row *w;
     const char *why_model =
         "The paper gives neither the tail, the body drag, the wing's hinge position nor the "
         "flapping amplitude, so the outcome depends on assumed parameters (docs/flight.md).";
@@ -151,7 +151,7 @@ static void case_rows(cli_report *r, const fcase *cs)
             outcome_note(w, c1);
             inputs_note(w, c1);
             paper_arithmetic_note(w, c1->paper_speed_m_s, c1->paper_climb_m_s);
-            cli_rep_row_note(w, "%s", why_model);
+            lf_repro_row_note(w, "%s", why_model);
         }
         w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
                             "climb rate after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
@@ -165,25 +165,27 @@ static void case_rows(cli_report *r, const fcase *cs)
                             "\"a constant increase in height and distance\" (1 Hz, 8.8 m/s leap)",
                             "");
         if (w) {
-            snprintf(w->paper, sizeof w->paper, "height and distance keep increasing");
+            snprintf(w->paper_text, sizeof w->paper_text, "height and distance keep increasing");
             if (c1->ran && c1->res.lifted_off) {
                 const lf_flight_result *f = &c1->res.flight;
                 int climbing =
                     cl > 0 && (f->outcome == LF_OUT_STEADY || f->outcome == LF_OUT_TIME_LIMIT);
                 w->verdict = climbing ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
                 if (isfinite(cl)) {
-                    snprintf(w->ours, sizeof w->ours, "%s at t = %.2f s; climb %.2f m/s at the end",
+                    snprintf(w->ours_text, sizeof w->ours_text,
+                             "%s at t = %.2f s; climb %.2f m/s at the end",
                              lf_flight_outcome_name(f->outcome), f->event_time_s, cl);
                 } else if (f->outcome == LF_OUT_TIME_LIMIT) {
-                    snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
-                             f->event_time_s);
+                    snprintf(w->ours_text, sizeof w->ours_text,
+                             "no complete flap cycle by t = %.2f s", f->event_time_s);
                     w->verdict = LF_VERDICT_NOT_COMPUTED;
                 } else {
-                    snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
+                    snprintf(w->ours_text, sizeof w->ours_text,
+                             "no sustained flight: %s at t = %.2f s",
                              lf_flight_outcome_name(f->outcome), f->event_time_s);
                 }
             } else {
-                snprintf(w->ours, sizeof w->ours, "not computed");
+                snprintf(w->ours_text, sizeof w->ours_text, "not computed");
                 w->verdict = LF_VERDICT_NOT_COMPUTED;
             }
             snprintf(w->criterion, sizeof w->criterion, "airborne and climbing at the end");
@@ -207,9 +209,9 @@ static void case_rows(cli_report *r, const fcase *cs)
         if (w) {
             flight_compare(w, c1b, c1b->paper_speed_m_s, sp);
             snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1b->id);
-            cli_rep_row_note(w,
-                             "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
-                             "8.8 m/s; we run both, the paper's outcome is stated for the text's.");
+            lf_repro_row_note(
+                w, "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
+                   "8.8 m/s; we run both, the paper's outcome is stated for the text's.");
             outcome_note(w, c1b);
             inputs_note(w, c1b);
         }
@@ -232,7 +234,7 @@ static void case_rows(cli_report *r, const fcase *cs)
             outcome_note(w, c2);
             inputs_note(w, c2);
             paper_arithmetic_note(w, c2->paper_speed_m_s, c2->paper_climb_m_s);
-            cli_rep_row_note(w, "%s", why_model);
+            lf_repro_row_note(w, "%s", why_model);
         }
         w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "steady climb rate after a 9.2 m/s leap, 5 Hz",
                             "m/s");
@@ -245,13 +247,14 @@ static void case_rows(cli_report *r, const fcase *cs)
         w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "a steady state is reached (5 Hz, 9.2 m/s leap)",
                             "");
         if (w) {
-            snprintf(w->paper, sizeof w->paper, "steady flight");
+            snprintf(w->paper_text, sizeof w->paper_text, "steady flight");
             if (c2->ran) {
                 const lf_flight_result *f = &c2->res.flight;
-                snprintf(w->ours, sizeof w->ours, "%s", lf_flight_outcome_name(f->outcome));
+                snprintf(w->ours_text, sizeof w->ours_text, "%s",
+                         lf_flight_outcome_name(f->outcome));
                 w->verdict = f->steady.reached ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
             } else {
-                snprintf(w->ours, sizeof w->ours, "not computed");
+                snprintf(w->ours_text, sizeof w->ours_text, "not computed");
                 w->verdict = LF_VERDICT_NOT_COMPUTED;
             }
             snprintf(w->criterion, sizeof w->criterion, "steady-state criterion of docs/flight.md");
@@ -268,15 +271,15 @@ static void case_rows(cli_report *r, const fcase *cs)
     w = cli_rep_row_add(r, "abstract; ERRATA #14",
                         "abstract's cases: 45°, 12 m/s leap against 5 Hz with an 11 m/s leap", "");
     if (w) {
-        snprintf(w->paper, sizeof w->paper,
+        snprintf(w->paper_text, sizeof w->paper_text,
                  "\"attains a steady-state flight which almost equals "
                  "its initial velocity\"");
-        snprintf(w->ours, sizeof w->ours, "not run (the text's cases are run instead)");
+        snprintf(w->ours_text, sizeof w->ours_text, "not run (the text's cases are run instead)");
         w->verdict = LF_VERDICT_CANNOT;
-        cli_rep_row_note(w,
-                         "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
-                         "text (8.8 m/s at 1 Hz, 9.2 m/s at 5 Hz), which is where outcomes are "
-                         "reported; run them with --set run.case2_liftoff_m_s=11 if wanted.");
+        lf_repro_row_note(w,
+                          "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
+                          "text (8.8 m/s at 1 Hz, 9.2 m/s at 5 Hz), which is where outcomes are "
+                          "reported; run them with --set run.case2_liftoff_m_s=11 if wanted.");
     }
 }
 
@@ -284,38 +287,38 @@ static void case_rows(cli_report *r, const fcase *cs)
 
 static void noleap_row(cli_report *r, const lf_repro_noleap *nl)
 {
-    cli_rep_row *w =
+    lf_repro_row *w =
         cli_rep_row_add(r, "§6.1", "wings flapping, no leap: lift-off at some frequency?", "");
     if (!w) {
         return;
     }
-    snprintf(w->paper, sizeof w->paper, "no lift-off at any frequency");
+    snprintf(w->paper_text, sizeof w->paper_text, "no lift-off at any frequency");
     snprintf(w->fig, sizeof w->fig, "flight-noleap");
     if (!nl->ran) {
-        snprintf(w->ours, sizeof w->ours, "not computed");
+        snprintf(w->ours_text, sizeof w->ours_text, "not computed");
         w->verdict = LF_VERDICT_NOT_COMPUTED;
-        cli_rep_row_note(w, "%.500s", nl->why);
+        lf_repro_row_note(w, "%.500s", nl->why);
         return;
     }
     double cmax = 0;
     for (int i = 0; i < nl->n; i++) {
         cmax = fmax(cmax, nl->carry[i]);
     }
-    snprintf(w->ours, sizeof w->ours, "lift-off at %d of %d frequencies (%.2f-%.2f Hz)", nl->lifted,
-             nl->n, nl->f[0], nl->f[nl->n - 1]);
-    w->ours_v = nl->lifted;
+    snprintf(w->ours_text, sizeof w->ours_text, "lift-off at %d of %d frequencies (%.2f-%.2f Hz)",
+             nl->lifted, nl->n, nl->f[0], nl->f[nl->n - 1]);
+    w->ours = nl->lifted;
     snprintf(w->criterion, sizeof w->criterion, "no frequency lifts off");
     w->verdict = nl->lifted == 0 ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
-    cli_rep_row_note(w,
-                     "Vehicle at rest on the ground, wings flapping from t = 0; the largest "
-                     "cycle-mean vertical aerodynamic force was %.2f of the weight. The paper ran "
-                     "up to 18 Hz (its sweep range).",
-                     cmax);
+    lf_repro_row_note(w,
+                      "Vehicle at rest on the ground, wings flapping from t = 0; the largest "
+                      "cycle-mean vertical aerodynamic force was %.2f of the weight. The paper ran "
+                      "up to 18 Hz (its sweep range).",
+                      cmax);
 }
 
 static void sweep_range_row(cli_report *r)
 {
-    cli_rep_row *w = cli_rep_row_add(
+    lf_repro_row *w = cli_rep_row_add(
         r, "§6.2", "design space swept: f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°", "");
     if (!w) {
         return;
@@ -324,10 +327,10 @@ static void sweep_range_row(cli_report *r)
     lf_config cfg;
     lf_error err;
     lf_error_clear(&err);
-    snprintf(w->paper, sizeof w->paper, "f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°");
+    snprintf(w->paper_text, sizeof w->paper_text, "f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°");
     if (lf_model_bind(&copy, &cfg, &err) != LF_OK) {
-        snprintf(w->ours, sizeof w->ours, "not computed");
-        cli_rep_row_note(w, "%.500s", err.msg);
+        snprintf(w->ours_text, sizeof w->ours_text, "not computed");
+        lf_repro_row_note(w, "%.500s", err.msg);
         return;
     }
     static const char *const keys[3][2] = {
@@ -345,14 +348,15 @@ static void sweep_range_row(cli_report *r)
         snprintf(txt[k], sizeof txt[k], "%s.%s [%g, %g]", keys[k][0], keys[k][1], p ? p->min : NAN,
                  p ? p->max : NAN);
     }
-    snprintf(w->ours, sizeof w->ours, "accepted: %s, %s, %s %s", txt[0], txt[1], txt[2], "rad");
+    snprintf(w->ours_text, sizeof w->ours_text, "accepted: %s, %s, %s %s", txt[0], txt[1], txt[2],
+             "rad");
     snprintf(w->criterion, sizeof w->criterion, "the ranges are valid inputs");
     w->verdict = okc ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
-    cli_rep_row_note(w,
-                     "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
-                     "flight.speed0_m_s=0.05:20:100 --vary wing.theta_a_deg=0:10:11` runs the "
-                     "paper's full grid (docs/sweep.md); give its output to `report --sweep` for "
-                     "maps.");
+    lf_repro_row_note(w,
+                      "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
+                      "flight.speed0_m_s=0.05:20:100 --vary wing.theta_a_deg=0:10:11` runs the "
+                      "paper's full grid (docs/sweep.md); give its output to `report --sweep` for "
+                      "maps.");
 }
 
 /* ---- figures -------------------------------------------------------------------- */
@@ -806,8 +810,8 @@ void cli_rep_section_flight(cli_report *r)
             "</td><td>%.2f m/s</td><td>%.3g N·m/rad</td><td>%s</td><td>%s m/s%s</td>"
             "<td>%s m/s</td><td>%.1f m</td><td>%.2f m</td></tr>\n",
             q->res.liftoff_speed_m_s, q->sz.value, lf_flight_outcome_name(q->res.flight.outcome),
-            cli_rep_num(a, sizeof a, sp, 3), st ? " (steady)" : " (last cycle)",
-            cli_rep_num(b, sizeof b, cl, 3), q->res.flight.range_m, q->res.flight.max_z_m);
+            lf_repro_num(a, sizeof a, sp, 3), st ? " (steady)" : " (last cycle)",
+            lf_repro_num(b, sizeof b, cl, 3), q->res.flight.range_m, q->res.flight.max_z_m);
     }
     cli_rep_puts(&r->body, "</tbody></table></div>\n");
     for (int c = 0; c < NCASES; c++) {

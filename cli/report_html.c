@@ -83,16 +83,6 @@ void cli_rep_esc(cli_rep_buf *b, const char *s)
     }
 }
 
-const char *cli_rep_num(char *buf, size_t n, double v, int sig)
-{
-    if (!isfinite(v)) {
-        snprintf(buf, n, "\u2014");
-    } else {
-        snprintf(buf, n, "%.*g", sig, v == 0.0 ? 0.0 : v); /* no "-0" */
-    }
-    return buf;
-}
-
 /* ---- sections ------------------------------------------------------------------ */
 
 void cli_rep_section_begin(cli_report *r, const char *anchor, const char *title, const char *intro)

@@ -106,37 +106,37 @@ static void leap_rows(cli_report *r)
 
     /* ---- masses (Table 1, abstract) ---- */
     double mass = ok ? res->mass_kg : NAN;
-    cli_rep_row *w = cli_rep_row_add(r, "Table 1", "vehicle mass: body 55 g + leg 11 g", "g");
+    lf_repro_row *w = cli_rep_row_add(r, "Table 1", "vehicle mass: body 55 g + leg 11 g", "g");
     if (w) {
-        cli_rep_row_compare(w, 1e3 * (LF_PAPER_BODY_KG + LF_PAPER_LEG_KG), 1e3 * mass, RTOL_ARITH,
-                            4, LF_VERDICT_DIFFERS);
-        cli_rep_row_note(w,
-                         "ERRATA #5: the 66 g of Table 1 is the model's mass. Ours: body %s g "
-                         "([body] mass_kg) + %g leg(s) of %s g (hollow carbon-fibre tubes and "
-                         "joint masses, [leg]).",
-                         cli_rep_num(a, sizeof a, 1e3 * m->body.mass_kg, 4), legs,
-                         cli_rep_num(b, sizeof b, 1e3 * (mass - m->body.mass_kg) / legs, 3));
+        lf_repro_row_compare(w, 1e3 * (LF_PAPER_BODY_KG + LF_PAPER_LEG_KG), 1e3 * mass, RTOL_ARITH,
+                             4, LF_VERDICT_DIFFERS);
+        lf_repro_row_note(w,
+                          "ERRATA #5: the 66 g of Table 1 is the model's mass. Ours: body %s g "
+                          "([body] mass_kg) + %g leg(s) of %s g (hollow carbon-fibre tubes and "
+                          "joint masses, [leg]).",
+                          lf_repro_num(a, sizeof a, 1e3 * m->body.mass_kg, 4), legs,
+                          lf_repro_num(b, sizeof b, 1e3 * (mass - m->body.mass_kg) / legs, 3));
     }
     w = cli_rep_row_add(r, "Table 1; §6.1", "leg mass (\"the model weighs about 11 grams\")", "g");
     if (w) {
-        cli_rep_row_compare(w, 1e3 * LF_PAPER_LEG_KG, 1e3 * (mass - m->body.mass_kg), 0.05, 3,
-                            LF_VERDICT_DIFFERS);
-        cli_rep_row_note(w, "Leg links as hollow carbon-fibre tubes with joint masses "
-                            "(docs/linkage.md); the paper gives no tube sizes.");
+        lf_repro_row_compare(w, 1e3 * LF_PAPER_LEG_KG, 1e3 * (mass - m->body.mass_kg), 0.05, 3,
+                             LF_VERDICT_DIFFERS);
+        lf_repro_row_note(w, "Leg links as hollow carbon-fibre tubes with joint masses "
+                             "(docs/linkage.md); the paper gives no tube sizes.");
     }
     w = cli_rep_row_add(r, "abstract",
                         "vehicle mass (\"the 30-gram flapping-wing aerial vehicle\")", "g");
     if (w) {
-        cli_rep_row_compare(w, 1e3 * LF_PAPER_ABSTRACT_KG, 1e3 * mass, 0.05, 4, LF_VERDICT_CANNOT);
-        cli_rep_row_note(w,
-                         "ERRATA #5: the abstract's 30 g contradicts Table 1 (55 g + 11 g = 66 g); "
-                         "we model Table 1.");
+        lf_repro_row_compare(w, 1e3 * LF_PAPER_ABSTRACT_KG, 1e3 * mass, 0.05, 4, LF_VERDICT_CANNOT);
+        lf_repro_row_note(
+            w, "ERRATA #5: the abstract's 30 g contradicts Table 1 (55 g + 11 g = 66 g); "
+               "we model Table 1.");
     }
     w = cli_rep_row_add(r, "Table 1", "total weight", "N");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_WEIGHT_N, mass * LF_G0, RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
-        cli_rep_row_note(w, "ERRATA #5: 0.660 N corresponds to 67.3 g, not the 66 g of the same "
-                            "table (g = 9.81 m/s²); the weight follows from the mass here.");
+        lf_repro_row_compare(w, LF_PAPER_WEIGHT_N, mass * LF_G0, RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
+        lf_repro_row_note(w, "ERRATA #5: 0.660 N corresponds to 67.3 g, not the 66 g of the same "
+                             "table (g = 9.81 m/s²); the weight follows from the mass here.");
     }
 
     /* ---- the spring (§6.1, ERRATA #4) ---- */
@@ -144,25 +144,26 @@ static void leap_rows(cli_report *r)
     w = cli_rep_row_add(r, "§6.1", "spring maximum twist theta_max", "rad");
     if (w) {
         double wind = s0 ? s0->twist_rad : NAN;
-        cli_rep_row_compare(w, LF_PAPER_THETA_MAX_RAD, wind, 0.005, 3, LF_VERDICT_CANNOT);
-        cli_rep_row_note(w, "ERRATA #4: the printed 2.6 rad contradicts the paper's own 4.32 N·m "
-                            "and 5.832 J, which both follow from 2.7 rad with k = 1.6 N·m/rad; 2.7 "
-                            "is the default ([spring] windup_rad; --set spring.windup_rad=2.6 runs "
-                            "the printed value).");
+        lf_repro_row_compare(w, LF_PAPER_THETA_MAX_RAD, wind, 0.005, 3, LF_VERDICT_CANNOT);
+        lf_repro_row_note(w,
+                          "ERRATA #4: the printed 2.6 rad contradicts the paper's own 4.32 N·m "
+                          "and 5.832 J, which both follow from 2.7 rad with k = 1.6 N·m/rad; 2.7 "
+                          "is the default ([spring] windup_rad; --set spring.windup_rad=2.6 runs "
+                          "the printed value).");
     }
     w = cli_rep_row_add(r, "§6.1", "spring preload torque at the crouch", "N*m");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_PRELOAD_NM, s0 ? s0->spring_torque_Nm / legs : NAN,
-                            RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
-        cli_rep_row_note(w, "k x twist at the crouch, per leg. 1.6 x 2.6 = 4.16 N·m; 1.6 x 2.7 = "
-                            "4.32 N·m (ERRATA #4).");
+        lf_repro_row_compare(w, LF_PAPER_PRELOAD_NM, s0 ? s0->spring_torque_Nm / legs : NAN,
+                             RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
+        lf_repro_row_note(w, "k x twist at the crouch, per leg. 1.6 x 2.6 = 4.16 N·m; 1.6 x 2.7 = "
+                             "4.32 N·m (ERRATA #4).");
     }
     w = cli_rep_row_add(r, "§6.1", "elastic energy stored in the spring", "J");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_SPRING_J, ok ? res->spring_initial_J / legs : NAN,
-                            RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
-        cli_rep_row_note(w, "The printed formula E = ½k(theta_max) lacks the square (ERRATA #4): "
-                            "½ 1.6 2.6² = 5.408 J, ½ 1.6 2.7² = 5.832 J. Per leg.");
+        lf_repro_row_compare(w, LF_PAPER_SPRING_J, ok ? res->spring_initial_J / legs : NAN,
+                             RTOL_ARITH, 4, LF_VERDICT_DIFFERS);
+        lf_repro_row_note(w, "The printed formula E = ½k(theta_max) lacks the square (ERRATA #4): "
+                             "½ 1.6 2.6² = 5.408 J, ½ 1.6 2.7² = 5.832 J. Per leg.");
     }
     /* spring sizing for the paper's design lift-off speed */
     w = cli_rep_row_add(r, "§6.1", "stiffness that gives the 10 m/s design lift-off speed",
@@ -178,15 +179,16 @@ static void leap_rows(cli_report *r)
         lf_status st = lf_leap_size_spring(&m->leg, &m->body, &m->spring, &ld,
                                            LF_PAPER_DESIGN_SPEED_M_S, &sized, &sz, &err);
         if (st == LF_OK && sz.found) {
-            cli_rep_row_compare(w, LF_PAPER_K_NM_RAD, sz.value, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
-            cli_rep_row_note(w,
-                             "Our spring sizing (Brent's method on the lift-off speed, windup "
-                             "%s rad kept) gives %s m/s with this stiffness.",
-                             cli_rep_num(a, sizeof a, s0 ? s0->twist_rad : m->spring.windup_rad, 3),
-                             cli_rep_num(b, sizeof b, sz.speed_m_s, 4));
+            lf_repro_row_compare(w, LF_PAPER_K_NM_RAD, sz.value, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
+            lf_repro_row_note(
+                w,
+                "Our spring sizing (Brent's method on the lift-off speed, windup "
+                "%s rad kept) gives %s m/s with this stiffness.",
+                lf_repro_num(a, sizeof a, s0 ? s0->twist_rad : m->spring.windup_rad, 3),
+                lf_repro_num(b, sizeof b, sz.speed_m_s, 4));
         } else {
-            cli_rep_row_compare(w, LF_PAPER_K_NM_RAD, NAN, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
-            cli_rep_row_note(w, "Sizing failed: %.300s", sz.reason[0] ? sz.reason : err.msg);
+            lf_repro_row_compare(w, LF_PAPER_K_NM_RAD, NAN, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
+            lf_repro_row_note(w, "Sizing failed: %.300s", sz.reason[0] ? sz.reason : err.msg);
         }
     }
 
@@ -197,66 +199,68 @@ static void leap_rows(cli_report *r)
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(b)", "peak launch velocity (wings off)", "m/s");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_PEAK_SPEED_M_S, peak_v, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
+        lf_repro_row_compare(w, LF_PAPER_PEAK_SPEED_M_S, peak_v, RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
         snprintf(w->fig, sizeof w->fig, "leap-speed");
         if (lifted) {
-            cli_rep_row_note(
+            lf_repro_row_note(
                 w,
                 "Of the %s J stored, the spring releases %s J before lift-off (%s at "
                 "crank %.1f° of a stroke from %.1f° towards the stop at %.1f°); %s %% "
                 "of that reaches the vehicle as kinetic energy. ERRATA #6: 5.832 J "
                 "into 66 g with no losses gives at most 13.3 m/s; 12.2 m/s needs 84 %%.",
-                cli_rep_num(a, sizeof a, res->spring_initial_J, 4),
-                cli_rep_num(b, sizeof b, res->spring_energy_J, 3),
+                lf_repro_num(a, sizeof a, res->spring_initial_J, 4),
+                lf_repro_num(b, sizeof b, res->spring_energy_J, 3),
                 res->cause == LF_LIFTOFF_STOP ? "the leg reaches its stop"
                                               : "the ground force vanishes",
                 res->crank_rad * DEG, m->leap.crouch_rad * DEG, res->stop_rad * DEG,
-                cli_rep_num(c, sizeof c, 100.0 * res->energy_efficiency, 3));
+                lf_repro_num(c, sizeof c, 100.0 * res->energy_efficiency, 3));
         } else {
-            cli_rep_row_note(w, "%.400s", ok ? res->reason : L->why);
+            lf_repro_row_note(w, "%.400s", ok ? res->reason : L->why);
         }
     }
     w = cli_rep_row_add(r, "§6.1", "leap angle (direction of the lift-off velocity)", "deg");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_LEAP_ANGLE_DEG, lifted ? res->liftoff_angle_rad * DEG : NAN,
-                            RTOL_MODEL, 3, LF_VERDICT_DIFFERS);
-        cli_rep_row_note(w, "Set by the foot inclination [leap] foot_angle_rad and the leg's "
-                            "geometry; the paper does not give its leg pose.");
+        lf_repro_row_compare(w, LF_PAPER_LEAP_ANGLE_DEG,
+                             lifted ? res->liftoff_angle_rad * DEG : NAN, RTOL_MODEL, 3,
+                             LF_VERDICT_DIFFERS);
+        lf_repro_row_note(w, "Set by the foot inclination [leap] foot_angle_rad and the leg's "
+                             "geometry; the paper does not give its leg pose.");
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(b)", "time to reach the peak velocity", "s");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_PEAK_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL,
-                            3, LF_VERDICT_CANNOT);
-        cli_rep_row_note(w, "Ours is the stance time, from the crouch to lift-off, out of the "
-                            "dynamics. ERRATA #9: 12.2 m/s in 0.25 s is 48.8 m/s² (about 5 g); the "
-                            "same paragraph calls the leap 5 ms, so the two cannot both hold.");
+        lf_repro_row_compare(w, LF_PAPER_PEAK_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL,
+                             3, LF_VERDICT_CANNOT);
+        lf_repro_row_note(w,
+                          "Ours is the stance time, from the crouch to lift-off, out of the "
+                          "dynamics. ERRATA #9: 12.2 m/s in 0.25 s is 48.8 m/s² (about 5 g); the "
+                          "same paragraph calls the leap 5 ms, so the two cannot both hold.");
     }
     w = cli_rep_row_add(r, "§6.1", "\"time of leaping, which is five milliseconds\"", "s");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_LEAP_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL,
-                            3, LF_VERDICT_CANNOT);
-        cli_rep_row_note(w, "ERRATA #9: 12.2 m/s in 5 ms would be about 250 g; the stance time "
-                            "comes out of the dynamics, it is not set.");
+        lf_repro_row_compare(w, LF_PAPER_LEAP_TIME_S, lifted ? res->stance_time_s : NAN, RTOL_MODEL,
+                             3, LF_VERDICT_CANNOT);
+        lf_repro_row_note(w, "ERRATA #9: 12.2 m/s in 5 ms would be about 250 g; the stance time "
+                             "comes out of the dynamics, it is not set.");
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(a)", "maximum height of the ballistic leap", "m");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_APEX_M,
-                            lifted && res->apex_reached ? res->apex_height_m : NAN, RTOL_MODEL, 3,
-                            LF_VERDICT_CANNOT);
+        lf_repro_row_compare(w, LF_PAPER_APEX_M,
+                             lifted && res->apex_reached ? res->apex_height_m : NAN, RTOL_MODEL, 3,
+                             LF_VERDICT_CANNOT);
         snprintf(w->fig, sizeof w->fig, "leap-height");
         double v45 = LF_PAPER_PEAK_SPEED_M_S * sin(45.0 / DEG);
-        cli_rep_row_note(w,
-                         "ERRATA #8: 12.2 m/s at 45° rises %s m; 0.86 m needs 5.8 m/s. The "
-                         "paper's apex contradicts its own lift-off velocity.",
-                         cli_rep_num(a, sizeof a, v45 * v45 / (2.0 * LF_G0), 3));
+        lf_repro_row_note(w,
+                          "ERRATA #8: 12.2 m/s at 45° rises %s m; 0.86 m needs 5.8 m/s. The "
+                          "paper's apex contradicts its own lift-off velocity.",
+                          lf_repro_num(a, sizeof a, v45 * v45 / (2.0 * LF_G0), 3));
     }
     w = cli_rep_row_add(r, "§6.1, Fig. 10(c)", "peak kinetic energy", "J");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_PEAK_KE_J, lifted ? max_kinetic(L) : NAN, RTOL_MODEL, 4,
-                            LF_VERDICT_CANNOT);
+        lf_repro_row_compare(w, LF_PAPER_PEAK_KE_J, lifted ? max_kinetic(L) : NAN, RTOL_MODEL, 4,
+                             LF_VERDICT_CANNOT);
         snprintf(w->fig, sizeof w->fig, "leap-energy");
-        cli_rep_row_note(w, "ERRATA #7: ½ 0.066 12.2² = 4.91 J; 0.8186 J corresponds to 4.98 m/s "
-                            "for 66 g. The kinetic-energy and velocity figures cannot both hold.");
+        lf_repro_row_note(w, "ERRATA #7: ½ 0.066 12.2² = 4.91 J; 0.8186 J corresponds to 4.98 m/s "
+                             "for 66 g. The kinetic-energy and velocity figures cannot both hold.");
     }
     w = cli_rep_row_add(
         r, "§6.1, Fig. 10(b)",
@@ -264,31 +268,31 @@ static void leap_rows(cli_report *r)
         "of a straight line through the stance speed",
         "1");
     if (w) {
-        snprintf(w->paper, sizeof w->paper, "linear (R² = 1)");
-        cli_rep_row_compare(w, 1.0, lifted ? stance_linearity(L) : NAN, 0.02, 4,
-                            LF_VERDICT_DIFFERS);
+        snprintf(w->paper_text, sizeof w->paper_text, "linear (R² = 1)");
+        lf_repro_row_compare(w, 1.0, lifted ? stance_linearity(L) : NAN, 0.02, 4,
+                             LF_VERDICT_DIFFERS);
         snprintf(w->criterion, sizeof w->criterion, "R² >= 0.98");
         snprintf(w->fig, sizeof w->fig, "leap-stance");
-        cli_rep_row_note(w,
-                         "A torsion spring through a four-bar gives a torque that falls as it "
-                         "unwinds and a leverage that changes with the pose; the acceleration is "
-                         "constant only if the two compensate.");
+        lf_repro_row_note(w,
+                          "A torsion spring through a four-bar gives a torque that falls as it "
+                          "unwinds and a leverage that changes with the pose; the acceleration is "
+                          "constant only if the two compensate.");
     }
     w = cli_rep_row_add(r, "§2 (pigeon [11])", "peak ground reaction in body weights", "1");
     if (w) {
-        snprintf(w->paper, sizeof w->paper, "about 4 body weights (bird)");
-        cli_rep_row_compare(w, LF_PAPER_GRF_BW, lifted ? res->peak_grf_bw : NAN, 0.25, 3,
-                            LF_VERDICT_DIFFERS);
+        snprintf(w->paper_text, sizeof w->paper_text, "about 4 body weights (bird)");
+        lf_repro_row_compare(w, LF_PAPER_GRF_BW, lifted ? res->peak_grf_bw : NAN, 0.25, 3,
+                             LF_VERDICT_DIFFERS);
         snprintf(w->fig, sizeof w->fig, "leap-stance");
-        cli_rep_row_note(
+        lf_repro_row_note(
             w,
             "A measurement on rock pigeons the paper cites, not a result for its "
             "vehicle. The spring-driven leg throws the vehicle to %s m/s in %s ms, a "
             "mean acceleration of %s g: far harder than a bird's push.",
-            cli_rep_num(a, sizeof a, lifted ? res->liftoff_speed_m_s : NAN, 3),
-            cli_rep_num(b, sizeof b, lifted ? 1e3 * res->stance_time_s : NAN, 3),
-            cli_rep_num(c, sizeof c,
-                        lifted ? res->liftoff_speed_m_s / res->stance_time_s / LF_G0 : NAN, 3));
+            lf_repro_num(a, sizeof a, lifted ? res->liftoff_speed_m_s : NAN, 3),
+            lf_repro_num(b, sizeof b, lifted ? 1e3 * res->stance_time_s : NAN, 3),
+            lf_repro_num(c, sizeof c,
+                         lifted ? res->liftoff_speed_m_s / res->stance_time_s / LF_G0 : NAN, 3));
     }
 }
 
@@ -475,7 +479,7 @@ void cli_rep_section_leap(cli_report *r)
         cli_rep_kv(r, "lift-off speed", "%.2f m/s", res->liftoff_speed_m_s);
         cli_rep_kv(r, "lift-off angle", "%.1f deg", res->liftoff_angle_rad * DEG);
         cli_rep_kv(r, "stance time", "%.1f ms", 1e3 * res->stance_time_s);
-        cli_rep_kv(r, "apex height (CG)", "%s m", cli_rep_num(a, sizeof a, res->apex_height_m, 3));
+        cli_rep_kv(r, "apex height (CG)", "%s m", lf_repro_num(a, sizeof a, res->apex_height_m, 3));
         cli_rep_kv(r, "peak ground reaction", "%.1f body weights", res->peak_grf_bw);
         cli_rep_kv(r, "spring energy to kinetic", "%.0f %%", 100.0 * res->energy_efficiency);
     } else {

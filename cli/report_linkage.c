@@ -101,29 +101,30 @@ static void linkage_rows(cli_report *r)
     double margin;
     int grashof;
 
-    cli_rep_row *w = cli_rep_row_add(r, "§3.2.2, eq. (1)", "Freudenstein's equation constants", "");
+    lf_repro_row *w =
+        cli_rep_row_add(r, "§3.2.2, eq. (1)", "Freudenstein's equation constants", "");
     if (w) {
         lf_freudenstein_k k;
         lf_fourbar_k(&k_analytical, &k);
-        snprintf(w->paper, sizeof w->paper, "K1 = da, K2 = dc, K3 = 2ac(a²-b²+c²+d²)");
-        snprintf(w->ours, sizeof w->ours, "K1 = d/a = %.4f, K2 = d/c = %.4f, K3 = %.4f", k.K1, k.K2,
-                 k.K3);
+        snprintf(w->paper_text, sizeof w->paper_text, "K1 = da, K2 = dc, K3 = 2ac(a²-b²+c²+d²)");
+        snprintf(w->ours_text, sizeof w->ours_text, "K1 = d/a = %.4f, K2 = d/c = %.4f, K3 = %.4f",
+                 k.K1, k.K2, k.K3);
         w->verdict = LF_VERDICT_CANNOT;
-        cli_rep_row_note(w, "ERRATA #1: with the printed products eqs. (2)-(4) do not yield link "
-                            "lengths; we implement the standard (Norton) form K1 = d/a, K2 = d/c, "
-                            "K3 = (a²-b²+c²+d²)/(2ac), shown here for the analytical linkage.");
+        lf_repro_row_note(w, "ERRATA #1: with the printed products eqs. (2)-(4) do not yield link "
+                             "lengths; we implement the standard (Norton) form K1 = d/a, K2 = d/c, "
+                             "K3 = (a²-b²+c²+d²)/(2ac), shown here for the analytical linkage.");
     }
 
     w = cli_rep_row_add(r, "§3.2.1", "graphical linkage 35/30.10/53.11/48.01 mm: Grashof class",
                         "mm");
     if (w) {
         describe_class(&k_graphical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
-        snprintf(w->paper, sizeof w->paper, "Grashof type III");
-        snprintf(w->ours, sizeof w->ours, "%s", txt);
-        w->ours_v = margin;
+        snprintf(w->paper_text, sizeof w->paper_text, "Grashof type III");
+        snprintf(w->ours_text, sizeof w->ours_text, "%s", txt);
+        w->ours = margin;
         w->verdict = grashof == 1 ? LF_VERDICT_REPRODUCED
                                   : (grashof == 0 ? LF_VERDICT_CANNOT : LF_VERDICT_NOT_COMPUTED);
-        cli_rep_row_note(
+        lf_repro_row_note(
             w, "ERRATA #2: s+l = 83.21 mm > p+q = 83.01 mm, so the printed lengths form a "
                "non-Grashof triple rocker; the label \"Grashof type III\" contradicts "
                "them. We classify by computation, never by label.");
@@ -133,14 +134,16 @@ static void linkage_rows(cli_report *r)
                         "mm");
     if (w) {
         describe_class(&k_analytical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
-        snprintf(w->paper, sizeof w->paper, "verifies the graphical linkage (Grashof type III)");
-        snprintf(w->ours, sizeof w->ours, "%s", txt);
-        w->ours_v = margin;
+        snprintf(w->paper_text, sizeof w->paper_text,
+                 "verifies the graphical linkage (Grashof type III)");
+        snprintf(w->ours_text, sizeof w->ours_text, "%s", txt);
+        w->ours = margin;
         w->verdict = grashof == 1 ? LF_VERDICT_REPRODUCED
                                   : (grashof == 0 ? LF_VERDICT_DIFFERS : LF_VERDICT_NOT_COMPUTED);
-        cli_rep_row_note(w, "ERRATA #3: s+l = 83.14 mm < p+q = 83.15 mm, Grashof by 0.01 mm, "
-                            "practically a change-point linkage; the two printed sets differ by up "
-                            "to 0.14 mm (rocker) and straddle the Grashof boundary.");
+        lf_repro_row_note(w,
+                          "ERRATA #3: s+l = 83.14 mm < p+q = 83.15 mm, Grashof by 0.01 mm, "
+                          "practically a change-point linkage; the two printed sets differ by up "
+                          "to 0.14 mm (rocker) and straddle the Grashof boundary.");
     }
 }
 
@@ -307,15 +310,15 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     }
     cli_rep_puts(&r->body, "</tbody></table></div>\n");
 
-    cli_rep_row *w =
+    lf_repro_row *w =
         cli_rep_row_add(r, "§3.2.2", "analytical synthesis: crank / coupler / rocker", "mm");
     if (!w) {
         return;
     }
-    snprintf(w->paper, sizeof w->paper, "30.08 / 53.06 / 48.15 mm");
+    snprintf(w->paper_text, sizeof w->paper_text, "30.08 / 53.06 / 48.15 mm");
     if (!okf) {
-        snprintf(w->ours, sizeof w->ours, "not computed");
-        cli_rep_row_note(w, "%.500s", e1.msg);
+        snprintf(w->ours_text, sizeof w->ours_text, "not computed");
+        lf_repro_row_note(w, "%.500s", e1.msg);
         return;
     }
     static const double paper[3] = {30.08, 53.06, 48.15};
@@ -324,18 +327,18 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     for (int i = 0; i < 3; i++) {
         dmax = fmax(dmax, fabs(ours[i] - paper[i]));
     }
-    snprintf(w->ours, sizeof w->ours, "%.3f / %.3f / %.3f mm", ours[0], ours[1], ours[2]);
-    snprintf(w->diff, sizeof w->diff, "largest %.3f mm", dmax);
-    w->diff_v = dmax;
+    snprintf(w->ours_text, sizeof w->ours_text, "%.3f / %.3f / %.3f mm", ours[0], ours[1], ours[2]);
+    snprintf(w->diff_text, sizeof w->diff_text, "largest %.3f mm", dmax);
+    w->diff = dmax;
     snprintf(w->criterion, sizeof w->criterion, "each within 0.05 mm");
     w->verdict = dmax <= 0.05 ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
-    cli_rep_row_note(w,
-                     "Function generation with the corrected Freudenstein equation through the "
-                     "(theta2, theta4) pairs of the configured leg's crouch, mid-stroke and "
-                     "lift-off poses (ground d = %.2f mm). The paper does not print its precision "
-                     "positions, so this shows that its lengths follow from three poses of its "
-                     "stroke; it does not recover the paper's own poses.",
-                     1e3 * fb->ground_m);
+    lf_repro_row_note(w,
+                      "Function generation with the corrected Freudenstein equation through the "
+                      "(theta2, theta4) pairs of the configured leg's crouch, mid-stroke and "
+                      "lift-off poses (ground d = %.2f mm). The paper does not print its precision "
+                      "positions, so this shows that its lengths follow from three poses of its "
+                      "stroke; it does not recover the paper's own poses.",
+                      1e3 * fb->ground_m);
 }
 
 void cli_rep_section_linkage(cli_report *r)

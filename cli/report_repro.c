@@ -21,96 +21,15 @@ static int tally_shows(int v, int n)
     return v != LF_VERDICT_INPUTS_DIFFER || n > 0;
 }
 
-cli_rep_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit)
+lf_repro_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit)
 {
-    if (r->nrows == r->caprows) {
-        int cap = r->caprows ? 2 * r->caprows : 32;
-        cli_rep_row *rows = realloc(r->rows, (size_t)cap * sizeof *rows);
-        if (!rows) {
-            return NULL;
-        }
-        r->rows = rows;
-        r->caprows = cap;
-    }
-    cli_rep_row *row = &r->rows[r->nrows++];
-    memset(row, 0, sizeof *row);
-    snprintf(row->id, sizeof row->id, "R%02d", r->nrows);
-    snprintf(row->source, sizeof row->source, "%s", source);
-    snprintf(row->what, sizeof row->what, "%s", what);
-    snprintf(row->unit, sizeof row->unit, "%s", unit ? unit : "");
-    row->paper_v = row->ours_v = row->diff_v = row->rel_v = NAN;
-    row->verdict = LF_VERDICT_NOT_COMPUTED;
-    return row;
+    return lf_repro_row_add(&r->tab, source, what, unit);
 }
 
-cli_rep_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
-                                 const char *fig, const char *ours)
+lf_repro_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
+                                  const char *fig, const char *ours)
 {
-    cli_rep_row *w = cli_rep_row_add(r, source, what, "");
-    if (w) {
-        snprintf(w->paper, sizeof w->paper, "plotted only (no values in the text)");
-        snprintf(w->ours, sizeof w->ours, "%s", ours);
-        snprintf(w->fig, sizeof w->fig, "%s", fig);
-        w->verdict = LF_VERDICT_CANNOT;
-        cli_rep_row_note(w,
-                         "The figure's values are not in the paper's text and its image is not "
-                         "available, so only what the text says about it can be compared; ours is "
-                         "in the figure.");
-    }
-    return w;
-}
-
-void cli_rep_row_note(cli_rep_row *row, const char *fmt, ...)
-{
-    size_t used = strlen(row->note);
-    if (used + 2 >= sizeof row->note) {
-        return;
-    }
-    if (used) {
-        row->note[used++] = ' ';
-        row->note[used] = '\0';
-    }
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(row->note + used, sizeof row->note - used, fmt, ap);
-    va_end(ap);
-}
-
-void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rtol, int sig,
-                         lf_verdict otherwise)
-{
-    char a[48], b[48];
-    const char *u = row->unit[0] && strcmp(row->unit, "1") != 0 ? row->unit : "";
-    row->paper_v = paper;
-    if (!row->paper[0]) {
-        snprintf(row->paper, sizeof row->paper, "%s%s%s", cli_rep_num(a, sizeof a, paper, sig),
-                 *u ? " " : "", u);
-    }
-    snprintf(row->criterion, sizeof row->criterion, "reproduced if within %g %%", 100.0 * rtol);
-    if (!isfinite(ours)) {
-        row->ours_v = NAN;
-        if (!row->ours[0]) {
-            snprintf(row->ours, sizeof row->ours, "not computed");
-        }
-        row->verdict = LF_VERDICT_NOT_COMPUTED;
-        return;
-    }
-    row->ours_v = ours;
-    if (!row->ours[0]) {
-        snprintf(row->ours, sizeof row->ours, "%s%s%s", cli_rep_num(b, sizeof b, ours, sig),
-                 *u ? " " : "", u);
-    }
-    row->diff_v = ours - paper;
-    row->rel_v = paper != 0.0 ? (ours - paper) / fabs(paper) : NAN;
-    if (isfinite(row->rel_v)) {
-        snprintf(row->diff, sizeof row->diff, "%s%s%s%s (%+.1f %%)", row->diff_v >= 0 ? "+" : "",
-                 cli_rep_num(a, sizeof a, row->diff_v, 3), *u ? " " : "", u, 100.0 * row->rel_v);
-    } else {
-        snprintf(row->diff, sizeof row->diff, "%s%s%s%s", row->diff_v >= 0 ? "+" : "",
-                 cli_rep_num(a, sizeof a, row->diff_v, 3), *u ? " " : "", u);
-    }
-    double tol = rtol * fabs(paper);
-    row->verdict = fabs(row->diff_v) <= tol ? LF_VERDICT_REPRODUCED : otherwise;
+    return lf_repro_row_plotted(&r->tab, source, what, fig, ours);
 }
 
 /* ---- HTML ---------------------------------------------------------------------- */
@@ -118,8 +37,8 @@ void cli_rep_row_compare(cli_rep_row *row, double paper, double ours, double rto
 void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
 {
     int count[LF_NVERDICTS] = {0};
-    for (int i = 0; i < r->nrows; i++) {
-        count[r->rows[i].verdict]++;
+    for (int i = 0; i < r->tab.n; i++) {
+        count[r->tab.r[i].verdict]++;
     }
     cli_rep_puts(b, "<p class=\"tally\">");
     for (int v = 0; v < LF_NVERDICTS; v++) {
@@ -129,7 +48,7 @@ void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
         cli_rep_printf(b, "<span class=\"badge %s\">%d %s</span> ", k_verdict_class[v], count[v],
                        lf_verdict_name(v));
     }
-    cli_rep_printf(b, "of %d results the paper reports.</p>\n", r->nrows);
+    cli_rep_printf(b, "of %d results the paper reports.</p>\n", r->tab.n);
     cli_rep_puts(b,
                  "<div class=\"tablewrap\"><table class=\"repro\" id=\"repro-table\">\n"
                  "<colgroup><col style=\"width:3.5%\"><col style=\"width:7.5%\">"
@@ -138,21 +57,21 @@ void cli_rep_repro_html(cli_report *r, cli_rep_buf *b)
                  "</colgroup>\n<thead><tr><th>#</th><th>where</th><th>quantity</th><th>paper</th>"
                  "<th>ours</th><th>difference</th><th>verdict</th><th>why / note</th></tr>"
                  "</thead>\n<tbody>\n");
-    for (int i = 0; i < r->nrows; i++) {
-        const cli_rep_row *w = &r->rows[i];
+    for (int i = 0; i < r->tab.n; i++) {
+        const lf_repro_row *w = &r->tab.r[i];
         cli_rep_printf(b, "<tr class=\"%s\"><td>%s</td><td>", k_verdict_class[w->verdict], w->id);
         cli_rep_esc(b, w->source);
         cli_rep_puts(b, "</td><td>");
-        cli_rep_esc(b, w->what);
+        cli_rep_esc(b, w->quantity);
         if (w->fig[0]) {
             cli_rep_printf(b, " <a class=\"figlink\" href=\"#fig-%s\">[figure]</a>", w->fig);
         }
         cli_rep_puts(b, "</td><td class=\"num\">");
-        cli_rep_esc(b, w->paper);
+        cli_rep_esc(b, w->paper_text);
         cli_rep_puts(b, "</td><td class=\"num\">");
-        cli_rep_esc(b, w->ours);
+        cli_rep_esc(b, w->ours_text);
         cli_rep_puts(b, "</td><td class=\"num\">");
-        cli_rep_esc(b, w->diff);
+        cli_rep_esc(b, w->diff_text);
         cli_rep_printf(b, "</td><td><span class=\"badge %s\">%s</span>",
                        k_verdict_class[w->verdict], lf_verdict_name(w->verdict));
         if (w->criterion[0]) {
@@ -197,26 +116,26 @@ int cli_rep_repro_write_csv(const cli_report *r, const char *dir)
     FILE *f = cli_out_fp(of);
     fprintf(f, "id,source,quantity,unit,paper,paper_value,ours,ours_value,difference,"
                "relative_difference,criterion,verdict,note,figure\n");
-    for (int i = 0; i < r->nrows; i++) {
-        const cli_rep_row *w = &r->rows[i];
+    for (int i = 0; i < r->tab.n; i++) {
+        const lf_repro_row *w = &r->tab.r[i];
         fprintf(f, "%s,", w->id);
         csv_text(f, w->source);
         fputc(',', f);
-        csv_text(f, w->what);
+        csv_text(f, w->quantity);
         fputc(',', f);
         csv_text(f, w->unit);
         fputc(',', f);
-        csv_text(f, w->paper);
+        csv_text(f, w->paper_text);
         fputc(',', f);
-        csv_num(f, w->paper_v);
+        csv_num(f, w->paper);
         fputc(',', f);
-        csv_text(f, w->ours);
+        csv_text(f, w->ours_text);
         fputc(',', f);
-        csv_num(f, w->ours_v);
+        csv_num(f, w->ours);
         fputc(',', f);
-        csv_num(f, w->diff_v);
+        csv_num(f, w->diff);
         fputc(',', f);
-        csv_num(f, w->rel_v);
+        csv_num(f, w->rel);
         fputc(',', f);
         csv_text(f, w->criterion);
         fputc(',', f);
@@ -253,11 +172,11 @@ int cli_rep_repro_write_md(const cli_report *r, const char *dir)
     }
     FILE *f = cli_out_fp(of);
     int count[LF_NVERDICTS] = {0};
-    for (int i = 0; i < r->nrows; i++) {
-        count[r->rows[i].verdict]++;
+    for (int i = 0; i < r->tab.n; i++) {
+        count[r->tab.r[i].verdict]++;
     }
     fprintf(f, "%d rows: %d reproduced, %d differ, %d cannot be reproduced, %d not computed",
-            r->nrows, count[LF_VERDICT_REPRODUCED], count[LF_VERDICT_DIFFERS],
+            r->tab.n, count[LF_VERDICT_REPRODUCED], count[LF_VERDICT_DIFFERS],
             count[LF_VERDICT_CANNOT], count[LF_VERDICT_NOT_COMPUTED]);
     if (tally_shows(LF_VERDICT_INPUTS_DIFFER, count[LF_VERDICT_INPUTS_DIFFER])) {
         fprintf(f, ", %d inputs differ", count[LF_VERDICT_INPUTS_DIFFER]);
@@ -265,18 +184,18 @@ int cli_rep_repro_write_md(const cli_report *r, const char *dir)
     fputs(".\n\n", f);
     fprintf(f, "| # | where | quantity | paper | ours | difference | verdict | why / note |\n"
                "|---|---|---|---|---|---|---|---|\n");
-    for (int i = 0; i < r->nrows; i++) {
-        const cli_rep_row *w = &r->rows[i];
+    for (int i = 0; i < r->tab.n; i++) {
+        const lf_repro_row *w = &r->tab.r[i];
         fprintf(f, "| %s | ", w->id);
         md_text(f, w->source);
         fputs(" | ", f);
-        md_text(f, w->what);
+        md_text(f, w->quantity);
         fputs(" | ", f);
-        md_text(f, w->paper);
+        md_text(f, w->paper_text);
         fputs(" | ", f);
-        md_text(f, w->ours);
+        md_text(f, w->ours_text);
         fputs(" | ", f);
-        md_text(f, w->diff);
+        md_text(f, w->diff_text);
         fprintf(f, " | **%s**", lf_verdict_name(w->verdict));
         if (w->criterion[0]) {
             fputs(" (", f);
@@ -296,20 +215,20 @@ void cli_rep_repro_json(const cli_report *r, cli_json *obj)
 {
     int count[LF_NVERDICTS] = {0};
     cli_json *arr = cli_json_array(obj, "reproduction");
-    for (int i = 0; i < r->nrows; i++) {
-        const cli_rep_row *w = &r->rows[i];
+    for (int i = 0; i < r->tab.n; i++) {
+        const lf_repro_row *w = &r->tab.r[i];
         count[w->verdict]++;
         cli_json *o = cli_json_push_object(arr);
         cli_json_str(o, "id", w->id);
         cli_json_str(o, "source", w->source);
-        cli_json_str(o, "quantity", w->what);
+        cli_json_str(o, "quantity", w->quantity);
         cli_json_str(o, "unit", w->unit);
-        cli_json_str(o, "paper", w->paper);
-        cli_json_num(o, "paper_value", w->paper_v);
-        cli_json_str(o, "ours", w->ours);
-        cli_json_num(o, "ours_value", w->ours_v);
-        cli_json_num(o, "difference", w->diff_v);
-        cli_json_num(o, "relative_difference", w->rel_v);
+        cli_json_str(o, "paper", w->paper_text);
+        cli_json_num(o, "paper_value", w->paper);
+        cli_json_str(o, "ours", w->ours_text);
+        cli_json_num(o, "ours_value", w->ours);
+        cli_json_num(o, "difference", w->diff);
+        cli_json_num(o, "relative_difference", w->rel);
         cli_json_str(o, "criterion", w->criterion);
         cli_json_str(o, "verdict", lf_verdict_name(w->verdict));
         cli_json_str(o, "note", w->note);

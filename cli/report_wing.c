@@ -119,7 +119,7 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
 {
     const lf_model *m = r->m;
     char a[48], b[48], c[48], d[48];
-    cli_rep_row *w;
+    lf_repro_row *w;
 
     /* §5: weight from the lift equation */
     w = cli_rep_row_add(r, "§5, eq. (11)", "weight carried, L = ½ C_L rho V² S", "N");
@@ -133,72 +133,75 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
                            area, &wt, &err) != LF_OK) {
             wt = NAN;
         }
-        cli_rep_row_compare(w, LF_PAPER_WEIGHT_N, wt, 0.01, 4, LF_VERDICT_DIFFERS);
-        cli_rep_row_note(w,
-                         "With the configured C_L = %s ([size] lift_coefficient), rho = %s kg/m³, "
-                         "V = %s m/s and S = %s m² (paper: 0.873, 1.25, 10, 0.0121).",
-                         cli_rep_num(a, sizeof a, m->size.lift_coefficient, 4),
-                         cli_rep_num(b, sizeof b, m->air.density_kg_m3, 4),
-                         cli_rep_num(c, sizeof c, m->aerocase.speed_m_s, 4),
-                         cli_rep_num(d, sizeof d, area, 4));
+        lf_repro_row_compare(w, LF_PAPER_WEIGHT_N, wt, 0.01, 4, LF_VERDICT_DIFFERS);
+        lf_repro_row_note(w,
+                          "With the configured C_L = %s ([size] lift_coefficient), rho = %s kg/m³, "
+                          "V = %s m/s and S = %s m² (paper: 0.873, 1.25, 10, 0.0121).",
+                          lf_repro_num(a, sizeof a, m->size.lift_coefficient, 4),
+                          lf_repro_num(b, sizeof b, m->air.density_kg_m3, 4),
+                          lf_repro_num(c, sizeof c, m->aerocase.speed_m_s, 4),
+                          lf_repro_num(d, sizeof d, area, 4));
     }
     w = cli_rep_row_add(r, "§5", "lift coefficient at the angle of attack 1/22.5 rad", "1");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_CL, 2.0 * M_PI * LF_PAPER_AOA_RAD, 0.05, 3,
-                            LF_VERDICT_CANNOT);
-        snprintf(w->ours, sizeof w->ours, "2 pi alpha = %.3f (thin aerofoil)",
+        lf_repro_row_compare(w, LF_PAPER_CL, 2.0 * M_PI * LF_PAPER_AOA_RAD, 0.05, 3,
+                             LF_VERDICT_CANNOT);
+        snprintf(w->ours_text, sizeof w->ours_text, "2 pi alpha = %.3f (thin aerofoil)",
                  2.0 * M_PI * LF_PAPER_AOA_RAD);
-        cli_rep_row_note(w,
-                         "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
-                         "0.279); the weight 0.660 N follows from 0.873, which we take as a given "
-                         "cruise coefficient.");
+        lf_repro_row_note(w,
+                          "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
+                          "0.279); the weight 0.660 N follows from 0.873, which we take as a given "
+                          "cruise coefficient.");
     }
     w = cli_rep_row_add(r, "Table 1; §6.2",
                         "aspect ratio of the wing (span 0.45 m, area 0.0121 m²)", "1");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_MST_AR,
-                            LF_PAPER_SPAN_M * LF_PAPER_SPAN_M / LF_PAPER_AREA_M2, 0.01, 3,
-                            LF_VERDICT_CANNOT);
-        snprintf(w->ours, sizeof w->ours, "b²/S = %.1f from the paper's own span and area",
+        lf_repro_row_compare(w, LF_PAPER_MST_AR,
+                             LF_PAPER_SPAN_M * LF_PAPER_SPAN_M / LF_PAPER_AREA_M2, 0.01, 3,
+                             LF_VERDICT_CANNOT);
+        snprintf(w->ours_text, sizeof w->ours_text,
+                 "b²/S = %.1f from the paper's own span and area",
                  LF_PAPER_SPAN_M * LF_PAPER_SPAN_M / LF_PAPER_AREA_M2);
-        cli_rep_row_note(
+        lf_repro_row_note(
             w,
             "ERRATA #11: AR 4.8 with S = 0.0121 m² needs b = 0.241 m. The planform "
             "is defined by independent inputs; the Fig. 12 case below keeps S and "
             "AR 4.8 (b = %s m).",
-            cli_rep_num(a, sizeof a,
-                        ok ? wr->info.span_m : sqrt(LF_PAPER_MST_AR * LF_PAPER_AREA_M2), 3));
+            lf_repro_num(a, sizeof a,
+                         ok ? wr->info.span_m : sqrt(LF_PAPER_MST_AR * LF_PAPER_AREA_M2), 3));
     }
     w = cli_rep_row_add(r, "Table 1", "mean chord", "m");
     if (w) {
-        cli_rep_row_compare(w, LF_PAPER_CHORD_M, LF_PAPER_AREA_M2 / LF_PAPER_SPAN_M, 0.01, 3,
-                            LF_VERDICT_CANNOT);
-        snprintf(w->ours, sizeof w->ours, "S/b = %.4f m from the paper's own span and area",
+        lf_repro_row_compare(w, LF_PAPER_CHORD_M, LF_PAPER_AREA_M2 / LF_PAPER_SPAN_M, 0.01, 3,
+                             LF_VERDICT_CANNOT);
+        snprintf(w->ours_text, sizeof w->ours_text,
+                 "S/b = %.4f m from the paper's own span and area",
                  LF_PAPER_AREA_M2 / LF_PAPER_SPAN_M);
-        cli_rep_row_note(w,
-                         "ERRATA #11: b x c = 0.0338 m², not 0.0121 m²; no planform matches all "
-                         "three numbers. Ours, Fig. 12 case: mean chord %s m, root chord %s m.",
-                         cli_rep_num(a, sizeof a, ok ? wr->info.mean_chord_m : NAN, 3),
-                         cli_rep_num(b, sizeof b, ok ? wr->info.root_chord_m : NAN, 3));
+        lf_repro_row_note(w,
+                          "ERRATA #11: b x c = 0.0338 m², not 0.0121 m²; no planform matches all "
+                          "three numbers. Ours, Fig. 12 case: mean chord %s m, root chord %s m.",
+                          lf_repro_num(a, sizeof a, ok ? wr->info.mean_chord_m : NAN, 3),
+                          lf_repro_num(b, sizeof b, ok ? wr->info.root_chord_m : NAN, 3));
     }
     w = cli_rep_row_add(r, "§6.2", "aerodynamic force inputs: 8 per strip, 12 strips per wing",
                         "1");
     if (w) {
-        cli_rep_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4,
-                            LF_VERDICT_DIFFERS);
+        lf_repro_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4,
+                             LF_VERDICT_DIFFERS);
         snprintf(w->criterion, sizeof w->criterion, "exactly 2 x 12 x 8");
-        cli_rep_row_note(w,
-                         "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
-                         "dTs, dDc, dDf, dN, dL, dT (figure: the components of one strip).");
+        lf_repro_row_note(w,
+                          "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
+                          "dTs, dDc, dDf, dN, dL, dT (figure: the components of one strip).");
         snprintf(w->fig, sizeof w->fig, "wing-strip");
     }
     if (!ok) {
         w = cli_rep_row_add(r, "§6.2, Fig. 12", "MST wing C_L(t), C_T(t)", "");
         if (w) {
-            snprintf(w->paper, sizeof w->paper, "sinusoidal, larger amplitude on the downstroke");
-            snprintf(w->ours, sizeof w->ours, "not computed");
+            snprintf(w->paper_text, sizeof w->paper_text,
+                     "sinusoidal, larger amplitude on the downstroke");
+            snprintf(w->ours_text, sizeof w->ours_text, "not computed");
             w->verdict = LF_VERDICT_NOT_COMPUTED;
-            cli_rep_row_note(w, "%.600s", why);
+            lf_repro_row_note(w, "%.600s", why);
         }
         return;
     }
@@ -209,17 +212,18 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
         "AR 4.8, 12 strips)",
         "N");
     if (w) {
-        snprintf(w->paper, sizeof w->paper, "downstroke > upstroke");
-        snprintf(w->ours, sizeof w->ours, "downstroke %.3f N, upstroke %.3f N (ratio %.2f)",
-                 s->lift_down_amp_N, s->lift_up_amp_N,
+        snprintf(w->paper_text, sizeof w->paper_text, "downstroke > upstroke");
+        snprintf(w->ours_text, sizeof w->ours_text,
+                 "downstroke %.3f N, upstroke %.3f N (ratio %.2f)", s->lift_down_amp_N,
+                 s->lift_up_amp_N,
                  s->lift_up_amp_N > 0 ? s->lift_down_amp_N / s->lift_up_amp_N : NAN);
-        w->ours_v = s->lift_down_amp_N - s->lift_up_amp_N;
+        w->ours = s->lift_down_amp_N - s->lift_up_amp_N;
         snprintf(w->criterion, sizeof w->criterion, "downstroke amplitude > upstroke");
         w->verdict =
             s->lift_down_amp_N > s->lift_up_amp_N ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
         snprintf(w->fig, sizeof w->fig, "wing-coefficients");
-        cli_rep_row_note(w, "Amplitudes about the cycle mean (%s N), over the last of %d cycles.",
-                         cli_rep_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
+        lf_repro_row_note(w, "Amplitudes about the cycle mean (%s N), over the last of %d cycles.",
+                          lf_repro_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
     }
     double down, up;
     stroke_attachment(wr, &down, &up);
@@ -228,15 +232,16 @@ static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why
                         "(mean attached fraction of the strips)",
                         "1");
     if (w) {
-        snprintf(w->paper, sizeof w->paper, "downstroke stalled, upstroke attached");
-        snprintf(w->ours, sizeof w->ours, "downstroke %.2f, upstroke %.2f attached", down, up);
-        w->ours_v = down - up;
+        snprintf(w->paper_text, sizeof w->paper_text, "downstroke stalled, upstroke attached");
+        snprintf(w->ours_text, sizeof w->ours_text, "downstroke %.2f, upstroke %.2f attached", down,
+                 up);
+        w->ours = down - up;
         snprintf(w->criterion, sizeof w->criterion, "less attached on the downstroke");
         w->verdict = down < up ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
-        cli_rep_row_note(w,
-                         "Separation state of the extension ([mst] dynamic_stall = %s), 1 = fully "
-                         "attached; smallest attached fraction of any strip over the cycle %.2f.",
-                         m->mst.dynamic_stall ? "on" : "off", s->min_attached_fraction);
+        lf_repro_row_note(w,
+                          "Separation state of the extension ([mst] dynamic_stall = %s), 1 = fully "
+                          "attached; smallest attached fraction of any strip over the cycle %.2f.",
+                          m->mst.dynamic_stall ? "on" : "off", s->min_attached_fraction);
     }
     {
         char ours[160];

@@ -265,33 +265,71 @@ typedef struct lf_repro_results {
     lf_repro_case c[LF_PAPER_NCASES]; /**< the leap cases (c[k].wanted: flown) */
 } lf_repro_results;
 
-/* ---- the comparison rows of `leapflap run` ------------------------------------------ */
+/* ---- comparison rows: one struct and one set of rules for `run` and `report` ---------- */
 
-/** One comparison row: the paper's value, ours, the verdict and why. */
+/** One comparison row: the paper's value, ours, the criterion, the verdict and why. Every
+ *  text is complete prose; numbers are kept beside their text (NAN: none). */
 typedef struct lf_repro_row {
-    char case_id[16];    /**< "ballistic", "no_leap", "case1", ... */
-    char quantity[128];  /**< what is compared, in words */
-    char unit[16];       /**< unit of paper and ours ("" for a qualitative row) */
-    double paper, ours;  /**< NAN: none */
-    char ours_text[200]; /**< ours in words where it is not a number ("" otherwise) */
+    char id[16];         /**< "R01" ... in the order the rows were added */
+    char case_id[16];    /**< the case of `leapflap run` ("ballistic", "case1", ...), or "" */
+    char source[64];     /**< where the paper says it: "§6.1, Fig. 10(b)" (or "") */
+    char quantity[200];  /**< what is compared, in words */
+    char unit[24];       /**< unit of paper and ours ("" for a qualitative row) */
+    char paper_text[96]; /**< the paper's value as text ("" if only the number is kept) */
+    double paper;        /**< and as a number (NAN if qualitative or none reported) */
+    char ours_text[160]; /**< our value as text, or why it was not obtained ("" if a number) */
+    double ours;         /**< and as a number (NAN if qualitative or not obtained) */
+    char diff_text[64];  /**< ours - paper, absolute and relative, as text ("" if none) */
+    double diff;         /**< ours - paper (NAN if none) */
+    double rel;          /**< (ours - paper) / |paper| (NAN if none) */
+    char criterion[64];  /**< what counts as reproduced, e.g. "reproduced if within 10 %" */
     lf_verdict verdict;
-    char criterion[64]; /**< what counts as reproduced */
-    char note[1400];    /**< why it differs, ERRATA item, the model's own numbers */
+    char note[1400]; /**< why it differs, ERRATA item, the model's own numbers */
+    char fig[40];    /**< id of the report's figure that shows it ("" for none) */
 } lf_repro_row;
 
-#define LF_REPRO_MAX_ROWS 48
+/** A growable table of rows (zero-initialise; free with lf_repro_table_free). */
 typedef struct lf_repro_table {
-    lf_repro_row r[LF_REPRO_MAX_ROWS];
-    int n;
+    lf_repro_row *r;
+    int n, cap;
 } lf_repro_table;
+
+/** Append a row (id "R<n>", the texts given, numbers NAN, verdict not computed) and return
+ *  it, or NULL when memory runs out (the table is left as it was). Not thread-safe on the
+ *  same @p t. */
+LF_API lf_repro_row *lf_repro_row_add(lf_repro_table *t, const char *source, const char *quantity,
+                                      const char *unit);
+/** Compare ours with the paper's number: fills the paper, ours and difference texts (with
+ *  @p sig significant digits, unless a text was set already), the criterion "reproduced if
+ *  within <rtol> %" and the verdict: reproduced when |ours - paper| <= rtol |paper|,
+ *  otherwise @p otherwise (LF_VERDICT_DIFFERS or LF_VERDICT_CANNOT); a non-finite @p ours
+ *  gives "not computed". */
+LF_API void lf_repro_row_compare(lf_repro_row *row, double paper, double ours, double rtol, int sig,
+                                 lf_verdict otherwise);
+/** Append a sentence to the row's note (a space between sentences; nothing once full).
+ *  NULL-safe. */
+LF_API void lf_repro_row_note(lf_repro_row *row, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/** A row for a result the paper only plots (figure @p fig): verdict "cannot be
+ *  reproduced", ours summarised by @p ours. NULL when memory runs out. */
+LF_API lf_repro_row *lf_repro_row_plotted(lf_repro_table *t, const char *source,
+                                          const char *quantity, const char *fig, const char *ours);
+/** @p v with @p sig significant digits into @p buf (@p n bytes), never "nan" or "-0": a
+ *  non-finite value gives an em dash (UTF-8). Returns @p buf. */
+LF_API const char *lf_repro_num(char *buf, size_t n, double v, int sig);
+/** Free the rows of @p t (NULL-safe) and zero it. */
+LF_API void lf_repro_table_free(lf_repro_table *t);
 
 /** The comparison rows of @p res for @p base (the model the cases were run
  *  from), in order: the ballistic leap's five rows (when it ran), the no-leap
- *  row (when it ran), three rows per leap case that ran. @p t is cleared
- *  first. Pure, thread-safe on distinct @p t, cannot fail (rows beyond
- *  LF_REPRO_MAX_ROWS are dropped; there are at most 15). */
-LF_API void lf_repro_table_build(const struct lf_model *base, const lf_repro_results *res,
-                                 lf_repro_table *t);
+ *  row (when it ran), three rows per leap case that ran. Rows already in @p t
+ *  are freed first; free the table with lf_repro_table_free. Thread-safe on distinct @p t, no
+ *  printing; returns LF_ENOMEM (with the rows so far) when memory runs out. */
+LF_API lf_status lf_repro_table_build(const struct lf_model *base, const lf_repro_results *res,
+                                      lf_repro_table *t, lf_error *err);
 
 #ifdef __cplusplus
 }
