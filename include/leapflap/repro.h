@@ -331,6 +331,17 @@ LF_API void lf_repro_table_free(lf_repro_table *t);
 LF_API lf_status lf_repro_table_build(const struct lf_model *base, const lf_repro_results *res,
                                       lf_repro_table *t, lf_error *err);
 
+/* ---- the report's reproduction table -------------------------------------------- */
+
+/** Append the reproduction rows of the paper's flights to @p t: the leap cases of @p res
+ *  (those wanted) against §6.2 and Figs. 13-14, the abstract's cases (ERRATA #14), the
+ *  wings flapping with no leap (@p nl, NULL when [run] no_leap is off), and the design
+ *  space the paper swept against the ranges @p m's configuration accepts. Rows name the
+ *  report's figures (fig). No printing; a row that cannot be allocated is left out.
+ *  Thread-safe on distinct @p t. */
+LF_API void lf_repro_rows_flights(lf_repro_table *t, const struct lf_model *m,
+                                  const lf_repro_results *res, const lf_repro_noleap *nl);
+
 #ifdef __cplusplus
 }
 #endif
