@@ -333,6 +333,16 @@ LF_API lf_status lf_repro_table_build(const struct lf_model *base, const lf_repr
 
 /* ---- the report's reproduction table -------------------------------------------- */
 
+/** Append the reproduction rows of the vehicle's masses (Table 1, the abstract), the spring
+ *  (§6.1, with the stiffness the leap stage sizes for the paper's 10 m/s) and the ballistic
+ *  leap (§2, §6.1, Fig. 10) to @p t, from @p leap (NULL when it was not simulated; @p why
+ *  then says why) and its @p nsamples samples (lf_repro_ballistic_run gives both). Rows
+ *  name the report's figures (fig). No printing; a row that cannot be allocated is left
+ *  out. Thread-safe on distinct @p t. */
+LF_API void lf_repro_rows_leap(lf_repro_table *t, const struct lf_model *m,
+                               const lf_leap_result *leap, const lf_leap_sample *samples,
+                               size_t nsamples, const char *why);
+
 /** Append the reproduction rows of the paper's flights to @p t: the leap cases of @p res
  *  (those wanted) against §6.2 and Figs. 13-14, the abstract's cases (ERRATA #14), the
  *  wings flapping with no leap (@p nl, NULL when [run] no_leap is off), and the design
