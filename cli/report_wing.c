@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /* Report section: the wing alone by DeLaurier's Modified Strip Theory at the
  * paper's Fig. 12 condition (C_L(t), C_T(t), span loads, the 8 force
- * components per strip), the weight determination of §5, and their rows of
- * the reproduction table (ERRATA #10, #11, #15). */
+ * components per strip) and the weight determination of §5. The run and its
+ * rows of the reproduction table (ERRATA #10, #11, #15) are the library's
+ * (lf_repro_wing_run, lf_repro_rows_wing; src/repro/wing.c). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,249 +13,7 @@
 
 #define DEG (180.0 / M_PI)
 
-/* The paper's MST case (§6.2) and weight determination (§5, Table 1): LF_PAPER_*
- * (include/leapflap/repro.h). */
-
-/* The wing run at the Fig. 12 condition. */
-typedef struct wing_run {
-    lf_wing *w;
-    lf_wing_info info;
-    lf_aero_case_def c;
-    lf_aero_summary sum;
-    int n, N;
-    double *t, *lift, *thrust, *cl, *ct, *beta, *strips, *attached;
-    double *mem;
-} wing_run;
-
-static void wing_run_free(wing_run *wr)
-{
-    lf_wing_free(wr->w);
-    free(wr->mem);
-    memset(wr, 0, sizeof *wr);
-}
-
-static int wing_run_do(const lf_model *m, wing_run *wr, char *why, size_t n)
-{
-    memset(wr, 0, sizeof *wr);
-    lf_wing_def wd = m->wing;
-    wd.frequency_hz = LF_PAPER_MST_HZ;
-    wd.strips = LF_PAPER_MST_STRIPS;
-    wd.planform = LF_PLANFORM_ELLIPTICAL;
-    double area = wd.area_m2 > 0.0 ? wd.area_m2 : wd.span_m * wd.span_m / wd.aspect_ratio;
-    wd.area_m2 = area;
-    wd.aspect_ratio = LF_PAPER_MST_AR;
-    wd.span_m = sqrt(LF_PAPER_MST_AR * area);
-    lf_error err;
-    lf_error_clear(&err);
-    if (lf_wing_create(&wd, &m->air, &m->mst, &wr->w, &err) != LF_OK) {
-        snprintf(why, n, "%s", err.msg);
-        return -1;
-    }
-    lf_wing_get_info(wr->w, &wr->info);
-    wr->c = m->aerocase;
-    wr->c.speed_m_s = LF_PAPER_MST_U_M_S;
-    if (wr->c.cycles < 3) {
-        wr->c.cycles = 3;
-    }
-    wr->n = lf_aero_run_samples(&wr->c);
-    wr->N = lf_wing_strips(wr->w);
-    size_t per = (size_t)wr->n;
-    size_t total = 6 * per + per * 2 * (size_t)wr->N * LF_STRIP_NCOMP + per * (size_t)wr->N;
-    wr->mem = malloc(total * sizeof(double));
-    if (!wr->mem) {
-        snprintf(why, n, "out of memory for %d wing samples", wr->n);
-        return -1;
-    }
-    wr->t = wr->mem;
-    wr->lift = wr->t + per;
-    wr->thrust = wr->lift + per;
-    wr->cl = wr->thrust + per;
-    wr->ct = wr->cl + per;
-    wr->beta = wr->ct + per;
-    wr->strips = wr->beta + per;
-    wr->attached = wr->strips + per * 2 * (size_t)wr->N * LF_STRIP_NCOMP;
-    lf_aero_series ser = {0};
-    ser.t_s = wr->t;
-    ser.lift_N = wr->lift;
-    ser.thrust_N = wr->thrust;
-    ser.cl = wr->cl;
-    ser.ct = wr->ct;
-    ser.beta_rad = wr->beta;
-    ser.strips = wr->strips;
-    ser.attached = wr->attached;
-    if (lf_aero_run(wr->w, &wr->c, &wr->sum, &ser, &err) != LF_OK) {
-        snprintf(why, n, "%s", err.msg);
-        return -1;
-    }
-    return 0;
-}
-
-/* Mean attached fraction over the last cycle, on the downstroke (beta falling)
- * and on the upstroke. */
-static void stroke_attachment(const wing_run *wr, double *down, double *up)
-{
-    int per = wr->c.steps_per_cycle;
-    int i0 = wr->n - 1 - per;
-    double sd = 0, su = 0;
-    int nd = 0, nu = 0;
-    for (int i = i0 < 1 ? 1 : i0; i < wr->n; i++) {
-        double a = 0;
-        for (int k = 0; k < wr->N; k++) {
-            a += wr->attached[(size_t)i * wr->N + k];
-        }
-        a /= wr->N;
-        if (wr->beta[i] < wr->beta[i - 1]) {
-            sd += a;
-            nd++;
-        } else {
-            su += a;
-            nu++;
-        }
-    }
-    *down = nd ? sd / nd : NAN;
-    *up = nu ? su / nu : NAN;
-}
-
-static void wing_rows(cli_report *r, const wing_run *wr, int ok, const char *why)
-{
-    const lf_model *m = r->m;
-    char a[48], b[48], c[48], d[48];
-    lf_repro_row *w;
-
-    /* §5: weight from the lift equation */
-    w = cli_rep_row_add(r, "§5, eq. (11)", "weight carried, L = ½ C_L rho V² S", "N");
-    if (w) {
-        double wt = NAN;
-        lf_error err;
-        lf_error_clear(&err);
-        double area = m->wing.area_m2 > 0 ? m->wing.area_m2
-                                          : m->wing.span_m * m->wing.span_m / m->wing.aspect_ratio;
-        if (lf_size_weight(m->size.lift_coefficient, m->air.density_kg_m3, m->aerocase.speed_m_s,
-                           area, &wt, &err) != LF_OK) {
-            wt = NAN;
-        }
-        lf_repro_row_compare(w, LF_PAPER_WEIGHT_N, wt, 0.01, 4, LF_VERDICT_DIFFERS);
-        lf_repro_row_note(w,
-                          "With the configured C_L = %s ([size] lift_coefficient), rho = %s kg/m³, "
-                          "V = %s m/s and S = %s m² (paper: 0.873, 1.25, 10, 0.0121).",
-                          lf_repro_num(a, sizeof a, m->size.lift_coefficient, 4),
-                          lf_repro_num(b, sizeof b, m->air.density_kg_m3, 4),
-                          lf_repro_num(c, sizeof c, m->aerocase.speed_m_s, 4),
-                          lf_repro_num(d, sizeof d, area, 4));
-    }
-    w = cli_rep_row_add(r, "§5", "lift coefficient at the angle of attack 1/22.5 rad", "1");
-    if (w) {
-        lf_repro_row_compare(w, LF_PAPER_CL, 2.0 * M_PI * LF_PAPER_AOA_RAD, 0.05, 3,
-                             LF_VERDICT_CANNOT);
-        snprintf(w->ours_text, sizeof w->ours_text, "2 pi alpha = %.3f (thin aerofoil)",
-                 2.0 * M_PI * LF_PAPER_AOA_RAD);
-        lf_repro_row_note(w,
-                          "ERRATA #10: 0.873 is not a thin-aerofoil C_L at 1/22.5 rad (that is "
-                          "0.279); the weight 0.660 N follows from 0.873, which we take as a given "
-                          "cruise coefficient.");
-    }
-    w = cli_rep_row_add(r, "Table 1; §6.2",
-                        "aspect ratio of the wing (span 0.45 m, area 0.0121 m²)", "1");
-    if (w) {
-        lf_repro_row_compare(w, LF_PAPER_MST_AR,
-                             LF_PAPER_SPAN_M * LF_PAPER_SPAN_M / LF_PAPER_AREA_M2, 0.01, 3,
-                             LF_VERDICT_CANNOT);
-        snprintf(w->ours_text, sizeof w->ours_text,
-                 "b²/S = %.1f from the paper's own span and area",
-                 LF_PAPER_SPAN_M * LF_PAPER_SPAN_M / LF_PAPER_AREA_M2);
-        lf_repro_row_note(
-            w,
-            "ERRATA #11: AR 4.8 with S = 0.0121 m² needs b = 0.241 m. The planform "
-            "is defined by independent inputs; the Fig. 12 case below keeps S and "
-            "AR 4.8 (b = %s m).",
-            lf_repro_num(a, sizeof a,
-                         ok ? wr->info.span_m : sqrt(LF_PAPER_MST_AR * LF_PAPER_AREA_M2), 3));
-    }
-    w = cli_rep_row_add(r, "Table 1", "mean chord", "m");
-    if (w) {
-        lf_repro_row_compare(w, LF_PAPER_CHORD_M, LF_PAPER_AREA_M2 / LF_PAPER_SPAN_M, 0.01, 3,
-                             LF_VERDICT_CANNOT);
-        snprintf(w->ours_text, sizeof w->ours_text,
-                 "S/b = %.4f m from the paper's own span and area",
-                 LF_PAPER_AREA_M2 / LF_PAPER_SPAN_M);
-        lf_repro_row_note(w,
-                          "ERRATA #11: b x c = 0.0338 m², not 0.0121 m²; no planform matches all "
-                          "three numbers. Ours, Fig. 12 case: mean chord %s m, root chord %s m.",
-                          lf_repro_num(a, sizeof a, ok ? wr->info.mean_chord_m : NAN, 3),
-                          lf_repro_num(b, sizeof b, ok ? wr->info.root_chord_m : NAN, 3));
-    }
-    w = cli_rep_row_add(r, "§6.2", "aerodynamic force inputs: 8 per strip, 12 strips per wing",
-                        "1");
-    if (w) {
-        lf_repro_row_compare(w, 192.0, ok ? 2.0 * wr->N * LF_STRIP_NCOMP : NAN, 0.0, 4,
-                             LF_VERDICT_DIFFERS);
-        snprintf(w->criterion, sizeof w->criterion, "exactly 2 x 12 x 8");
-        lf_repro_row_note(w,
-                          "ERRATA #15: 2 wings x 12 strips x 8 = 192. Each strip reports dNc, dNa, "
-                          "dTs, dDc, dDf, dN, dL, dT (figure: the components of one strip).");
-        snprintf(w->fig, sizeof w->fig, "wing-strip");
-    }
-    if (!ok) {
-        w = cli_rep_row_add(r, "§6.2, Fig. 12", "MST wing C_L(t), C_T(t)", "");
-        if (w) {
-            snprintf(w->paper_text, sizeof w->paper_text,
-                     "sinusoidal, larger amplitude on the downstroke");
-            snprintf(w->ours_text, sizeof w->ours_text, "not computed");
-            w->verdict = LF_VERDICT_NOT_COMPUTED;
-            lf_repro_row_note(w, "%.600s", why);
-        }
-        return;
-    }
-    const lf_aero_summary *s = &wr->sum;
-    w = cli_rep_row_add(
-        r, "§6.2, Fig. 12",
-        "lift amplitude larger on the downstroke than on the upstroke (15 Hz, 10 m/s, "
-        "AR 4.8, 12 strips)",
-        "N");
-    if (w) {
-        snprintf(w->paper_text, sizeof w->paper_text, "downstroke > upstroke");
-        snprintf(w->ours_text, sizeof w->ours_text,
-                 "downstroke %.3f N, upstroke %.3f N (ratio %.2f)", s->lift_down_amp_N,
-                 s->lift_up_amp_N,
-                 s->lift_up_amp_N > 0 ? s->lift_down_amp_N / s->lift_up_amp_N : NAN);
-        w->ours = s->lift_down_amp_N - s->lift_up_amp_N;
-        snprintf(w->criterion, sizeof w->criterion, "downstroke amplitude > upstroke");
-        w->verdict =
-            s->lift_down_amp_N > s->lift_up_amp_N ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
-        snprintf(w->fig, sizeof w->fig, "wing-coefficients");
-        lf_repro_row_note(w, "Amplitudes about the cycle mean (%s N), over the last of %d cycles.",
-                          lf_repro_num(a, sizeof a, s->mean_lift_N, 3), wr->c.cycles);
-    }
-    double down, up;
-    stroke_attachment(wr, &down, &up);
-    w = cli_rep_row_add(r, "§6.2, Fig. 12",
-                        "trough on the upstroke in attached flow, crest on the downstroke in stall "
-                        "(mean attached fraction of the strips)",
-                        "1");
-    if (w) {
-        snprintf(w->paper_text, sizeof w->paper_text, "downstroke stalled, upstroke attached");
-        snprintf(w->ours_text, sizeof w->ours_text, "downstroke %.2f, upstroke %.2f attached", down,
-                 up);
-        w->ours = down - up;
-        snprintf(w->criterion, sizeof w->criterion, "less attached on the downstroke");
-        w->verdict = down < up ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
-        lf_repro_row_note(w,
-                          "Separation state of the extension ([mst] dynamic_stall = %s), 1 = fully "
-                          "attached; smallest attached fraction of any strip over the cycle %.2f.",
-                          m->mst.dynamic_stall ? "on" : "off", s->min_attached_fraction);
-    }
-    {
-        char ours[160];
-        snprintf(ours, sizeof ours, "mean C_L %.3f, C_T %.3f; C_L from %.2f to %.2f", s->CL_mean,
-                 s->CT_mean, s->lift_min_N / s->dynamic_pressure_area_N,
-                 s->lift_max_N / s->dynamic_pressure_area_N);
-        cli_rep_row_plotted(r, "§6.2, Fig. 12",
-                            "C_L(t) and C_T(t) over time (values of the figure)",
-                            "wing-coefficients", ours);
-    }
-}
-
-static void wing_figures(cli_report *r, const wing_run *wr)
+static void wing_figures(cli_report *r, const lf_repro_wing *wr)
 {
     int n = wr->n, N = wr->N, per = wr->c.steps_per_cycle;
     double T = 1.0 / LF_PAPER_MST_HZ;
@@ -373,14 +132,14 @@ void cli_rep_section_wing(cli_report *r)
         "drag, attached or separated flow, with the extension for high relative angle of "
         "attack and dynamic stall. The paper's case: f = 15 Hz, U = 10 m/s, elliptical wing of "
         "aspect ratio 4.8, 12 strips per wing, the body held fixed.");
-    wing_run wr;
-    char why[LF_ERROR_MSG_SIZE] = "";
-    int ok = wing_run_do(r->m, &wr, why, sizeof why) == 0;
-    wing_rows(r, &wr, ok, why);
-    if (!ok) {
-        cli_rep_notice(r, "fail", "The wing could not be simulated: %s", why);
+    /* the wing at the paper's condition and its rows: the library's (repro.h) */
+    lf_repro_wing wr;
+    lf_repro_wing_run(r->m, &wr, NULL);
+    lf_repro_rows_wing(&r->tab, r->m, &wr);
+    if (!wr.ran) {
+        cli_rep_notice(r, "fail", "The wing could not be simulated: %s", wr.why);
         r->stage_failed++;
-        wing_run_free(&wr);
+        lf_repro_wing_free(&wr);
         cli_rep_section_end(r);
         return;
     }
@@ -397,6 +156,6 @@ void cli_rep_section_wing(cli_report *r)
                wr.info.aspect_ratio);
     cli_rep_kv_end(r);
     wing_figures(r, &wr);
-    wing_run_free(&wr);
+    lf_repro_wing_free(&wr);
     cli_rep_section_end(r);
 }

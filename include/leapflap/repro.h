@@ -333,6 +333,38 @@ LF_API lf_status lf_repro_table_build(const struct lf_model *base, const lf_repr
 
 /* ---- the report's reproduction table -------------------------------------------- */
 
+/** The wing alone at the paper's Fig. 12 condition: the configured wing made elliptical
+ *  with aspect ratio LF_PAPER_MST_AR and LF_PAPER_MST_STRIPS strips (the area kept),
+ *  flapping at LF_PAPER_MST_HZ at LF_PAPER_MST_U_M_S over [sim] cycles (at least 3), with
+ *  its time series (n samples; N strips per wing). */
+typedef struct lf_repro_wing {
+    int ran;                     /**< the run succeeded */
+    char why[LF_ERROR_MSG_SIZE]; /**< why not, when !ran */
+    lf_wing *w;                  /**< the wing (owned) */
+    lf_wing_info info;
+    lf_aero_case_def c; /**< the case flown */
+    lf_aero_summary sum;
+    int n, N;
+    double *t, *lift, *thrust, *cl, *ct, *beta; /**< n samples each */
+    double *strips;   /**< n x 2 N x LF_STRIP_NCOMP strip forces (lf_aero_series) */
+    double *attached; /**< n x N attached fractions */
+    double *mem;      /**< the one allocation behind the series (owned) */
+} lf_repro_wing;
+
+/** Run the wing of @p m at the paper's Fig. 12 condition into @p wr (free it with
+ *  lf_repro_wing_free whatever the result). LF_OK, or LF_EMODEL with the reason (also in
+ *  wr->why). Thread-safe on distinct @p wr, no printing. */
+LF_API lf_status lf_repro_wing_run(const struct lf_model *m, lf_repro_wing *wr, lf_error *err);
+/** Free @p wr's wing and series (NULL-safe, idempotent). */
+LF_API void lf_repro_wing_free(lf_repro_wing *wr);
+
+/** Append the reproduction rows of the wing to @p t: the weight of §5 eq. (11) from @p m's
+ *  [size] lift coefficient, the thin-aerofoil C_L, the paper's planform numbers (Table 1),
+ *  and from @p wr the strip forces and Fig. 12 (a "not computed" row when !wr->ran). Rows
+ *  name the report's figures (fig). Thread-safe on distinct @p t. */
+LF_API void lf_repro_rows_wing(lf_repro_table *t, const struct lf_model *m,
+                               const lf_repro_wing *wr);
+
 /** Append the reproduction rows of the vehicle's masses (Table 1, the abstract), the spring
  *  (§6.1, with the stiffness the leap stage sizes for the paper's 10 m/s) and the ballistic
  *  leap (§2, §6.1, Fig. 10) to @p t, from @p leap (NULL when it was not simulated; @p why
