@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /* Report section: the leg synthesis (the four-bar at its three poses, the
- * coupler curve, the transmission angle over the stroke) and the linkage
- * rows of the reproduction table (paper §3.2, ERRATA #1-3, Table 1). */
+ * coupler curve, the transmission angle over the stroke, the synthesis
+ * through its poses). Its rows of the reproduction table (paper §3.2,
+ * ERRATA #1-3) and the synthesis are the library's (src/repro/linkage.c). */
 #include <math.h>
 #include <string.h>
 
@@ -9,10 +10,6 @@
 #include "report.h"
 
 #define DEG (180.0 / M_PI)
-
-/* The paper's two linkages, mm (§3.2.1 graphical, §3.2.2 analytical). */
-static const lf_fourbar k_graphical = {35.0, 30.10, 53.11, 48.01};
-static const lf_fourbar k_analytical = {35.0, 30.08, 53.06, 48.15};
 
 /* The stroke of the leg: the input angles of the three poses (crouch, mid,
  * lift-off) and the range of the full coupler curve. From the leap stage
@@ -74,77 +71,6 @@ static int find_stroke(const cli_report *r, const lf_fourbar *fb, stroke *s, cha
     s->pose_name[2] = "pose 3";
     s->from_leap = 0;
     return 0;
-}
-
-static void describe_class(const lf_fourbar *fb, double rtol, char *txt, size_t n, double *margin,
-                           int *grashof)
-{
-    lf_fourbar_class c;
-    lf_error err;
-    lf_error_clear(&err);
-    if (lf_fourbar_classify(fb, rtol, &c, &err) != LF_OK) {
-        snprintf(txt, n, "not classified: %.120s", err.msg);
-        *margin = NAN;
-        *grashof = -1;
-        return;
-    }
-    *margin = c.grashof_margin_m;
-    *grashof = c.grashof;
-    snprintf(txt, n, "%s, s+l-(p+q) = %+.2f mm, Barker %s (type %d)",
-             c.barker_class == 3 ? "change point" : (c.grashof ? "Grashof" : "non-Grashof"),
-             c.grashof_margin_m, c.barker_code, c.barker_type);
-}
-
-static void linkage_rows(cli_report *r)
-{
-    char txt[160];
-    double margin;
-    int grashof;
-
-    lf_repro_row *w =
-        cli_rep_row_add(r, "§3.2.2, eq. (1)", "Freudenstein's equation constants", "");
-    if (w) {
-        lf_freudenstein_k k;
-        lf_fourbar_k(&k_analytical, &k);
-        snprintf(w->paper_text, sizeof w->paper_text, "K1 = da, K2 = dc, K3 = 2ac(a²-b²+c²+d²)");
-        snprintf(w->ours_text, sizeof w->ours_text, "K1 = d/a = %.4f, K2 = d/c = %.4f, K3 = %.4f",
-                 k.K1, k.K2, k.K3);
-        w->verdict = LF_VERDICT_CANNOT;
-        lf_repro_row_note(w, "ERRATA #1: with the printed products eqs. (2)-(4) do not yield link "
-                             "lengths; we implement the standard (Norton) form K1 = d/a, K2 = d/c, "
-                             "K3 = (a²-b²+c²+d²)/(2ac), shown here for the analytical linkage.");
-    }
-
-    w = cli_rep_row_add(r, "§3.2.1", "graphical linkage 35/30.10/53.11/48.01 mm: Grashof class",
-                        "mm");
-    if (w) {
-        describe_class(&k_graphical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
-        snprintf(w->paper_text, sizeof w->paper_text, "Grashof type III");
-        snprintf(w->ours_text, sizeof w->ours_text, "%s", txt);
-        w->ours = margin;
-        w->verdict = grashof == 1 ? LF_VERDICT_REPRODUCED
-                                  : (grashof == 0 ? LF_VERDICT_CANNOT : LF_VERDICT_NOT_COMPUTED);
-        lf_repro_row_note(
-            w, "ERRATA #2: s+l = 83.21 mm > p+q = 83.01 mm, so the printed lengths form a "
-               "non-Grashof triple rocker; the label \"Grashof type III\" contradicts "
-               "them. We classify by computation, never by label.");
-    }
-
-    w = cli_rep_row_add(r, "§3.2.2", "analytical linkage 35.0/30.08/53.06/48.15 mm: Grashof class",
-                        "mm");
-    if (w) {
-        describe_class(&k_analytical, LF_GRASHOF_RTOL_DEFAULT, txt, sizeof txt, &margin, &grashof);
-        snprintf(w->paper_text, sizeof w->paper_text,
-                 "verifies the graphical linkage (Grashof type III)");
-        snprintf(w->ours_text, sizeof w->ours_text, "%s", txt);
-        w->ours = margin;
-        w->verdict = grashof == 1 ? LF_VERDICT_REPRODUCED
-                                  : (grashof == 0 ? LF_VERDICT_DIFFERS : LF_VERDICT_NOT_COMPUTED);
-        lf_repro_row_note(w,
-                          "ERRATA #3: s+l = 83.14 mm < p+q = 83.15 mm, Grashof by 0.01 mm, "
-                          "practically a change-point linkage; the two printed sets differ by up "
-                          "to 0.14 mm (rocker) and straddle the Grashof boundary.");
-    }
 }
 
 static void pose_series(const lf_fourbar *fb, lf_branch br, double th2, double *x, double *y)
@@ -244,36 +170,23 @@ static void world_poses(cli_report *r, const stroke *st)
     cli_rep_fig_lines(r, "linkage-poses", cap, &ax, s, ns);
 }
 
-/* The analytical synthesis of §3.2.2 done with the corrected Freudenstein
- * equation and with three-position motion generation, through the three
- * poses of the configured leg (the paper does not print its precision
- * positions): a table in the page and one row of the reproduction table. */
+/* The analytical synthesis of §3.2.2 (the library's, lf_repro_synthesis_run) through the
+ * three poses of the configured leg (the paper does not print its precision positions): a
+ * table in the page and one row of the reproduction table (lf_repro_rows_synthesis). */
 static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const stroke *st,
                       double cp, double cd)
 {
-    double th2[3], th4[3];
-    lf_pose poses[3];
-    for (int p = 0; p < 3; p++) {
-        lf_fourbar_kin k;
-        lf_point_kin pt;
-        if (lf_fourbar_position(fb, br, st->pose_rad[p], &k, NULL) != LF_OK ||
-            lf_fourbar_link_point(fb, &k, LF_COUPLER, cp, cd, &pt, NULL) != LF_OK) {
-            cli_rep_notice(r, "fail", "The %s pose cannot be assembled; no synthesis.",
-                           st->pose_name[p]);
-            return;
-        }
-        th2[p] = k.theta_rad[LF_CRANK];
-        th4[p] = k.theta_rad[LF_ROCKER];
-        poses[p] = (lf_pose){pt.x_m, pt.y_m, k.theta_rad[LF_COUPLER]};
+    lf_repro_synthesis sy;
+    if (lf_repro_synthesis_run(fb, br, st->pose_rad, cp, cd, &sy, NULL) != LF_OK) {
+        cli_rep_notice(r, "fail", "The %s pose cannot be assembled; no synthesis.",
+                       st->pose_name[sy.failed_pose]);
+        return;
     }
-    lf_fgen fg;
-    lf_mgen mg;
-    lf_error e1, e2;
-    lf_error_clear(&e1);
-    lf_error_clear(&e2);
-    const double fixed[2][2] = {{0.0, 0.0}, {fb->ground_m, 0.0}};
-    int okf = lf_fgen_synth(th2, th4, 3, fb->ground_m, LF_FGEN_NORTON, &fg, &e1) == LF_OK;
-    int okm = lf_mgen_inversion(poses, fixed, &mg, &e2) == LF_OK;
+    const double *th2 = sy.th2, *th4 = sy.th4;
+    const lf_fgen fg = sy.fg;
+    const lf_mgen mg = sy.mg;
+    const int okf = sy.fgen_ok, okm = sy.mgen_ok;
+    const lf_error e1 = sy.fgen_err, e2 = sy.mgen_err;
     cli_rep_puts(&r->body, "<h3>Synthesis through the three poses</h3>\n<div class=\"tablewrap\">"
                            "<table><thead><tr><th>method</th><th>precision positions</th>"
                            "<th>ground d</th><th>crank a</th><th>coupler b</th><th>rocker c</th>"
@@ -310,35 +223,7 @@ static void synthesis(cli_report *r, const lf_fourbar *fb, lf_branch br, const s
     }
     cli_rep_puts(&r->body, "</tbody></table></div>\n");
 
-    lf_repro_row *w =
-        cli_rep_row_add(r, "§3.2.2", "analytical synthesis: crank / coupler / rocker", "mm");
-    if (!w) {
-        return;
-    }
-    snprintf(w->paper_text, sizeof w->paper_text, "30.08 / 53.06 / 48.15 mm");
-    if (!okf) {
-        snprintf(w->ours_text, sizeof w->ours_text, "not computed");
-        lf_repro_row_note(w, "%.500s", e1.msg);
-        return;
-    }
-    static const double paper[3] = {30.08, 53.06, 48.15};
-    const double ours[3] = {1e3 * fg.fb.crank_m, 1e3 * fg.fb.coupler_m, 1e3 * fg.fb.rocker_m};
-    double dmax = 0.0;
-    for (int i = 0; i < 3; i++) {
-        dmax = fmax(dmax, fabs(ours[i] - paper[i]));
-    }
-    snprintf(w->ours_text, sizeof w->ours_text, "%.3f / %.3f / %.3f mm", ours[0], ours[1], ours[2]);
-    snprintf(w->diff_text, sizeof w->diff_text, "largest %.3f mm", dmax);
-    w->diff = dmax;
-    snprintf(w->criterion, sizeof w->criterion, "each within 0.05 mm");
-    w->verdict = dmax <= 0.05 ? LF_VERDICT_REPRODUCED : LF_VERDICT_DIFFERS;
-    lf_repro_row_note(w,
-                      "Function generation with the corrected Freudenstein equation through the "
-                      "(theta2, theta4) pairs of the configured leg's crouch, mid-stroke and "
-                      "lift-off poses (ground d = %.2f mm). The paper does not print its precision "
-                      "positions, so this shows that its lengths follow from three poses of its "
-                      "stroke; it does not recover the paper's own poses.",
-                      1e3 * fb->ground_m);
+    lf_repro_rows_synthesis(&r->tab, fb, &sy);
 }
 
 void cli_rep_section_linkage(cli_report *r)
@@ -350,7 +235,7 @@ void cli_rep_section_linkage(cli_report *r)
         "O2&rarr;A, coupler A&rarr;B, rocker O4&rarr;B, angles counter-clockwise from the ground "
         "line). The foot is the ground link standing on the ground; the body rides on the "
         "coupler. The three poses are the leap's crouch, mid-stroke and lift-off.");
-    linkage_rows(r);
+    lf_repro_rows_linkage(&r->tab); /* the paper's linkages: the library's rows (repro.h) */
 
     lf_fourbar fb;
     lf_leg_fourbar(leg, &fb);

@@ -19,6 +19,7 @@
 #include "leapflap/common.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
+#include "leapflap/linkage.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -69,6 +70,15 @@ struct lf_model; /* include/leapflap/model.h */
 #define LF_PAPER_C1B_LIFTOFF_M_S 10.0 /**< Fig. 13's caption: "1 Hz and 10 m/s lift-off" */
 #define LF_PAPER_C2_LIFTOFF_M_S 9.2   /**< "an initial leaping speed of 9.2 m/s" */
 #define LF_PAPER_C2_HZ 5.0            /**< "a flapping rate of 5 hertz" */
+/* §3.2: the paper's two leg linkages (ground, crank, coupler, rocker), mm */
+#define LF_PAPER_LINKAGE_GRAPHICAL_MM                                                              \
+    {                                                                                              \
+        35.0, 30.10, 53.11, 48.01                                                                  \
+    } /**< §3.2.1, graphical */
+#define LF_PAPER_LINKAGE_ANALYTICAL_MM                                                             \
+    {                                                                                              \
+        35.0, 30.08, 53.06, 48.15                                                                  \
+    } /**< §3.2.2, analytical */
 /** "theta_a of 4.5 degrees" (case 1); case 2: "considering the constant frequency and theta_a" */
 #define LF_PAPER_THETA_A_RAD (4.5 * 3.14159265358979323846 / 180.0)
 
@@ -332,6 +342,39 @@ LF_API lf_status lf_repro_table_build(const struct lf_model *base, const lf_repr
                                       lf_repro_table *t, lf_error *err);
 
 /* ---- the report's reproduction table -------------------------------------------- */
+
+/** Append the reproduction rows of the paper's leg linkages to @p t: Freudenstein's
+ *  constants (eq. (1), ERRATA #1) and the Grashof class of the graphical and the analytical
+ *  linkage (ERRATA #2, #3), classified by computation. Thread-safe on distinct @p t. */
+LF_API void lf_repro_rows_linkage(lf_repro_table *t);
+
+/** The analytical synthesis of §3.2.2 redone through three poses of a leg. */
+typedef struct lf_repro_synthesis {
+    int ran;               /**< the three poses were assembled */
+    int failed_pose;       /**< the pose (0..2) that could not be, when !ran */
+    double th2[3], th4[3]; /**< crank and rocker angles of the poses, rad */
+    lf_pose poses[3];      /**< the coupler point and angle at the poses */
+    int fgen_ok;           /**< Freudenstein function generation (LF_FGEN_NORTON) succeeded */
+    lf_fgen fg;            /**< its result */
+    lf_error fgen_err;     /**< its error, when !fgen_ok */
+    int mgen_ok;           /**< three-position motion generation (inversion) succeeded */
+    lf_mgen mg;            /**< its result */
+    lf_error mgen_err;     /**< its error, when !mgen_ok */
+} lf_repro_synthesis;
+
+/** Synthesise through the poses of @p fb on branch @p br at crank angles @p pose_rad, the
+ *  coupler point at distance @p cp_m from A and angle @p cd_rad from A->B: function
+ *  generation through the (theta2, theta4) pairs with @p fb's ground, and motion generation
+ *  through the coupler poses with O2, O4 fixed. LF_EMODEL when a pose cannot be assembled
+ *  (s->failed_pose); LF_OK otherwise, the two syntheses' own failures left in s. Pure,
+ *  thread-safe. */
+LF_API lf_status lf_repro_synthesis_run(const lf_fourbar *fb, lf_branch br,
+                                        const double pose_rad[3], double cp_m, double cd_rad,
+                                        lf_repro_synthesis *s, lf_error *err);
+/** Append the synthesis row (the analytical linkage's crank, coupler and rocker against
+ *  function generation through the poses of @p fb; within 0.05 mm each) to @p t. */
+LF_API void lf_repro_rows_synthesis(lf_repro_table *t, const lf_fourbar *fb,
+                                    const lf_repro_synthesis *s);
 
 /** The wing alone at the paper's Fig. 12 condition: the configured wing made elliptical
  *  with aspect ratio LF_PAPER_MST_AR and LF_PAPER_MST_STRIPS strips (the area kept),
