@@ -4,11 +4,15 @@
  * animation of the leap and the first wing beats, and the reproduction table
  * (each number and figure the paper reports, ours beside it, the difference
  * and a verdict), also written as reproduction.csv / reproduction.md and
- * given to --json.
+ * given to --json. The report renders: the paper's cases, the runs behind
+ * its figures and every row of the table are the library's reproduction
+ * module (include/leapflap/repro.h). It is its own CMake target
+ * (leapflap_report), kept out of the library because of PLplot's global
+ * state.
  *
  * The first part of this header is what other commands call (`leapflap run`
- * calls cli_report_write after its own pipeline); the rest is the report's
- * own machinery, shared by cli/report*.c only. */
+ * hands its results to cli_report_write_cases); the rest is the report's own
+ * machinery, shared by cli/report*.c only. */
 #ifndef LF_REPORT_H
 #define LF_REPORT_H
 
@@ -152,13 +156,7 @@ void cli_rep_kv_end(cli_report *r);
 int cli_rep_inline_svg(cli_rep_buf *b, const char *path, const char *idprefix, char *err,
                        size_t errlen);
 
-/* Reproduction rows: appended to r->tab (lf_repro_row_add, lf_repro_row_plotted), then
- * filled with lf_repro_row_compare and lf_repro_row_note (repro.h). */
-lf_repro_row *cli_rep_row_add(cli_report *r, const char *source, const char *what,
-                              const char *unit);
-lf_repro_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
-                                  const char *fig, const char *ours);
-
+/* Reproduction rows: made by the library into r->tab (lf_repro_rows_*, repro.h). */
 /* Render the table as HTML into r->body, and write CSV / Markdown files. */
 void cli_rep_repro_html(cli_report *r, cli_rep_buf *b);
 int cli_rep_repro_write_csv(const cli_report *r, const char *dir);

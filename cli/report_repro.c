@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
-/* The reproduction table: rows, verdicts, and its HTML, CSV, Markdown and
- * JSON forms. */
+/* The reproduction table (its rows are the library's, repro.h): its HTML,
+ * CSV, Markdown and JSON forms. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -19,17 +19,6 @@ static const char *const k_verdict_class[LF_NVERDICTS] = {"ok", "diff", "cannot"
 static int tally_shows(int v, int n)
 {
     return v != LF_VERDICT_INPUTS_DIFFER || n > 0;
-}
-
-lf_repro_row *cli_rep_row_add(cli_report *r, const char *source, const char *what, const char *unit)
-{
-    return lf_repro_row_add(&r->tab, source, what, unit);
-}
-
-lf_repro_row *cli_rep_row_plotted(cli_report *r, const char *source, const char *what,
-                                  const char *fig, const char *ours)
-{
-    return lf_repro_row_plotted(&r->tab, source, what, fig, ours);
 }
 
 /* ---- HTML ---------------------------------------------------------------------- */
