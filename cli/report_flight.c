@@ -24,12 +24,13 @@
 
 enum { CASE1 = LF_PAPER_CASE1, CASE1B = LF_PAPER_CASE1B, CASE2 = LF_PAPER_CASE2, NCASES = 3 };
 
-/* One leap case as the section draws it (a view of an lf_repro_case). */
+/* One leap case as the section draws it (a view of an lf_repro_case; the rows have their
+ * own, src/repro/rows_flight.c). */
 typedef struct fcase {
     const char *id;    /* figure ids: flight-<id>-... */
     const char *label; /* legend text */
     const char *paper_fig;
-    double liftoff_m_s, hz, theta_a_rad;
+    double liftoff_m_s, hz;
     int wanted; /* in [run] (lift-off speed > 0) */
     int ran;    /* the pipeline ran */
     const char *why;
@@ -39,11 +40,6 @@ typedef struct fcase {
     lf_pipeline_result res;
     const lf_flight_sample *s;
     size_t n;
-    double paper_speed_m_s, paper_climb_m_s; /* what the paper reports for the case */
-    int wing_ok;                             /* the wing alone at that speed was computed */
-    lf_aero_summary wing;                    /* its cycle means */
-    int ndiff;                               /* inputs that differ from the paper's case */
-    char differ[256];                        /* ... in words */
 } fcase;
 
 /* Speed and climb rate the case settled to: the steady state if reached,
@@ -442,9 +438,6 @@ void cli_rep_section_flight(cli_report *r)
         f->paper_fig = q->pc.paper_fig;
         f->liftoff_m_s = q->pc.liftoff_m_s;
         f->hz = q->pc.frequency_hz;
-        f->theta_a_rad = q->pc.theta_a_rad;
-        f->paper_speed_m_s = q->pc.paper_speed_m_s;
-        f->paper_climb_m_s = q->pc.paper_climb_m_s;
         f->wanted = q->wanted;
         f->m = q->m;
         f->r = &q->r;
@@ -454,9 +447,6 @@ void cli_rep_section_flight(cli_report *r)
         f->res = q->r.res;
         f->s = q->s;
         f->n = q->n;
-        f->wing_ok = q->r.wing_ok;
-        f->wing = q->r.wing;
-        f->ndiff = lf_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
     }
     const lf_repro_noleap *nl = &src->nl;
     if (rn->no_leap && !(r->res && r->res->have_noleap)) {
