@@ -1,37 +1,36 @@
 /* SPDX-License-Identifier: MIT */
 /* Report section: the paper's flights (Figs. 13 and 14: displacements and
  * lift; the hand-over from the leg to the wings; wings flapping with no
- * leap), the animation of the leap and the first wing beats, and their rows
- * of the reproduction table (paper §6.2; ERRATA #13, #14).
+ * leap) and the animation of the leap and the first wing beats. Their rows
+ * of the reproduction table (paper §6.2; ERRATA #13, #14) are the library's
+ * (lf_repro_rows_flights, src/repro/rows_flight.c), made from the same results.
  *
- * The cases are those of [run], defined once in the flight stage
- * (lf_paper_cases, lf_paper_case_run): for each leap case the spring is sized
- * for the case's lift-off speed, the wings flap at the case's frequency and
- * theta_a, and the whole pipeline leap -> flight runs. `leapflap run` flies
- * them itself and hands them over (cli_report_write_cases); otherwise they are
- * flown here. */
+ * The cases are those of [run], defined once in the library
+ * (include/leapflap/repro.h: lf_paper_cases, lf_repro_case_fly): for each leap case the spring is
+ * sized for the case's lift-off speed, the wings flap at the case's frequency and theta_a, and the
+ * whole pipeline leap -> flight runs. `leapflap run` flies them itself and hands them over
+ * (cli_report_write_cases); otherwise they are flown here. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "flight/fl_case.h"
 #include "leapflap/aero.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
+#include "leapflap/repro.h"
 #include "report.h"
 
 #define DEG (180.0 / M_PI)
 
-#define FLIGHT_RTOL 0.10 /* our criterion for a flight outcome: within 10 % */
-
 enum { CASE1 = LF_PAPER_CASE1, CASE1B = LF_PAPER_CASE1B, CASE2 = LF_PAPER_CASE2, NCASES = 3 };
 
-/* One leap case as the section draws it (a view of an cli_report_case). */
+/* One leap case as the section draws it (a view of an lf_repro_case; the rows have their
+ * own, src/repro/rows_flight.c). */
 typedef struct fcase {
     const char *id;    /* figure ids: flight-<id>-... */
     const char *label; /* legend text */
     const char *paper_fig;
-    double liftoff_m_s, hz, theta_a_rad;
+    double liftoff_m_s, hz;
     int wanted; /* in [run] (lift-off speed > 0) */
     int ran;    /* the pipeline ran */
     const char *why;
@@ -41,394 +40,13 @@ typedef struct fcase {
     lf_pipeline_result res;
     const lf_flight_sample *s;
     size_t n;
-    double paper_speed_m_s, paper_climb_m_s; /* what the paper reports for the case */
-    int wing_ok;                             /* the wing alone at that speed was computed */
-    lf_aero_summary wing;                    /* its cycle means */
-    int ndiff;                               /* inputs that differ from the paper's case */
-    char differ[256];                        /* ... in words */
 } fcase;
-
-int cli_report_case_fly(const lf_model *base, int other_rotation, cli_report_case *c)
-{
-    memset(&c->r, 0, sizeof c->r);
-    c->m = malloc(sizeof *c->m);
-    size_t cap = lf_paper_case_samples_bound(base);
-    c->s = c->m ? calloc(cap, sizeof *c->s) : NULL;
-    c->n = 0;
-    if (!c->m || !c->s) {
-        snprintf(c->r.why, sizeof c->r.why, "out of memory for %zu flight samples", cap);
-        return 0;
-    }
-    lf_paper_case_opts po = {c->s, cap, other_rotation};
-    if (lf_paper_case_run(base, &c->pc, &po, c->m, &c->r, NULL) == LF_OK) {
-        c->n = c->r.res.nsamples;
-    }
-    return c->r.ran;
-}
-
-void cli_report_case_free(cli_report_case *c)
-{
-    free(c->m);
-    free(c->s);
-    c->m = NULL;
-    c->s = NULL;
-}
 
 /* Speed and climb rate the case settled to: the steady state if reached,
  * else the mean over the last flap cycle (lf_paper_case_outcome). */
 static void case_outcome(const fcase *c, double *speed, double *climb, int *steady)
 {
     *steady = lf_paper_case_outcome(c->r, speed, climb);
-}
-
-/* A case flown with other inputs than the paper's (a [run] key moved) is not the paper's
- * case: no agreement or disagreement is claimed, whatever the numbers. */
-static void inputs_note(cli_rep_row *w, const fcase *c)
-{
-    if (c->ndiff) {
-        w->verdict = CLI_REP_NOT_RUN;
-        cli_rep_row_note(w,
-                         "Not the paper's case: the inputs differ (%s), so the paper's value is "
-                         "not compared.",
-                         c->differ);
-    }
-}
-
-static void outcome_note(cli_rep_row *w, const fcase *c)
-{
-    if (!c->ran) {
-        cli_rep_row_note(w, "%.500s", c->why);
-        return;
-    }
-    const lf_flight_result *f = &c->res.flight;
-    char a[32], b[32];
-    cli_rep_row_note(w, "Lift-off at %s m/s (spring sized to k = %s N·m/rad); outcome: %s.",
-                     cli_rep_num(a, sizeof a, c->res.liftoff_speed_m_s, 3),
-                     cli_rep_num(b, sizeof b, c->sz.value, 3), f->reason);
-    if (f->outcome == LF_OUT_TIME_LIMIT) {
-        cli_rep_row_note(w, "No steady state: the value is the mean over the last flap cycle.");
-    }
-    if (c->wing_ok && c->res.mass_kg > 0) {
-        double wt = c->res.mass_kg * LF_G0;
-        cli_rep_row_note(w,
-                         "Why, in the model's numbers: the wings alone at the paper's U = %s m/s, "
-                         "f = %s Hz, theta_a = %.1f° give a cycle-mean lift of %.3f N, %.0f %% of "
-                         "the %.3f N weight, and a mean thrust of %.3f N.",
-                         cli_rep_num(a, sizeof a, c->paper_speed_m_s, 3),
-                         cli_rep_num(b, sizeof b, c->hz, 3), c->theta_a_rad * DEG,
-                         c->wing.mean_lift_N, 100.0 * c->wing.mean_lift_N / wt, wt,
-                         c->wing.mean_thrust_N);
-    }
-}
-
-/* What the paper's own numbers say about a steady flight at airspeed V with
- * climb rate w: its eq. (11) lift at V (C_L 0.873, rho 1.25, S 0.0121) against
- * its weight 0.660 N, and the thrust a steady climb needs, W sin(gamma). */
-static void paper_arithmetic_note(cli_rep_row *w, double V, double climb)
-{
-    const double W = 0.660, L = 0.5 * 1.25 * V * V * 0.0121 * 0.873;
-    double gamma = asin(climb / V);
-    cli_rep_row_note(w,
-                     "By the paper's own numbers: its eq. (11) gives a lift of %.3f N at %.1f m/s "
-                     "(%.0f %% of its 0.660 N weight), and a steady climb at %.1f m/s (path angle "
-                     "%.0f°) needs a thrust of at least W sin(gamma) = %.2f N beyond the drag.",
-                     L, V, 100.0 * L / W, climb, gamma * DEG, W * sin(gamma));
-}
-
-/* Compare a flight outcome; a case that ran but did not fly on is "differs"
- * with the outcome in words (never a made-up number). */
-static void flight_compare(cli_rep_row *w, const fcase *c, double paper, double ours)
-{
-    cli_rep_row_compare(w, paper, ours, FLIGHT_RTOL, 3, CLI_REP_DIFFERS);
-    if (c->ran && !isfinite(ours)) {
-        const lf_flight_result *f = &c->res.flight;
-        if (c->res.lifted_off && f->outcome == LF_OUT_TIME_LIMIT) {
-            /* still flying when the run ended, before one complete flap cycle: no cycle
-             * mean to compare, which says nothing about the flight */
-            snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
-                     f->event_time_s);
-            w->verdict = CLI_REP_NOT_RUN;
-            cli_rep_row_note(w, "Not obtained: the run ended before one complete flap cycle; "
-                                "lengthen [run] t_end_s.");
-            return;
-        }
-        snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
-                 lf_flight_outcome_name(f->outcome), f->event_time_s);
-        w->verdict = CLI_REP_DIFFERS;
-    }
-}
-
-static void case_rows(cli_report *r, const fcase *cs)
-{
-    const fcase *c1 = &cs[CASE1], *c1b = &cs[CASE1B], *c2 = &cs[CASE2];
-    double sp, cl;
-    int st;
-    cli_rep_row *w;
-    const char *why_model =
-        "The paper gives neither the tail, the body drag, the wing's hinge position nor the "
-        "flapping amplitude, so the outcome depends on assumed parameters (docs/flight.md).";
-    if (c1->wanted) {
-        case_outcome(c1, &sp, &cl, &st);
-        w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
-                            "flight speed after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
-        if (w) {
-            flight_compare(w, c1, c1->paper_speed_m_s, sp);
-            snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
-            outcome_note(w, c1);
-            inputs_note(w, c1);
-            paper_arithmetic_note(w, c1->paper_speed_m_s, c1->paper_climb_m_s);
-            cli_rep_row_note(w, "%s", why_model);
-        }
-        w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
-                            "climb rate after an 8.8 m/s leap, 1 Hz, theta_a 4.5°", "m/s");
-        if (w) {
-            flight_compare(w, c1, c1->paper_climb_m_s, cl);
-            snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
-            outcome_note(w, c1);
-            inputs_note(w, c1);
-        }
-        w = cli_rep_row_add(r, "§6.2, Fig. 13(a)",
-                            "\"a constant increase in height and distance\" (1 Hz, 8.8 m/s leap)",
-                            "");
-        if (w) {
-            snprintf(w->paper, sizeof w->paper, "height and distance keep increasing");
-            if (c1->ran && c1->res.lifted_off) {
-                const lf_flight_result *f = &c1->res.flight;
-                int climbing =
-                    cl > 0 && (f->outcome == LF_OUT_STEADY || f->outcome == LF_OUT_TIME_LIMIT);
-                w->verdict = climbing ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
-                if (isfinite(cl)) {
-                    snprintf(w->ours, sizeof w->ours, "%s at t = %.2f s; climb %.2f m/s at the end",
-                             lf_flight_outcome_name(f->outcome), f->event_time_s, cl);
-                } else if (f->outcome == LF_OUT_TIME_LIMIT) {
-                    snprintf(w->ours, sizeof w->ours, "no complete flap cycle by t = %.2f s",
-                             f->event_time_s);
-                    w->verdict = CLI_REP_NOT_RUN;
-                } else {
-                    snprintf(w->ours, sizeof w->ours, "no sustained flight: %s at t = %.2f s",
-                             lf_flight_outcome_name(f->outcome), f->event_time_s);
-                }
-            } else {
-                snprintf(w->ours, sizeof w->ours, "not computed");
-                w->verdict = CLI_REP_NOT_RUN;
-            }
-            snprintf(w->criterion, sizeof w->criterion, "airborne and climbing at the end");
-            snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1->id);
-            outcome_note(w, c1);
-            inputs_note(w, c1);
-        }
-        {
-            char fig[40];
-            snprintf(fig, sizeof fig, "flight-%s-lift", c1->id);
-            cli_rep_row_plotted(
-                r, "§6.2, Fig. 13(b)",
-                "lift at 1 Hz: \"limited fluctuation in amplitude due to low theta_a\"", fig,
-                "lift over time in the figure");
-        }
-    }
-    if (c1b->wanted) {
-        case_outcome(c1b, &sp, &cl, &st);
-        w = cli_rep_row_add(r, "Fig. 13 caption",
-                            "flight speed after a 10 m/s leap, 1 Hz (caption)", "m/s");
-        if (w) {
-            flight_compare(w, c1b, c1b->paper_speed_m_s, sp);
-            snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1b->id);
-            cli_rep_row_note(w,
-                             "ERRATA #13: the caption says 1 Hz and 10 m/s, the text 1 Hz and "
-                             "8.8 m/s; we run both, the paper's outcome is stated for the text's.");
-            outcome_note(w, c1b);
-            inputs_note(w, c1b);
-        }
-        w = cli_rep_row_add(r, "Fig. 13 caption", "climb rate after a 10 m/s leap, 1 Hz (caption)",
-                            "m/s");
-        if (w) {
-            flight_compare(w, c1b, c1b->paper_climb_m_s, cl);
-            snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c1b->id);
-            outcome_note(w, c1b);
-            inputs_note(w, c1b);
-        }
-    }
-    if (c2->wanted) {
-        case_outcome(c2, &sp, &cl, &st);
-        w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "steady flight speed after a 9.2 m/s leap, 5 Hz",
-                            "m/s");
-        if (w) {
-            flight_compare(w, c2, c2->paper_speed_m_s, sp);
-            snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c2->id);
-            outcome_note(w, c2);
-            inputs_note(w, c2);
-            paper_arithmetic_note(w, c2->paper_speed_m_s, c2->paper_climb_m_s);
-            cli_rep_row_note(w, "%s", why_model);
-        }
-        w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "steady climb rate after a 9.2 m/s leap, 5 Hz",
-                            "m/s");
-        if (w) {
-            flight_compare(w, c2, c2->paper_climb_m_s, cl);
-            snprintf(w->fig, sizeof w->fig, "flight-%s-displacement", c2->id);
-            outcome_note(w, c2);
-            inputs_note(w, c2);
-        }
-        w = cli_rep_row_add(r, "§6.2, Fig. 14(a)", "a steady state is reached (5 Hz, 9.2 m/s leap)",
-                            "");
-        if (w) {
-            snprintf(w->paper, sizeof w->paper, "steady flight");
-            if (c2->ran) {
-                const lf_flight_result *f = &c2->res.flight;
-                snprintf(w->ours, sizeof w->ours, "%s", lf_flight_outcome_name(f->outcome));
-                w->verdict = f->steady.reached ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
-            } else {
-                snprintf(w->ours, sizeof w->ours, "not computed");
-                w->verdict = CLI_REP_NOT_RUN;
-            }
-            snprintf(w->criterion, sizeof w->criterion, "steady-state criterion of docs/flight.md");
-            outcome_note(w, c2);
-            inputs_note(w, c2);
-        }
-        {
-            char fig[40];
-            snprintf(fig, sizeof fig, "flight-%s-lift", c2->id);
-            cli_rep_row_plotted(r, "§6.2, Fig. 14(b)", "lift at 5 Hz after a 9.2 m/s leap", fig,
-                                "lift over time in the figure");
-        }
-    }
-    w = cli_rep_row_add(r, "abstract; ERRATA #14",
-                        "abstract's cases: 45°, 12 m/s leap against 5 Hz with an 11 m/s leap", "");
-    if (w) {
-        snprintf(w->paper, sizeof w->paper,
-                 "\"attains a steady-state flight which almost equals "
-                 "its initial velocity\"");
-        snprintf(w->ours, sizeof w->ours, "not run (the text's cases are run instead)");
-        w->verdict = CLI_REP_CANNOT;
-        cli_rep_row_note(w,
-                         "ERRATA #14: the abstract's 12 m/s and 11 m/s leaps contradict the body "
-                         "text (8.8 m/s at 1 Hz, 9.2 m/s at 5 Hz), which is where outcomes are "
-                         "reported; run them with --set run.case2_liftoff_m_s=11 if wanted.");
-    }
-}
-
-/* ---- wings flapping, no leap -------------------------------------------------- */
-
-typedef struct noleap {
-    int n, ran, lifted;
-    double f[200], carry[200], height[200];
-    char why[LF_ERROR_MSG_SIZE];
-} noleap;
-
-static void noleap_run(const lf_model *base, noleap *nl)
-{
-    memset(nl, 0, sizeof *nl);
-    const lf_run_def *rn = &base->run;
-    lf_model *m = malloc(sizeof *m);
-    if (!m) {
-        snprintf(nl->why, sizeof nl->why, "out of memory");
-        return;
-    }
-    int n = rn->no_leap_count < 200 ? rn->no_leap_count : 200;
-    for (int i = 0; i < n; i++) {
-        *m = *base;
-        double f =
-            n > 1 ? rn->no_leap_min_hz + (rn->no_leap_max_hz - rn->no_leap_min_hz) * i / (n - 1)
-                  : rn->no_leap_min_hz;
-        m->wing.frequency_hz = f;
-        m->flight.start = LF_START_GROUND;
-        m->flight.t_end_s = rn->no_leap_time_s;
-        if (m->drive.schedule == LF_DRIVE_OFF) {
-            m->drive.schedule = LF_DRIVE_CONSTANT; /* the case is about flapping wings */
-        }
-        m->drive.start = LF_DRIVE_AT_LIFTOFF; /* no stance: the drive starts at t = 0 */
-        lf_pipeline_result res;
-        lf_error err;
-        lf_error_clear(&err);
-        if (lf_pipeline_run(m, NULL, &res, &err) != LF_OK) {
-            snprintf(nl->why, sizeof nl->why, "at %.2f Hz: %.400s", f, err.msg);
-            break;
-        }
-        nl->f[nl->n] = f;
-        nl->carry[nl->n] = res.flight.max_carry_fraction;
-        nl->height[nl->n] = res.flight.max_z_m - m->flight.ground_z_m;
-        if (nl->height[nl->n] > m->flight.liftoff_height_m) {
-            nl->lifted++;
-        }
-        nl->n++;
-    }
-    nl->ran = nl->n > 0;
-    free(m);
-}
-
-static void noleap_row(cli_report *r, const noleap *nl)
-{
-    cli_rep_row *w =
-        cli_rep_row_add(r, "§6.1", "wings flapping, no leap: lift-off at some frequency?", "");
-    if (!w) {
-        return;
-    }
-    snprintf(w->paper, sizeof w->paper, "no lift-off at any frequency");
-    snprintf(w->fig, sizeof w->fig, "flight-noleap");
-    if (!nl->ran) {
-        snprintf(w->ours, sizeof w->ours, "not computed");
-        w->verdict = CLI_REP_NOT_RUN;
-        cli_rep_row_note(w, "%.500s", nl->why);
-        return;
-    }
-    double cmax = 0;
-    for (int i = 0; i < nl->n; i++) {
-        cmax = fmax(cmax, nl->carry[i]);
-    }
-    snprintf(w->ours, sizeof w->ours, "lift-off at %d of %d frequencies (%.2f-%.2f Hz)", nl->lifted,
-             nl->n, nl->f[0], nl->f[nl->n - 1]);
-    w->ours_v = nl->lifted;
-    snprintf(w->criterion, sizeof w->criterion, "no frequency lifts off");
-    w->verdict = nl->lifted == 0 ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
-    cli_rep_row_note(w,
-                     "Vehicle at rest on the ground, wings flapping from t = 0; the largest "
-                     "cycle-mean vertical aerodynamic force was %.2f of the weight. The paper ran "
-                     "up to 18 Hz (its sweep range).",
-                     cmax);
-    if (nl->why[0]) {
-        cli_rep_row_note(w, "Stopped early: %.300s", nl->why);
-    }
-}
-
-static void sweep_range_row(cli_report *r)
-{
-    cli_rep_row *w = cli_rep_row_add(
-        r, "§6.2", "design space swept: f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°", "");
-    if (!w) {
-        return;
-    }
-    lf_model copy = *r->m;
-    lf_config cfg;
-    lf_error err;
-    lf_error_clear(&err);
-    snprintf(w->paper, sizeof w->paper, "f 0.2-18 Hz, U 0.05-20 m/s, theta_a 0-10°");
-    if (lf_model_bind(&copy, &cfg, &err) != LF_OK) {
-        snprintf(w->ours, sizeof w->ours, "not computed");
-        cli_rep_row_note(w, "%.500s", err.msg);
-        return;
-    }
-    static const char *const keys[3][2] = {
-        {"wing", "frequency_hz"}, {"flight", "speed0_m_s"}, {"wing", "theta_a_rad"}};
-    static const double lo[3] = {0.2, 0.05, 0.0}, hi[3] = {18.0, 20.0, 10.0 / DEG};
-    int okc = 1;
-    char txt[3][48];
-    for (int k = 0; k < 3; k++) {
-        void *base;
-        double scale;
-        const lf_param *p = lf_config_find(&cfg, keys[k][0], keys[k][1], &base, &scale);
-        if (!p || p->min > lo[k] || p->max < hi[k]) {
-            okc = 0;
-        }
-        snprintf(txt[k], sizeof txt[k], "%s.%s [%g, %g]", keys[k][0], keys[k][1], p ? p->min : NAN,
-                 p ? p->max : NAN);
-    }
-    snprintf(w->ours, sizeof w->ours, "accepted: %s, %s, %s %s", txt[0], txt[1], txt[2], "rad");
-    snprintf(w->criterion, sizeof w->criterion, "the ranges are valid inputs");
-    w->verdict = okc ? CLI_REP_REPRODUCED : CLI_REP_DIFFERS;
-    cli_rep_row_note(w,
-                     "`leapflap sweep --vary wing.frequency_hz=0.2:18:90 --vary "
-                     "flight.speed0_m_s=0.05:20:100 --vary wing.theta_a_deg=0:10:11` runs the "
-                     "paper's full grid (docs/sweep.md); give its output to `report --sweep` for "
-                     "maps.");
 }
 
 /* ---- figures -------------------------------------------------------------------- */
@@ -631,7 +249,7 @@ static void handover_figures(cli_report *r, const fcase *cs)
     }
 }
 
-static void noleap_figure(cli_report *r, const noleap *nl)
+static void noleap_figure(cli_report *r, const lf_repro_noleap *nl)
 {
     if (!nl->ran || nl->n < 1) {
         return;
@@ -791,32 +409,35 @@ void cli_rep_section_flight(cli_report *r)
     lf_paper_case pcs[NCASES];
     lf_paper_cases(rn, pcs);
     char lab[NCASES][64];
-    cli_report_cases own;
-    memset(&own, 0, sizeof own);
-    const cli_report_cases *src = r->cases ? r->cases : &own;
+    /* the paper's cases: run by `leapflap run` and handed over, or run here by the same
+     * library functions (repro.h) */
+    lf_repro_results *own = calloc(1, sizeof *own);
+    if (!own) {
+        cli_rep_notice(r, "fail", "The flights: out of memory.");
+        r->stage_failed++;
+        return;
+    }
+    const lf_repro_results *src = r->res ? r->res : own;
     fcase cs[NCASES];
     memset(cs, 0, sizeof cs);
     for (int c = 0; c < NCASES; c++) {
         snprintf(lab[c], sizeof lab[c], "%.3g m/s leap, %.3g Hz", pcs[c].liftoff_m_s,
                  pcs[c].frequency_hz);
-        if (!r->cases) {
-            own.c[c].pc = pcs[c];
-            own.c[c].wanted = pcs[c].liftoff_m_s > 0;
-            if (own.c[c].wanted) {
+        if (!r->res) {
+            own->c[c].pc = pcs[c];
+            own->c[c].wanted = pcs[c].liftoff_m_s > 0;
+            if (own->c[c].wanted) {
                 cli_info(r->o, "report section: flight %s", lab[c]);
-                cli_report_case_fly(m, 0, &own.c[c]);
+                lf_repro_case_fly(m, 0, &own->c[c]);
             }
         }
-        const cli_report_case *q = &src->c[c];
+        const lf_repro_case *q = &src->c[c];
         fcase *f = &cs[c];
         f->id = q->pc.id;
         f->label = lab[c];
         f->paper_fig = q->pc.paper_fig;
         f->liftoff_m_s = q->pc.liftoff_m_s;
         f->hz = q->pc.frequency_hz;
-        f->theta_a_rad = q->pc.theta_a_rad;
-        f->paper_speed_m_s = q->pc.paper_speed_m_s;
-        f->paper_climb_m_s = q->pc.paper_climb_m_s;
         f->wanted = q->wanted;
         f->m = q->m;
         f->r = &q->r;
@@ -826,15 +447,12 @@ void cli_rep_section_flight(cli_report *r)
         f->res = q->r.res;
         f->s = q->s;
         f->n = q->n;
-        f->wing_ok = q->r.wing_ok;
-        f->wing = q->r.wing;
-        f->ndiff = lfi_flight_paper_case_differs(c, &q->pc, f->differ, sizeof f->differ);
     }
-    noleap nl;
-    memset(&nl, 0, sizeof nl);
-    if (rn->no_leap) {
+    const lf_repro_noleap *nl = &src->nl;
+    if (rn->no_leap && !(r->res && r->res->have_noleap)) {
         cli_info(r->o, "report section: wings on, no leap (%d frequencies)", rn->no_leap_count);
-        noleap_run(m, &nl);
+        lf_repro_noleap_run(m, &own->nl, NULL);
+        nl = &own->nl;
     }
 
     cli_rep_section_begin(
@@ -844,11 +462,8 @@ void cli_rep_section_flight(cli_report *r)
         "case's lift-off speed, the wings flap at the case's frequency and flapping-axis pitch "
         "theta_a, and the pipeline runs leap and flight as one simulation. Steady flight is "
         "declared when the cycle-averaged airspeed and climb rate stop changing.");
-    case_rows(r, cs);
-    if (rn->no_leap) {
-        noleap_row(r, &nl);
-    }
-    sweep_range_row(r);
+    /* the rows: the library's, from the same results (repro.h) */
+    lf_repro_rows_flights(&r->tab, m, src, rn->no_leap ? nl : NULL);
 
     cli_rep_puts(&r->body, "<div class=\"tablewrap\"><table><thead><tr><th>case</th><th>lift-off "
                            "speed</th><th>spring k</th><th>outcome</th><th>speed</th><th>climb "
@@ -876,8 +491,8 @@ void cli_rep_section_flight(cli_report *r)
             "</td><td>%.2f m/s</td><td>%.3g N·m/rad</td><td>%s</td><td>%s m/s%s</td>"
             "<td>%s m/s</td><td>%.1f m</td><td>%.2f m</td></tr>\n",
             q->res.liftoff_speed_m_s, q->sz.value, lf_flight_outcome_name(q->res.flight.outcome),
-            cli_rep_num(a, sizeof a, sp, 3), st ? " (steady)" : " (last cycle)",
-            cli_rep_num(b, sizeof b, cl, 3), q->res.flight.range_m, q->res.flight.max_z_m);
+            lf_repro_num(a, sizeof a, sp, 3), st ? " (steady)" : " (last cycle)",
+            lf_repro_num(b, sizeof b, cl, 3), q->res.flight.range_m, q->res.flight.max_z_m);
     }
     cli_rep_puts(&r->body, "</tbody></table></div>\n");
     for (int c = 0; c < NCASES; c++) {
@@ -896,10 +511,10 @@ void cli_rep_section_flight(cli_report *r)
     speeds_figure(r, cs);
     handover_figures(r, cs);
     if (rn->no_leap) {
-        if (nl.ran) {
-            noleap_figure(r, &nl);
+        if (nl->ran) {
+            noleap_figure(r, nl);
         } else {
-            cli_rep_notice(r, "fail", "Wings on, no leap: not computed (%s).", nl.why);
+            cli_rep_notice(r, "fail", "Wings on, no leap: not computed (%s).", nl->why);
         }
     }
     cli_rep_figs_end(r);
@@ -921,6 +536,7 @@ void cli_rep_section_flight(cli_report *r)
     }
     cli_rep_section_end(r);
     for (int c = 0; c < NCASES; c++) {
-        cli_report_case_free(&own.c[c]);
+        lf_repro_case_free(&own->c[c]);
     }
+    free(own);
 }
