@@ -54,3 +54,16 @@ foreach(ini ${LF_EXAMPLES})
       ${CMAKE_CURRENT_BINARY_DIR}/example_${name})
   set_tests_properties(example_${name} PROPERTIES TIMEOUT 900 LABELS example)
 endforeach()
+
+# The prefix policy (docs/symbols.md) on the built libraries and the CLI's objects, and a
+# self-test that the checker reports each kind of violation.
+add_test(NAME symbol_policy
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/symbols/check_symbols.sh ${CMAKE_NM} ${CMAKE_C_COMPILER}
+    ${PROJECT_SOURCE_DIR}/include $<TARGET_FILE:leapflap_static> $<TARGET_FILE:leapflap>
+    $<TARGET_OBJECTS:leapflap_cli>
+  COMMAND_EXPAND_LISTS)
+add_test(NAME symbol_policy_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/symbols/selftest.sh ${CMAKE_NM} ${CMAKE_C_COMPILER}
+    ${CMAKE_AR} ${PROJECT_SOURCE_DIR}/include $<TARGET_OBJECTS:leapflap_cli>
+  COMMAND_EXPAND_LISTS)
+set_tests_properties(symbol_policy symbol_policy_selftest PROPERTIES TIMEOUT 120 LABELS unit)

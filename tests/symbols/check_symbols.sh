@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The prefix policy (docs/symbols.md), checked on the built artefacts with nm:
+#   libleapflap.so  exports only lf_ names declared in include/leapflap/*.h;
+#   libleapflap.a   defines as global only those and lfi_<stage>_ internals;
+#   the CLI's objects define as global only cli_ names (and main).
+# usage: check_symbols.sh NM CC INCLUDE_DIR STATIC_LIB SHARED_LIB CLI_OBJECT...
+set -u
+nm=$1 cc=$2 inc=$3 static=$4 shared=$5
+shift 5
+stages='aero|cfg|flight|leap|link|num|ode|sweep'
+fail=0
+bad() { echo "symbol policy: $*" >&2; fail=1; }
+
+# Every identifier in the public headers' code (comments stripped by the preprocessor).
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+for h in "$inc"/leapflap/*.h; do echo "#include \"leapflap/$(basename "$h")\""; done > "$tmp/all.c"
+if ! "$cc" -E -P -I"$inc" "$tmp/all.c" -o "$tmp/all.i"; then
+  echo "symbol policy: cannot preprocess the public headers" >&2
+  exit 1
+fi
+grep -oE '\blf_[A-Za-z0-9_]+' "$tmp/all.i" | sort -u > "$tmp/public"
+[ -s "$tmp/public" ] || { echo "symbol policy: no lf_ name in the public headers" >&2; exit 1; }
+
+# $1: label, then the symbol names on stdin; $2: extended regex of allowed non-public names.
+check() {
+  local label=$1 allowed=$2 n=0 sym
+  while read -r sym; do
+    n=$((n + 1))
+    case $sym in
+      lf_*) grep -qxF "$sym" "$tmp/public" || bad "$label: $sym is lf_ but not declared in include/leapflap/" ;;
+      *) [[ $sym =~ ^($allowed)$ ]] || bad "$label: $sym is outside the policy" ;;
+    esac
+  done
+  [ "$n" -gt 0 ] || bad "$label: nm listed no symbols"
+  echo "$label: $n global symbols checked"
+}
+
+# Shared library: the dynamic symbol table, defined entries only; nothing internal.
+"$nm" -D --defined-only "$shared" > "$tmp/so.nm" || { bad "nm failed on $shared"; exit 1; }
+awk 'NF >= 3 {print $3}' "$tmp/so.nm" | sed 's/@.*//' | sort -u > "$tmp/so.sym"
+check "$shared" 'a^' < "$tmp/so.sym"
+# Static library: every global (external or weak) definition of every member.
+"$nm" -g --defined-only "$static" > "$tmp/a.nm" || { bad "nm failed on $static"; exit 1; }
+awk 'NF >= 3 {print $3}' "$tmp/a.nm" | sort -u > "$tmp/a.sym"
+check "$static" "lfi_($stages)_[A-Za-z0-9_]+" < "$tmp/a.sym"
+# The command-line tool's objects (OpenMP names a critical section .gomp_critical_user_NAME).
+"$nm" -g --defined-only "$@" > "$tmp/cli.nm" || { bad "nm failed on the CLI objects"; exit 1; }
+awk 'NF >= 3 {print $3}' "$tmp/cli.nm" | sort -u > "$tmp/cli.sym"
+check "CLI objects" 'main|cli_[A-Za-z0-9_]+|\.gomp_critical_user_cli_[A-Za-z0-9_]+' < "$tmp/cli.sym"
+exit $fail
