@@ -76,9 +76,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND LF_HAVE_MAVX2 AND MVEC_LIB)
     ${PROJECT_SOURCE_DIR}/src/ode/nvec_ops_avx2.c
     PROPERTIES COMPILE_OPTIONS "${LF_KERNEL_FLAGS};-mavx2")
 endif()
+# The version, set once in project() above: include/leapflap/version.h is generated.
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/leapflap/version.h @ONLY)
 add_library(leapflap_obj OBJECT ${LF_LIB_SOURCES})
 target_include_directories(leapflap_obj PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(leapflap_obj PRIVATE LEAPFLAP_BUILD)
 target_compile_options(leapflap_obj PRIVATE ${LF_WARN} -fvisibility=hidden)
@@ -90,6 +93,7 @@ add_library(leapflap_static STATIC $<TARGET_OBJECTS:leapflap_obj>)
 foreach(t leapflap leapflap_static)
   target_include_directories(${t} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${t} PRIVATE PkgConfig::GSL PkgConfig::INIH
     SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
@@ -116,6 +120,8 @@ endif()
 
 # ---- install: headers, libraries, pkg-config, CMake package ------------------
 install(DIRECTORY include/leapflap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/leapflap/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/leapflap)
 install(TARGETS leapflap leapflap_static EXPORT leapflapTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

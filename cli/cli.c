@@ -233,15 +233,10 @@ const char *cli_path(const cli_opts *o, const char *name, char *buf, size_t n)
 int cli_exit_for(lf_status s)
 {
     switch (s) {
-    case LF_OK: return CLI_EXIT_OK;
-    case LF_EINVAL:
-    case LF_ENOTFOUND:
-    case LF_EIO:
-    case LF_EASSEMBLY:
-    case LF_ESINGULAR: return CLI_EXIT_USAGE;
-    case LF_ENOMEM:
-    case LF_ESOLVER:
-    case LF_EMODEL: return CLI_EXIT_FAIL;
+#define EXIT_(name, value, text, token, input)                                                     \
+    case name: return name == LF_OK ? CLI_EXIT_OK : (input) ? CLI_EXIT_USAGE : CLI_EXIT_FAIL;
+        LF_STATUS_LIST(EXIT_)
+#undef EXIT_
     }
     return CLI_EXIT_FAIL;
 }

@@ -59,11 +59,13 @@ endforeach()
 # self-test that the checker reports each kind of violation.
 add_test(NAME symbol_policy
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/symbols/check_symbols.sh ${CMAKE_NM} ${CMAKE_C_COMPILER}
-    ${PROJECT_SOURCE_DIR}/include $<TARGET_FILE:leapflap_static> $<TARGET_FILE:leapflap>
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include $<TARGET_FILE:leapflap_static>
+    $<TARGET_FILE:leapflap>
     $<TARGET_OBJECTS:leapflap_cli>
   COMMAND_EXPAND_LISTS)
 add_test(NAME symbol_policy_selftest
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/symbols/selftest.sh ${CMAKE_NM} ${CMAKE_C_COMPILER}
-    ${CMAKE_AR} ${PROJECT_SOURCE_DIR}/include $<TARGET_OBJECTS:leapflap_cli>
+    ${CMAKE_AR} ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
+    $<TARGET_OBJECTS:leapflap_cli>
   COMMAND_EXPAND_LISTS)
 set_tests_properties(symbol_policy symbol_policy_selftest PROPERTIES TIMEOUT 120 LABELS unit)

@@ -25,6 +25,9 @@
 
 #include <stddef.h>
 
+/* LF_VERSION_MAJOR, _MINOR, _PATCH and LF_VERSION_STRING, written by CMake from project(VERSION) */
+#include "leapflap/version.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -35,22 +38,36 @@ extern "C" {
 #define LF_API
 #endif
 
-#define LF_VERSION_MAJOR 0
-#define LF_VERSION_MINOR 1
-#define LF_VERSION_PATCH 0
-#define LF_VERSION_STRING "0.1.0"
+/**
+ * The status codes, one row each: X(name, value, text, token, input).
+ * 0 is success. text: the English name lf_status_name() gives; token: the one
+ * word lf_sweep_status_token() gives (a sweep's CSV); input: 1 when the caller's
+ * input is at fault (the CLI exits 2), 0 when the computation failed (exit 1).
+ *  - LF_EINVAL: invalid input: out of range, inconsistent, malformed
+ *  - LF_EIO: a file could not be read or written
+ *  - LF_ENOMEM: an allocation failed
+ *  - LF_EASSEMBLY: a linkage cannot be assembled at the requested pose
+ *  - LF_ESINGULAR: a singular system (collinear points, coincident poses)
+ *  - LF_ESOLVER: an integrator or root finder failed
+ *  - LF_EMODEL: the model ran but its outcome is a failure (no lift-off, crash, no trim)
+ *  - LF_ENOTFOUND: unknown key, section or name
+ */
+#define LF_STATUS_LIST(X)                                                                          \
+    X(LF_OK, 0, "ok", "ok", 0)                                                                     \
+    X(LF_EINVAL, 1, "invalid input", "invalid", 1)                                                 \
+    X(LF_EIO, 2, "input/output error", "io", 1)                                                    \
+    X(LF_ENOMEM, 3, "out of memory", "nomem", 0)                                                   \
+    X(LF_EASSEMBLY, 4, "linkage cannot be assembled", "assembly", 1)                               \
+    X(LF_ESINGULAR, 5, "singular configuration", "singular", 1)                                    \
+    X(LF_ESOLVER, 6, "solver failure", "solver", 0)                                                \
+    X(LF_EMODEL, 7, "model outcome failure", "model", 0)                                           \
+    X(LF_ENOTFOUND, 8, "not found", "notfound", 1)
 
-/** Status codes. 0 is success; the CLI maps them onto exit codes. */
+/** Status codes (LF_STATUS_LIST). */
 typedef enum lf_status {
-    LF_OK = 0,
-    LF_EINVAL = 1,    /**< invalid input: out of range, inconsistent, malformed */
-    LF_EIO = 2,       /**< a file could not be read or written */
-    LF_ENOMEM = 3,    /**< an allocation failed */
-    LF_EASSEMBLY = 4, /**< a linkage cannot be assembled at the requested pose */
-    LF_ESINGULAR = 5, /**< a singular system (collinear points, coincident poses) */
-    LF_ESOLVER = 6,   /**< an integrator or root finder failed */
-    LF_EMODEL = 7, /**< the model ran but its outcome is a failure (no lift-off, crash, no trim) */
-    LF_ENOTFOUND = 8 /**< unknown key, section or name */
+#define LF_STATUS_ENUM_(name, value, text, token, input) name = value,
+    LF_STATUS_LIST(LF_STATUS_ENUM_)
+#undef LF_STATUS_ENUM_
 } lf_status;
 
 /** Size of the message buffer in ::lf_error. */

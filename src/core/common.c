@@ -27,15 +27,10 @@ void lf_error_clear(lf_error *err)
 const char *lf_status_name(lf_status code)
 {
     switch (code) {
-    case LF_OK: return "ok";
-    case LF_EINVAL: return "invalid input";
-    case LF_EIO: return "input/output error";
-    case LF_ENOMEM: return "out of memory";
-    case LF_EASSEMBLY: return "linkage cannot be assembled";
-    case LF_ESINGULAR: return "singular configuration";
-    case LF_ESOLVER: return "solver failure";
-    case LF_EMODEL: return "model outcome failure";
-    case LF_ENOTFOUND: return "not found";
+#define NAME_(name, value, text, token, input)                                                     \
+    case name: return text;
+        LF_STATUS_LIST(NAME_)
+#undef NAME_
     }
     return "unknown status";
 }

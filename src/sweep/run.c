@@ -41,15 +41,10 @@ void lf_format_double(double v, char *buf, size_t n)
 const char *lf_sweep_status_token(lf_status s)
 {
     switch (s) {
-    case LF_OK: return "ok";
-    case LF_EINVAL: return "invalid";
-    case LF_EIO: return "io";
-    case LF_ENOMEM: return "nomem";
-    case LF_EASSEMBLY: return "assembly";
-    case LF_ESINGULAR: return "singular";
-    case LF_ESOLVER: return "solver";
-    case LF_EMODEL: return "model";
-    case LF_ENOTFOUND: return "notfound";
+#define TOKEN_(name, value, text, token, input)                                                    \
+    case name: return token;
+        LF_STATUS_LIST(TOKEN_)
+#undef TOKEN_
     }
     return "unknown";
 }

@@ -3,19 +3,20 @@
 #   libleapflap.so  exports only lf_ names declared in include/leapflap/*.h;
 #   libleapflap.a   defines as global only those and lfi_<stage>_ internals;
 #   the CLI's objects define as global only cli_ names (and main).
-# usage: check_symbols.sh NM CC INCLUDE_DIR STATIC_LIB SHARED_LIB CLI_OBJECT...
+# usage: check_symbols.sh NM CC INCLUDE_DIR GENERATED_INCLUDE_DIR STATIC_LIB SHARED_LIB CLI_OBJECT...
+# (GENERATED_INCLUDE_DIR: the build tree's include/, which holds leapflap/version.h)
 set -u
-nm=$1 cc=$2 inc=$3 static=$4 shared=$5
-shift 5
-stages='aero|cfg|flight|leap|link|num|ode|sweep'
+nm=$1 cc=$2 inc=$3 geninc=$4 static=$5 shared=$6
+shift 6
+stages='aero|cfg|flight|leap|link|model|num|ode|sweep'
 fail=0
 bad() { echo "symbol policy: $*" >&2; fail=1; }
 
 # Every identifier in the public headers' code (comments stripped by the preprocessor).
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
-for h in "$inc"/leapflap/*.h; do echo "#include \"leapflap/$(basename "$h")\""; done > "$tmp/all.c"
-if ! "$cc" -E -P -I"$inc" "$tmp/all.c" -o "$tmp/all.i"; then
+for h in "$inc"/leapflap/*.h "$geninc"/leapflap/*.h; do echo "#include \"leapflap/$(basename "$h")\""; done > "$tmp/all.c"
+if ! "$cc" -E -P -I"$inc" -I"$geninc" "$tmp/all.c" -o "$tmp/all.i"; then
   echo "symbol policy: cannot preprocess the public headers" >&2
   exit 1
 fi

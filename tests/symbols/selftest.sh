@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # check_symbols.sh must fail, naming each one, on a library with a symbol outside the
 # policy, an lf_ global that no public header declares, and an internal one exported.
-# usage: selftest.sh NM CC AR INCLUDE_DIR CLI_OBJECT...
+# usage: selftest.sh NM CC AR INCLUDE_DIR GENERATED_INCLUDE_DIR CLI_OBJECT...
 set -u
-nm=$1 cc=$2 ar=$3 inc=$4
-shift 4
+nm=$1 cc=$2 ar=$3 inc=$4 geninc=$5
+shift 5
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
@@ -20,7 +20,7 @@ int lfi_nostage_helper(void) { return 4; }
 C
 "$cc" -c -fPIC "$tmp/bad.c" -o "$tmp/bad.o" && "$ar" rcs "$tmp/libbad.a" "$tmp/bad.o" &&
   "$cc" -shared "$tmp/bad.o" -o "$tmp/libbad.so" || { echo "selftest: cannot build" >&2; exit 1; }
-bash "$here/check_symbols.sh" "$nm" "$cc" "$inc" "$tmp/libbad.a" "$tmp/libbad.so" "$@" \
+bash "$here/check_symbols.sh" "$nm" "$cc" "$inc" "$geninc" "$tmp/libbad.a" "$tmp/libbad.so" "$@" \
   2> "$tmp/err"
 rc=$?
 cat "$tmp/err"
