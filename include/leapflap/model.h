@@ -8,7 +8,8 @@
  * table, so one INI file (examples/paper.ini) configures every command and an
  * unknown key is an error wherever it appears.
  *
- * Each stage adds its member below and one bind line in src/model/model.c.
+ * Each stage adds its member below and one row to the section table in
+ * src/model/model.c.
  */
 #ifndef LEAPFLAP_MODEL_H
 #define LEAPFLAP_MODEL_H

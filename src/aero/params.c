@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "aero/aero_internal.h"
+#include "config/config_internal.h"
 
 #define DEG (LFI_AERO_PI / 180.0)
 
@@ -158,30 +159,15 @@ const lf_param_table lf_mst_table = {"mst", k_mst_rows, NROWS(k_mst_rows)};
 const lf_param_table lf_aero_case_table = {"aero", k_case_rows, NROWS(k_case_rows)};
 const lf_param_table lf_size_table = {"size", k_size_rows, NROWS(k_size_rows)};
 
-void lf_air_default(lf_air_def *a)
-{
-    lf_param_defaults(&lf_air_table, a);
-}
+LFI_CFG_DEFAULT_FN(lf_air_default, lf_air_def, lf_air_table)
 
-void lf_wing_default(lf_wing_def *w)
-{
-    lf_param_defaults(&lf_wing_table, w);
-}
+LFI_CFG_DEFAULT_FN(lf_wing_default, lf_wing_def, lf_wing_table)
 
-void lf_mst_default(lf_mst_def *m)
-{
-    lf_param_defaults(&lf_mst_table, m);
-}
+LFI_CFG_DEFAULT_FN(lf_mst_default, lf_mst_def, lf_mst_table)
 
-void lf_aero_case_default(lf_aero_case_def *c)
-{
-    lf_param_defaults(&lf_aero_case_table, c);
-}
+LFI_CFG_DEFAULT_FN(lf_aero_case_default, lf_aero_case_def, lf_aero_case_table)
 
-void lf_size_default(lf_size_def *s)
-{
-    lf_param_defaults(&lf_size_table, s);
-}
+LFI_CFG_DEFAULT_FN(lf_size_default, lf_size_def, lf_size_table)
 
 const char *lf_strip_comp_name(int comp)
 {

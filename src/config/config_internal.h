@@ -7,8 +7,20 @@
 #ifndef LF_CONFIG_INTERNAL_H
 #define LF_CONFIG_INTERNAL_H
 
+#include <string.h>
+
 #include "leapflap/common.h"
 #include "leapflap/config.h"
+
+/* The one shape of a stage's default function: zero the whole struct (list tails, fields
+ * no row describes, padding), then write the table's defaults. E.g.
+ *   LFI_CFG_DEFAULT_FN(lf_air_default, lf_air_def, lf_air_table) */
+#define LFI_CFG_DEFAULT_FN(fn_, type_, table_)                                                     \
+    void fn_(type_ *d)                                                                             \
+    {                                                                                              \
+        memset(d, 0, sizeof *d);                                                                   \
+        lf_param_defaults(&(table_), d);                                                           \
+    }
 
 /* Check every row of @p t against the struct at @p base: doubles finite and
  * in their range, ints in theirs, booleans 0 or 1, enums one of the choices,

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "config/config_internal.h"
 #include "leapflap/config.h"
 #include "leapflap/flight.h"
 
@@ -239,27 +240,12 @@ const lf_param_table lf_drive_table = {"drive", k_drive_rows, NROWS(k_drive_rows
 const lf_param_table lf_trim_table = {"trim", k_trim_rows, NROWS(k_trim_rows)};
 const lf_param_table lf_run_table = {"run", k_run_rows, NROWS(k_run_rows)};
 
-void lf_flight_default(lf_flight_def *d)
-{
-    lf_param_defaults(&lf_flight_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_flight_default, lf_flight_def, lf_flight_table)
 
-void lf_tail_default(lf_tail_def *d)
-{
-    lf_param_defaults(&lf_tail_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_tail_default, lf_tail_def, lf_tail_table)
 
-void lf_drive_default(lf_drive_def *d)
-{
-    lf_param_defaults(&lf_drive_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_drive_default, lf_drive_def, lf_drive_table)
 
-void lf_trim_default(lf_trim_def *d)
-{
-    lf_param_defaults(&lf_trim_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_trim_default, lf_trim_def, lf_trim_table)
 
-void lf_run_default(lf_run_def *d)
-{
-    lf_param_defaults(&lf_run_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_run_default, lf_run_def, lf_run_table)

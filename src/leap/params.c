@@ -34,11 +34,7 @@ static const lf_param body_rows[] = {
 
 const lf_param_table lf_body_table = {"body", body_rows, sizeof body_rows / sizeof body_rows[0]};
 
-void lf_body_default(lf_body_def *d)
-{
-    memset(d, 0, sizeof *d);
-    lf_param_defaults(&lf_body_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_body_default, lf_body_def, lf_body_table)
 
 /* ---- [spring] ----------------------------------------------------------------------------- */
 
@@ -85,11 +81,7 @@ static const lf_param spring_rows[] = {
 const lf_param_table lf_spring_table = {"spring", spring_rows,
                                         sizeof spring_rows / sizeof spring_rows[0]};
 
-void lf_spring_default(lf_spring_def *d)
-{
-    memset(d, 0, sizeof *d);
-    lf_param_defaults(&lf_spring_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_spring_default, lf_spring_def, lf_spring_table)
 
 /* ---- [leap] ------------------------------------------------------------------------------- */
 
@@ -149,11 +141,7 @@ static const lf_param leap_rows[] = {
 
 const lf_param_table lf_leap_table = {"leap", leap_rows, sizeof leap_rows / sizeof leap_rows[0]};
 
-void lf_leap_default(lf_leap_def *d)
-{
-    memset(d, 0, sizeof *d);
-    lf_param_defaults(&lf_leap_table, d);
-}
+LFI_CFG_DEFAULT_FN(lf_leap_default, lf_leap_def, lf_leap_table)
 
 /* ---- validation ----------------------------------------------------------------------------- */
 

@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "config/config_internal.h"
 #include "leapflap/linkage.h"
 #include "linkage/linkage_internal.h"
 
@@ -66,11 +67,7 @@ static const lf_param leg_rows[] = {
 
 const lf_param_table lf_leg_table = {"leg", leg_rows, sizeof leg_rows / sizeof leg_rows[0]};
 
-void lf_leg_default(lf_leg_def *def)
-{
-    memset(def, 0, sizeof *def);
-    lf_param_defaults(&lf_leg_table, def);
-}
+LFI_CFG_DEFAULT_FN(lf_leg_default, lf_leg_def, lf_leg_table)
 
 void lf_leg_fourbar(const lf_leg_def *def, lf_fourbar *fb)
 {

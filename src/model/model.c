@@ -3,43 +3,43 @@
 
 #include <string.h>
 
-/* Bind every stage table to its member of @p m. Each stage adds one line:
- *   if (s == LF_OK) s = lf_config_bind_only(cfg, &lf_xxx_table, &m->xxx, err); */
+#include "model/model_internal.h"
+
+/* Every stage member of lf_model and its table, bound in this order. A stage adds one row:
+ *   SECTION(xxx, lf_xxx_table), */
+#define SECTION(member_, table_)                                                                   \
+    {                                                                                              \
+#member_, &(table_), offsetof(lf_model, member_), sizeof(((lf_model *)0)->member_)         \
+    }
+static const lfi_model_section k_sections[] = {
+    SECTION(air, lf_air_table),   SECTION(wing, lf_wing_table),
+    SECTION(mst, lf_mst_table),   SECTION(aerocase, lf_aero_case_table),
+    SECTION(size, lf_size_table), SECTION(leg, lf_leg_table),
+    SECTION(body, lf_body_table), SECTION(spring, lf_spring_table),
+    SECTION(leap, lf_leap_table), SECTION(flight, lf_flight_table),
+    SECTION(tail, lf_tail_table), SECTION(drive, lf_drive_table),
+    SECTION(trim, lf_trim_table), SECTION(run, lf_run_table),
+};
+#undef SECTION
+
+const lfi_model_section *lfi_model_sections(size_t *n)
+{
+    *n = sizeof k_sections / sizeof k_sections[0];
+    return k_sections;
+}
+
+/* Bind every section's table to its member of @p m. */
 static lf_status bind_all(lf_model *m, lf_config *cfg, lf_error *err)
 {
-    lf_status s = LF_OK;
     lf_config_init(cfg);
-    (void)m;
-    /* stage bindings */
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_air_table, &m->air, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_wing_table, &m->wing, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_mst_table, &m->mst, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_aero_case_table, &m->aerocase, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_size_table, &m->size, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_leg_table, &m->leg, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_body_table, &m->body, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_spring_table, &m->spring, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_leap_table, &m->leap, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_flight_table, &m->flight, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_tail_table, &m->tail, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_drive_table, &m->drive, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_trim_table, &m->trim, err);
-    if (s == LF_OK)
-        s = lf_config_bind_only(cfg, &lf_run_table, &m->run, err);
-    return s;
+    for (size_t i = 0; i < sizeof k_sections / sizeof k_sections[0]; i++) {
+        lf_status s =
+            lf_config_bind_only(cfg, k_sections[i].table, (char *)m + k_sections[i].offset, err);
+        if (s != LF_OK) {
+            return s;
+        }
+    }
+    return LF_OK;
 }
 
 lf_status lf_model_bind(lf_model *m, lf_config *cfg, lf_error *err)
