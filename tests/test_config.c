@@ -27,16 +27,15 @@ typedef struct fix_def {
 static const char *const k_planforms[] = {"elliptical", "rectangular", "tapered", NULL};
 
 static const lf_param k_rows[] = {
-    LF_P_DOUBLE_F("wing", "span_m", "m", 0.45, 0, 10, fix_def, span_m, LF_PF_MIN_EXCL,
-                  "span, tip to tip"),
+    LF_R_DOUBLE_F("wing", "m", 0.45, 0, 10, fix_def, span_m, LF_PF_MIN_EXCL, "span, tip to tip"),
     LF_P_DOUBLE("wing", "amplitude_rad", "rad", 0.5, 0, 1.5, fix_def, amp_rad, "amplitude"),
-    LF_P_DOUBLE("wing", "twist_rad_per_m", "rad/m", 0, -10, 10, fix_def, twist_rad_per_m, "twist"),
-    LF_P_DOUBLE("body", "mass_kg", "kg", 0.055, 0, 10, fix_def, mass_kg, "body mass"),
-    LF_P_DOUBLE("body", "k_Nm_rad", "N*m/rad", 1.6, 0, 10, fix_def, k_Nm_rad, "per radian"),
-    LF_P_INT("wing", "strips", 12, 1, 200, fix_def, strips, "strips per wing"),
+    LF_R_DOUBLE("wing", "rad/m", 0, -10, 10, fix_def, twist_rad_per_m, "twist"),
+    LF_R_DOUBLE("body", "kg", 0.055, 0, 10, fix_def, mass_kg, "body mass"),
+    LF_R_DOUBLE("body", "N*m/rad", 1.6, 0, 10, fix_def, k_Nm_rad, "per radian"),
+    LF_R_INT("wing", 12, 1, 200, fix_def, strips, "strips per wing"),
     LF_P_BOOL("mst", "dynamic_stall", 1, fix_def, stall, "extension on/off"),
-    LF_P_ENUM("wing", "planform", 0, k_planforms, fix_def, planform, "planform"),
-    LF_P_DLIST("wing", "chords_m", "m", 0, 1, fix_def, chords_m, nchords, 8, "chord table"),
+    LF_R_ENUM("wing", 0, k_planforms, fix_def, planform, "planform"),
+    LF_R_DLIST("wing", "m", 0, 1, fix_def, chords_m, nchords, 8, "chord table"),
 };
 static const lf_param_table k_table = {"fixture", k_rows, sizeof k_rows / sizeof k_rows[0]};
 

@@ -30,12 +30,11 @@ typedef struct fx_def {
 static const char *const fx_modes[] = {"alpha", "beta", "gamma", NULL};
 
 static const lf_param fx_rows[] = {
-    LF_P_DOUBLE("fx", "length_m", "m", 1.0, 0.0, 100.0, fx_def, length_m, "a length"),
-    LF_P_DOUBLE("fx", "angle_rad", "rad", 0.0, -4.0, 4.0, fx_def, angle_rad, "an angle"),
-    LF_P_INT("fx", "n", 3, 1, 50, fx_def, n, "a count"),
-    LF_P_ENUM("fx", "mode", 0, fx_modes, fx_def, mode, "a choice"),
-    LF_P_DOUBLE("fx", "fail_above_m", "m", 50.0, 0.0, 1000.0, fx_def, fail_above_m,
-                "cases longer than this fail"),
+    LF_R_DOUBLE("fx", "m", 1.0, 0.0, 100.0, fx_def, length_m, "a length"),
+    LF_R_DOUBLE("fx", "rad", 0.0, -4.0, 4.0, fx_def, angle_rad, "an angle"),
+    LF_R_INT("fx", 3, 1, 50, fx_def, n, "a count"),
+    LF_R_ENUM("fx", 0, fx_modes, fx_def, mode, "a choice"),
+    LF_R_DOUBLE("fx", "m", 50.0, 0.0, 1000.0, fx_def, fail_above_m, "cases longer than this fail"),
 };
 static const lf_param_table fx_table = {"fx", fx_rows, sizeof fx_rows / sizeof fx_rows[0]};
 

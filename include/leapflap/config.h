@@ -146,7 +146,23 @@ LF_API lf_status lf_config_dump(const lf_config *cfg, FILE *out);
  */
 LF_API void lf_param_format(const lf_param *p, const void *base, char *buf, size_t n);
 
-/* Helpers for writing tables. */
+/* Helpers for writing tables. LF_R_<T>: a row whose key is the field's name, taken from
+ * it (#field), so that the two cannot drift apart; the usual form. LF_P_<T>: the same
+ * with an explicit key, for a field whose name is not its key (od_m[LF_GROUND] under
+ * "ground_od_m"). An LF_P_ row whose key is its field's name becomes an LF_R_ row by
+ * deleting the key argument: LF_P_INT("wing", "strips", 12, ...) -> LF_R_INT("wing",
+ * 12, ...). */
+#define LF_R_DOUBLE(sec, unit, def, lo, hi, type_, field, doc)                                     \
+    LF_P_DOUBLE(sec, #field, unit, def, lo, hi, type_, field, doc)
+#define LF_R_DOUBLE_F(sec, unit, def, lo, hi, type_, field, flags, doc)                            \
+    LF_P_DOUBLE_F(sec, #field, unit, def, lo, hi, type_, field, flags, doc)
+#define LF_R_INT(sec, def, lo, hi, type_, field, doc)                                              \
+    LF_P_INT(sec, #field, def, lo, hi, type_, field, doc)
+#define LF_R_BOOL(sec, def, type_, field, doc) LF_P_BOOL(sec, #field, def, type_, field, doc)
+#define LF_R_ENUM(sec, def, choices_, type_, field, doc)                                           \
+    LF_P_ENUM(sec, #field, def, choices_, type_, field, doc)
+#define LF_R_DLIST(sec, unit, lo, hi, type_, field, countfield, cap_, doc)                         \
+    LF_P_DLIST(sec, #field, unit, lo, hi, type_, field, countfield, cap_, doc)
 #define LF_P_DOUBLE(sec, key, unit, def, lo, hi, type_, field, doc)                                \
     {                                                                                              \
         (sec), (key), LF_PT_DOUBLE, (unit), (def), (lo), (hi), offsetof(type_, field), 0, 0, NULL, \

@@ -13,22 +13,22 @@
 
 /* ---- [body] ------------------------------------------------------------------------------- */
 
-#define BODY(key, unit, def, lo, hi, field, doc)                                                   \
-    LF_P_DOUBLE("body", key, unit, def, lo, hi, lf_body_def, field, doc)
+#define BODY(unit, def, lo, hi, field, doc)                                                        \
+    LF_R_DOUBLE("body", unit, def, lo, hi, lf_body_def, field, doc)
 
 static const lf_param body_rows[] = {
-    LF_P_DOUBLE_F("body", "mass_kg", "kg", 0.055, 0.0, 100.0, lf_body_def, mass_kg, LF_PF_MIN_EXCL,
+    LF_R_DOUBLE_F("body", "kg", 0.055, 0.0, 100.0, lf_body_def, mass_kg, LF_PF_MIN_EXCL,
                   "body mass without the legs (paper Table 1: 55 g)"),
-    BODY("pitch_inertia_kg_m2", "kg*m^2", 1.0e-4, 0.0, 100.0, pitch_inertia_kg_m2,
+    BODY("kg*m^2", 1.0e-4, 0.0, 100.0, pitch_inertia_kg_m2,
          "pitch inertia of the body about its own CoM (not in the paper: a 55 g, 0.15 m "
          "fuselage as a slender rod, m L^2/12 = 1.0e-4)"),
-    BODY("com_x_m", "m", 0.05306, -10.0, 10.0, com_x_m,
+    BODY("m", 0.05306, -10.0, 10.0, com_x_m,
          "body CoM in the coupler frame: distance from joint A along A->B (default: at B)"),
-    BODY("com_y_m", "m", 0.0, -10.0, 10.0, com_y_m,
+    BODY("m", 0.0, -10.0, 10.0, com_y_m,
          "body CoM in the coupler frame: distance to the left of A->B"),
-    BODY("pitch_offset_rad", "rad", 0.0, -LFI_LEAP_PI, LFI_LEAP_PI, pitch_offset_rad,
+    BODY("rad", 0.0, -LFI_LEAP_PI, LFI_LEAP_PI, pitch_offset_rad,
          "body axis relative to the coupler line A->B: pitch = coupler world angle + offset"),
-    BODY("drag_area_m2", "m^2", 0.0, 0.0, 10.0, drag_area_m2,
+    BODY("m^2", 0.0, 0.0, 10.0, drag_area_m2,
          "body drag area Cd*A in the ballistic phase (0: none, the paper's ballistic leap)"),
 };
 
@@ -47,34 +47,33 @@ const char *lf_spring_joint_name(int joint)
 }
 
 static const lf_param spring_rows[] = {
-    LF_P_ENUM("spring", "joint", 0, joint_names, lf_spring_def, joint,
+    LF_R_ENUM("spring", 0, joint_names, lf_spring_def, joint,
               "joint carrying the torsion spring: O2 foot-crank, A crank-coupler, B "
               "coupler-rocker, O4 foot-rocker"),
-    LF_P_DOUBLE_F("spring", "stiffness_Nm_per_radian", "N*m/rad", 1.6, 0.0, 1.0e4, lf_spring_def,
-                  stiffness_Nm_per_radian, LF_PF_MIN_EXCL,
+    LF_R_DOUBLE_F("spring", "N*m/rad", 1.6, 0.0, 1.0e4, lf_spring_def, stiffness_Nm_per_radian,
+                  LF_PF_MIN_EXCL,
                   "stiffness k of the linear law, per leg (paper 6.1: 1.6 N*m/rad); not used when "
                   "a torque table is given"),
-    LF_P_ENUM("spring", "preload", 0, preload_names, lf_spring_def, preload,
+    LF_R_ENUM("spring", 0, preload_names, lf_spring_def, preload,
               "how the preload is given: windup (windup_rad), torque (preload_torque_Nm) or "
               "rest_angle (rest_angle_rad)"),
-    LF_P_DOUBLE_F("spring", "windup_rad", "rad", 2.7, 0.0, 2.0 * LFI_LEAP_PI, lf_spring_def,
-                  windup_rad, LF_PF_MIN_EXCL,
+    LF_R_DOUBLE_F("spring", "rad", 2.7, 0.0, 2.0 * LFI_LEAP_PI, lf_spring_def, windup_rad,
+                  LF_PF_MIN_EXCL,
                   "twist of the spring from rest at the crouch (paper theta_max; ERRATA #4: 2.7 "
                   "is the self-consistent reading, 2.6 the printed value)"),
-    LF_P_DOUBLE_F("spring", "preload_torque_Nm", "N*m", 4.32, 0.0, 1.0e4, lf_spring_def,
-                  preload_torque_Nm, LF_PF_MIN_EXCL,
+    LF_R_DOUBLE_F("spring", "N*m", 4.32, 0.0, 1.0e4, lf_spring_def, preload_torque_Nm,
+                  LF_PF_MIN_EXCL,
                   "spring torque at the crouch, per leg, when preload = torque (paper: 4.32 N*m)"),
-    LF_P_DOUBLE("spring", "rest_angle_rad", "rad", 0.0, -4.0 * LFI_LEAP_PI, 4.0 * LFI_LEAP_PI,
-                lf_spring_def, rest_angle_rad,
+    LF_R_DOUBLE("spring", "rad", 0.0, -4.0 * LFI_LEAP_PI, 4.0 * LFI_LEAP_PI, lf_spring_def,
+                rest_angle_rad,
                 "joint angle at which the spring is relaxed, when preload = rest_angle (joint "
                 "angles: O2 th2, A th3-th2, B th4-th3, O4 th4)"),
-    LF_P_DOUBLE("spring", "damping_Nms_per_radian", "N*m*s/rad", 0.0, 0.0, 1.0e3, lf_spring_def,
-                damping_Nms_per_radian, "viscous damping in the spring joint, per leg"),
-    LF_P_DLIST("spring", "twist_rad", "rad", 0.0, 2.0 * LFI_LEAP_PI, lf_spring_def, twist_rad,
-               ntwist, LF_SPRING_TABLE_MAX,
-               "non-linear spring: twists of the torque table, ascending from 0 (empty: linear)"),
-    LF_P_DLIST("spring", "torque_Nm", "N*m", 0.0, 1.0e4, lf_spring_def, torque_Nm, ntorque,
+    LF_R_DOUBLE("spring", "N*m*s/rad", 0.0, 0.0, 1.0e3, lf_spring_def, damping_Nms_per_radian,
+                "viscous damping in the spring joint, per leg"),
+    LF_R_DLIST("spring", "rad", 0.0, 2.0 * LFI_LEAP_PI, lf_spring_def, twist_rad, ntwist,
                LF_SPRING_TABLE_MAX,
+               "non-linear spring: twists of the torque table, ascending from 0 (empty: linear)"),
+    LF_R_DLIST("spring", "N*m", 0.0, 1.0e4, lf_spring_def, torque_Nm, ntorque, LF_SPRING_TABLE_MAX,
                "non-linear spring: torque per leg at each twist (first 0), linear in between"),
 };
 
@@ -88,53 +87,52 @@ LFI_CFG_DEFAULT_FN(lf_spring_default, lf_spring_def, lf_spring_table)
 static const char *const foot_names[] = {"flat", "toe", NULL};
 static const char *const size_names[] = {"stiffness", "windup", NULL};
 
-#define LEAP(key, unit, def, lo, hi, field, doc)                                                   \
-    LF_P_DOUBLE("leap", key, unit, def, lo, hi, lf_leap_def, field, doc)
-#define LEAPX(key, unit, def, lo, hi, field, doc)                                                  \
-    LF_P_DOUBLE_F("leap", key, unit, def, lo, hi, lf_leap_def, field, LF_PF_MIN_EXCL, doc)
+#define LEAP(unit, def, lo, hi, field, doc)                                                        \
+    LF_R_DOUBLE("leap", unit, def, lo, hi, lf_leap_def, field, doc)
+#define LEAPX(unit, def, lo, hi, field, doc)                                                       \
+    LF_R_DOUBLE_F("leap", unit, def, lo, hi, lf_leap_def, field, LF_PF_MIN_EXCL, doc)
 
 static const lf_param leap_rows[] = {
-    LEAP("crouch_rad", "rad", 160.0 * DEG, -2.0 * LFI_LEAP_PI, 2.0 * LFI_LEAP_PI, crouch_rad,
+    LEAP("rad", 160.0 * DEG, -2.0 * LFI_LEAP_PI, 2.0 * LFI_LEAP_PI, crouch_rad,
          "crank angle th2 (from the foot line O2->O4) at the crouch, where the stance starts"),
-    LEAP("stop_rad", "rad", 0.0, -2.0 * LFI_LEAP_PI, 2.0 * LFI_LEAP_PI, stop_rad,
+    LEAP("rad", 0.0, -2.0 * LFI_LEAP_PI, 2.0 * LFI_LEAP_PI, stop_rad,
          "crank angle of the mechanical stop at full extension (moved short of a collinear "
          "pose by stop_margin_rad)"),
-    LEAP("stop_margin_rad", "rad", 5.0 * DEG, 0.0, 0.5 * LFI_LEAP_PI, stop_margin_rad,
+    LEAP("rad", 5.0 * DEG, 0.0, 0.5 * LFI_LEAP_PI, stop_margin_rad,
          "the stop is kept at least this crank angle short of a collinear pose (spec 3.1: the "
          "paper's leg sits on the change point)"),
-    LEAP("collinear_mu_rad", "rad", 1.0 * DEG, 0.0, 0.25 * LFI_LEAP_PI, collinear_mu_rad,
+    LEAP("rad", 1.0 * DEG, 0.0, 0.25 * LFI_LEAP_PI, collinear_mu_rad,
          "a pose whose transmission angle falls below this counts as collinear (singular)"),
-    LEAP("foot_angle_rad", "rad", 42.0 * DEG, -LFI_LEAP_PI, LFI_LEAP_PI, foot_angle_rad,
+    LEAP("rad", 42.0 * DEG, -LFI_LEAP_PI, LFI_LEAP_PI, foot_angle_rad,
          "inclination of the foot line O2->O4 above the ground (the tarsus); the default gives "
          "a leap near 45 degrees"),
-    LEAP("joint_height_m", "m", 0.02, 0.0, 10.0, joint_height_m,
+    LEAP("m", 0.02, 0.0, 10.0, joint_height_m,
          "height of the foot joint O2 above the ground (the toes below it; the crank at the "
          "crouch reaches 15 mm below O2)"),
-    LEAP("toe_x_m", "m", 0.02, -10.0, 10.0, toe_x_m,
+    LEAP("m", 0.02, -10.0, 10.0, toe_x_m,
          "toe contact on the ground: world x relative to O2 (ahead +); in the toe mode a pin "
          "(claws gripping) about which the foot may rotate"),
-    LEAP("heel_x_m", "m", -0.01, -10.0, 10.0, heel_x_m,
+    LEAP("m", -0.01, -10.0, 10.0, heel_x_m,
          "heel contact on the ground: world x relative to O2 (behind -); one-sided support"),
-    LF_P_ENUM("leap", "foot_mode", 0, foot_names, lf_leap_def, foot_mode,
+    LF_R_ENUM("leap", 0, foot_names, lf_leap_def, foot_mode,
               "flat: foot clamped to the ground (1 DOF); toe: the foot may rotate about its toe "
               "when the heel unloads (2 DOF)"),
-    LF_P_INT("leap", "legs", 1, 1, 8, lf_leap_def, legs,
+    LF_R_INT("leap", 1, 1, 8, lf_leap_def, legs,
              "legs acting together in the plane: leg masses and spring torque are multiplied"),
-    LEAP("friction", "1", 0.8, 0.0, 1.0e6, friction,
+    LEAP("1", 0.8, 0.0, 1.0e6, friction,
          "Coulomb friction coefficient of the foot for the slip check |F_t| <= mu N"),
-    LEAP("air_density_kg_m3", "kg/m^3", 1.25, 0.0, 10.0, air_density_kg_m3,
+    LEAP("kg/m^3", 1.25, 0.0, 10.0, air_density_kg_m3,
          "air density for the body drag (paper 5: 1.25)"),
-    LEAPX("max_stance_time_s", "s", 0.5, 0.0, 100.0, max_stance_time_s,
-          "a stance longer than this ends as no lift-off"),
-    LEAP("max_flight_time_s", "s", 10.0, 0.0, 1000.0, max_flight_time_s,
+    LEAPX("s", 0.5, 0.0, 100.0, max_stance_time_s, "a stance longer than this ends as no lift-off"),
+    LEAP("s", 10.0, 0.0, 1000.0, max_flight_time_s,
          "the ballistic flight ends here if there is no touchdown before"),
-    LEAPX("stance_dt_s", "s", 2.0e-5, 0.0, 1.0, stance_dt_s, "sample spacing in the stance"),
-    LEAPX("flight_dt_s", "s", 2.0e-3, 0.0, 10.0, flight_dt_s, "sample spacing in the flight"),
-    LEAP("rtol", "1", 1.0e-10, 1.0e-14, 1.0e-3, rtol, "integrator relative tolerance"),
-    LEAP("atol", "1", 1.0e-12, 1.0e-16, 1.0, atol, "integrator absolute tolerance (all states)"),
-    LF_P_ENUM("leap", "size_param", 0, size_names, lf_leap_def, size_param,
+    LEAPX("s", 2.0e-5, 0.0, 1.0, stance_dt_s, "sample spacing in the stance"),
+    LEAPX("s", 2.0e-3, 0.0, 10.0, flight_dt_s, "sample spacing in the flight"),
+    LEAP("1", 1.0e-10, 1.0e-14, 1.0e-3, rtol, "integrator relative tolerance"),
+    LEAP("1", 1.0e-12, 1.0e-16, 1.0, atol, "integrator absolute tolerance (all states)"),
+    LF_R_ENUM("leap", 0, size_names, lf_leap_def, size_param,
               "what spring sizing solves for: stiffness (windup kept) or windup (stiffness kept)"),
-    LEAP("target_speed_m_s", "m/s", 0.0, 0.0, 1000.0, target_speed_m_s,
+    LEAP("m/s", 0.0, 0.0, 1000.0, target_speed_m_s,
          "> 0: size the spring for this lift-off speed (paper: 10 m/s); the CLI's "
          "--target-speed"),
 };
