@@ -178,9 +178,9 @@ static void test_bad_input(void)
     lf_wing_def w, d;
     lf_wing_default(&d);
     w = d, w.span_m = 0;
-    expect_error(&w, NULL, "span_m = 0", "> 0");
+    expect_error(&w, NULL, "[wing] span_m = 0", "(0, 100] m");
     w = d, w.span_m = -0.3;
-    expect_error(&w, NULL, "span_m = -0.3", "> 0");
+    expect_error(&w, NULL, "[wing] span_m = -0.3", "out of range");
     w = d, w.area_m2 = -0.01;
     expect_error(&w, NULL, "area_m2 = -0.01", NULL);
     w = d, w.area_m2 = 0, w.aspect_ratio = 0;
@@ -218,6 +218,10 @@ static void test_bad_input(void)
     lf_mst_default(&m);
     m.eta_s = 1.5;
     expect_error(&d, &m, "eta_s = 1.5", "[0, 1]");
+    /* the table's bound (0, 10], which a hand-written check once left open above */
+    lf_mst_default(&m);
+    m.jones_c1_num = 11;
+    expect_error(&d, &m, "[mst] jones_c1_num = 11", "(0, 10]");
     /* non-finite eval input */
     lf_wing *wg;
     lf_error e;
@@ -233,6 +237,70 @@ static void test_bad_input(void)
     lf_aero_summary sm;
     LF_CHECK(lf_aero_run(wg, &c, &sm, NULL, &e) == LF_EINVAL && strstr(e.msg, "cycles = 0"));
     lf_wing_free(wg);
+}
+
+/* lf_wing_create refuses a value outside every single row of [air], [wing] and [mst]
+ * (NaN for a double, one past the range for an int, 2 for a boolean, -1 for a choice,
+ * cap + 1 values for a list), naming "[section] key" as an INI file's error would. */
+static void test_every_row_checked(void)
+{
+    const lf_param_table *tabs[] = {&lf_air_table, &lf_wing_table, &lf_mst_table};
+    int nrows = 0;
+    for (int t = 0; t < 3; t++) {
+        for (size_t i = 0; i < tabs[t]->nrows; i++) {
+            const lf_param *p = &tabs[t]->rows[i];
+            lf_air_def a;
+            lf_wing_def w;
+            lf_mst_def m;
+            lf_air_default(&a);
+            lf_wing_default(&w);
+            lf_mst_default(&m);
+            char *base = t == 0 ? (char *)&a : t == 1 ? (char *)&w : (char *)&m;
+            switch (p->type) {
+            case LF_PT_DOUBLE: {
+                double v = NAN;
+                memcpy(base + p->offset, &v, sizeof v);
+                break;
+            }
+            case LF_PT_INT: {
+                int v = (int)p->max + 1;
+                memcpy(base + p->offset, &v, sizeof v);
+                break;
+            }
+            case LF_PT_BOOL: {
+                int v = 2;
+                memcpy(base + p->offset, &v, sizeof v);
+                break;
+            }
+            case LF_PT_ENUM: {
+                int v = -1;
+                memcpy(base + p->offset, &v, sizeof v);
+                break;
+            }
+            case LF_PT_DLIST: {
+                int v = p->cap + 1;
+                memcpy(base + p->count_offset, &v, sizeof v);
+                break;
+            }
+            }
+            lf_wing *wg = NULL;
+            lf_error e;
+            lf_error_clear(&e);
+            char want[128];
+            snprintf(want, sizeof want, "[%s] %s", p->section, p->key);
+            lf_status s = lf_wing_create(&w, &a, &m, &wg, &e);
+            LF_CHECK(s == LF_EINVAL && wg == NULL && strncmp(e.msg, want, strlen(want)) == 0);
+            if (s != LF_EINVAL || strncmp(e.msg, want, strlen(want)) != 0) {
+                fprintf(stderr, "  %s: status %d, message: %s\n", want, (int)s, e.msg);
+            }
+            if (s == LF_OK) {
+                lf_wing_free(wg);
+            }
+            nrows++;
+        }
+    }
+    LF_CHECK(nrows == (int)(lf_air_table.nrows + lf_wing_table.nrows + lf_mst_table.nrows));
+    LF_CHECK(nrows > 40);
 }
 
 /* Every output of lf_wing_eval is finite, or the call is LF_EINVAL naming the input. */
@@ -266,10 +334,10 @@ static void test_eval_validation(void)
     lf_wing_default(&d);
     lf_mst_default(&m);
     m.dynamic_stall = 9;
-    expect_error(&d, &m, "mst.dynamic_stall = 9", "not a boolean");
+    expect_error(&d, &m, "[mst] dynamic_stall = 9", "not a boolean");
     lf_mst_default(&m);
     m.finite_ar_cd90 = -1;
-    expect_error(&d, &m, "mst.finite_ar_cd90 = -1", "not a boolean");
+    expect_error(&d, &m, "[mst] finite_ar_cd90 = -1", "not a boolean");
 
     lf_wing *wg;
     lf_error e;
@@ -508,6 +576,7 @@ int main(void)
     LF_RUN(test_planform_others);
     LF_RUN(test_bad_input);
     LF_RUN(test_eval_validation);
+    LF_RUN(test_every_row_checked);
     LF_RUN(test_config_keys);
     LF_RUN(test_flap_table);
     LF_RUN(test_size);

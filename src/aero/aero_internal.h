@@ -152,7 +152,10 @@ void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, doub
                           const lfi_aero_kin *s, const lfi_aero_trig *tr, const double *X,
                           lfi_aero_strip *o);
 
-/* Derived planform: strip centres and chords. Returns LF_OK or LF_EINVAL with a message. */
+/* Derived planform: strip centres and chords. @p wd must have passed the [wing] table
+ * check (lfi_cfg_check_struct, as lf_wing_validate does first): this checks only what
+ * involves several fields (chord count against strips, area and aspect ratio against
+ * the span or the chord table). Returns LF_OK or LF_EINVAL with a message. */
 lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
                             lf_error *err);
 

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "aero/aero_internal.h"
+#include "config/config_internal.h"
 
 /* Relative tolerance within which a given aspect ratio must agree with b^2/S. */
 #define AR_TOL 1e-3
@@ -67,30 +68,6 @@ static double ellipse_cum(double eta)
 lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,
                             lf_error *err)
 {
-    if (wd->planform < 0 || wd->planform > LF_PLANFORM_STRIPS) {
-        return lf_error_set(err, LF_EINVAL, "wing.planform = %d is not one of 0..%d", wd->planform,
-                            LF_PLANFORM_STRIPS);
-    }
-    if (!(wd->span_m > 0) || !isfinite(wd->span_m)) {
-        return lf_error_set(err, LF_EINVAL, "wing.span_m = %g m must be > 0 (and finite)",
-                            wd->span_m);
-    }
-    if (!(wd->area_m2 >= 0) || !isfinite(wd->area_m2)) {
-        return lf_error_set(err, LF_EINVAL,
-                            "wing.area_m2 = %g m^2 must be > 0 (or 0: derived from span and "
-                            "aspect ratio)",
-                            wd->area_m2);
-    }
-    if (!(wd->aspect_ratio >= 0) || !isfinite(wd->aspect_ratio)) {
-        return lf_error_set(err, LF_EINVAL,
-                            "wing.aspect_ratio = %g must be > 0 (or 0: derived from span and "
-                            "area)",
-                            wd->aspect_ratio);
-    }
-    if (wd->strips < 1 || wd->strips > LF_WING_MAX_STRIPS) {
-        return lf_error_set(err, LF_EINVAL, "wing.strips = %d must be in [1, %d]", wd->strips,
-                            LF_WING_MAX_STRIPS);
-    }
     const int n = wd->strips;
     const double b = wd->span_m, s = b / 2, dy = s / n;
     double S = 0, cr = 0, ctip = 0, c2int = 0; /* c2int: integral of c^2 over one wing */
@@ -122,9 +99,6 @@ lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y
     }
     case LF_PLANFORM_TAPERED: {
         double lam = wd->taper_ratio;
-        if (!(lam >= 0 && lam <= 10)) {
-            return lf_error_set(err, LF_EINVAL, "wing.taper_ratio = %g must be in [0, 10]", lam);
-        }
         if (nominal_area(wd, &S, err) != LF_OK) {
             return err ? err->code : LF_EINVAL;
         }
@@ -155,13 +129,7 @@ lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y
         }
         double sum = 0;
         for (int j = 0; j < m; j++) {
-            double cj = wd->chord_table_m[j];
-            if (!(cj >= 0) || !isfinite(cj)) {
-                return lf_error_set(err, LF_EINVAL,
-                                    "wing.chord_table_m[%d] = %g m must be >= 0 (and finite)", j,
-                                    cj);
-            }
-            sum += cj;
+            sum += wd->chord_table_m[j];
         }
         if (!(sum > 0)) {
             return lf_error_set(err, LF_EINVAL, "wing.chord_table_m: all chords are zero");
@@ -232,16 +200,6 @@ lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y
     return LF_OK;
 }
 
-static lf_status check_range(lf_error *err, const char *name, double v, double lo, double hi,
-                             const char *unit)
-{
-    if (!(v >= lo && v <= hi)) {
-        return lf_error_set(err, LF_EINVAL, "%s = %g %s must be in [%g, %g]", name, v, unit, lo,
-                            hi);
-    }
-    return LF_OK;
-}
-
 #define CHECK(x)                                                                                   \
     do {                                                                                           \
         lf_status s_ = (x);                                                                        \
@@ -256,97 +214,20 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
     if (!wd || !air || !mst) {
         return lf_error_set(err, LF_EINVAL, "lf_wing_validate: a definition is NULL");
     }
+    /* every field against its table row (range, finiteness, enum, boolean, list count and
+     * values): the messages an INI file would get */
+    CHECK(lfi_cfg_check_struct(&lf_air_table, air, err));
+    CHECK(lfi_cfg_check_struct(&lf_wing_table, wd, err));
+    CHECK(lfi_cfg_check_struct(&lf_mst_table, mst, err));
     lf_wing_info info;
     double y[LF_WING_MAX_STRIPS], c[LF_WING_MAX_STRIPS];
     CHECK(lfi_aero_planform(wd, &info, y, c, err));
-    if (!(air->density_kg_m3 > 0) || !isfinite(air->density_kg_m3)) {
-        return lf_error_set(err, LF_EINVAL, "air.density_kg_m3 = %g kg/m^3 must be > 0",
-                            air->density_kg_m3);
-    }
-    if (!(air->kinematic_viscosity_m2_s > 0) || !isfinite(air->kinematic_viscosity_m2_s)) {
-        return lf_error_set(err, LF_EINVAL, "air.kinematic_viscosity_m2_s = %g m^2/s must be > 0",
-                            air->kinematic_viscosity_m2_s);
-    }
-    if (!(wd->frequency_hz > 0) || !(wd->frequency_hz <= 1000)) {
-        return lf_error_set(err, LF_EINVAL, "wing.frequency_hz = %g Hz must be in (0, 1000]",
-                            wd->frequency_hz);
-    }
-    CHECK(check_range(err, "wing.amplitude_rad", wd->amplitude_rad, 0, LFI_AERO_PI / 2, "rad"));
-    CHECK(check_range(err, "wing.mean_dihedral_rad", wd->mean_dihedral_rad, -LFI_AERO_PI / 2,
-                      LFI_AERO_PI / 2, "rad"));
-    CHECK(check_range(err, "wing.theta_a_rad", wd->theta_a_rad, -LFI_AERO_PI, LFI_AERO_PI, "rad"));
-    CHECK(check_range(err, "wing.mean_pitch_rad", wd->mean_pitch_rad, -LFI_AERO_PI / 2,
-                      LFI_AERO_PI / 2, "rad"));
-    CHECK(check_range(err, "wing.twist_rad_per_m", wd->twist_rad_per_m, -100, 100, "rad/m"));
-    CHECK(check_range(err, "wing.axis_chord_frac", wd->axis_chord_frac, 0, 1, "(fraction)"));
-    if (wd->flap != LF_FLAP_SINE && wd->flap != LF_FLAP_TABLE) {
-        return lf_error_set(err, LF_EINVAL, "wing.flap = %d is not sine (0) or table (1)",
-                            wd->flap);
-    }
-    if (wd->flap == LF_FLAP_TABLE) {
-        if (wd->nflap < 2 || wd->nflap > LF_WING_MAX_FLAP) {
-            return lf_error_set(err, LF_EINVAL,
-                                "wing.flap_table_rad has %d entries: flap = table needs 2 to %d "
-                                "flapping angles over one period",
-                                wd->nflap, LF_WING_MAX_FLAP);
-        }
-        for (int j = 0; j < wd->nflap; j++) {
-            if (!(fabs(wd->flap_table_rad[j]) <= LFI_AERO_PI / 2)) {
-                return lf_error_set(err, LF_EINVAL,
-                                    "wing.flap_table_rad[%d] = %g rad must be in [-pi/2, pi/2]", j,
-                                    wd->flap_table_rad[j]);
-            }
-        }
-    }
-    const struct {
-        const char *name;
-        int v;
-    } flags[] = {{"mst.dynamic_stall", mst->dynamic_stall},
-                 {"mst.finite_ar_cd90", mst->finite_ar_cd90}};
-    for (size_t j = 0; j < sizeof flags / sizeof flags[0]; j++) {
-        if (flags[j].v != 0 && flags[j].v != 1) {
-            return lf_error_set(err, LF_EINVAL,
-                                "%s = %d is not a boolean (allowed: 0 (off) or 1 (on))",
-                                flags[j].name, flags[j].v);
-        }
-    }
-    CHECK(check_range(err, "mst.eta_s", mst->eta_s, 0, 1, ""));
-    CHECK(check_range(err, "mst.alpha0_rad", mst->alpha0_rad, -0.5, 0.5, "rad"));
-    CHECK(check_range(err, "mst.stall_max_rad", mst->stall_max_rad, 0, LFI_AERO_PI, "rad"));
-    CHECK(check_range(err, "mst.stall_min_rad", mst->stall_min_rad, -LFI_AERO_PI, 0, "rad"));
-    if (!(mst->cd_cf > 0 && mst->cd_cf <= 5)) {
-        return lf_error_set(err, LF_EINVAL, "mst.cd_cf = %g must be in (0, 5]", mst->cd_cf);
-    }
-    CHECK(check_range(err, "mst.cmac", mst->cmac, -1, 1, ""));
-    if (!(mst->jones_c1_num > 0) || !(mst->jones_c1_den > 0) || !(mst->jones_c2_const > 0) ||
-        !(mst->jones_c2_coef >= 0) ||
-        !isfinite(mst->jones_c1_num + mst->jones_c1_den + mst->jones_c2_const +
-                  mst->jones_c2_coef)) {
+    if (wd->flap == LF_FLAP_TABLE && wd->nflap < 2) {
         return lf_error_set(err, LF_EINVAL,
-                            "mst.jones_c1_num = %g, jones_c1_den = %g, jones_c2_const = %g must be "
-                            "> 0 and jones_c2_coef = %g >= 0",
-                            mst->jones_c1_num, mst->jones_c1_den, mst->jones_c2_const,
-                            mst->jones_c2_coef);
+                            "wing.flap_table_rad has %d entries: flap = table needs 2 to %d "
+                            "flapping angles over one period",
+                            wd->nflap, LF_WING_MAX_FLAP);
     }
-    CHECK(check_range(err, "mst.cdf_coef", mst->cdf_coef, 0, 10, ""));
-    if (!(mst->cdf_exp > 0 && mst->cdf_exp <= 10)) {
-        return lf_error_set(err, LF_EINVAL, "mst.cdf_exp = %g must be in (0, 10]", mst->cdf_exp);
-    }
-    CHECK(check_range(err, "mst.re_min", mst->re_min, 10, 1e9, ""));
-    CHECK(check_range(err, "mst.sep_apparent_factor", mst->sep_apparent_factor, 0, 1, ""));
-    CHECK(check_range(err, "mst.tau1", mst->tau1, 0, 100, "(chords)"));
-    CHECK(check_range(err, "mst.tau2", mst->tau2, 0, 100, "(chords)"));
-    CHECK(check_range(err, "mst.stall_width_rad", mst->stall_width_rad, 0, 1, "rad"));
-    CHECK(check_range(err, "mst.cd90_ar_drop", mst->cd90_ar_drop, 0, 5, ""));
-    if (!(mst->cd90_ar_scale > 0 && mst->cd90_ar_scale <= 1000)) {
-        return lf_error_set(err, LF_EINVAL, "mst.cd90_ar_scale = %g must be in (0, 1000]",
-                            mst->cd90_ar_scale);
-    }
-    if (!(mst->deep_stall_a > 0 && mst->deep_stall_a <= 10)) {
-        return lf_error_set(err, LF_EINVAL, "mst.deep_stall_a = %g must be in (0, 10]",
-                            mst->deep_stall_a);
-    }
-    CHECK(check_range(err, "mst.deep_stall_b", mst->deep_stall_b, 0, 10, ""));
     /* cross-field checks */
     if (!(mst->stall_min_rad < mst->stall_max_rad)) {
         return lf_error_set(err, LF_EINVAL,

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "aero/aero_internal.h"
+#include "config/config_internal.h"
 #include "ode/ode.h"
 
 typedef struct run_ctx {
@@ -51,16 +52,9 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
     if (!w || !c || !sum) {
         return lf_error_set(err, LF_EINVAL, "lf_aero_run: a required argument is NULL");
     }
-    if (!(c->speed_m_s >= 0) || !(c->speed_m_s <= 200)) {
-        return lf_error_set(err, LF_EINVAL, "flight.speed_m_s = %g m/s must be in [0, 200]",
-                            c->speed_m_s);
-    }
-    if (c->cycles < 1 || c->cycles > 10000) {
-        return lf_error_set(err, LF_EINVAL, "sim.cycles = %d must be in [1, 10000]", c->cycles);
-    }
-    if (c->steps_per_cycle < 8 || c->steps_per_cycle > 100000) {
-        return lf_error_set(err, LF_EINVAL, "sim.steps_per_cycle = %d must be in [8, 100000]",
-                            c->steps_per_cycle);
+    lf_status cs = lfi_cfg_check_struct(&lf_aero_case_table, c, err);
+    if (cs != LF_OK) {
+        return cs;
     }
     if (!w->k.ext && !(c->speed_m_s > 0)) {
         return lf_error_set(err, LF_EINVAL,
