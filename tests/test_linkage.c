@@ -3,6 +3,7 @@
  * Norton Example 4-1 (spec E1), finite differences, the paper's two leg
  * linkages (spec §3.1), Barker classes, inversion, masses. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -794,6 +795,35 @@ static void test_robustness(void)
     def.density_kg_m3 = 1e308;
     LF_CHECK(lf_leg_masses(&def, &lm, &err) == LF_EINVAL);
     LF_CHECK(strstr(err.msg, "density_kg_m3") != NULL);
+    /* every row of the [leg] table is checked: NaN in a double (a length: by the four-bar
+     * check, any unit), -1 in the branch */
+    int nrows = 0;
+    for (size_t i = 0; i < lf_leg_table.nrows; i++) {
+        const lf_param *p = &lf_leg_table.rows[i];
+        lf_leg_default(&def);
+        if (p->type == LF_PT_DOUBLE) {
+            double v = NAN;
+            memcpy((char *)&def + p->offset, &v, sizeof v);
+        } else {
+            int v = -1;
+            memcpy((char *)&def + p->offset, &v, sizeof v);
+        }
+        char want[64];
+        int is_length = strcmp(p->key, "ground_m") == 0 || strcmp(p->key, "crank_m") == 0 ||
+                        strcmp(p->key, "coupler_m") == 0 || strcmp(p->key, "rocker_m") == 0;
+        if (is_length) {
+            snprintf(want, sizeof want, "four-bar: %.*s length = nan", (int)strlen(p->key) - 2,
+                     p->key);
+        } else {
+            snprintf(want, sizeof want, "[leg] %s = ", p->key);
+        }
+        LF_CHECK(lf_leg_validate(&def, &err) == LF_EINVAL && strstr(err.msg, want) == err.msg);
+        if (strstr(err.msg, want) != err.msg) {
+            fprintf(stderr, "  want '%s', got: %s\n", want, err.msg);
+        }
+        nrows++;
+    }
+    LF_CHECK(nrows >= 20); /* the table is there: 25 rows when this was written */
 }
 
 int main(void)

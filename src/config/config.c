@@ -1121,6 +1121,11 @@ static lf_status check_struct_row(const lf_param *p, const char *b, lf_error *er
                         (int)p->type);
 }
 
+lf_status lfi_cfg_check_row(const lf_param *p, const void *base, lf_error *err)
+{
+    return check_struct_row(p, base, err);
+}
+
 lf_status lfi_cfg_check_struct(const lf_param_table *t, const void *base, lf_error *err)
 {
     for (size_t i = 0; i < t->nrows; i++) {

@@ -28,6 +28,9 @@
  * is LF_EINVAL with a message "[section] key = value: ... (allowed: ...)". */
 lf_status lfi_cfg_check_struct(const lf_param_table *t, const void *base, lf_error *err);
 
+/* The same for one row @p p of a table describing the struct at @p base. */
+lf_status lfi_cfg_check_row(const lf_param *p, const void *base, lf_error *err);
+
 /* Check the double @p v against the range of row @p key of @p t; @p what
  * names the value in the message (NULL: "[section] key"). */
 lf_status lfi_cfg_check_value(const lf_param_table *t, const char *key, double v, const char *what,

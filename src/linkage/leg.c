@@ -89,62 +89,30 @@ lf_status lf_leg_validate(const lf_leg_def *def, lf_error *err)
     if (s != LF_OK) {
         return s;
     }
-    if (def->branch != LF_BRANCH_OPEN && def->branch != LF_BRANCH_CROSSED) {
-        return lf_error_set(err, LF_EINVAL, "[leg] branch = %d: must be open (0) or crossed (1)",
-                            def->branch);
-    }
-    for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
-        double od = def->od_m[k], id = def->id_m[k];
-        if (!isfinite(od) || !(od > 0.0)) {
-            return lf_error_set(err, LF_EINVAL, "[leg] %s_od_m = %g m: must be > 0",
-                                lfi_link_name(k), od);
-        }
-        if (!isfinite(id) || id < 0.0 || !(id < od)) {
-            return lf_error_set(err, LF_EINVAL,
-                                "[leg] %s_id_m = %g m: inner diameter must be in [0, %s_od_m = %g "
-                                "m)",
-                                lfi_link_name(k), id, lfi_link_name(k), od);
-        }
-        if (!isfinite(def->point_mass_kg[k]) || def->point_mass_kg[k] < 0.0) {
-            return lf_error_set(err, LF_EINVAL, "[leg] %s_point_mass_kg = %g kg: must be >= 0",
-                                lfi_link_name(k), def->point_mass_kg[k]);
-        }
-        if (!isfinite(def->point_frac[k]) || def->point_frac[k] < 0.0 || def->point_frac[k] > 1.0) {
-            return lf_error_set(err, LF_EINVAL, "[leg] %s_point_frac = %g: must be in [0, 1]",
-                                lfi_link_name(k), def->point_frac[k]);
-        }
-    }
-    if (!isfinite(def->density_kg_m3) || !(def->density_kg_m3 > 0.0)) {
-        return lf_error_set(err, LF_EINVAL, "[leg] density_kg_m3 = %g: must be > 0",
-                            def->density_kg_m3);
-    }
-    if (!isfinite(def->joint_mass_kg) || def->joint_mass_kg < 0.0) {
-        return lf_error_set(err, LF_EINVAL, "[leg] joint_mass_kg = %g kg: must be >= 0",
-                            def->joint_mass_kg);
-    }
-    if (!isfinite(def->grashof_rtol) || def->grashof_rtol < 0.0 || def->grashof_rtol > 0.01) {
-        return lf_error_set(err, LF_EINVAL, "[leg] grashof_rtol = %g: must be in [0, 0.01]",
-                            def->grashof_rtol);
-    }
-    /* tube dimensions, density and masses within the [leg] table's ranges (a struct filled in
-     * code never passed the INI reader's checks), so that masses and inertias stay finite; the
-     * link lengths are scale-free and checked by lf_fourbar_check above */
-    const char *b = (const char *)def;
+    /* every other row of the [leg] table (a struct filled in code never passed the INI
+     * reader's checks), so that masses and inertias stay finite; the link lengths are
+     * scale-free and checked by lf_fourbar_check above */
     for (size_t i = 0; i < lf_leg_table.nrows; i++) {
         const lf_param *p = &leg_rows[i];
-        if (p->type != LF_PT_DOUBLE || p->offset == offsetof(lf_leg_def, ground_m) ||
+        if (p->offset == offsetof(lf_leg_def, ground_m) ||
             p->offset == offsetof(lf_leg_def, crank_m) ||
             p->offset == offsetof(lf_leg_def, coupler_m) ||
             p->offset == offsetof(lf_leg_def, rocker_m)) {
             continue;
         }
-        double v = *(const double *)(b + p->offset);
-        int lo_bad = (p->flags & LF_PF_MIN_EXCL) ? !(v > p->min) : !(v >= p->min);
-        int hi_bad = (p->flags & LF_PF_MAX_EXCL) ? !(v < p->max) : !(v <= p->max);
-        if (!isfinite(v) || lo_bad || hi_bad) {
-            return lf_error_set(err, LF_EINVAL, "[leg] %s = %g %s: must be in %s%g, %g%s", p->key,
-                                v, p->unit, (p->flags & LF_PF_MIN_EXCL) ? "(" : "[", p->min, p->max,
-                                (p->flags & LF_PF_MAX_EXCL) ? ")" : "]");
+        s = lfi_cfg_check_row(p, def, err);
+        if (s != LF_OK) {
+            return s;
+        }
+    }
+    /* what involves two fields */
+    for (int k = LF_GROUND; k <= LF_ROCKER; k++) {
+        double od = def->od_m[k], id = def->id_m[k];
+        if (!(id < od)) {
+            return lf_error_set(err, LF_EINVAL,
+                                "[leg] %s_id_m = %g m: inner diameter must be in [0, %s_od_m = %g "
+                                "m)",
+                                lfi_link_name(k), id, lfi_link_name(k), od);
         }
     }
     return LF_OK;
