@@ -189,8 +189,11 @@ typedef struct lf_wing_info {
     double cd90; /**< post-stall normal-force coefficient used (extension) */
 } lf_wing_info;
 
-/** Check @p wd, @p air and @p mst (ranges, on/off fields 0 or 1, enums one of their choices,
- *  and cross-field consistency). */
+/** Check @p wd, @p air and @p mst: every field against its row of ::lf_wing_table,
+ *  ::lf_air_table, ::lf_mst_table (ranges, finiteness, on/off fields 0 or 1, enums one of their
+ *  choices, list counts), then what involves several fields (chord count against strips, area
+ *  and aspect ratio against span or chord table, flap table length, stall limits in order,
+ *  CD90 > 0). */
 LF_API lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air,
                                   const lf_mst_def *mst, lf_error *err);
 
@@ -306,17 +309,21 @@ typedef struct lf_aero_series {
 LF_API int lf_aero_run_samples(const lf_aero_case_def *c);
 
 /** Fly the wing at constant speed U (body fixed, theta_a from the def) over c->cycles cycles of
- *  its own drive; separation states integrated in time from attached flow. */
+ *  its own drive; separation states integrated in time from attached flow. LF_EINVAL for a
+ *  field of @p c outside its row of ::lf_aero_case_table or U = 0 with dynamic_stall = off;
+ *  LF_ENOMEM, or the integrator's or lf_wing_eval's status, with its message. */
 LF_API lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summary *sum,
                              lf_aero_series *ser, lf_error *err);
 
 /* ---- weight determination (`leapflap size`) ------------------------------------------ */
 
-/** Weight carried: W = 1/2 C_L rho V^2 S (LF_EINVAL, naming the inputs, if W overflows). */
+/** Weight carried: W = 1/2 C_L rho V^2 S. LF_EINVAL, naming the input, unless C_L, rho and S
+ *  are finite and > 0 and V finite and >= 0, and, naming all four, if W overflows. */
 LF_API lf_status lf_size_weight(double lift_coefficient, double density_kg_m3, double speed_m_s,
                                 double area_m2, double *weight_N, lf_error *err);
-/** Speed needed for a weight: V = sqrt(2 W / (C_L rho S)) (LF_EINVAL, naming the inputs, if V
- *  is not a positive finite double). */
+/** Speed needed for a weight: V = sqrt(2 W / (C_L rho S)). LF_EINVAL, naming the input, unless
+ *  C_L, rho, S and W are finite and > 0, and, naming all four, if V is not a positive finite
+ *  double. */
 LF_API lf_status lf_size_speed(double lift_coefficient, double density_kg_m3, double weight_N,
                                double area_m2, double *speed_m_s, lf_error *err);
 

@@ -331,9 +331,10 @@ typedef struct lf_pipeline_result {
  * flight from the lift-off state, or the flight alone if [flight] start is
  * given or ground. No files, no printing, thread-safe (@p m is read only).
  * Returns LF_OK when the simulation ran, whatever its outcome (see
- * r->flight.outcome and r->flight.reason); an error for invalid input
- * (LF_EINVAL: lf_flight_validate, and @p o's sample_dt_s) or an integrator
- * failure (LF_ESOLVER).
+ * r->flight.outcome and r->flight.reason); otherwise the error: invalid
+ * input (LF_EINVAL: lf_flight_validate, the leap stage's checks and @p o's
+ * sample_dt_s; LF_EASSEMBLY: the leg cannot be assembled), an integrator
+ * failure (LF_ESOLVER) or an allocation failure (LF_ENOMEM).
  */
 LF_API lf_status lf_pipeline_run(const struct lf_model *m, const lf_pipeline_opts *o,
                                  lf_pipeline_result *r, lf_error *err);

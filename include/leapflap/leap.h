@@ -382,7 +382,8 @@ LF_API void lf_leap_opts_default(lf_leap_opts *o);
  * force zero, or the stop) or failure to leave the ground; lock; ballistic
  * flight until touchdown or max_flight_time_s. Returns LF_OK when the
  * simulation ran, whatever its outcome (r->lifted_off, r->reason); LF_EINVAL
- * / LF_EASSEMBLY for bad input, LF_ESOLVER for an integrator failure.
+ * / LF_EASSEMBLY for bad input, LF_ESOLVER for an integrator failure,
+ * LF_EMODEL when the external-force hook returned non-zero (the run stops).
  */
 LF_API lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body,
                              const lf_spring_def *spring, const lf_leap_def *leap,
@@ -405,9 +406,14 @@ typedef struct lf_leap_sizing {
 
 /**
  * Find the stiffness or windup (leap->size_param) that gives lift-off speed
- * @p target_m_s (bracketing, then Brent's method, GSL). On success
- * @p spring_out holds the sized spring. LF_EMODEL with the reason when the
- * target cannot be reached.
+ * @p target_m_s: bracketed by steps of a factor 1.5 from the configured value
+ * (stiffness within [1e-6, 1e4] N*m/rad, windup within [1e-6 rad, the last
+ * twist of the torque table or 2 pi]), then regula falsi with the Illinois
+ * modification (at most 200 steps; no GSL). The sized spring keeps the crouch
+ * windup explicitly (preload = windup). On success @p spring_out holds the
+ * sized spring. LF_EMODEL with the reason (also in @p s) when the target is
+ * not bracketed or the speed jumps across it (the lift-off cause changes);
+ * LF_EINVAL for size_param = stiffness with a torque table.
  */
 LF_API lf_status lf_leap_size_spring(const lf_leg_def *leg, const lf_body_def *body,
                                      const lf_spring_def *spring, const lf_leap_def *leap,

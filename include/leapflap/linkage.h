@@ -23,7 +23,9 @@
  * - Arrays indexed by link use the Norton link numbers LF_GROUND (1) ..
  *   LF_ROCKER (4); element 0 is unused and set to 0.
  *
- * Nothing here allocates, prints or keeps global state.
+ * Nothing here prints or keeps global state. Only lf_fgen_synth allocates:
+ * working storage for its pairs, freed before it returns (LF_ENOMEM if that
+ * fails); everything else works in the caller's structs.
  */
 #ifndef LEAPFLAP_LINKAGE_H
 #define LEAPFLAP_LINKAGE_H
@@ -301,7 +303,8 @@ LF_API extern const lf_param_table lf_leg_table;
 /** Fill @p def with the table defaults (the paper's analytical linkage). */
 LF_API void lf_leg_default(lf_leg_def *def);
 
-/** Cross-field checks (inner < outer diameter, ...) and lengths > 0. */
+/** Every field against its row of ::lf_leg_table (except the link lengths, which
+ *  lf_fourbar_check takes in any unit) and inner < outer diameter. */
 LF_API lf_status lf_leg_validate(const lf_leg_def *def, lf_error *err);
 
 /** The four-bar of @p def. */
@@ -388,8 +391,9 @@ typedef struct lf_fgen {
  * @p ground_m: exact for three pairs, linear least squares (GSL SVD) for
  * more. Errors: LF_EINVAL (n < 3, non-finite), LF_ESINGULAR (two input or
  * two output angles coincide, or the system is rank deficient),
- * LF_EASSEMBLY (b^2 <= 0: no linkage). Signed links and the datum flip are
- * reported, the assembly branch of the pairs and the defects checked.
+ * LF_EASSEMBLY (b^2 <= 0: no linkage), LF_ENOMEM (its working storage).
+ * Signed links and the datum flip are reported, the assembly branch of the
+ * pairs and the defects checked.
  */
 LF_API lf_status lf_fgen_synth(const double *theta2_rad, const double *theta4_rad, int n,
                                double ground_m, lf_fgen_form form, lf_fgen *res, lf_error *err);

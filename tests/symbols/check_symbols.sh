@@ -2,7 +2,8 @@
 # The prefix policy (docs/symbols.md), checked on the built artefacts with nm:
 #   libleapflap.so  exports only lf_ names declared in include/leapflap/*.h;
 #   libleapflap.a   defines as global only those and lfi_<stage>_ internals;
-#   the CLI's objects define as global only cli_ names (and main).
+#   the CLI's objects define as global only cli_ names (and main);
+#   leapflap/leapflap.h includes every public header.
 # usage: check_symbols.sh NM CC INCLUDE_DIR GENERATED_INCLUDE_DIR STATIC_LIB SHARED_LIB CLI_OBJECT...
 # (GENERATED_INCLUDE_DIR: the build tree's include/, which holds leapflap/version.h)
 set -u
@@ -21,6 +22,17 @@ if ! "$cc" -E -P -I"$inc" -I"$geninc" "$tmp/all.c" -o "$tmp/all.i"; then
   exit 1
 fi
 grep -oE '\blf_[A-Za-z0-9_]+' "$tmp/all.i" | sort -u > "$tmp/public"
+# The umbrella header includes every public header (each guarded by LEAPFLAP_<NAME>_H).
+echo '#include "leapflap/leapflap.h"' > "$tmp/umbrella.c"
+if "$cc" -E -dM -I"$inc" -I"$geninc" "$tmp/umbrella.c" -o "$tmp/umbrella.dM"; then
+  for h in "$inc"/leapflap/*.h "$geninc"/leapflap/*.h; do
+    name=$(basename "$h" .h | tr '[:lower:]' '[:upper:]')
+    grep -q "^#define LEAPFLAP_${name}_H\b" "$tmp/umbrella.dM" ||
+      bad "leapflap/leapflap.h does not include leapflap/$(basename "$h")"
+  done
+else
+  bad "cannot preprocess leapflap/leapflap.h"
+fi
 [ -s "$tmp/public" ] || { echo "symbol policy: no lf_ name in the public headers" >&2; exit 1; }
 
 # $1: label, then the symbol names on stdin; $2: extended regex of allowed non-public names.

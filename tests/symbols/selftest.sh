@@ -36,5 +36,13 @@ done
 if grep -qF "lfi_aero_exported is outside" <(grep libbad.a "$tmp/err"); then
   echo "selftest: lfi_aero_ in the static library was refused" >&2; fail=1
 fi
+# an umbrella header that misses a header
+mkdir -p "$tmp/inc/leapflap"
+cp "$inc"/leapflap/*.h "$tmp/inc/leapflap/"
+grep -v 'leapflap/sweep.h' "$inc/leapflap/leapflap.h" > "$tmp/inc/leapflap/leapflap.h"
+bash "$here/check_symbols.sh" "$nm" "$cc" "$tmp/inc" "$geninc" "$tmp/libbad.a" "$tmp/libbad.so" \
+  "$@" 2> "$tmp/err2" > /dev/null
+grep -qF "leapflap/leapflap.h does not include leapflap/sweep.h" "$tmp/err2" ||
+  { echo "selftest: the missing umbrella include was not reported" >&2; fail=1; }
 [ "$fail" -eq 0 ] && echo "selftest: every violation reported"
 exit $fail
