@@ -69,3 +69,12 @@ add_test(NAME symbol_policy_selftest
     $<TARGET_OBJECTS:leapflap_cli>
   COMMAND_EXPAND_LISTS)
 set_tests_properties(symbol_policy symbol_policy_selftest PROPERTIES TIMEOUT 120 LABELS unit)
+
+# The C harness itself: a test function without checks, or a program without tests, fails.
+add_executable(lf_test_vacuous ${CMAKE_CURRENT_SOURCE_DIR}/harness/vacuous.c)
+target_include_directories(lf_test_vacuous PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(lf_test_vacuous PRIVATE ${LF_WARN})
+target_link_libraries(lf_test_vacuous PRIVATE ${M_LIB})
+add_test(NAME harness_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/selftest.sh $<TARGET_FILE:lf_test_vacuous>)
+set_tests_properties(harness_selftest PROPERTIES TIMEOUT 60 LABELS unit)

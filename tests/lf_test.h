@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: MIT */
-/* A minimal test harness: CHECK macros count passes and failures, and
- * LF_TEST_MAIN prints the closing line "N passed, N failed". */
+/* A minimal test harness: CHECK macros count passes and failures, LF_RUN runs
+ * one test function, and LF_TEST_MAIN_END prints the closing line "N passed,
+ * N failed". A test function that makes no check, or a program that runs none,
+ * fails: a test that asserts nothing cannot pass. */
 #ifndef LF_TEST_H
 #define LF_TEST_H
 
@@ -45,12 +47,21 @@ static lf_test_state lf_t_ = {0, 0, ""}; /* one per test program */
 
 #define LF_RUN(fn)                                                                                 \
     do {                                                                                           \
+        int lf_n0_ = lf_t_.passed + lf_t_.failed;                                                  \
         lf_t_.current = #fn;                                                                       \
         fn();                                                                                      \
+        if (lf_t_.passed + lf_t_.failed == lf_n0_) {                                               \
+            lf_t_.failed++;                                                                        \
+            fprintf(stderr, "%s:%d: [%s] made no check\n", __FILE__, __LINE__, #fn);               \
+        }                                                                                          \
     } while (0)
 
 #define LF_TEST_MAIN_END()                                                                         \
     do {                                                                                           \
+        if (lf_t_.passed + lf_t_.failed == 0) {                                                    \
+            lf_t_.failed++;                                                                        \
+            fprintf(stderr, "%s: no check ran\n", __FILE__);                                       \
+        }                                                                                          \
         printf("%d passed, %d failed\n", lf_t_.passed, lf_t_.failed);                              \
         return lf_t_.failed ? 1 : 0;                                                               \
     } while (0)

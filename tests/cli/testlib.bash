@@ -13,7 +13,9 @@ fail=0
 ok() { pass=$((pass + 1)); }
 bad() { echo "FAIL: $*" >&2; fail=$((fail + 1)); }
 # jq_ok FILE EXPR...: python expressions over j = the JSON object in FILE,
-# all checked by one interpreter (python's start-up is slow on some machines)
+# all checked by one interpreter (python's start-up is slow on some machines).
+# Each expression must come back "ok"; an interpreter that dies or answers
+# fewer (or more) lines than there are expressions is a failure too.
 JQ_PY='
 import json, math, sys
 try:
@@ -29,14 +31,21 @@ for expr in sys.argv[2:]:
     print("ok" if good else "false: " + expr + err)
 '
 jq_ok() {
-    local f=$1 line
+    local f=$1 line out rc n=0
     shift
+    out=$(python3 -c "$JQ_PY" "$f" "$@")
+    rc=$?
     while IFS= read -r line; do
+        [ -n "$line" ] || continue
+        n=$((n + 1))
         case $line in
         ok) ok ;;
         *) bad "$f: $line" ;;
         esac
-    done < <(python3 -c "$JQ_PY" "$f" "$@")
+    done <<< "$out"
+    if [ "$rc" -ne 0 ] || [ "$n" -ne "$#" ]; then
+        bad "$f: the JSON checker exited $rc after $n of $# answers"
+    fi
 }
 # rc_is CODE PATTERN COMMAND...: exit code, and PATTERN in stderr
 rc_is() {
