@@ -8,8 +8,10 @@
  *    kinetic + potential energy, 1e-6 relative;
  *  - tolerance convergence;
  *  - periodic trim: periodicity residual < 1e-8, the orbit re-simulated by
- *    the flight simulator for 20 periods stays on it (stable case), the trim's
- *    cycle means agree with a long time simulation's steady state;
+ *    the flight simulator for 20 periods stays on it, the dominant Floquet
+ *    multiplier pair agrees with the decay of a disturbance flown by the
+ *    flight simulator (Prony fit), the trim's cycle means agree with a long
+ *    time simulation's steady state;
  *  - a trim that cannot converge says so and why; bad input gives errors;
  *  - the pipeline leap -> flight: the flight starts exactly from the leap's
  *    lift-off state, the hand-over time series, crash reported with the time. */
@@ -197,6 +199,98 @@ static void test_tolerance_convergence(void)
     printf("tolerance: rtol 1e-8 vs 1e-10 after 2 s of flapping flight: %.2e (scaled max)\n", d);
 }
 
+/* The trim's Floquet multipliers (finite-difference Jacobian of the period map, eigenvalues)
+ * against the flight simulator alone: a small speed disturbance of the trimmed state, flown
+ * for 120 periods, decays as the dominant multiplier pair says. At the period ends the
+ * disturbance of u follows s[n+2] = 2 Re(mu) s[n+1] - |mu|^2 s[n] once the fast modes have
+ * died out (Prony's method); a least-squares fit of that recurrence gives |mu| and Re(mu).
+ * @p sim holds the assignments that fly the trimmed orbit from its state (its speed0_m_s
+ * and t_end_s are replaced here for the run, then put back). */
+static int find_set(const char **sim, const char *prefix)
+{
+    int i = 0;
+    while (sim[i] && strncmp(sim[i], prefix, strlen(prefix)) != 0) {
+        i++;
+    }
+    return i;
+}
+
+static void check_multipliers(const lf_trim_result *t, const char **sim)
+{
+    enum { NPER = 120, PER_SAMPLES = 8, N1 = 10 };
+    const double T = t->period_s, du = 1e-3;
+    int ispeed = find_set(sim, "flight.speed0_m_s="), ntend = find_set(sim, "flight.t_end_s=");
+    LF_CHECK(sim[ispeed] && sim[ntend]);
+    if (!sim[ispeed] || !sim[ntend]) {
+        return;
+    }
+    char speed[64], tend[64];
+    const char *old_speed = sim[ispeed], *old_tend = sim[ntend];
+    snprintf(speed, sizeof speed, "flight.speed0_m_s=%.17g", hypot(t->x0[0], t->x0[1]) + du);
+    sim[ispeed] = speed;
+    snprintf(tend, sizeof tend, "flight.t_end_s=%.17g", (NPER + 0.5) * T);
+    sim[ntend] = tend;
+    model(sim);
+    sim[ispeed] = old_speed;
+    sim[ntend] = old_tend;
+    size_t cap = (NPER + 2) * PER_SAMPLES + 16;
+    lf_flight_sample *smp = malloc(cap * sizeof *smp);
+    lf_pipeline_opts o;
+    lf_pipeline_opts_default(&o);
+    o.samples = smp;
+    o.samples_cap = cap;
+    o.sample_dt_s = T / PER_SAMPLES;
+    lf_pipeline_result r;
+    lf_error err;
+    LF_CHECK(smp && lf_pipeline_run(&g_m, &o, &r, &err) == LF_OK);
+    /* the airspeed disturbance at the period ends */
+    double sn[NPER + 1];
+    int nfound = 0;
+    for (int n = 0; n <= NPER; n++) {
+        sn[n] = NAN;
+        for (size_t k = 0; smp && k < r.nsamples; k++) {
+            if (fabs(smp[k].t_s - n * T) < 0.25 * o.sample_dt_s) {
+                sn[n] = smp[k].u_m_s - t->x0[0];
+                nfound++;
+            }
+        }
+    }
+    free(smp);
+    LF_CHECK(nfound == NPER + 1);
+    /* least squares for (a, b) in s[n+2] = a s[n+1] + b s[n], n = N1 .. NPER-2 */
+    double A11 = 0, A12 = 0, A22 = 0, r1 = 0, r2 = 0;
+    for (int n = N1; n + 2 <= NPER; n++) {
+        A11 += sn[n + 1] * sn[n + 1];
+        A12 += sn[n + 1] * sn[n];
+        A22 += sn[n] * sn[n];
+        r1 += sn[n + 1] * sn[n + 2];
+        r2 += sn[n] * sn[n + 2];
+    }
+    double det = A11 * A22 - A12 * A12;
+    double a = (r1 * A22 - r2 * A12) / det, b = (A11 * r2 - A12 * r1) / det;
+    double mod = sqrt(-b), re = 0.5 * a;
+    /* the dominant pair of the trim */
+    int imax = 0;
+    for (int i = 1; i < t->nmult; i++) {
+        if (hypot(t->mult_re[i], t->mult_im[i]) > hypot(t->mult_re[imax], t->mult_im[imax])) {
+            imax = i;
+        }
+    }
+    printf("Floquet: trim |mu| %.6f Re %.6f; decay of a %.0e m/s disturbance over %d periods "
+           "(Prony): |mu| %.6f Re %.6f\n",
+           t->max_abs_multiplier, t->mult_re[imax], du, NPER, mod, re);
+    LF_CHECK_NEAR(mod, t->max_abs_multiplier, 1e-4);
+    LF_CHECK_NEAR(re, t->mult_re[imax], 1e-4);
+    /* stable means the disturbance dies out: its envelope over the last 25 periods (longer
+     * than one oscillation of the dominant pair here) is below that over the first 25 */
+    double first = 0, last = 0;
+    for (int n = 0; n < 25; n++) {
+        first = fmax(first, fabs(sn[N1 + n]));
+        last = fmax(last, fabs(sn[NPER - n]));
+    }
+    LF_CHECK(t->stable == (last < first));
+}
+
 /* Trim at 5 Hz for a requested speed and climb rate, solving for frequency and
  * theta_a; Floquet; re-simulation by the flight simulator; a long simulation
  * at the trimmed parameters settles to the same cycle means. */
@@ -219,10 +313,7 @@ static void test_trim(void)
     LF_CHECK_NEAR(t.mean_speed_m_s, 10.5, 1e-8);
     LF_CHECK_NEAR(t.mean_climb_m_s, -1.3, 1e-8);
     LF_CHECK(t.nmult == t.nstates && t.nmult >= 4);
-    LF_CHECK(t.stable == (t.max_abs_multiplier < 1.0));
-    if (t.stable) {
-        LF_CHECK(t.verify_drift < 1e-6);
-    }
+    LF_CHECK(t.verify_drift < 1e-6);
     printf("trim: %s\n      mean alpha %.4f deg, |mu| max %.6f, drift over %d periods %.2e\n",
            t.reason, t.mean_alpha_rad * 180 / PI, t.max_abs_multiplier, g_m.trim.verify_periods,
            t.verify_drift);
@@ -258,6 +349,7 @@ static void test_trim(void)
                     fmax(fabs(r.flight.final[5] - q), fabs(r.flight.final[4] - th)));
     LF_CHECK(d < 1e-6);
     printf("trim re-simulated by the flight simulator for 20 periods: state returns to %.2e\n", d);
+    check_multipliers(&t, sim);
     /* a long simulation from a disturbed state at the trimmed parameters settles to the orbit */
     const char *lng[] = {"flight.mass_kg=0.066",
                          "flight.pitch_inertia_kg_m2=1.2e-4",
@@ -293,9 +385,7 @@ static void test_trim_level(void)
     LF_CHECK(t.found && t.residual < 1e-8);
     LF_CHECK_NEAR(t.mean_climb_m_s, 0.0, 1e-8);
     LF_CHECK_NEAR(t.mean_speed_m_s, 8.0, 1e-8);
-    if (t.stable) {
-        LF_CHECK(t.verify_drift < 1e-6);
-    }
+    LF_CHECK(t.verify_drift < 1e-6);
     printf("trim, level: %s\n", t.reason);
 }
 
