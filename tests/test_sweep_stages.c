@@ -3,7 +3,9 @@
  * same bits as the stage run once on a fresh model configured through the
  * configuration system's own `--set` path (so the overrides, their unit
  * spellings and the metric mapping are right), and 1 and 2 threads give
- * identical results (the stages share no mutable state). */
+ * identical results (the stages share no mutable state). Every case must run
+ * (status ok) and the axes must change the results, so that a sweep whose
+ * cases all fail, or all give the same numbers, cannot pass. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -73,6 +75,20 @@ static void fresh_case(const lf_sweep *s, const char *const *sets, long i, lf_mo
     }
 }
 
+/* Number of distinct values of metric @p k over the @p n cases (NaN counts as one value). */
+static int distinct(const double *met, long n, int nmetrics, int k)
+{
+    int count = 0;
+    for (long i = 0; i < n; i++) {
+        int seen = 0;
+        for (long j = 0; j < i; j++) {
+            seen |= same(met[i * nmetrics + k], met[j * nmetrics + k]);
+        }
+        count += !seen;
+    }
+    return count;
+}
+
 static void compare_threads(const lf_sweep *s, const lf_case_eval *ev, run r1, run r2)
 {
     long n = lf_sweep_ncases(s);
@@ -112,6 +128,8 @@ static void test_aero(void)
     }
     LF_CHECK(all_ok);
     LF_CHECK(match);
+    LF_CHECK(lf_sweep_ncases(s) == 6);
+    LF_CHECK(distinct(r1.met, lf_sweep_ncases(s), ev.nmetrics, 0) == 6); /* mean lift */
     LF_CHECK(strcmp(ev.metrics[ev.headline], "mean_lift_N") == 0);
     free(r1.res), free(r1.met), free(r2.res), free(r2.met);
     lf_sweep_free(s);
@@ -128,7 +146,8 @@ static void test_leap(void)
     lf_sweep *s = make(LF_SWEEP_STAGE_LEAP, sets, specs, &ev, base);
     run r1 = run_all(s, &ev, 1), r2 = run_all(s, &ev, 2);
     compare_threads(s, &ev, r1, r2);
-    int match = 1;
+    int match = 1, all_lifted = 1;
+    double speed[2] = {NAN, NAN};
     for (long i = 0; i < lf_sweep_ncases(s); i++) {
         fresh_case(s, sets, i, m);
         lf_leap_opts o;
@@ -137,6 +156,10 @@ static void test_leap(void)
         lf_error err;
         lf_status st = lf_leap_run(&m->leg, &m->body, &m->spring, &m->leap, &o, &lr, &err);
         match &= st == r1.res[i].status;
+        all_lifted &= st == LF_OK && lr.lifted_off;
+        if (st == LF_OK && i < 2) {
+            speed[i] = lr.liftoff_speed_m_s;
+        }
         if (st == LF_OK) {
             const double *v = r1.met + i * ev.nmetrics;
             match &= v[0] == lr.lifted_off;
@@ -147,6 +170,9 @@ static void test_leap(void)
         }
     }
     LF_CHECK(match);
+    /* both windups lift off, and the spring wound further stores more energy: faster */
+    LF_CHECK(lf_sweep_ncases(s) == 2 && all_lifted);
+    LF_CHECK(speed[1] > speed[0]);
     free(r1.res), free(r1.met), free(r2.res), free(r2.met);
     lf_sweep_free(s);
     free(base);
@@ -165,7 +191,7 @@ static void test_pipeline(lf_sweep_stage stage)
     lf_sweep *s = make(stage, sets, specs, &ev, base);
     run r1 = run_all(s, &ev, 1), r2 = run_all(s, &ev, 2);
     compare_threads(s, &ev, r1, r2);
-    int off = stage == LF_SWEEP_STAGE_FULL ? 5 : 0, match = 1;
+    int off = stage == LF_SWEEP_STAGE_FULL ? 5 : 0, match = 1, all_ok = 1;
     for (long i = 0; i < lf_sweep_ncases(s); i++) {
         fresh_case(s, sets, i, m);
         if (stage == LF_SWEEP_STAGE_FLIGHT && m->flight.start == LF_START_LEAP) {
@@ -176,6 +202,7 @@ static void test_pipeline(lf_sweep_stage stage)
         lf_error_clear(&err);
         lf_status st = lf_pipeline_run(m, NULL, &pr, &err);
         match &= st == r1.res[i].status;
+        all_ok &= st == LF_OK && pr.flight.outcome != LF_OUT_NO_LIFTOFF;
         const double *v = r1.met + i * ev.nmetrics + off;
         if (st == LF_OK) {
             match &= v[0] == pr.flight.outcome && v[1] == pr.flight.steady.reached;
@@ -187,6 +214,9 @@ static void test_pipeline(lf_sweep_stage stage)
         }
     }
     LF_CHECK(match);
+    /* every case flew, and the four (frequency, theta_a) cases flew four different ranges */
+    LF_CHECK(lf_sweep_ncases(s) == 4 && all_ok);
+    LF_CHECK(distinct(r1.met + off, lf_sweep_ncases(s), ev.nmetrics, 10) == 4);
     LF_CHECK(strcmp(ev.metrics[ev.headline], "steady_climb_rate_m_s") == 0);
     free(r1.res), free(r1.met), free(r2.res), free(r2.met);
     lf_sweep_free(s);
