@@ -35,13 +35,16 @@ else
 fi
 [ -s "$tmp/public" ] || { echo "symbol policy: no lf_ name in the public headers" >&2; exit 1; }
 
+declare -A public=()
+while read -r sym; do public[$sym]=1; done < "$tmp/public"
+
 # $1: label, then the symbol names on stdin; $2: extended regex of allowed non-public names.
 check() {
   local label=$1 allowed=$2 n=0 sym
   while read -r sym; do
     n=$((n + 1))
     case $sym in
-      lf_*) grep -qxF "$sym" "$tmp/public" || bad "$label: $sym is lf_ but not declared in include/leapflap/" ;;
+      lf_*) [ -n "${public[$sym]:-}" ] || bad "$label: $sym is lf_ but not declared in include/leapflap/" ;;
       *) [[ $sym =~ ^($allowed)$ ]] || bad "$label: $sym is outside the policy" ;;
     esac
   done
