@@ -9,11 +9,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 cat > "$tmp/bad.c" <<'C'
-int fl_outside_policy(void);
+int gtk_outside_policy(void);
 int lf_not_in_a_header(void);
 int lfi_aero_exported(void);
 int lfi_nostage_helper(void);
-int fl_outside_policy(void) { return 1; }
+int gtk_outside_policy(void) { return 1; }
 int lf_not_in_a_header(void) { return 2; }
 int lfi_aero_exported(void) { return 3; }
 int lfi_nostage_helper(void) { return 4; }
@@ -26,11 +26,11 @@ rc=$?
 cat "$tmp/err"
 fail=0
 [ "$rc" -eq 1 ] || { echo "selftest: check_symbols.sh returned $rc, want 1" >&2; fail=1; }
-for want in "libbad.a: fl_outside_policy is outside the policy" \
+for want in "libbad.a: gtk_outside_policy is outside the policy" \
             "libbad.a: lf_not_in_a_header is lf_ but not declared" \
             "libbad.a: lfi_nostage_helper is outside the policy" \
             "libbad.so: lfi_aero_exported is outside the policy" \
-            "libbad.so: fl_outside_policy is outside the policy"; do
+            "libbad.so: gtk_outside_policy is outside the policy"; do
   grep -qF "$want" "$tmp/err" || { echo "selftest: no message '$want'" >&2; fail=1; }
 done
 if grep -qF "lfi_aero_exported is outside" <(grep libbad.a "$tmp/err"); then
