@@ -43,6 +43,7 @@ check() {
   local label=$1 allowed=$2 n=0 sym
   while read -r sym; do
     n=$((n + 1))
+    sym=${sym#__odr_asan.} # AddressSanitizer's one-definition-rule marker of a global
     case $sym in
       lf_*) [ -n "${public[$sym]:-}" ] || bad "$label: $sym is lf_ but not declared in include/leapflap/" ;;
       *) [[ $sym =~ ^($allowed)$ ]] || bad "$label: $sym is outside the policy" ;;
@@ -60,8 +61,11 @@ check "$shared" 'a^' < "$tmp/so.sym"
 "$nm" -g --defined-only "$static" > "$tmp/a.nm" || { bad "nm failed on $static"; exit 1; }
 awk 'NF >= 3 {print $3}' "$tmp/a.nm" | sort -u > "$tmp/a.sym"
 check "$static" "lfi_($stages)_[A-Za-z0-9_]+" < "$tmp/a.sym"
-# The command-line tool's objects (OpenMP names a critical section .gomp_critical_user_NAME).
+# The command-line tool's objects (OpenMP names a critical section .gomp_critical_user_NAME;
+# the sanitizer build's cli/plot.c defines LeakSanitizer's hook, whose name is the runtime's).
 "$nm" -g --defined-only "$@" > "$tmp/cli.nm" || { bad "nm failed on the CLI objects"; exit 1; }
 awk 'NF >= 3 {print $3}' "$tmp/cli.nm" | sort -u > "$tmp/cli.sym"
-check "CLI objects" 'main|cli_[A-Za-z0-9_]+|\.gomp_critical_user_cli_[A-Za-z0-9_]+' < "$tmp/cli.sym"
+check "CLI objects" \
+  'main|cli_[A-Za-z0-9_]+|\.gomp_critical_user_cli_[A-Za-z0-9_]+|__(a|l|ub)san_default_(options|suppressions)' \
+  < "$tmp/cli.sym"
 exit $fail
