@@ -165,8 +165,9 @@ void lfi_optim_evaluate(lfi_optim_start *w, const double *u)
                              viol,
                              ctx.cached != 0,
                              w->found && w->feasible ? w->best_f : NAN};
-#pragma omp critical(lf_opt_observe)
+        omp_set_lock(w->observe_lock);
         p->observe(&rec, p->observe_user);
+        omp_unset_lock(w->observe_lock);
     }
 }
 
@@ -308,9 +309,12 @@ lf_status lf_opt_run(const lf_opt_problem *p, const lf_opt_settings *s, const do
         free(sts);
         return lf_error_set(err, LF_ENOMEM, "optimize: out of memory for %d starts", nstarts);
     }
+    omp_lock_t observe_lock;
+    omp_init_lock(&observe_lock);
     for (int j = 0; j < nstarts; j++) {
         w[j].p = p;
         w[j].s = s;
+        w[j].observe_lock = &observe_lock;
         w[j].index = j;
         w[j].seed = lf_opt_start_seed(s->seed, j);
         for (int i = 0; i < p->n; i++) {
@@ -379,6 +383,7 @@ lf_status lf_opt_run(const lf_opt_problem *p, const lf_opt_settings *s, const do
             memcpy(per_start, res, (size_t)nstarts * sizeof *res);
         }
     }
+    omp_destroy_lock(&observe_lock);
     free(w);
     free(res);
     free(errs);

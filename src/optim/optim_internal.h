@@ -6,11 +6,14 @@
 
 #include "leapflap/optim.h"
 
+#include <omp.h>
+
 /* One start: its problem, its cache of the last point and its best point.
  * Owned by one thread while the start runs. */
 typedef struct lfi_optim_start {
     const lf_opt_problem *p;
     const lf_opt_settings *s;
+    omp_lock_t *observe_lock; /* the run's lock around p->observe (shared by its starts) */
     int index;
     uint64_t seed;
     double u0[LF_OPT_MAX_VARS]; /* the start point, scaled to [0, 1] */
