@@ -713,6 +713,74 @@ static int touchdown(run_state *rs, double t, double *y)
     return 0;
 }
 
+/* The cycle tracker of one run: where the current averaging cycle began (its time and
+ * base states), where it ends (the next flap-cycle completion while the drive runs,
+ * windows of steady_window_s before it starts), whether it was spent wholly in the air or
+ * wholly on the ground, and the history of cycle means the steady-state and stall
+ * criteria look at. */
+typedef struct cyc_track {
+    const lfi_flight_drive *d;
+    const lf_flight_def *fd;
+    int active;                  /* the drive flaps at all */
+    long kcyc;                   /* drive cycles completed up to tb_next */
+    double tb_prev;              /* start of the current cycle, s */
+    double tb_next;              /* its end, s */
+    double yb[LFI_FLIGHT_NBASE]; /* base states at tb_prev */
+    int cycle_air;               /* the cycle has been spent in the air so far */
+    int cycle_ground;            /* ... on the ground */
+    cyc_ring ring;               /* the last cycle means */
+    int alpha_count;             /* consecutive cycles beyond the stall angle of attack */
+    long ncycles;                /* cycles closed */
+} cyc_track;
+
+static void cyc_track_init(cyc_track *ct, const lfi_flight_sim *sim, const lfi_flight_drive *d,
+                           int active, double t, const double *y)
+{
+    const lf_flight_def *fd = sim->s.fd;
+    memset(ct, 0, sizeof *ct);
+    ct->d = d;
+    ct->fd = fd;
+    ct->active = active;
+    ct->kcyc = 0;
+    ct->tb_prev = ct->tb_next = t;
+    memcpy(ct->yb, y, sizeof ct->yb);
+    ct->cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR;
+    ct->cycle_ground = !ct->cycle_air;
+    ct->ring.cap =
+        fd->steady_cycles < LFI_FLIGHT_RING_MAX ? fd->steady_cycles : LFI_FLIGHT_RING_MAX;
+    ct->alpha_count = 0;
+    ct->ncycles = 0;
+}
+
+static void cyc_next_boundary(cyc_track *ct);
+
+/* Close the cycle at t (state y, contact mode) and begin the next one. */
+static void cyc_begin(cyc_track *ct, double t, const double *y, int mode)
+{
+    ct->tb_prev = t;
+    memcpy(ct->yb, y, sizeof ct->yb);
+    ct->cycle_air = mode == LFI_FLIGHT_MODE_AIR;
+    ct->cycle_ground = !ct->cycle_air;
+    cyc_next_boundary(ct);
+}
+
+/* The end of the cycle that starts at ct->tb_prev. */
+static void cyc_next_boundary(cyc_track *ct)
+{
+    const lfi_flight_drive *d = ct->d;
+    if (ct->active && ct->tb_prev >= d->t0_s - 1e-12) {
+        do {
+            ct->kcyc++;
+            ct->tb_next = lfi_flight_drive_cycle_time(d, ct->kcyc);
+        } while (ct->tb_next <= ct->tb_prev + 1e-9);
+    } else {
+        ct->tb_next = ct->tb_prev + ct->fd->steady_window_s;
+        if (ct->active && ct->tb_next > d->t0_s) {
+            ct->tb_next = d->t0_s;
+        }
+    }
+}
+
 lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_run_opts *o,
                              lf_flight_result *r, lf_error *err)
 {
@@ -784,38 +852,13 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     double breaks[2] = {active ? d->t0_s : INFINITY,
                         active && d->schedule == LF_DRIVE_RAMP ? d->t0_s + d->ramp_s : INFINITY};
     double brk_set = NAN;
-    long kcyc = 0;
-    double tb_prev = t, tb_next = t;
-    double yb[LFI_FLIGHT_NBASE];
-    memcpy(yb, y, sizeof yb);
-    int cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR, cycle_ground = !cycle_air;
-    cyc_ring ring = {
-        0,   fd->steady_cycles < LFI_FLIGHT_RING_MAX ? fd->steady_cycles : LFI_FLIGHT_RING_MAX,
-        0,   {0},
-        {0}, {0}};
-    int alpha_count = 0;
-    long ncycles = 0;
+    cyc_track ct;
+    cyc_track_init(&ct, sim, d, active, t, y);
     int same_t_events = 0;
     double last_event_t = -INFINITY;
     lf_status st = LF_OK;
 
-    /* cycle boundaries: flap cycles while the drive runs, windows of
-     * steady_window_s before it starts */
-#define LFI_FLIGHT_NEXT_BOUNDARY()                                                                 \
-    do {                                                                                           \
-        if (active && tb_prev >= d->t0_s - 1e-12) {                                                \
-            do {                                                                                   \
-                kcyc++;                                                                            \
-                tb_next = lfi_flight_drive_cycle_time(d, kcyc);                                    \
-            } while (tb_next <= tb_prev + 1e-9);                                                   \
-        } else {                                                                                   \
-            tb_next = tb_prev + fd->steady_window_s;                                               \
-            if (active && tb_next > d->t0_s) {                                                     \
-                tb_next = d->t0_s;                                                                 \
-            }                                                                                      \
-        }                                                                                          \
-    } while (0)
-    LFI_FLIGHT_NEXT_BOUNDARY();
+    cyc_next_boundary(&ct);
 
     while (!rs.done) {
         if (next_sample <= t + 1e-12) {
@@ -826,7 +869,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
         if (t >= t_end) {
             break;
         }
-        double target = fmin(fmin(next_sample, tb_next), t_end);
+        double target = fmin(fmin(next_sample, ct.tb_next), t_end);
         double brk = INFINITY;
         for (int i = 0; i < 2; i++) {
             if (breaks[i] > t + 1e-12 && breaks[i] < brk) {
@@ -860,9 +903,9 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
         }
         t = tr;
         if (sim->mode == LFI_FLIGHT_MODE_AIR) {
-            cycle_ground = 0;
+            ct.cycle_ground = 0;
         } else {
-            cycle_air = 0;
+            ct.cycle_air = 0;
         }
         r->max_z_m = fmax(r->max_z_m, y[LFI_FLIGHT_Z]);
         if (sim->mode == LFI_FLIGHT_MODE_AIR &&
@@ -926,9 +969,9 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             }
             if (handled) {
                 if (sim->mode == LFI_FLIGHT_MODE_AIR) {
-                    cycle_ground = 0;
+                    ct.cycle_ground = 0;
                 } else {
-                    cycle_air = 0;
+                    ct.cycle_air = 0;
                 }
             }
             /* restart also after a crossing that changes nothing (e.g. the height rising
@@ -950,25 +993,25 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             }
             brk_set = NAN;
         }
-        if (t >= tb_next - 1e-12) {
-            double T = t - tb_prev;
-            double Um = (y[LFI_FLIGHT_IU] - yb[LFI_FLIGHT_IU]) / T;
-            double Vm = (y[LFI_FLIGHT_Z] - yb[LFI_FLIGHT_Z]) / T;
-            double Xm = (y[LFI_FLIGHT_X] - yb[LFI_FLIGHT_X]) / T;
-            double Am = (y[LFI_FLIGHT_IAL] - yb[LFI_FLIGHT_IAL]) / T;
-            double carry = W > 0 ? (y[LFI_FLIGHT_IFZ] - yb[LFI_FLIGHT_IFZ]) / T / W : 0.0;
-            r->max_carry_fraction = ncycles++ ? fmax(r->max_carry_fraction, carry) : carry;
+        if (t >= ct.tb_next - 1e-12) {
+            double T = t - ct.tb_prev;
+            double Um = (y[LFI_FLIGHT_IU] - ct.yb[LFI_FLIGHT_IU]) / T;
+            double Vm = (y[LFI_FLIGHT_Z] - ct.yb[LFI_FLIGHT_Z]) / T;
+            double Xm = (y[LFI_FLIGHT_X] - ct.yb[LFI_FLIGHT_X]) / T;
+            double Am = (y[LFI_FLIGHT_IAL] - ct.yb[LFI_FLIGHT_IAL]) / T;
+            double carry = W > 0 ? (y[LFI_FLIGHT_IFZ] - ct.yb[LFI_FLIGHT_IFZ]) / T / W : 0.0;
+            r->max_carry_fraction = ct.ncycles++ ? fmax(r->max_carry_fraction, carry) : carry;
             if (carry >= 1.0 && r->carry_time_s < 0) {
                 r->carry_time_s = t;
             }
             r->last_speed_m_s = Um;
             r->last_climb_m_s = Vm;
-            int whole_air = cycle_air && sim->mode == LFI_FLIGHT_MODE_AIR;
-            int whole_ground = cycle_ground && sim->mode != LFI_FLIGHT_MODE_AIR;
+            int whole_air = ct.cycle_air && sim->mode == LFI_FLIGHT_MODE_AIR;
+            int whole_ground = ct.cycle_ground && sim->mode != LFI_FLIGHT_MODE_AIR;
             if (whole_air || whole_ground) {
-                ring_push(&ring, Um, Vm, Xm);
+                ring_push(&ct.ring, Um, Vm, Xm);
             } else {
-                ring.n = ring.head = 0;
+                ct.ring.n = ct.ring.head = 0;
             }
             if (whole_air && rs.airborne) {
                 if (Um < fd->stall_speed_m_s) {
@@ -984,27 +1027,27 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                            Um, fd->speed_limit_m_s, t);
                     rs.done = 1;
                 }
-                alpha_count = fabs(Am) > fd->stall_alpha_rad ? alpha_count + 1 : 0;
-                if (!rs.done && alpha_count >= fd->steady_cycles) {
+                ct.alpha_count = fabs(Am) > fd->stall_alpha_rad ? ct.alpha_count + 1 : 0;
+                if (!rs.done && ct.alpha_count >= fd->steady_cycles) {
                     finish(r, LF_OUT_STALL, t,
                            "stalled: the cycle-mean body angle of attack stayed beyond %.0f deg "
                            "(%.1f deg) for %d cycles, until t = %.3f s",
                            fd->stall_alpha_rad * 180 / LFI_FLIGHT_PI, Am * 180 / LFI_FLIGHT_PI,
-                           alpha_count, t);
+                           ct.alpha_count, t);
                     rs.done = 1;
                 }
             }
-            if (!rs.done && ring.n >= ring.cap) {
-                int settled = spread(ring.U, ring.n) <= fd->steady_tol_m_s &&
-                              spread(ring.V, ring.n) <= fd->steady_tol_m_s;
+            if (!rs.done && ct.ring.n >= ct.ring.cap) {
+                int settled = spread(ct.ring.U, ct.ring.n) <= fd->steady_tol_m_s &&
+                              spread(ct.ring.V, ct.ring.n) <= fd->steady_tol_m_s;
                 if (settled && whole_air && rs.airborne && !rs.recorded) {
                     if (!r->steady.reached) {
                         r->steady.reached = 1;
                         r->steady.time_s = t;
                     }
-                    r->steady.speed_m_s = mean_of(ring.U, ring.n);
-                    r->steady.climb_rate_m_s = mean_of(ring.V, ring.n);
-                    r->steady.vx_m_s = mean_of(ring.X, ring.n);
+                    r->steady.speed_m_s = mean_of(ct.ring.U, ct.ring.n);
+                    r->steady.climb_rate_m_s = mean_of(ct.ring.V, ct.ring.n);
+                    r->steady.vx_m_s = mean_of(ct.ring.X, ct.ring.n);
                     r->steady.path_angle_rad = atan2(r->steady.climb_rate_m_s, r->steady.vx_m_s);
                     if (o->stop_at_steady) {
                         rs.done = 1;
@@ -1013,24 +1056,19 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                     finish(r, LF_OUT_NO_LIFTOFF, t,
                            "no lift-off: on the ground, steady over %d cycles until t = %.3f s; "
                            "the wings carry at most %.1f %% of the weight (cycle mean)",
-                           ring.n, t, 100.0 * r->max_carry_fraction);
+                           ct.ring.n, t, 100.0 * r->max_carry_fraction);
                     rs.done = 1;
                 } else if (settled && whole_ground && rs.recorded &&
                            sim->mode == LFI_FLIGHT_MODE_SIT) {
                     rs.done = 1; /* at rest after the touchdown */
                 }
             }
-            tb_prev = t;
-            memcpy(yb, y, sizeof yb);
-            cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR;
-            cycle_ground = !cycle_air;
-            LFI_FLIGHT_NEXT_BOUNDARY();
+            cyc_begin(&ct, t, y, sim->mode);
             if (rs.done && rs.last_sample_t < t) {
                 push_sample(&rs, t, y);
             }
         }
     }
-#undef LFI_FLIGHT_NEXT_BOUNDARY
     lfi_ode_stats(ode, &r->nsteps, &r->nrhs);
     lfi_ode_free(ode);
     if (st != LF_OK) {
