@@ -124,7 +124,7 @@ int cli_cmd_fly(int argc, char **argv)
         free(smp);
         return CLI_EXIT_USAGE;
     }
-    if (cli_fo_write_csv(&o, "fly.csv", smp, r.nsamples) != 0) {
+    if (cli_fo_write_csv_control(&o, "fly.csv", smp, r.nsamples, m.control.enabled) != 0) {
         free(smp);
         return CLI_EXIT_FAIL;
     }

@@ -47,23 +47,39 @@ int cli_fo_load_model(const cli_opts *o, struct lf_model *m, lf_config *cfg)
 
 int cli_fo_write_csv(const cli_opts *o, const char *name, const lf_flight_sample *s, size_t n)
 {
+    return cli_fo_write_csv_control(o, name, s, n, 0);
+}
+
+int cli_fo_write_csv_control(const cli_opts *o, const char *name, const lf_flight_sample *s,
+                             size_t n, int control)
+{
     cli_outfile *f = cli_out_open(o->outdir, name);
     if (!f) {
         return -1;
     }
     FILE *fp = cli_out_fp(f);
-    fprintf(fp, "t_s,phase,x_m,z_m,u_m_s,w_m_s,pitch_rad,q_rad_s,vx_m_s,vz_m_s,airspeed_m_s,"
-                "alpha_rad,lift_N,thrust_N,aero_fx_N,aero_fz_N,tail_lift_N,leg_fx_N,leg_fz_N,"
-                "frequency_hz,beta_rad,theta_a_rad,power_W\n");
+    fprintf(fp,
+            "t_s,phase,x_m,z_m,u_m_s,w_m_s,pitch_rad,q_rad_s,vx_m_s,vz_m_s,airspeed_m_s,"
+            "alpha_rad,lift_N,thrust_N,aero_fx_N,aero_fz_N,tail_lift_N,leg_fx_N,leg_fz_N,"
+            "frequency_hz,beta_rad,theta_a_rad,power_W%s\n",
+            control ? ",elevator_rad,elevator_cmd_rad,elevator_rate_rad_s,frequency_cmd_hz,"
+                      "frequency_rate_hz_s,elec_power_W,control_mode"
+                    : "");
     for (size_t i = 0; i < n; i++) {
         const lf_flight_sample *q = &s[i];
         fprintf(fp,
                 "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
                 q->t_s, k_phase[q->phase & 3], q->x_m, q->z_m, q->u_m_s, q->w_m_s, q->pitch_rad,
                 q->q_rad_s, q->vx_m_s, q->vz_m_s, q->airspeed_m_s, q->alpha_rad, q->lift_N,
                 q->thrust_N, q->aero_fx_N, q->aero_fz_N, q->tail_lift_N, q->leg_fx_N, q->leg_fz_N,
                 q->frequency_hz, q->beta_rad, q->theta_a_rad, q->power_W);
+        if (control) {
+            fprintf(fp, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d", q->elevator_rad, q->elevator_cmd_rad,
+                    q->elevator_rate_rad_s, q->frequency_cmd_hz, q->frequency_rate_hz_s,
+                    q->elec_power_W, q->control_mode);
+        }
+        fputc('\n', fp);
     }
     return cli_out_commit(f);
 }
@@ -222,6 +238,31 @@ void cli_fo_json_flight(cli_json *j, const lf_pipeline_result *r)
     cli_json_num(e, "work_aero_J", f->work_aero_J);
     cli_json_num(e, "work_ground_J", f->work_ground_J);
     cli_json_int(j, "touchdowns", f->touchdowns);
+    if (f->control.enabled) {
+        const lf_flight_control *c = &f->control;
+        cli_json *k = cli_json_child(j, "control");
+        if (c->engage_time_s >= 0) {
+            cli_json_num(k, "engage_time_s", c->engage_time_s);
+        } else {
+            cli_json_null(k, "engage_time_s");
+        }
+        cli_json_int(k, "updates", c->updates);
+        cli_json_num(k, "elevator_min_deg", c->elevator_min_rad * 57.29577951308232);
+        cli_json_num(k, "elevator_max_deg", c->elevator_max_rad * 57.29577951308232);
+        cli_json_num(k, "max_elevator_rate_deg_s",
+                     c->max_abs_elevator_rate_rad_s * 57.29577951308232);
+        cli_json_num(k, "frequency_min_hz", c->frequency_min_hz);
+        cli_json_num(k, "frequency_max_hz", c->frequency_max_hz);
+        cli_json_num(k, "max_frequency_rate_hz_s", c->max_abs_frequency_rate_hz_s);
+        cli_json_num(k, "max_cycle_elec_power_W", c->max_cycle_elec_power_W);
+        cli_json_num(k, "elec_energy_J", c->elec_energy_J);
+        cli_json *l = cli_json_child(k, "time_at_limit_s");
+        cli_json_num(l, "elevator_travel", c->time_elevator_travel_s);
+        cli_json_num(l, "elevator_rate", c->time_elevator_rate_s);
+        cli_json_num(l, "frequency_max", c->time_frequency_max_s);
+        cli_json_num(l, "power", c->time_power_limit_s);
+        cli_json_num(l, "frequency_rate", c->time_frequency_rate_s);
+    }
 }
 
 size_t cli_fo_samples_capacity(const struct lf_model *m, double dt_s)

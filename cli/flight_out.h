@@ -22,6 +22,9 @@ int cli_fo_load_model(const cli_opts *o, struct lf_model *m, lf_config *cfg);
 
 /* Write the samples as DIR/NAME (CSV, SI units, one row per sample). 0 or -1. */
 int cli_fo_write_csv(const cli_opts *o, const char *name, const lf_flight_sample *s, size_t n);
+/* The same with the actuator columns of [control] appended when @p control is set. */
+int cli_fo_write_csv_control(const cli_opts *o, const char *name, const lf_flight_sample *s,
+                             size_t n, int control);
 
 /* Figures PREFIX_displacement.svg (height, distance, lift over time),
  * PREFIX_speed.svg (airspeed, climb rate) and, when the samples hold a

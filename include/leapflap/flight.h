@@ -241,6 +241,14 @@ typedef struct lf_flight_sample {
     double theta_a_rad;          /**< flapping-axis pitch relative to the wind, as the wings saw */
     double power_W;              /**< aerodynamic input power of the wings */
     int phase;                   /**< ::lf_flight_phase */
+    /* [control] enabled only (0 otherwise) */
+    double elevator_rad;        /**< elevator deflection (tail incidence - [tail] incidence) */
+    double elevator_cmd_rad;    /**< elevator command held */
+    double elevator_rate_rad_s; /**< elevator rate */
+    double frequency_cmd_hz;    /**< frequency command held (after its limits) */
+    double frequency_rate_hz_s; /**< rate of the flapping frequency */
+    double elec_power_W;        /**< electrical power, max(wing power, 0) / drive efficiency */
+    int control_mode;           /**< 0 launch (open loop), 1 loops engaged */
 } lf_flight_sample;
 
 /** Outcome of a flight. */
@@ -267,6 +275,24 @@ typedef struct lf_flight_steady {
     double time_s;         /**< instant the criterion was met */
 } lf_flight_steady;
 
+/** Actuator use of a controlled flight ([control] enabled; zero otherwise). */
+typedef struct lf_flight_control {
+    int enabled;
+    double engage_time_s;                      /**< loops engaged (-1: never) */
+    long updates;                              /**< controller updates (one per flap cycle) */
+    double time_elevator_travel_s;             /**< elevator command held at its travel limit */
+    double time_elevator_rate_s;               /**< elevator servo at its rate limit */
+    double time_frequency_max_s;               /**< frequency command held at frequency_max_hz */
+    double time_power_limit_s;                 /**< frequency command held at the power limit */
+    double time_frequency_rate_s;              /**< motor at its spin-up rate limit */
+    double elevator_min_rad, elevator_max_rad; /**< range of the deflection flown */
+    double max_abs_elevator_rate_rad_s;        /**< at the samples and updates */
+    double frequency_min_hz, frequency_max_hz; /**< range of the frequency flown (airborne) */
+    double max_abs_frequency_rate_hz_s;
+    double max_cycle_elec_power_W; /**< largest cycle-mean electrical power */
+    double elec_energy_J;          /**< electrical energy drawn */
+} lf_flight_control;
+
 /** Result of one flight. */
 typedef struct lf_flight_result {
     int outcome;                        /**< ::lf_flight_outcome */
@@ -292,6 +318,7 @@ typedef struct lf_flight_result {
     long nsteps, nrhs;             /**< integrator statistics */
     size_t nsamples;               /**< samples written into the caller's buffer */
     size_t nsamples_total;         /**< samples produced (may exceed the buffer) */
+    lf_flight_control control;     /**< actuator use ([control] enabled) */
 } lf_flight_result;
 
 /** Options of a pipeline or flight run (the physics comes from the model). */

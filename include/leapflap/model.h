@@ -17,6 +17,7 @@
 #include "leapflap/config.h"
 /* stage headers (each stage adds its include here) */
 #include "leapflap/aero.h"
+#include "leapflap/control.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
 #include "leapflap/linkage.h"
@@ -42,6 +43,7 @@ typedef struct lf_model {
     lf_drive_def drive;        /* [drive] flapping schedule, theta_a mode (flight stage) */
     lf_trim_def trim;          /* [trim] periodic trim (flight stage) */
     lf_run_def run;            /* [run] the paper's cases of `leapflap run` (flight stage) */
+    lf_control_def control;    /* [control] actuators, sensors, controller (flight control) */
 } lf_model;
 
 /** Fill @p m with defaults and bind all its tables into @p cfg (initialised here). */

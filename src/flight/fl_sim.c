@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "leapflap/control.h"
 #include "ode/ode.h"
 
 _Static_assert(sizeof(lfi_flight_loads) % sizeof(double) == 0,
@@ -124,7 +125,47 @@ lf_status lfi_flight_sim_init(lfi_flight_sim *sim, const lfi_flight_setup *s, lf
     }
     sim->mode = LFI_FLIGHT_MODE_AIR;
     sim->slide_dir = 1;
+    sim->ic = sim->n;
+    sim->pend_t = sim->ctl_timer_t = INFINITY;
+    if (s->ctl) {
+        sim->n += FC_N;
+    }
     return LF_OK;
+}
+
+void lfi_flight_sim_actuator_rates(const lfi_flight_sim *sim, const double *y, double *elev_rate,
+                                   double *freq_rate, int *lim_e, int *lim_f)
+{
+    const lf_control_def *cd = sim->s.ctl;
+    double re = (sim->cli_cmd_elev_rad - y[sim->ic + FC_DE]) / cd->servo_tau_s;
+    double rf = (sim->cli_cmd_freq_hz - y[sim->ic + FC_F]) / cd->motor_tau_s;
+    int le = fabs(re) > cd->elevator_rate_rad_s, lf = fabs(rf) > cd->frequency_rate_hz_s;
+    *elev_rate = le ? copysign(cd->elevator_rate_rad_s, re) : re;
+    *freq_rate = lf ? copysign(cd->frequency_rate_hz_s, rf) : rf;
+    if (lim_e) {
+        *lim_e = le;
+    }
+    if (lim_f) {
+        *lim_f = lf;
+    }
+}
+
+void lfi_flight_sim_command(lfi_flight_sim *sim, double t, double elev_rad, double freq_hz,
+                            int at_travel, int at_fmax, int at_power)
+{
+    lf_flight_control *st = sim->cstats;
+    if (st && t > sim->cli_cmd_since_t) {
+        double dt = t - sim->cli_cmd_since_t;
+        st->time_elevator_travel_s += sim->cli_cmd_at_travel ? dt : 0.0;
+        st->time_frequency_max_s += sim->cli_cmd_at_fmax ? dt : 0.0;
+        st->time_power_limit_s += sim->cli_cmd_at_power ? dt : 0.0;
+    }
+    sim->cli_cmd_since_t = t;
+    sim->cli_cmd_elev_rad = elev_rad;
+    sim->cli_cmd_freq_hz = freq_hz;
+    sim->cli_cmd_at_travel = at_travel;
+    sim->cli_cmd_at_fmax = at_fmax;
+    sim->cli_cmd_at_power = at_power;
 }
 
 void lfi_flight_sim_free(lfi_flight_sim *sim)
@@ -152,7 +193,20 @@ static void wing_frame(const lfi_flight_sim *sim, double t, const double *y,
     const lf_flight_def *fd = s->fd;
     double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], q = y[LFI_FLIGHT_Q];
     double b, bd, bdd, fr, tph;
-    lfi_flight_drive_beta(&s->drive, s->wing, t, &b, &bd, &bdd, &fr, &tph);
+    if (s->ctl) {
+        /* the motor's frequency and the continuous flap phase: beta = B(phase) */
+        double fm = y[sim->ic + FC_F], ph = y[sim->ic + FC_PH], re, fdot;
+        lfi_flight_sim_actuator_rates(sim, y, &re, &fdot, NULL, NULL);
+        double B, B1, B2;
+        s->wing->flap(s->wing->ctx, ph, 1.0, &B, &B1, &B2);
+        b = B;
+        bd = B1 * fm;
+        bdd = B2 * fm * fm + B1 * fdot;
+        fr = fm > 1e-6 ? fm : 1e-6;
+        tph = ph / fr;
+    } else {
+        lfi_flight_drive_beta(&s->drive, s->wing, t, &b, &bd, &bdd, &fr, &tph);
+    }
     f->uh = u + q * fd->hinge_z_m;
     f->wh = w - q * fd->hinge_x_m;
     double del = s->theta_a_offset_rad;
@@ -253,7 +307,8 @@ static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, l
                 eps = td->downwash_factor * 2.0 * cl / (LFI_FLIGHT_PI * s->wing->aspect_ratio);
                 eps = fmax(-td->max_downwash_rad, fmin(td->max_downwash_rad, eps));
             }
-            double ae = at + s->tail_incidence_rad - eps;
+            double inc = s->ctl ? s->elevator_zero_rad + y[sim->ic + FC_DE] : s->tail_incidence_rad;
+            double ae = at + inc - eps;
             double cla = td->cla_per_rad > 0.0
                              ? td->cla_per_rad
                              : 2.0 * LFI_FLIGHT_PI * td->aspect_ratio / (td->aspect_ratio + 2.0);
@@ -400,6 +455,15 @@ int lfi_flight_sim_rhs(double t, const double *y, double *ydot, void *user)
     if (nw && !s->aero) {
         memset(ydot + LFI_FLIGHT_NBASE, 0, sizeof(double) * (size_t)nw);
     }
+    if (s->ctl) {
+        double *yc = ydot + sim->ic;
+        int le, lf;
+        lfi_flight_sim_actuator_rates(sim, y, &yc[FC_DE], &yc[FC_F], &le, &lf);
+        yc[FC_PH] = y[sim->ic + FC_F];
+        yc[FC_EEL] = fmax(L.wing.power_W, 0.0) / s->ctl->drive_efficiency;
+        yc[FC_TRE] = le;
+        yc[FC_TRF] = lf;
+    }
     return 0;
 }
 
@@ -448,7 +512,10 @@ int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double 
         tmp.nstates = 0; /* quasi-static separation: X = X0 */
         sim->s.wing = &tmp;
     }
+    const lf_control_def *ctl = sim->s.ctl;
+    sim->s.ctl = NULL; /* the stance: the drive of [drive] at the launch frequency */
     int rc = loads_at(sim, t, y, 0.0, L, NULL, 0);
+    sim->s.ctl = ctl;
     sim->s.wing = wm;
     sim->mode = mode;
     return rc;
@@ -505,6 +572,16 @@ void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_fl
         memset(&L, 0, sizeof L);
     }
     fill_sample(sim, t, y, &L, smp);
+    if (sim->s.ctl) {
+        const double *yc = y + sim->ic;
+        smp->elevator_rad = yc[FC_DE];
+        smp->elevator_cmd_rad = sim->cli_cmd_elev_rad;
+        smp->frequency_cmd_hz = sim->cli_cmd_freq_hz;
+        lfi_flight_sim_actuator_rates(sim, y, &smp->elevator_rate_rad_s, &smp->frequency_rate_hz_s,
+                                      NULL, NULL);
+        smp->elec_power_W = fmax(L.wing.power_W, 0.0) / sim->s.ctl->drive_efficiency;
+        smp->control_mode = sim->ctl_mode;
+    }
     if (sim->mode != LFI_FLIGHT_MODE_AIR) {
         smp->vz_m_s = 0.0;
         smp->leg_fx_N = L.friction_N;
@@ -518,6 +595,8 @@ void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_fl
 /* ---- events ---------------------------------------------------------------------- */
 
 #define LFI_FLIGHT_NROOTS 3
+/* with [control]: a fourth event, the flap phase reaching the next whole cycle */
+#define LFI_FLIGHT_NROOTS_MAX 4
 
 static int lfi_flight_roots(double t, const double *y, double *g, void *user)
 {
@@ -528,6 +607,9 @@ static int lfi_flight_roots(double t, const double *y, double *g, void *user)
         /* tumbling matters only with aerodynamics: a ballistic body may spin */
         g[1] = sim->s.aero ? fd->pitch_limit_rad - y[LFI_FLIGHT_TH] : 1.0;
         g[2] = sim->s.aero ? fd->pitch_limit_rad + y[LFI_FLIGHT_TH] : 1.0;
+        if (sim->s.ctl) {
+            g[3] = y[sim->ic + FC_PH] - sim->ph_next;
+        }
         return 0;
     }
     lfi_flight_loads L;
@@ -542,6 +624,9 @@ static int lfi_flight_roots(double t, const double *y, double *g, void *user)
         double muN = fd->friction * L.normal_N;
         g[1] = muN - L.fwx_N;
         g[2] = muN + L.fwx_N;
+    }
+    if (sim->s.ctl) {
+        g[3] = y[sim->ic + FC_PH] - sim->ph_next;
     }
     return 0;
 }
@@ -630,6 +715,23 @@ static void finish(lf_flight_result *r, int outcome, double t, const char *fmt, 
     va_start(ap, fmt);
     vsnprintf(r->reason, sizeof r->reason, fmt, ap);
     va_end(ap);
+}
+
+/* Actuator extremes of a controlled run at a state of the run. */
+static void track_actuators(const lfi_flight_sim *sim, const double *y, int airborne,
+                            lf_flight_control *c)
+{
+    double re, rf;
+    lfi_flight_sim_actuator_rates(sim, y, &re, &rf, NULL, NULL);
+    double de = y[sim->ic + FC_DE], f = y[sim->ic + FC_F];
+    c->elevator_min_rad = fmin(c->elevator_min_rad, de);
+    c->elevator_max_rad = fmax(c->elevator_max_rad, de);
+    c->max_abs_elevator_rate_rad_s = fmax(c->max_abs_elevator_rate_rad_s, fabs(re));
+    c->max_abs_frequency_rate_hz_s = fmax(c->max_abs_frequency_rate_hz_s, fabs(rf));
+    c->frequency_max_hz = fmax(c->frequency_max_hz, f);
+    if (airborne) {
+        c->frequency_min_hz = fmin(c->frequency_min_hz, f);
+    }
 }
 
 /* State of one run, beside the integrator. */
@@ -730,6 +832,8 @@ typedef struct cyc_track {
     int cycle_ground;            /* ... on the ground */
     cyc_ring ring;               /* the last cycle means */
     int alpha_count;             /* consecutive cycles beyond the stall angle of attack */
+    int phase_events;            /* [control]: flap cycles end at phase events, not at times */
+    int flapping;                /* [control]: the motor turns at the cycle's start */
     long ncycles;                /* cycles closed */
 } cyc_track;
 
@@ -768,6 +872,11 @@ static void cyc_begin(cyc_track *ct, double t, const double *y, int mode)
 static void cyc_next_boundary(cyc_track *ct)
 {
     const lfi_flight_drive *d = ct->d;
+    if (ct->phase_events) {
+        /* the flap phase's event ends a cycle; a window while the motor stands still */
+        ct->tb_next = ct->flapping ? INFINITY : ct->tb_prev + ct->fd->steady_window_s;
+        return;
+    }
     if (ct->active && ct->tb_prev >= d->t0_s - 1e-12) {
         do {
             ct->kcyc++;
@@ -788,8 +897,10 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     const lf_flight_def *fd = s->fd;
     const lfi_flight_drive *d = &s->drive;
     double W = s->mass_kg * s->g_m_s2;
-    int active = drive_active(d);
-    double f_max = active ? fmax(d->f_hz, d->f_a_hz) : 0.0;
+    const lf_control_def *cd = s->ctl;
+    /* with [control] the motor drives the flapping: cycles end at whole flap phases */
+    int active = cd ? 0 : drive_active(d);
+    double f_max = cd ? cd->frequency_max_hz : active ? fmax(d->f_hz, d->f_a_hz) : 0.0;
 
     memset(r, 0, sizeof *r);
     /* cycle means exist only once a flap cycle has been completed */
@@ -818,7 +929,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     oo.atol = fd->atol;
     oo.max_step = fd->max_step_s > 0 ? fd->max_step_s : (f_max > 0 ? 0.05 / f_max : 0.05);
     oo.max_steps = 500000;
-    oo.nroots = LFI_FLIGHT_NROOTS;
+    oo.nroots = cd ? LFI_FLIGHT_NROOTS_MAX : LFI_FLIGHT_NROOTS;
     oo.roots = lfi_flight_roots;
     oo.method = LFI_ODE_ADAMS;
     oo.iteration = LFI_ODE_FIXEDPOINT;
@@ -852,8 +963,29 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     double breaks[2] = {active ? d->t0_s : INFINITY,
                         active && d->schedule == LF_DRIVE_RAMP ? d->t0_s + d->ramp_s : INFINITY};
     double brk_set = NAN;
+    double eel_b = 0.0; /* electrical energy at the cycle's start ([control]) */
+    if (cd) {
+        lf_flight_control *c = &r->control;
+        c->enabled = 1;
+        c->engage_time_s = -1.0;
+        c->elevator_min_rad = c->elevator_max_rad = y[sim->ic + FC_DE];
+        c->frequency_min_hz = INFINITY;
+        c->frequency_max_hz = 0.0;
+        sim->cstats = c;
+        sim->cli_cmd_since_t = t;
+        sim->ph_next = floor(y[sim->ic + FC_PH]) + 1.0;
+        eel_b = y[sim->ic + FC_EEL];
+        if (s->hook.update && s->hook.update(s->hook.ctx, sim, t, y, LFI_FLIGHT_CTRL_START, 0.0)) {
+            lfi_ode_free(ode);
+            sim->cstats = NULL;
+            return lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
+                                "flight control at t = %.6g s: %s", t, sim->rhs_err.msg);
+        }
+    }
     cyc_track ct;
     cyc_track_init(&ct, sim, d, active, t, y);
+    ct.phase_events = cd != NULL;
+    ct.flapping = cd && y[sim->ic + FC_F] > 1e-3;
     int same_t_events = 0;
     double last_event_t = -INFINITY;
     lf_status st = LF_OK;
@@ -876,6 +1008,15 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                 brk = breaks[i];
             }
         }
+        if (cd) {
+            /* a scheduled command and the controller's timer are discontinuities too */
+            if (sim->pend_t > t + 1e-12 && sim->pend_t < brk) {
+                brk = sim->pend_t;
+            }
+            if (sim->ctl_timer_t > t + 1e-12 && sim->ctl_timer_t < brk) {
+                brk = sim->ctl_timer_t;
+            }
+        }
         if (brk < INFINITY && !(brk_set == brk)) {
             lfi_ode_set_stop_time(ode, brk, NULL); /* do not step across a drive discontinuity */
             brk_set = brk;
@@ -884,7 +1025,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             target = brk;
         }
         double tr = t;
-        int ev = -1, evs[LFI_FLIGHT_NROOTS] = {0, 0, 0};
+        int ev = -1, evs[LFI_FLIGHT_NROOTS_MAX] = {0, 0, 0, 0};
         st = lfi_ode_advance(ode, target, &tr, y, &ev, evs, err);
         if (st != LF_OK) {
             if (sim->rhs_failed) {
@@ -902,6 +1043,10 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             break;
         }
         t = tr;
+        if (cd) {
+            track_actuators(sim, y, rs.airborne, &r->control);
+        }
+        int phase_cycle = 0; /* [control]: the flap phase reached a whole cycle */
         if (sim->mode == LFI_FLIGHT_MODE_AIR) {
             ct.cycle_ground = 0;
         } else {
@@ -926,6 +1071,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             }
             last_event_t = t;
             int handled = 0, fail = 0;
+            phase_cycle = cd && evs[3] != 0;
             if (sim->mode == LFI_FLIGHT_MODE_AIR) {
                 if (evs[0] < 0) {
                     fail = touchdown(&rs, t, y);
@@ -974,27 +1120,56 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                     ct.cycle_air = 0;
                 }
             }
+            if (phase_cycle) {
+                ct.tb_next = t; /* close the cycle below, then the controller, then restart */
+            }
             /* restart also after a crossing that changes nothing (e.g. the height rising
              * back through the ground after a lift-off at a force's zero): CVODE refuses to
              * go on from a root whose function stays at zero, and a restart masks it */
-            st = lfi_ode_reinit(ode, t, y, err);
+            st = phase_cycle ? LF_OK : lfi_ode_reinit(ode, t, y, err);
             if (st != LF_OK) {
                 break;
             }
-            if (brk_set == brk) {
-                lfi_ode_set_stop_time(ode, brk, NULL);
+            if (!phase_cycle) {
+                if (brk_set == brk) {
+                    lfi_ode_set_stop_time(ode, brk, NULL);
+                }
+                continue;
             }
-            continue;
         }
-        if (brk < INFINITY && t >= brk - 1e-12) {
+        if (cd && !phase_cycle && brk < INFINITY && t >= brk - 1e-12) {
+            if (t >= sim->pend_t - 1e-12) {
+                sim->pend_t = INFINITY;
+                lfi_flight_sim_command(sim, t, sim->pend_elev_rad, sim->pend_freq_hz,
+                                       sim->pend_flags & 1, (sim->pend_flags >> 1) & 1,
+                                       (sim->pend_flags >> 2) & 1);
+            }
+            if (t >= sim->ctl_timer_t - 1e-12) {
+                sim->ctl_timer_t = INFINITY;
+                if (s->hook.update &&
+                    s->hook.update(s->hook.ctx, sim, t, y, LFI_FLIGHT_CTRL_TIMER, 0.0)) {
+                    st = lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
+                                      "flight control at t = %.6g s: %s", t, sim->rhs_err.msg);
+                    break;
+                }
+            }
+        }
+        if (!phase_cycle && brk < INFINITY && t >= brk - 1e-12) {
             st = lfi_ode_reinit(ode, t, y, err); /* restart across the drive discontinuity */
             if (st != LF_OK) {
                 break;
             }
             brk_set = NAN;
         }
+        double cycle_T = 0.0;
         if (t >= ct.tb_next - 1e-12) {
             double T = t - ct.tb_prev;
+            cycle_T = T;
+            if (cd && T > 0) {
+                double pel = (y[sim->ic + FC_EEL] - eel_b) / T;
+                r->control.max_cycle_elec_power_W = fmax(r->control.max_cycle_elec_power_W, pel);
+                eel_b = y[sim->ic + FC_EEL];
+            }
             double Um = (y[LFI_FLIGHT_IU] - ct.yb[LFI_FLIGHT_IU]) / T;
             double Vm = (y[LFI_FLIGHT_Z] - ct.yb[LFI_FLIGHT_Z]) / T;
             double Xm = (y[LFI_FLIGHT_X] - ct.yb[LFI_FLIGHT_X]) / T;
@@ -1063,14 +1238,46 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                     rs.done = 1; /* at rest after the touchdown */
                 }
             }
+            ct.flapping = cd && y[sim->ic + FC_F] > 1e-3;
             cyc_begin(&ct, t, y, sim->mode);
             if (rs.done && rs.last_sample_t < t) {
                 push_sample(&rs, t, y);
             }
         }
+        if (phase_cycle) {
+            sim->ph_next = floor(y[sim->ic + FC_PH] + 1e-9) + 1.0;
+            if (!rs.done) {
+                r->control.updates++;
+                if (s->hook.update &&
+                    s->hook.update(s->hook.ctx, sim, t, y, LFI_FLIGHT_CTRL_CYCLE, cycle_T)) {
+                    st = lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
+                                      "flight control at t = %.6g s: %s", t, sim->rhs_err.msg);
+                    break;
+                }
+            }
+            st = lfi_ode_reinit(ode, t, y, err);
+            if (st != LF_OK) {
+                break;
+            }
+            if (brk_set == brk) {
+                lfi_ode_set_stop_time(ode, brk, NULL);
+            }
+        }
     }
     lfi_ode_stats(ode, &r->nsteps, &r->nrhs);
     lfi_ode_free(ode);
+    if (cd) {
+        lfi_flight_sim_command(sim, t, sim->cli_cmd_elev_rad, sim->cli_cmd_freq_hz,
+                               sim->cli_cmd_at_travel, sim->cli_cmd_at_fmax,
+                               sim->cli_cmd_at_power); /* close the last hold */
+        r->control.time_elevator_rate_s = y[sim->ic + FC_TRE];
+        r->control.time_frequency_rate_s = y[sim->ic + FC_TRF];
+        r->control.elec_energy_J = y[sim->ic + FC_EEL];
+        if (!isfinite(r->control.frequency_min_hz)) {
+            r->control.frequency_min_hz = 0.0;
+        }
+        sim->cstats = NULL;
+    }
     if (st != LF_OK) {
         return st;
     }

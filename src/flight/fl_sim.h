@@ -75,6 +75,21 @@ void lfi_flight_drive_beta(const lfi_flight_drive *d, const lfi_flight_wingmodel
 struct lf_wing;
 void lfi_flight_wingmodel_from_wing(lfi_flight_wingmodel *wm, const struct lf_wing *w);
 
+struct lf_control_def;
+struct lfi_flight_sim;
+
+/* The controller's hook into a run ([control] enabled; src/control/): called at the run's
+ * start (LFI_FLIGHT_CTRL_START), at every flap-cycle boundary (the flap phase crossing an integer,
+ * LFI_FLIGHT_CTRL_CYCLE, with the cycle's duration) and at the time it asked for in
+ * sim->ctl_timer_t (LFI_FLIGHT_CTRL_TIMER). It sets the held commands with lfi_flight_sim_command
+ * or schedules them with sim->pend_*; 0, or -1 with sim->rhs_err set. */
+enum { LFI_FLIGHT_CTRL_START = 0, LFI_FLIGHT_CTRL_CYCLE = 1, LFI_FLIGHT_CTRL_TIMER = 2 };
+typedef struct lfi_flight_ctrl_hook {
+    void *ctx;
+    int (*update)(void *ctx, struct lfi_flight_sim *sim, double t, const double *y, int event,
+                  double cycle_s);
+} lfi_flight_ctrl_hook;
+
 /* Everything the simulator needs, resolved from the model. */
 typedef struct lfi_flight_setup {
     const lf_flight_def *fd;
@@ -91,6 +106,11 @@ typedef struct lfi_flight_setup {
     int legs_out_in_air;   /* 1: body drag with the legs out also in the air */
     double ground_z_m;     /* CG height on the ground */
     int airborne_at_start; /* 1: the flight begins as real flight (leap, given) */
+    /* [control] (NULL: off, the drive of [drive] and the fixed tail incidence): the actuator
+     * states follow the held commands; the tail incidence is elevator_zero_rad + deflection */
+    const struct lf_control_def *ctl;
+    double elevator_zero_rad;  /* tail incidence at zero deflection ([tail] incidence) */
+    lfi_flight_ctrl_hook hook; /* the controller (hook.update NULL: commands stay as set) */
 } lfi_flight_setup;
 
 #define LFI_FLIGHT_PI 3.14159265358979323846
@@ -110,6 +130,18 @@ enum {
     LFI_FLIGHT_IFZ,     /* integral of the vertical aerodynamic force, N*s */
     LFI_FLIGHT_IAL,     /* integral of the body angle of attack, rad*s */
     LFI_FLIGHT_NBASE
+};
+
+/* Actuator states and quadratures appended after the wing states when [control] is on
+ * (index sim->ic + FC_*). */
+enum {
+    FC_DE = 0, /* elevator deflection, rad */
+    FC_F,      /* flapping frequency, Hz */
+    FC_PH,     /* flap phase, cycles */
+    FC_EEL,    /* electrical energy, J */
+    FC_TRE,    /* time the elevator servo is at its rate limit, s */
+    FC_TRF,    /* time the motor is at its rate limit, s */
+    FC_N
 };
 
 /* Contact modes. */
@@ -149,7 +181,31 @@ typedef struct lfi_flight_sim {
     double cth, sth, tail_v, tail_a, tail_sa, tail_ca;
     lf_error rhs_err; /* failure inside the right-hand side */
     int rhs_failed;
+    /* [control] on: first actuator state, the held commands, a scheduled command (applied at
+     * pend_t, INFINITY: none), the controller's timer (INFINITY: none), its mode, and the
+     * hold bookkeeping of the limits' times */
+    int ic;
+    double cli_cmd_elev_rad, cli_cmd_freq_hz;
+    double pend_t, pend_elev_rad, pend_freq_hz;
+    int pend_flags; /* the scheduled command's limit flags: 1 travel, 2 f_max, 4 power */
+    double ctl_timer_t;
+    double ph_next; /* the next whole flap phase (cycle boundary event) */
+    int ctl_mode;
+    int cli_cmd_at_travel, cli_cmd_at_fmax, cli_cmd_at_power;
+    double cli_cmd_since_t;
+    lf_flight_control *cstats; /* the run's result, while lfi_flight_sim_run runs */
 } lfi_flight_sim;
+
+/* Hold the commands @p elev_rad, @p freq_hz from t on (flags: the elevator command sits at
+ * its travel limit, the frequency command at frequency_max_hz or at the power limit), with
+ * the times at the limits accounted. */
+void lfi_flight_sim_command(lfi_flight_sim *sim, double t, double elev_rad, double freq_hz,
+                            int at_travel, int at_fmax, int at_power);
+
+/* Rates of the actuator states at y under the held commands; lim_e, lim_f (may be NULL):
+ * 1 when the servo / motor is at its rate limit. */
+void lfi_flight_sim_actuator_rates(const lfi_flight_sim *sim, const double *y, double *elev_rate,
+                                   double *freq_rate, int *lim_e, int *lim_f);
 
 /* Initialise @p sim (allocates scratch); lfi_flight_sim_free releases it. */
 lf_status lfi_flight_sim_init(lfi_flight_sim *sim, const lfi_flight_setup *s, lf_error *err);

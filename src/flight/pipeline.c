@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "config/config_internal.h"
+#include "control/control_internal.h"
 #include "flight/fl_case.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
@@ -47,8 +48,8 @@ lf_status lfi_flight_validate(const lf_model *m, int with_start, lf_error *err)
     const lf_run_def *rn = &m->run;
     /* every field against its table row first: the enums are used as indices below */
     const lf_param_table *const tabs[] = {&lf_flight_table, &lf_tail_table, &lf_drive_table,
-                                          &lf_trim_table, &lf_run_table};
-    const void *const defs[] = {fd, td, dd, tr, rn};
+                                          &lf_trim_table,   &lf_run_table,  &lf_control_table};
+    const void *const defs[] = {fd, td, dd, tr, rn, &m->control};
     for (size_t i = 0; i < sizeof tabs / sizeof tabs[0]; i++) {
         lf_status s = lfi_cfg_check_struct(tabs[i], defs[i], err);
         if (s != LF_OK) {
@@ -138,7 +139,7 @@ lf_status lfi_flight_validate(const lf_model *m, int with_start, lf_error *err)
                             "[run] no_leap_min_hz = %g Hz exceeds no_leap_max_hz = %g Hz",
                             rn->no_leap_min_hz, rn->no_leap_max_hz);
     }
-    return LF_OK;
+    return lfi_ctrl_validate(m, with_start, err);
 }
 
 /* ---- cases ------------------------------------------------------------------------ */
@@ -355,6 +356,13 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
     }
     size_t used = 0;
     lfi_flight_case c;
+    lfi_ctrl *ctrl = NULL; /* [control] enabled: the controller (hook in the flight case) */
+    if (m->control.enabled) {
+        ctrl = malloc(sizeof *ctrl);
+        if (!ctrl) {
+            return lf_error_set(err, LF_ENOMEM, "pipeline: out of memory for the controller");
+        }
+    }
     double mass = 0.0, inertia = 0.0;
     double t0 = 0.0;
     double x0 = fd->x0_m, z0 = fd->z0_m, vx0 = 0.0, vz0 = 0.0, pitch0 = fd->pitch0_rad;
@@ -363,8 +371,12 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
     if (fd->start == LF_START_LEAP) {
         /* the drive's start time is known now only if it starts with the stance */
         s = lfi_flight_case_init(&c, m, 0.0, 0.0, 0.0, err);
+        if (s == LF_OK && ctrl) {
+            s = lfi_ctrl_attach(m, &c, ctrl, err);
+        }
         if (s != LF_OK) {
             lfi_flight_case_free(&c);
+            free(ctrl);
             return s;
         }
         if (m->drive.start == LF_DRIVE_AT_LIFTOFF) {
@@ -374,6 +386,7 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
         s = run_leap(m, opts, &c, r, &lr, &used, err);
         if (s != LF_OK) {
             lfi_flight_case_free(&c);
+            free(ctrl);
             return s;
         }
         if (!lr.lifted_off) {
@@ -387,11 +400,13 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
             r->flight.event_time_s = lr.end_time_s;
             r->nsamples = used;
             lfi_flight_case_free(&c);
+            free(ctrl);
             return LF_OK;
         }
         if (opts->skip_flight) {
             r->nsamples = used;
             lfi_flight_case_free(&c);
+            free(ctrl);
             return LF_OK;
         }
         mass = lr.mass_kg;
@@ -414,11 +429,16 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
     } else {
         s = lfi_flight_vehicle_mass(m, &mass, &inertia, err);
         if (s != LF_OK) {
+            free(ctrl);
             return s;
         }
         s = lfi_flight_case_init(&c, m, mass, inertia, 0.0, err);
+        if (s == LF_OK && ctrl) {
+            s = lfi_ctrl_attach(m, &c, ctrl, err);
+        }
         if (s != LF_OK) {
             lfi_flight_case_free(&c);
+            free(ctrl);
             return s;
         }
         r->mass_kg = mass;
@@ -436,15 +456,20 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
     s = lfi_flight_sim_init(&sim, &c.s, err);
     if (s != LF_OK) {
         lfi_flight_case_free(&c);
+        free(ctrl);
         return s;
     }
     double *y = calloc((size_t)sim.n, sizeof(double));
     if (!y) {
         lfi_flight_sim_free(&sim);
         lfi_flight_case_free(&c);
+        free(ctrl);
         return lf_error_set(err, LF_ENOMEM, "pipeline: out of memory");
     }
     lfi_flight_sim_state(&sim, x0, z0, vx0, vz0, pitch0, q0, y);
+    if (ctrl) {
+        lfi_ctrl_init_state(ctrl, m, &sim, t0, y);
+    }
     lfi_flight_run_opts ro = {0};
     ro.t0_s = t0;
     ro.t_end_s = t0 + fd->t_end_s;
@@ -461,5 +486,6 @@ lf_status lf_pipeline_run(const lf_model *m, const lf_pipeline_opts *opts, lf_pi
     free(y);
     lfi_flight_sim_free(&sim);
     lfi_flight_case_free(&c);
+    free(ctrl);
     return s;
 }

@@ -39,6 +39,8 @@ static lf_status bind_all(lf_model *m, lf_config *cfg, lf_error *err)
         s = lf_config_bind_only(cfg, &lf_trim_table, &m->trim, err);
     if (s == LF_OK)
         s = lf_config_bind_only(cfg, &lf_run_table, &m->run, err);
+    if (s == LF_OK)
+        s = lf_config_bind_only(cfg, &lf_control_table, &m->control, err);
     return s;
 }
 

@@ -1,0 +1,115 @@
+/* SPDX-License-Identifier: MIT */
+/* Parameter table of [control] (docs/control.md): each row is the only description of
+ * its parameter. The actuator and sensor defaults are the engineering estimates of spec
+ * trim-control-optim 2.2-2.3 for a ~66 g ornithopter (not datasheet values). */
+#include <stddef.h>
+
+#include "leapflap/config.h"
+#include "leapflap/control.h"
+
+#define DEG (0.017453292519943295)
+
+static const char *const k_gains[] = {"lqr", "manual", NULL};
+
+#define C_ lf_control_def
+static const lf_param k_control_rows[] = {
+    LF_P_BOOL("control", "enabled", 0, C_, enabled,
+              "the controller flies the vehicle (off: no actuators, sensors or controller; "
+              "the drive follows [drive])"),
+    LF_P_ENUM("control", "gains", 0, k_gains, C_, gains,
+              "feedback gains: lqr (discrete LQR on the period map of the [trim] orbit) or "
+              "manual (the k_* gains below)"),
+    LF_P_DOUBLE("control", "elevator_min_rad", "rad", -20 * DEG, -1.0, 0, C_, elevator_min_rad,
+                "elevator travel, lower end (tail leading edge down)"),
+    LF_P_DOUBLE("control", "elevator_max_rad", "rad", 20 * DEG, 0, 1.0, C_, elevator_max_rad,
+                "elevator travel, upper end (tail leading edge up: nose-down moment)"),
+    LF_P_DOUBLE_F("control", "elevator_rate_rad_s", "rad/s", 400 * DEG, 0, 100, C_,
+                  elevator_rate_rad_s, LF_PF_MIN_EXCL,
+                  "servo rate limit (spec 2.2: ~400 deg/s under load)"),
+    LF_P_DOUBLE_F("control", "servo_tau_s", "s", 0.025, 0, 1, C_, servo_tau_s, LF_PF_MIN_EXCL,
+                  "servo lag (first order)"),
+    LF_P_DOUBLE_F("control", "frequency_max_hz", "Hz", 10, 0, 100, C_, frequency_max_hz,
+                  LF_PF_MIN_EXCL, "largest flapping frequency the motor can drive"),
+    LF_P_DOUBLE_F("control", "frequency_rate_hz_s", "Hz/s", 15, 0, 1000, C_, frequency_rate_hz_s,
+                  LF_PF_MIN_EXCL, "spin-up and spin-down rate limit"),
+    LF_P_DOUBLE_F("control", "motor_tau_s", "s", 0.1, 0, 10, C_, motor_tau_s, LF_PF_MIN_EXCL,
+                  "motor lag (first order)"),
+    LF_P_DOUBLE_F("control", "power_max_W", "W", 6, 0, 1000, C_, power_max_W, LF_PF_MIN_EXCL,
+                  "largest electrical power of the drive (1S LiPo estimate)"),
+    LF_P_DOUBLE_F("control", "drive_efficiency", "1", 0.5, 0, 1, C_, drive_efficiency,
+                  LF_PF_MIN_EXCL, "wing shaft power / electrical power"),
+    LF_P_DOUBLE("control", "gyro_noise_rad_s", "rad/s", 0, 0, 10, C_, gyro_noise_rad_s,
+                "pitch-rate reading noise, standard deviation of each reading (0: ideal)"),
+    LF_P_DOUBLE("control", "gyro_bias_rad_s", "rad/s", 0, -1, 1, C_, gyro_bias_rad_s,
+                "constant gyro offset (left after the prelaunch calibration)"),
+    LF_P_DOUBLE("control", "attitude_noise_rad", "rad", 0, 0, 1, C_, attitude_noise_rad,
+                "pitch-attitude reading noise, standard deviation (0: ideal)"),
+    LF_P_DOUBLE("control", "airspeed_noise_m_s", "m/s", 0, 0, 10, C_, airspeed_noise_m_s,
+                "airspeed reading noise, standard deviation (0: ideal)"),
+    LF_P_DOUBLE("control", "height_noise_m", "m", 0, 0, 10, C_, height_noise_m,
+                "height (barometer) reading noise, standard deviation (0: ideal)"),
+    LF_P_DOUBLE("control", "delay_s", "s", 0, 0, 0.1, C_, delay_s,
+                "sensing and computing delay: each command acts this long after the readings "
+                "it is computed from"),
+    LF_P_INT("control", "seed", 1, 0, 2147483647, C_, seed,
+             "seed of the sensor noise (the same seed gives the same flight)"),
+    LF_P_DOUBLE_F("control", "lqr_speed_m_s", "m/s", 1.0, 0, 100, C_, lqr_speed_m_s, LF_PF_MIN_EXCL,
+                  "LQR weight: tolerated deviation of u and w"),
+    LF_P_DOUBLE_F("control", "lqr_rate_rad_s", "rad/s", 1.0, 0, 100, C_, lqr_rate_rad_s,
+                  LF_PF_MIN_EXCL, "LQR weight: tolerated deviation of the pitch rate"),
+    LF_P_DOUBLE_F("control", "lqr_pitch_rad", "rad", 0.1, 0, 10, C_, lqr_pitch_rad, LF_PF_MIN_EXCL,
+                  "LQR weight: tolerated deviation of the pitch"),
+    LF_P_DOUBLE_F("control", "lqr_height_m", "m", 3.0, 0, 1000, C_, lqr_height_m, LF_PF_MIN_EXCL,
+                  "LQR weight: tolerated deviation of the height"),
+    LF_P_DOUBLE_F("control", "lqr_int_speed_m", "m", 2.0, 0, 1e6, C_, lqr_int_speed_m,
+                  LF_PF_MIN_EXCL,
+                  "LQR weight: tolerated integral of the airspeed error (error x time scale)"),
+    LF_P_DOUBLE_F("control", "lqr_int_height_m_s", "m*s", 10.0, 0, 1e6, C_, lqr_int_height_m_s,
+                  LF_PF_MIN_EXCL, "LQR weight: tolerated integral of the height error"),
+    LF_P_DOUBLE_F("control", "lqr_elevator_rad", "rad", 0.15, 0, 10, C_, lqr_elevator_rad,
+                  LF_PF_MIN_EXCL, "LQR weight: tolerated elevator command (about half travel)"),
+    LF_P_DOUBLE_F("control", "lqr_frequency_hz", "Hz", 1.0, 0, 100, C_, lqr_frequency_hz,
+                  LF_PF_MIN_EXCL, "LQR weight: tolerated frequency command"),
+    LF_P_DOUBLE("control", "k_elevator_pitch", "rad/rad", 0, -100, 100, C_, k_elevator_pitch,
+                "gains = manual: elevator per rad of pitch above the orbit's"),
+    LF_P_DOUBLE("control", "k_elevator_rate", "rad/(rad/s)", 0, -100, 100, C_, k_elevator_rate,
+                "gains = manual: elevator per rad/s of pitch rate above the orbit's"),
+    LF_P_DOUBLE("control", "k_elevator_speed", "rad/(m/s)", 0, -100, 100, C_, k_elevator_speed,
+                "gains = manual: elevator per m/s of airspeed above the orbit's"),
+    LF_P_DOUBLE("control", "k_frequency_speed", "Hz/(m/s)", 0, -100, 100, C_, k_frequency_speed,
+                "gains = manual: frequency per m/s of airspeed above the orbit's"),
+    LF_P_DOUBLE("control", "k_frequency_int_speed", "Hz/m", 0, -100, 100, C_, k_frequency_int_speed,
+                "gains = manual: frequency per m of integrated speed error"),
+    LF_P_DOUBLE("control", "k_frequency_height", "Hz/m", 0, -100, 100, C_, k_frequency_height,
+                "gains = manual: frequency per m above the height reference"),
+    LF_P_DOUBLE("control", "k_frequency_int_height", "Hz/(m*s)", 0, -100, 100, C_,
+                k_frequency_int_height,
+                "gains = manual: frequency per m*s of integrated height error"),
+    LF_P_DOUBLE("control", "launch_frequency_hz", "Hz", 0, 0, 100, C_, launch_frequency_hz,
+                "launch: motor command from the drive's start until the loops engage (0: the "
+                "trim's frequency)"),
+    LF_P_DOUBLE("control", "launch_elevator_rad", "rad", 0, -1, 1, C_, launch_elevator_rad,
+                "launch: elevator held until the loops engage, relative to the trim's "
+                "deflection"),
+    LF_P_DOUBLE("control", "engage_delay_s", "s", 0, 0, 100, C_, engage_delay_s,
+                "the loops engage this long after the flight's start (lift-off for a leap)"),
+    LF_P_BOOL("control", "start_on_trim", 0, C_, start_on_trim,
+              "[flight] start = given: start on the [trim] orbit at its phase 0 (body, wing "
+              "and actuator states; [flight] x0_m, z0_m give the position) instead of "
+              "speed0_m_s .. q0_rad_s"),
+    LF_P_DOUBLE("control", "perturb_speed_m_s", "m/s", 0, -10, 10, C_, perturb_speed_m_s,
+                "start_on_trim: airspeed added to the orbit's at the start (u and w scaled)"),
+    LF_P_DOUBLE("control", "perturb_pitch_rad", "rad", 0, -1, 1, C_, perturb_pitch_rad,
+                "start_on_trim: pitch added to the orbit's at the start"),
+    LF_P_DOUBLE("control", "perturb_q_rad_s", "rad/s", 0, -100, 100, C_, perturb_q_rad_s,
+                "start_on_trim: pitch rate added to the orbit's at the start"),
+};
+#undef C_
+
+const lf_param_table lf_control_table = {"control", k_control_rows,
+                                         sizeof k_control_rows / sizeof k_control_rows[0]};
+
+void lf_control_default(lf_control_def *d)
+{
+    lf_param_defaults(&lf_control_table, d);
+}
