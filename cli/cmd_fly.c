@@ -40,6 +40,11 @@ static void usage(FILE *out)
             "climb_rate_m_s, horizontal_speed_m_s, path_angle_deg, time_s}, leap {...},\n"
             "handover {wings_carry_weight, carry_time_s, max_carry_fraction}, max_height_m,\n"
             "range_m, energy {...}, files.\n"
+            "[control] enabled = on (docs/control.md): the elevator and the flapping frequency\n"
+            "are flown by a controller designed about the [trim] orbit; fly.csv gains\n"
+            "elevator_rad, elevator_cmd_rad, elevator_rate_rad_s, frequency_cmd_hz,\n"
+            "frequency_rate_hz_s, elec_power_W, control_mode, the JSON a control {...} object\n"
+            "(engage_time_s, actuator ranges and largest rates, time_at_limit_s {...}).\n"
             "Exit status 0 whenever the flight was simulated, whatever its outcome.\n\n%s",
             cli_common_help);
 }

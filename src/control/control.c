@@ -790,7 +790,10 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
     if (!k->motor_on && t >= k->drive_t0_s - 1e-12) {
         k->motor_on = 1;
     }
-    int law_now = k->engaged && event == LFI_FLIGHT_CTRL_CYCLE;
+    /* once per flap cycle; when the motor stands (no cycle ends) a watchdog of two trim
+     * periods keeps the loop running */
+    int law_now = k->engaged && (event == LFI_FLIGHT_CTRL_CYCLE ||
+                                 (event == LFI_FLIGHT_CTRL_TIMER && t >= k->watchdog_t_s - 1e-12));
     double ym[5];
     if (!k->engaged && t >= k->engage_t_s - 1e-12) {
         k->engaged = 1;
@@ -826,6 +829,12 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
     }
     if (!k->engaged && k->engage_t_s > t && k->engage_t_s < next) {
         next = k->engage_t_s;
+    }
+    if (k->engaged && law_now) {
+        k->watchdog_t_s = t + 2.0 * d->period_s;
+    }
+    if (k->engaged && k->watchdog_t_s < next) {
+        next = k->watchdog_t_s;
     }
     sim->ctl_timer_t = next;
     sim->ctl_mode = k->engaged;

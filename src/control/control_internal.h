@@ -20,6 +20,7 @@ typedef struct lfi_ctrl {
     double elev_launch_rad; /* elevator command before engagement */
     double drive_t0_s;      /* the motor starts (launch sequence) */
     double engage_t_s;      /* the loops engage */
+    double watchdog_t_s;    /* the loop runs by then even without a flap-cycle end */
     int motor_on, engaged;
     int bumpless;      /* engage with the integrators set to hold the actuators */
     double xi[2];      /* integrators: airspeed error (m), height error (m*s) */
