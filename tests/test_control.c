@@ -191,6 +191,27 @@ static void test_design_and_floquet(void)
            d.trim_max_abs_multiplier, d.design_mult_abs[0], d.design_mult_abs[2],
            d.design_mult_abs[3], mu[0], mu[2], mu[3], d.riccati_iterations);
 
+    /* robustness (spec 2.6 (i)): still stable with the loop gains halved and doubled; with
+     * no feedback the height and the integrators are neutral (|mu| = 1) */
+    static lf_control_design ds;
+    const double scale[3] = {0.5, 2.0, 0.0};
+    double mus[3];
+    for (int k = 0; k < 3; k++) {
+        ds = d;
+        for (int i = 0; i < LF_CTRL_NU * LF_CTRL_NX; i++) {
+            ds.K[i] *= scale[k];
+        }
+        mus[k] = NAN;
+        if (lf_control_floquet(&g_m, &ds, mu, &n, &err) == LF_OK) {
+            mus[k] = mu[0];
+        }
+    }
+    LF_CHECK(mus[0] < 1.0);
+    LF_CHECK(mus[1] < 1.0);
+    LF_CHECK_NEAR(mus[2], 1.0, 1e-5);
+    printf("closed loop with K x 0.5: |mu| %.5f; K x 2: %.5f; K x 0: %.6f\n", mus[0], mus[1],
+           mus[2]);
+
     /* manual gains: exactly the named gains in K */
     const char *const man[] = {"control.gains=manual", "control.k_elevator_pitch=0.5",
                                "control.k_elevator_rate=0.01", "control.k_frequency_height=0.2",

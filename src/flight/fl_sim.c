@@ -563,6 +563,13 @@ void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, doubl
     smp->leg_fx_N = leg_fx_N;
     smp->leg_fz_N = leg_fz_N;
     smp->phase = LF_PHASE_STANCE;
+    if (sim->s.ctl) {
+        /* the launch sequence holds the elevator in the stance */
+        smp->elevator_rad = smp->elevator_cmd_rad =
+            sim->s.tail_incidence_rad - sim->s.elevator_zero_rad;
+        smp->frequency_cmd_hz = L.f_hz;
+        smp->elec_power_W = fmax(L.wing.power_W, 0.0) / sim->s.ctl->drive_efficiency;
+    }
 }
 
 void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_flight_sample *smp)
