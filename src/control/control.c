@@ -257,16 +257,16 @@ static void orbit_state(const lfi_flight_sim *sim, const lf_control_design *d, d
     for (int i = 4; i < d->trim_n && LFI_FLIGHT_NBASE + i - 4 < sim->ic; i++) {
         y[LFI_FLIGHT_NBASE + i - 4] = d->trim_x[i];
     }
-    y[sim->ic + FC_DE] = d->elevator_trim_rad;
-    y[sim->ic + FC_F] = d->frequency_hz;
-    y[sim->ic + FC_PH] = 0.0;
+    y[sim->ic + LFI_FLIGHT_C_DE] = d->elevator_trim_rad;
+    y[sim->ic + LFI_FLIGHT_C_F] = d->frequency_hz;
+    y[sim->ic + LFI_FLIGHT_C_PH] = 0.0;
 }
 
 static int root_phase(double t, const double *y, double *g, void *user)
 {
     (void)t;
     const lfi_flight_sim *sim = user;
-    g[0] = y[sim->ic + FC_PH] - 1.0;
+    g[0] = y[sim->ic + LFI_FLIGHT_C_PH] - 1.0;
     return 0;
 }
 
@@ -274,7 +274,7 @@ static int root_phase(double t, const double *y, double *g, void *user)
 static lf_status one_cycle(lfi_flight_sim *sim, double *y, double rtol, double T_guess, double *T_s,
                            lf_error *err)
 {
-    y[sim->ic + FC_PH] = 0.0;
+    y[sim->ic + LFI_FLIGHT_C_PH] = 0.0;
     sim->mode = LFI_FLIGHT_MODE_AIR;
     sim->rhs_failed = 0;
     lfi_ode_opts oo;
@@ -319,15 +319,15 @@ static void plant_of(const lfi_flight_sim *sim, const double *y, double *x)
     x[2] = y[LFI_FLIGHT_Q];
     x[3] = y[LFI_FLIGHT_TH];
     x[4] = y[LFI_FLIGHT_Z];
-    x[5] = y[sim->ic + FC_DE];
-    x[6] = y[sim->ic + FC_F];
+    x[5] = y[sim->ic + LFI_FLIGHT_C_DE];
+    x[6] = y[sim->ic + LFI_FLIGHT_C_F];
 }
 
 static double *plant_ptr(lfi_flight_sim *sim, double *y, int j)
 {
     static const int base[5] = {LFI_FLIGHT_U, LFI_FLIGHT_W, LFI_FLIGHT_Q, LFI_FLIGHT_TH,
                                 LFI_FLIGHT_Z};
-    return j < 5 ? &y[base[j]] : &y[sim->ic + (j == 5 ? FC_DE : FC_F)];
+    return j < 5 ? &y[base[j]] : &y[sim->ic + (j == 5 ? LFI_FLIGHT_C_DE : LFI_FLIGHT_C_F)];
 }
 
 static void sort_desc(double *v, int n)
@@ -506,14 +506,14 @@ lf_status lf_control_design_run(const lf_model *m, lf_control_design *d, lf_erro
         for (int side = 0; side < 2 && s == LF_OK; side++) {
             double sg = side == 0 ? 1.0 : -1.0;
             memcpy(y, y0, sizeof(double) * (size_t)sim.n);
-            sim.cli_cmd_elev_rad = d->elevator_trim_rad;
-            sim.cli_cmd_freq_hz = d->frequency_hz;
+            sim.hold_elev_rad = d->elevator_trim_rad;
+            sim.hold_freq_hz = d->frequency_hz;
             if (j < NP) {
                 *plant_ptr(&sim, y, j) += sg * h;
             } else if (j == NP) {
-                sim.cli_cmd_elev_rad += sg * h;
+                sim.hold_elev_rad += sg * h;
             } else {
-                sim.cli_cmd_freq_hz += sg * h;
+                sim.hold_freq_hz += sg * h;
             }
             s = one_cycle(&sim, y, rtol, d->period_s, &T, err);
             plant_of(&sim, y, side == 0 ? xp : xm);
@@ -653,10 +653,10 @@ lf_status lf_control_floquet(const lf_model *m, const lf_control_design *d, doub
                             y[LFI_FLIGHT_Z]},
                    cmd[2], xin[2];
             int flags;
-            ctrl_law(&m->control, d, xi, 0.0, ym, y[sim.ic + FC_DE], y[sim.ic + FC_F], INFINITY,
-                     cmd, &flags, xin);
-            sim.cli_cmd_elev_rad = cmd[0];
-            sim.cli_cmd_freq_hz = cmd[1];
+            ctrl_law(&m->control, d, xi, 0.0, ym, y[sim.ic + LFI_FLIGHT_C_DE],
+                     y[sim.ic + LFI_FLIGHT_C_F], INFINITY, cmd, &flags, xin);
+            sim.hold_elev_rad = cmd[0];
+            sim.hold_freq_hz = cmd[1];
             double T;
             s = one_cycle(&sim, y, rtol, d->period_s, &T, err);
             double *o = side == 0 ? outp : outm;
@@ -775,17 +775,17 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
     const lf_control_design *d = &k->d;
     if (event == LFI_FLIGHT_CTRL_START) {
         k->stats = sim->cstats;
-        k->eel_prev_J = y[sim->ic + FC_EEL];
+        k->eel_prev_J = y[sim->ic + LFI_FLIGHT_C_EEL];
     }
     double fcap = INFINITY;
     if (event == LFI_FLIGHT_CTRL_CYCLE && cycle_s > 0) {
         /* the power limit: P_elec ~ f^3 at the flight state, from the last cycle's mean */
-        double pel = (y[sim->ic + FC_EEL] - k->eel_prev_J) / cycle_s;
-        double f = y[sim->ic + FC_F];
+        double pel = (y[sim->ic + LFI_FLIGHT_C_EEL] - k->eel_prev_J) / cycle_s;
+        double f = y[sim->ic + LFI_FLIGHT_C_F];
         if (pel > 0 && f > 0) {
             fcap = f * cbrt(cd->power_max_W / pel);
         }
-        k->eel_prev_J = y[sim->ic + FC_EEL];
+        k->eel_prev_J = y[sim->ic + LFI_FLIGHT_C_EEL];
     }
     if (!k->motor_on && t >= k->drive_t0_s - 1e-12) {
         k->motor_on = 1;
@@ -801,7 +801,7 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
         k->z_ref_m = ym[4];
         k->xi[0] = k->xi[1] = 0.0;
         if (k->bumpless) {
-            double u_act[2] = {y[sim->ic + FC_DE], y[sim->ic + FC_F]};
+            double u_act[2] = {y[sim->ic + LFI_FLIGHT_C_DE], y[sim->ic + LFI_FLIGHT_C_F]};
             bumpless(k, ym, u_act);
         }
         if (k->stats) {
@@ -814,8 +814,8 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
     if (law_now) {
         double cmd[2], xin[2];
         int flags;
-        ctrl_law(cd, d, k->xi, k->z_ref_m, ym, y[sim->ic + FC_DE], y[sim->ic + FC_F], fcap, cmd,
-                 &flags, xin);
+        ctrl_law(cd, d, k->xi, k->z_ref_m, ym, y[sim->ic + LFI_FLIGHT_C_DE],
+                 y[sim->ic + LFI_FLIGHT_C_F], fcap, cmd, &flags, xin);
         k->xi[0] = xin[0];
         k->xi[1] = xin[1];
         issue(k, sim, t, cmd, flags);
@@ -872,8 +872,8 @@ void lfi_ctrl_init_state(lfi_ctrl *k, const lf_model *m, lfi_flight_sim *sim, do
     const lf_control_design *d = &k->d;
     const lfi_flight_drive *dr = &sim->s.drive;
     double *yc = y + sim->ic;
-    memset(yc, 0, sizeof(double) * FC_N);
-    yc[FC_DE] = k->elev_launch_rad;
+    memset(yc, 0, sizeof(double) * LFI_FLIGHT_C_N);
+    yc[LFI_FLIGHT_C_DE] = k->elev_launch_rad;
     k->drive_t0_s = dr->t0_s;
     k->engage_t_s = t0 + cd->engage_delay_s;
     k->bumpless = m->flight.start == LF_START_LEAP || cd->engage_delay_s > 0;
@@ -897,10 +897,10 @@ void lfi_ctrl_init_state(lfi_ctrl *k, const lf_model *m, lfi_flight_sim *sim, do
         k->elev_launch_rad = d->elevator_trim_rad;
     } else if (isfinite(dr->t0_s) && dr->t0_s < t0) {
         /* the motor was started in the stance at the launch frequency: its phase now */
-        yc[FC_F] = k->f_launch_hz;
-        yc[FC_PH] = (t0 - dr->t0_s) * k->f_launch_hz;
+        yc[LFI_FLIGHT_C_F] = k->f_launch_hz;
+        yc[LFI_FLIGHT_C_PH] = (t0 - dr->t0_s) * k->f_launch_hz;
         k->drive_t0_s = dr->t0_s;
     }
-    sim->cli_cmd_elev_rad = yc[FC_DE];
-    sim->cli_cmd_freq_hz = yc[FC_F];
+    sim->hold_elev_rad = yc[LFI_FLIGHT_C_DE];
+    sim->hold_freq_hz = yc[LFI_FLIGHT_C_F];
 }

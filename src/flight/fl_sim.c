@@ -128,7 +128,7 @@ lf_status lfi_flight_sim_init(lfi_flight_sim *sim, const lfi_flight_setup *s, lf
     sim->ic = sim->n;
     sim->pend_t = sim->ctl_timer_t = INFINITY;
     if (s->ctl) {
-        sim->n += FC_N;
+        sim->n += LFI_FLIGHT_C_N;
     }
     return LF_OK;
 }
@@ -137,8 +137,8 @@ void lfi_flight_sim_actuator_rates(const lfi_flight_sim *sim, const double *y, d
                                    double *freq_rate, int *lim_e, int *lim_f)
 {
     const lf_control_def *cd = sim->s.ctl;
-    double re = (sim->cli_cmd_elev_rad - y[sim->ic + FC_DE]) / cd->servo_tau_s;
-    double rf = (sim->cli_cmd_freq_hz - y[sim->ic + FC_F]) / cd->motor_tau_s;
+    double re = (sim->hold_elev_rad - y[sim->ic + LFI_FLIGHT_C_DE]) / cd->servo_tau_s;
+    double rf = (sim->hold_freq_hz - y[sim->ic + LFI_FLIGHT_C_F]) / cd->motor_tau_s;
     int le = fabs(re) > cd->elevator_rate_rad_s, lf = fabs(rf) > cd->frequency_rate_hz_s;
     *elev_rate = le ? copysign(cd->elevator_rate_rad_s, re) : re;
     *freq_rate = lf ? copysign(cd->frequency_rate_hz_s, rf) : rf;
@@ -154,18 +154,18 @@ void lfi_flight_sim_command(lfi_flight_sim *sim, double t, double elev_rad, doub
                             int at_travel, int at_fmax, int at_power)
 {
     lf_flight_control *st = sim->cstats;
-    if (st && t > sim->cli_cmd_since_t) {
-        double dt = t - sim->cli_cmd_since_t;
-        st->time_elevator_travel_s += sim->cli_cmd_at_travel ? dt : 0.0;
-        st->time_frequency_max_s += sim->cli_cmd_at_fmax ? dt : 0.0;
-        st->time_power_limit_s += sim->cli_cmd_at_power ? dt : 0.0;
+    if (st && t > sim->hold_since_t) {
+        double dt = t - sim->hold_since_t;
+        st->time_elevator_travel_s += sim->hold_at_travel ? dt : 0.0;
+        st->time_frequency_max_s += sim->hold_at_fmax ? dt : 0.0;
+        st->time_power_limit_s += sim->hold_at_power ? dt : 0.0;
     }
-    sim->cli_cmd_since_t = t;
-    sim->cli_cmd_elev_rad = elev_rad;
-    sim->cli_cmd_freq_hz = freq_hz;
-    sim->cli_cmd_at_travel = at_travel;
-    sim->cli_cmd_at_fmax = at_fmax;
-    sim->cli_cmd_at_power = at_power;
+    sim->hold_since_t = t;
+    sim->hold_elev_rad = elev_rad;
+    sim->hold_freq_hz = freq_hz;
+    sim->hold_at_travel = at_travel;
+    sim->hold_at_fmax = at_fmax;
+    sim->hold_at_power = at_power;
 }
 
 void lfi_flight_sim_free(lfi_flight_sim *sim)
@@ -195,7 +195,7 @@ static void wing_frame(const lfi_flight_sim *sim, double t, const double *y,
     double b, bd, bdd, fr, tph;
     if (s->ctl) {
         /* the motor's frequency and the continuous flap phase: beta = B(phase) */
-        double fm = y[sim->ic + FC_F], ph = y[sim->ic + FC_PH], re, fdot;
+        double fm = y[sim->ic + LFI_FLIGHT_C_F], ph = y[sim->ic + LFI_FLIGHT_C_PH], re, fdot;
         lfi_flight_sim_actuator_rates(sim, y, &re, &fdot, NULL, NULL);
         double B, B1, B2;
         s->wing->flap(s->wing->ctx, ph, 1.0, &B, &B1, &B2);
@@ -307,7 +307,8 @@ static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, l
                 eps = td->downwash_factor * 2.0 * cl / (LFI_FLIGHT_PI * s->wing->aspect_ratio);
                 eps = fmax(-td->max_downwash_rad, fmin(td->max_downwash_rad, eps));
             }
-            double inc = s->ctl ? s->elevator_zero_rad + y[sim->ic + FC_DE] : s->tail_incidence_rad;
+            double inc = s->ctl ? s->elevator_zero_rad + y[sim->ic + LFI_FLIGHT_C_DE]
+                                : s->tail_incidence_rad;
             double ae = at + inc - eps;
             double cla = td->cla_per_rad > 0.0
                              ? td->cla_per_rad
@@ -458,11 +459,11 @@ int lfi_flight_sim_rhs(double t, const double *y, double *ydot, void *user)
     if (s->ctl) {
         double *yc = ydot + sim->ic;
         int le, lf;
-        lfi_flight_sim_actuator_rates(sim, y, &yc[FC_DE], &yc[FC_F], &le, &lf);
-        yc[FC_PH] = y[sim->ic + FC_F];
-        yc[FC_EEL] = fmax(L.wing.power_W, 0.0) / s->ctl->drive_efficiency;
-        yc[FC_TRE] = le;
-        yc[FC_TRF] = lf;
+        lfi_flight_sim_actuator_rates(sim, y, &yc[LFI_FLIGHT_C_DE], &yc[LFI_FLIGHT_C_F], &le, &lf);
+        yc[LFI_FLIGHT_C_PH] = y[sim->ic + LFI_FLIGHT_C_F];
+        yc[LFI_FLIGHT_C_EEL] = fmax(L.wing.power_W, 0.0) / s->ctl->drive_efficiency;
+        yc[LFI_FLIGHT_C_TRE] = le;
+        yc[LFI_FLIGHT_C_TRF] = lf;
     }
     return 0;
 }
@@ -581,9 +582,9 @@ void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_fl
     fill_sample(sim, t, y, &L, smp);
     if (sim->s.ctl) {
         const double *yc = y + sim->ic;
-        smp->elevator_rad = yc[FC_DE];
-        smp->elevator_cmd_rad = sim->cli_cmd_elev_rad;
-        smp->frequency_cmd_hz = sim->cli_cmd_freq_hz;
+        smp->elevator_rad = yc[LFI_FLIGHT_C_DE];
+        smp->elevator_cmd_rad = sim->hold_elev_rad;
+        smp->frequency_cmd_hz = sim->hold_freq_hz;
         lfi_flight_sim_actuator_rates(sim, y, &smp->elevator_rate_rad_s, &smp->frequency_rate_hz_s,
                                       NULL, NULL);
         smp->elec_power_W = fmax(L.wing.power_W, 0.0) / sim->s.ctl->drive_efficiency;
@@ -615,7 +616,7 @@ static int lfi_flight_roots(double t, const double *y, double *g, void *user)
         g[1] = sim->s.aero ? fd->pitch_limit_rad - y[LFI_FLIGHT_TH] : 1.0;
         g[2] = sim->s.aero ? fd->pitch_limit_rad + y[LFI_FLIGHT_TH] : 1.0;
         if (sim->s.ctl) {
-            g[3] = y[sim->ic + FC_PH] - sim->ph_next;
+            g[3] = y[sim->ic + LFI_FLIGHT_C_PH] - sim->ph_next;
         }
         return 0;
     }
@@ -633,7 +634,7 @@ static int lfi_flight_roots(double t, const double *y, double *g, void *user)
         g[2] = muN + L.fwx_N;
     }
     if (sim->s.ctl) {
-        g[3] = y[sim->ic + FC_PH] - sim->ph_next;
+        g[3] = y[sim->ic + LFI_FLIGHT_C_PH] - sim->ph_next;
     }
     return 0;
 }
@@ -730,7 +731,7 @@ static void track_actuators(const lfi_flight_sim *sim, const double *y, int airb
 {
     double re, rf;
     lfi_flight_sim_actuator_rates(sim, y, &re, &rf, NULL, NULL);
-    double de = y[sim->ic + FC_DE], f = y[sim->ic + FC_F];
+    double de = y[sim->ic + LFI_FLIGHT_C_DE], f = y[sim->ic + LFI_FLIGHT_C_F];
     c->elevator_min_rad = fmin(c->elevator_min_rad, de);
     c->elevator_max_rad = fmax(c->elevator_max_rad, de);
     c->max_abs_elevator_rate_rad_s = fmax(c->max_abs_elevator_rate_rad_s, fabs(re));
@@ -975,13 +976,13 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
         lf_flight_control *c = &r->control;
         c->enabled = 1;
         c->engage_time_s = -1.0;
-        c->elevator_min_rad = c->elevator_max_rad = y[sim->ic + FC_DE];
+        c->elevator_min_rad = c->elevator_max_rad = y[sim->ic + LFI_FLIGHT_C_DE];
         c->frequency_min_hz = INFINITY;
         c->frequency_max_hz = 0.0;
         sim->cstats = c;
-        sim->cli_cmd_since_t = t;
-        sim->ph_next = floor(y[sim->ic + FC_PH]) + 1.0;
-        eel_b = y[sim->ic + FC_EEL];
+        sim->hold_since_t = t;
+        sim->ph_next = floor(y[sim->ic + LFI_FLIGHT_C_PH]) + 1.0;
+        eel_b = y[sim->ic + LFI_FLIGHT_C_EEL];
         if (s->hook.update && s->hook.update(s->hook.ctx, sim, t, y, LFI_FLIGHT_CTRL_START, 0.0)) {
             lfi_ode_free(ode);
             sim->cstats = NULL;
@@ -992,7 +993,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     cyc_track ct;
     cyc_track_init(&ct, sim, d, active, t, y);
     ct.phase_events = cd != NULL;
-    ct.flapping = cd && y[sim->ic + FC_F] > 1e-3;
+    ct.flapping = cd && y[sim->ic + LFI_FLIGHT_C_F] > 1e-3;
     int same_t_events = 0;
     double last_event_t = -INFINITY;
     lf_status st = LF_OK;
@@ -1173,9 +1174,9 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             double T = t - ct.tb_prev;
             cycle_T = T;
             if (cd && T > 0) {
-                double pel = (y[sim->ic + FC_EEL] - eel_b) / T;
+                double pel = (y[sim->ic + LFI_FLIGHT_C_EEL] - eel_b) / T;
                 r->control.max_cycle_elec_power_W = fmax(r->control.max_cycle_elec_power_W, pel);
-                eel_b = y[sim->ic + FC_EEL];
+                eel_b = y[sim->ic + LFI_FLIGHT_C_EEL];
             }
             double Um = (y[LFI_FLIGHT_IU] - ct.yb[LFI_FLIGHT_IU]) / T;
             double Vm = (y[LFI_FLIGHT_Z] - ct.yb[LFI_FLIGHT_Z]) / T;
@@ -1245,14 +1246,14 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                     rs.done = 1; /* at rest after the touchdown */
                 }
             }
-            ct.flapping = cd && y[sim->ic + FC_F] > 1e-3;
+            ct.flapping = cd && y[sim->ic + LFI_FLIGHT_C_F] > 1e-3;
             cyc_begin(&ct, t, y, sim->mode);
             if (rs.done && rs.last_sample_t < t) {
                 push_sample(&rs, t, y);
             }
         }
         if (phase_cycle) {
-            sim->ph_next = floor(y[sim->ic + FC_PH] + 1e-9) + 1.0;
+            sim->ph_next = floor(y[sim->ic + LFI_FLIGHT_C_PH] + 1e-9) + 1.0;
             if (!rs.done) {
                 r->control.updates++;
                 if (s->hook.update &&
@@ -1274,12 +1275,11 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     lfi_ode_stats(ode, &r->nsteps, &r->nrhs);
     lfi_ode_free(ode);
     if (cd) {
-        lfi_flight_sim_command(sim, t, sim->cli_cmd_elev_rad, sim->cli_cmd_freq_hz,
-                               sim->cli_cmd_at_travel, sim->cli_cmd_at_fmax,
-                               sim->cli_cmd_at_power); /* close the last hold */
-        r->control.time_elevator_rate_s = y[sim->ic + FC_TRE];
-        r->control.time_frequency_rate_s = y[sim->ic + FC_TRF];
-        r->control.elec_energy_J = y[sim->ic + FC_EEL];
+        lfi_flight_sim_command(sim, t, sim->hold_elev_rad, sim->hold_freq_hz, sim->hold_at_travel,
+                               sim->hold_at_fmax, sim->hold_at_power); /* close the last hold */
+        r->control.time_elevator_rate_s = y[sim->ic + LFI_FLIGHT_C_TRE];
+        r->control.time_frequency_rate_s = y[sim->ic + LFI_FLIGHT_C_TRF];
+        r->control.elec_energy_J = y[sim->ic + LFI_FLIGHT_C_EEL];
         if (!isfinite(r->control.frequency_min_hz)) {
             r->control.frequency_min_hz = 0.0;
         }

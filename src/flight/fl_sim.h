@@ -133,15 +133,15 @@ enum {
 };
 
 /* Actuator states and quadratures appended after the wing states when [control] is on
- * (index sim->ic + FC_*). */
+ * (index sim->ic + LFI_FLIGHT_C_*). */
 enum {
-    FC_DE = 0, /* elevator deflection, rad */
-    FC_F,      /* flapping frequency, Hz */
-    FC_PH,     /* flap phase, cycles */
-    FC_EEL,    /* electrical energy, J */
-    FC_TRE,    /* time the elevator servo is at its rate limit, s */
-    FC_TRF,    /* time the motor is at its rate limit, s */
-    FC_N
+    LFI_FLIGHT_C_DE = 0, /* elevator deflection, rad */
+    LFI_FLIGHT_C_F,      /* flapping frequency, Hz */
+    LFI_FLIGHT_C_PH,     /* flap phase, cycles */
+    LFI_FLIGHT_C_EEL,    /* electrical energy, J */
+    LFI_FLIGHT_C_TRE,    /* time the elevator servo is at its rate limit, s */
+    LFI_FLIGHT_C_TRF,    /* time the motor is at its rate limit, s */
+    LFI_FLIGHT_C_N
 };
 
 /* Contact modes. */
@@ -185,14 +185,14 @@ typedef struct lfi_flight_sim {
      * pend_t, INFINITY: none), the controller's timer (INFINITY: none), its mode, and the
      * hold bookkeeping of the limits' times */
     int ic;
-    double cli_cmd_elev_rad, cli_cmd_freq_hz;
+    double hold_elev_rad, hold_freq_hz;
     double pend_t, pend_elev_rad, pend_freq_hz;
     int pend_flags; /* the scheduled command's limit flags: 1 travel, 2 f_max, 4 power */
     double ctl_timer_t;
     double ph_next; /* the next whole flap phase (cycle boundary event) */
     int ctl_mode;
-    int cli_cmd_at_travel, cli_cmd_at_fmax, cli_cmd_at_power;
-    double cli_cmd_since_t;
+    int hold_at_travel, hold_at_fmax, hold_at_power;
+    double hold_since_t;
     lf_flight_control *cstats; /* the run's result, while lfi_flight_sim_run runs */
 } lfi_flight_sim;
 
