@@ -779,11 +779,11 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
     }
     double fcap = INFINITY;
     if (event == LFI_FLIGHT_CTRL_CYCLE && cycle_s > 0) {
-        /* the power limit: P_elec ~ f^3 at the flight state, from the last cycle's mean */
+        /* the power limit: P_elec ~ f^3 at the flight state, from the last cycle's mean
+         * power and mean frequency (one flap cycle in cycle_s: f_mean = 1 / cycle_s) */
         double pel = (y[sim->ic + LFI_FLIGHT_C_EEL] - k->eel_prev_J) / cycle_s;
-        double f = y[sim->ic + LFI_FLIGHT_C_F];
-        if (pel > 0 && f > 0) {
-            fcap = f * cbrt(cd->power_max_W / pel);
+        if (pel > 0) {
+            fcap = cbrt(cd->power_max_W / pel) / cycle_s;
         }
         k->eel_prev_J = y[sim->ic + LFI_FLIGHT_C_EEL];
     }
