@@ -332,6 +332,7 @@ static void test_noise_seeded(void)
                              "control.airspeed_noise_m_s=0.1",
                              "control.attitude_noise_deg=0.5",
                              "control.delay_s=0.01",
+                             "control.command_rate_hz=50",
                              "control.seed=7",
                              NULL};
     double fin[3][6];

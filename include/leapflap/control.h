@@ -52,6 +52,7 @@ typedef struct lf_control_def {
     double airspeed_noise_m_s; /**< airspeed noise */
     double height_noise_m;     /**< height noise (barometer) */
     double delay_s;            /**< sensing + computing delay of every command */
+    double command_rate_hz;    /**< sample rate of the servo and motor commands (0: any time) */
     int seed;                  /**< noise seed */
     /* LQR weights (Bryson: the tolerated deviation of each) */
     double lqr_speed_m_s;      /**< u and w */

@@ -717,14 +717,20 @@ static void measure(lfi_ctrl *k, const double *y, double ym[5])
 
 static void issue(lfi_ctrl *k, lfi_flight_sim *sim, double t, const double cmd[2], int flags)
 {
-    if (k->cd->delay_s > 0) {
+    double ta = t + k->cd->delay_s;
+    if (k->cd->command_rate_hz > 0) {
+        /* the servo and the motor controller take commands at their sample instants */
+        double n = ceil(ta * k->cd->command_rate_hz - 1e-9);
+        ta = n / k->cd->command_rate_hz;
+    }
+    if (ta > t) {
         if (sim->pend_t < INFINITY) {
             /* the previous command has not acted yet: it acts now */
             lfi_flight_sim_command(sim, t, sim->pend_elev_rad, sim->pend_freq_hz,
                                    sim->pend_flags & 1, (sim->pend_flags >> 1) & 1,
                                    (sim->pend_flags >> 2) & 1);
         }
-        sim->pend_t = t + k->cd->delay_s;
+        sim->pend_t = ta;
         sim->pend_elev_rad = cmd[0];
         sim->pend_freq_hz = cmd[1];
         sim->pend_flags = flags;

@@ -51,6 +51,10 @@ static const lf_param k_control_rows[] = {
     LF_P_DOUBLE("control", "delay_s", "s", 0, 0, 0.1, C_, delay_s,
                 "sensing and computing delay: each command acts this long after the readings "
                 "it is computed from"),
+    LF_P_DOUBLE("control", "command_rate_hz", "Hz", 0, 0, 10000, C_, command_rate_hz,
+                "sample rate at which the servo and the motor controller take a new command "
+                "(analog servos 50 Hz, digital up to 333 Hz); a command acts at the first sample "
+                "instant after delay_s; 0: at once"),
     LF_P_INT("control", "seed", 1, 0, 2147483647, C_, seed,
              "seed of the sensor noise (the same seed gives the same flight)"),
     LF_P_DOUBLE_F("control", "lqr_speed_m_s", "m/s", 1.0, 0, 100, C_, lqr_speed_m_s, LF_PF_MIN_EXCL,
