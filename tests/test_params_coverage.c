@@ -162,15 +162,16 @@ DEFAULT_FN(tail, lf_tail_default)
 DEFAULT_FN(drive, lf_drive_default)
 DEFAULT_FN(trim, lf_trim_default)
 DEFAULT_FN(run, lf_run_default)
+DEFAULT_FN(control, lf_control_default)
 #undef DEFAULT_FN
 static const struct {
     const char *member;
     void (*fn)(void *);
 } k_defaults[] = {
-    {"air", d_air},   {"wing", d_wing},     {"mst", d_mst},   {"aerocase", d_aerocase},
-    {"size", d_size}, {"leg", d_leg},       {"body", d_body}, {"spring", d_spring},
-    {"leap", d_leap}, {"flight", d_flight}, {"tail", d_tail}, {"drive", d_drive},
-    {"trim", d_trim}, {"run", d_run},
+    {"air", d_air},   {"wing", d_wing},     {"mst", d_mst},         {"aerocase", d_aerocase},
+    {"size", d_size}, {"leg", d_leg},       {"body", d_body},       {"spring", d_spring},
+    {"leap", d_leap}, {"flight", d_flight}, {"tail", d_tail},       {"drive", d_drive},
+    {"trim", d_trim}, {"run", d_run},       {"control", d_control},
 };
 
 static void test_defaults_zero_the_rest(void)

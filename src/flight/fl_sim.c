@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "leapflap/control.h"
 #include "ode/ode.h"
 
 _Static_assert(sizeof(lfi_flight_loads) % sizeof(double) == 0,
@@ -124,7 +125,47 @@ lf_status lfi_flight_sim_init(lfi_flight_sim *sim, const lfi_flight_setup *s, lf
     }
     sim->mode = LFI_FLIGHT_MODE_AIR;
     sim->slide_dir = 1;
+    sim->ic = sim->n;
+    sim->pend_t = sim->ctl_timer_t = INFINITY;
+    if (s->ctl) {
+        sim->n += LFI_FLIGHT_C_N;
+    }
     return LF_OK;
+}
+
+void lfi_flight_sim_actuator_rates(const lfi_flight_sim *sim, const double *y, double *elev_rate,
+                                   double *freq_rate, int *lim_e, int *lim_f)
+{
+    const lf_control_def *cd = sim->s.ctl;
+    double re = (sim->hold_elev_rad - y[sim->ic + LFI_FLIGHT_C_DE]) / cd->servo_tau_s;
+    double rf = (sim->hold_freq_hz - y[sim->ic + LFI_FLIGHT_C_F]) / cd->motor_tau_s;
+    int le = fabs(re) > cd->elevator_rate_rad_s, lf = fabs(rf) > cd->frequency_rate_hz_s;
+    *elev_rate = le ? copysign(cd->elevator_rate_rad_s, re) : re;
+    *freq_rate = lf ? copysign(cd->frequency_rate_hz_s, rf) : rf;
+    if (lim_e) {
+        *lim_e = le;
+    }
+    if (lim_f) {
+        *lim_f = lf;
+    }
+}
+
+void lfi_flight_sim_command(lfi_flight_sim *sim, double t, double elev_rad, double freq_hz,
+                            int at_travel, int at_fmax, int at_power)
+{
+    lf_flight_control *st = sim->cstats;
+    if (st && t > sim->hold_since_t) {
+        double dt = t - sim->hold_since_t;
+        st->time_elevator_travel_s += sim->hold_at_travel ? dt : 0.0;
+        st->time_frequency_max_s += sim->hold_at_fmax ? dt : 0.0;
+        st->time_power_limit_s += sim->hold_at_power ? dt : 0.0;
+    }
+    sim->hold_since_t = t;
+    sim->hold_elev_rad = elev_rad;
+    sim->hold_freq_hz = freq_hz;
+    sim->hold_at_travel = at_travel;
+    sim->hold_at_fmax = at_fmax;
+    sim->hold_at_power = at_power;
 }
 
 void lfi_flight_sim_free(lfi_flight_sim *sim)
@@ -152,7 +193,20 @@ static void wing_frame(const lfi_flight_sim *sim, double t, const double *y,
     const lf_flight_def *fd = s->fd;
     double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], q = y[LFI_FLIGHT_Q];
     double b, bd, bdd, fr, tph;
-    lfi_flight_drive_beta(&s->drive, s->wing, t, &b, &bd, &bdd, &fr, &tph);
+    if (s->ctl) {
+        /* the motor's frequency and the continuous flap phase: beta = B(phase) */
+        double fm = y[sim->ic + LFI_FLIGHT_C_F], ph = y[sim->ic + LFI_FLIGHT_C_PH], re, fdot;
+        lfi_flight_sim_actuator_rates(sim, y, &re, &fdot, NULL, NULL);
+        double B, B1, B2;
+        s->wing->flap(s->wing->ctx, ph, 1.0, &B, &B1, &B2);
+        b = B;
+        bd = B1 * fm;
+        bdd = B2 * fm * fm + B1 * fdot;
+        fr = fm > 1e-6 ? fm : 1e-6;
+        tph = ph / fr;
+    } else {
+        lfi_flight_drive_beta(&s->drive, s->wing, t, &b, &bd, &bdd, &fr, &tph);
+    }
     f->uh = u + q * fd->hinge_z_m;
     f->wh = w - q * fd->hinge_x_m;
     double del = s->theta_a_offset_rad;
@@ -253,7 +307,9 @@ static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, l
                 eps = td->downwash_factor * 2.0 * cl / (LFI_FLIGHT_PI * s->wing->aspect_ratio);
                 eps = fmax(-td->max_downwash_rad, fmin(td->max_downwash_rad, eps));
             }
-            double ae = at + s->tail_incidence_rad - eps;
+            double inc = s->ctl ? s->elevator_zero_rad + y[sim->ic + LFI_FLIGHT_C_DE]
+                                : s->tail_incidence_rad;
+            double ae = at + inc - eps;
             double cla = td->cla_per_rad > 0.0
                              ? td->cla_per_rad
                              : 2.0 * LFI_FLIGHT_PI * td->aspect_ratio / (td->aspect_ratio + 2.0);
@@ -400,6 +456,15 @@ int lfi_flight_sim_rhs(double t, const double *y, double *ydot, void *user)
     if (nw && !s->aero) {
         memset(ydot + LFI_FLIGHT_NBASE, 0, sizeof(double) * (size_t)nw);
     }
+    if (s->ctl) {
+        double *yc = ydot + sim->ic;
+        int le, lf;
+        lfi_flight_sim_actuator_rates(sim, y, &yc[LFI_FLIGHT_C_DE], &yc[LFI_FLIGHT_C_F], &le, &lf);
+        yc[LFI_FLIGHT_C_PH] = y[sim->ic + LFI_FLIGHT_C_F];
+        yc[LFI_FLIGHT_C_EEL] = fmax(L.wing.power_W, 0.0) / s->ctl->drive_efficiency;
+        yc[LFI_FLIGHT_C_TRE] = le;
+        yc[LFI_FLIGHT_C_TRF] = lf;
+    }
     return 0;
 }
 
@@ -448,7 +513,10 @@ int lfi_flight_sim_stance_loads(lfi_flight_sim *sim, double t, double x, double 
         tmp.nstates = 0; /* quasi-static separation: X = X0 */
         sim->s.wing = &tmp;
     }
+    const lf_control_def *ctl = sim->s.ctl;
+    sim->s.ctl = NULL; /* the stance: the drive of [drive] at the launch frequency */
     int rc = loads_at(sim, t, y, 0.0, L, NULL, 0);
+    sim->s.ctl = ctl;
     sim->s.wing = wm;
     sim->mode = mode;
     return rc;
@@ -496,6 +564,13 @@ void lfi_flight_sim_stance_sample(lfi_flight_sim *sim, double t, double x, doubl
     smp->leg_fx_N = leg_fx_N;
     smp->leg_fz_N = leg_fz_N;
     smp->phase = LF_PHASE_STANCE;
+    if (sim->s.ctl) {
+        /* the launch sequence holds the elevator in the stance */
+        smp->elevator_rad = smp->elevator_cmd_rad =
+            sim->s.tail_incidence_rad - sim->s.elevator_zero_rad;
+        smp->frequency_cmd_hz = L.f_hz;
+        smp->elec_power_W = fmax(L.wing.power_W, 0.0) / sim->s.ctl->drive_efficiency;
+    }
 }
 
 void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_flight_sample *smp)
@@ -505,6 +580,16 @@ void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_fl
         memset(&L, 0, sizeof L);
     }
     fill_sample(sim, t, y, &L, smp);
+    if (sim->s.ctl) {
+        const double *yc = y + sim->ic;
+        smp->elevator_rad = yc[LFI_FLIGHT_C_DE];
+        smp->elevator_cmd_rad = sim->hold_elev_rad;
+        smp->frequency_cmd_hz = sim->hold_freq_hz;
+        lfi_flight_sim_actuator_rates(sim, y, &smp->elevator_rate_rad_s, &smp->frequency_rate_hz_s,
+                                      NULL, NULL);
+        smp->elec_power_W = fmax(L.wing.power_W, 0.0) / sim->s.ctl->drive_efficiency;
+        smp->control_mode = sim->ctl_mode;
+    }
     if (sim->mode != LFI_FLIGHT_MODE_AIR) {
         smp->vz_m_s = 0.0;
         smp->leg_fx_N = L.friction_N;
@@ -518,6 +603,8 @@ void lfi_flight_sim_sample(lfi_flight_sim *sim, double t, const double *y, lf_fl
 /* ---- events ---------------------------------------------------------------------- */
 
 #define LFI_FLIGHT_NROOTS 3
+/* with [control]: a fourth event, the flap phase reaching the next whole cycle */
+#define LFI_FLIGHT_NROOTS_MAX 4
 
 static int lfi_flight_roots(double t, const double *y, double *g, void *user)
 {
@@ -528,6 +615,9 @@ static int lfi_flight_roots(double t, const double *y, double *g, void *user)
         /* tumbling matters only with aerodynamics: a ballistic body may spin */
         g[1] = sim->s.aero ? fd->pitch_limit_rad - y[LFI_FLIGHT_TH] : 1.0;
         g[2] = sim->s.aero ? fd->pitch_limit_rad + y[LFI_FLIGHT_TH] : 1.0;
+        if (sim->s.ctl) {
+            g[3] = y[sim->ic + LFI_FLIGHT_C_PH] - sim->ph_next;
+        }
         return 0;
     }
     lfi_flight_loads L;
@@ -542,6 +632,9 @@ static int lfi_flight_roots(double t, const double *y, double *g, void *user)
         double muN = fd->friction * L.normal_N;
         g[1] = muN - L.fwx_N;
         g[2] = muN + L.fwx_N;
+    }
+    if (sim->s.ctl) {
+        g[3] = y[sim->ic + LFI_FLIGHT_C_PH] - sim->ph_next;
     }
     return 0;
 }
@@ -632,6 +725,23 @@ static void finish(lf_flight_result *r, int outcome, double t, const char *fmt, 
     va_end(ap);
 }
 
+/* Actuator extremes of a controlled run at a state of the run. */
+static void track_actuators(const lfi_flight_sim *sim, const double *y, int airborne,
+                            lf_flight_control *c)
+{
+    double re, rf;
+    lfi_flight_sim_actuator_rates(sim, y, &re, &rf, NULL, NULL);
+    double de = y[sim->ic + LFI_FLIGHT_C_DE], f = y[sim->ic + LFI_FLIGHT_C_F];
+    c->elevator_min_rad = fmin(c->elevator_min_rad, de);
+    c->elevator_max_rad = fmax(c->elevator_max_rad, de);
+    c->max_abs_elevator_rate_rad_s = fmax(c->max_abs_elevator_rate_rad_s, fabs(re));
+    c->max_abs_frequency_rate_hz_s = fmax(c->max_abs_frequency_rate_hz_s, fabs(rf));
+    c->frequency_max_hz = fmax(c->frequency_max_hz, f);
+    if (airborne) {
+        c->frequency_min_hz = fmin(c->frequency_min_hz, f);
+    }
+}
+
 /* State of one run, beside the integrator. */
 typedef struct run_state {
     lfi_flight_sim *sim;
@@ -713,6 +823,81 @@ static int touchdown(run_state *rs, double t, double *y)
     return 0;
 }
 
+/* The cycle tracker of one run: where the current averaging cycle began (its time and
+ * base states), where it ends (the next flap-cycle completion while the drive runs,
+ * windows of steady_window_s before it starts), whether it was spent wholly in the air or
+ * wholly on the ground, and the history of cycle means the steady-state and stall
+ * criteria look at. */
+typedef struct cyc_track {
+    const lfi_flight_drive *d;
+    const lf_flight_def *fd;
+    int active;                  /* the drive flaps at all */
+    long kcyc;                   /* drive cycles completed up to tb_next */
+    double tb_prev;              /* start of the current cycle, s */
+    double tb_next;              /* its end, s */
+    double yb[LFI_FLIGHT_NBASE]; /* base states at tb_prev */
+    int cycle_air;               /* the cycle has been spent in the air so far */
+    int cycle_ground;            /* ... on the ground */
+    cyc_ring ring;               /* the last cycle means */
+    int alpha_count;             /* consecutive cycles beyond the stall angle of attack */
+    int phase_events;            /* [control]: flap cycles end at phase events, not at times */
+    int flapping;                /* [control]: the motor turns at the cycle's start */
+    long ncycles;                /* cycles closed */
+} cyc_track;
+
+static void cyc_track_init(cyc_track *ct, const lfi_flight_sim *sim, const lfi_flight_drive *d,
+                           int active, double t, const double *y)
+{
+    const lf_flight_def *fd = sim->s.fd;
+    memset(ct, 0, sizeof *ct);
+    ct->d = d;
+    ct->fd = fd;
+    ct->active = active;
+    ct->kcyc = 0;
+    ct->tb_prev = ct->tb_next = t;
+    memcpy(ct->yb, y, sizeof ct->yb);
+    ct->cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR;
+    ct->cycle_ground = !ct->cycle_air;
+    ct->ring.cap =
+        fd->steady_cycles < LFI_FLIGHT_RING_MAX ? fd->steady_cycles : LFI_FLIGHT_RING_MAX;
+    ct->alpha_count = 0;
+    ct->ncycles = 0;
+}
+
+static void cyc_next_boundary(cyc_track *ct);
+
+/* Close the cycle at t (state y, contact mode) and begin the next one. */
+static void cyc_begin(cyc_track *ct, double t, const double *y, int mode)
+{
+    ct->tb_prev = t;
+    memcpy(ct->yb, y, sizeof ct->yb);
+    ct->cycle_air = mode == LFI_FLIGHT_MODE_AIR;
+    ct->cycle_ground = !ct->cycle_air;
+    cyc_next_boundary(ct);
+}
+
+/* The end of the cycle that starts at ct->tb_prev. */
+static void cyc_next_boundary(cyc_track *ct)
+{
+    const lfi_flight_drive *d = ct->d;
+    if (ct->phase_events) {
+        /* the flap phase's event ends a cycle; a window while the motor stands still */
+        ct->tb_next = ct->flapping ? INFINITY : ct->tb_prev + ct->fd->steady_window_s;
+        return;
+    }
+    if (ct->active && ct->tb_prev >= d->t0_s - 1e-12) {
+        do {
+            ct->kcyc++;
+            ct->tb_next = lfi_flight_drive_cycle_time(d, ct->kcyc);
+        } while (ct->tb_next <= ct->tb_prev + 1e-9);
+    } else {
+        ct->tb_next = ct->tb_prev + ct->fd->steady_window_s;
+        if (ct->active && ct->tb_next > d->t0_s) {
+            ct->tb_next = d->t0_s;
+        }
+    }
+}
+
 lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_run_opts *o,
                              lf_flight_result *r, lf_error *err)
 {
@@ -720,8 +905,10 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     const lf_flight_def *fd = s->fd;
     const lfi_flight_drive *d = &s->drive;
     double W = s->mass_kg * s->g_m_s2;
-    int active = drive_active(d);
-    double f_max = active ? fmax(d->f_hz, d->f_a_hz) : 0.0;
+    const lf_control_def *cd = s->ctl;
+    /* with [control] the motor drives the flapping: cycles end at whole flap phases */
+    int active = cd ? 0 : drive_active(d);
+    double f_max = cd ? cd->frequency_max_hz : active ? fmax(d->f_hz, d->f_a_hz) : 0.0;
 
     memset(r, 0, sizeof *r);
     /* cycle means exist only once a flap cycle has been completed */
@@ -750,7 +937,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     oo.atol = fd->atol;
     oo.max_step = fd->max_step_s > 0 ? fd->max_step_s : (f_max > 0 ? 0.05 / f_max : 0.05);
     oo.max_steps = 500000;
-    oo.nroots = LFI_FLIGHT_NROOTS;
+    oo.nroots = cd ? LFI_FLIGHT_NROOTS_MAX : LFI_FLIGHT_NROOTS;
     oo.roots = lfi_flight_roots;
     oo.method = LFI_ODE_ADAMS;
     oo.iteration = LFI_ODE_FIXEDPOINT;
@@ -784,38 +971,34 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
     double breaks[2] = {active ? d->t0_s : INFINITY,
                         active && d->schedule == LF_DRIVE_RAMP ? d->t0_s + d->ramp_s : INFINITY};
     double brk_set = NAN;
-    long kcyc = 0;
-    double tb_prev = t, tb_next = t;
-    double yb[LFI_FLIGHT_NBASE];
-    memcpy(yb, y, sizeof yb);
-    int cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR, cycle_ground = !cycle_air;
-    cyc_ring ring = {
-        0,   fd->steady_cycles < LFI_FLIGHT_RING_MAX ? fd->steady_cycles : LFI_FLIGHT_RING_MAX,
-        0,   {0},
-        {0}, {0}};
-    int alpha_count = 0;
-    long ncycles = 0;
+    double eel_b = 0.0; /* electrical energy at the cycle's start ([control]) */
+    if (cd) {
+        lf_flight_control *c = &r->control;
+        c->enabled = 1;
+        c->engage_time_s = -1.0;
+        c->elevator_min_rad = c->elevator_max_rad = y[sim->ic + LFI_FLIGHT_C_DE];
+        c->frequency_min_hz = INFINITY;
+        c->frequency_max_hz = 0.0;
+        sim->cstats = c;
+        sim->hold_since_t = t;
+        sim->ph_next = floor(y[sim->ic + LFI_FLIGHT_C_PH]) + 1.0;
+        eel_b = y[sim->ic + LFI_FLIGHT_C_EEL];
+        if (s->hook.update && s->hook.update(s->hook.ctx, sim, t, y, LFI_FLIGHT_CTRL_START, 0.0)) {
+            lfi_ode_free(ode);
+            sim->cstats = NULL;
+            return lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
+                                "flight control at t = %.6g s: %s", t, sim->rhs_err.msg);
+        }
+    }
+    cyc_track ct;
+    cyc_track_init(&ct, sim, d, active, t, y);
+    ct.phase_events = cd != NULL;
+    ct.flapping = cd && y[sim->ic + LFI_FLIGHT_C_F] > 1e-3;
     int same_t_events = 0;
     double last_event_t = -INFINITY;
     lf_status st = LF_OK;
 
-    /* cycle boundaries: flap cycles while the drive runs, windows of
-     * steady_window_s before it starts */
-#define LFI_FLIGHT_NEXT_BOUNDARY()                                                                 \
-    do {                                                                                           \
-        if (active && tb_prev >= d->t0_s - 1e-12) {                                                \
-            do {                                                                                   \
-                kcyc++;                                                                            \
-                tb_next = lfi_flight_drive_cycle_time(d, kcyc);                                    \
-            } while (tb_next <= tb_prev + 1e-9);                                                   \
-        } else {                                                                                   \
-            tb_next = tb_prev + fd->steady_window_s;                                               \
-            if (active && tb_next > d->t0_s) {                                                     \
-                tb_next = d->t0_s;                                                                 \
-            }                                                                                      \
-        }                                                                                          \
-    } while (0)
-    LFI_FLIGHT_NEXT_BOUNDARY();
+    cyc_next_boundary(&ct);
 
     while (!rs.done) {
         if (next_sample <= t + 1e-12) {
@@ -826,11 +1009,20 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
         if (t >= t_end) {
             break;
         }
-        double target = fmin(fmin(next_sample, tb_next), t_end);
+        double target = fmin(fmin(next_sample, ct.tb_next), t_end);
         double brk = INFINITY;
         for (int i = 0; i < 2; i++) {
             if (breaks[i] > t + 1e-12 && breaks[i] < brk) {
                 brk = breaks[i];
+            }
+        }
+        if (cd) {
+            /* a scheduled command and the controller's timer are discontinuities too */
+            if (sim->pend_t > t + 1e-12 && sim->pend_t < brk) {
+                brk = sim->pend_t;
+            }
+            if (sim->ctl_timer_t > t + 1e-12 && sim->ctl_timer_t < brk) {
+                brk = sim->ctl_timer_t;
             }
         }
         if (brk < INFINITY && !(brk_set == brk)) {
@@ -841,7 +1033,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             target = brk;
         }
         double tr = t;
-        int ev = -1, evs[LFI_FLIGHT_NROOTS] = {0, 0, 0};
+        int ev = -1, evs[LFI_FLIGHT_NROOTS_MAX] = {0, 0, 0, 0};
         st = lfi_ode_advance(ode, target, &tr, y, &ev, evs, err);
         if (st != LF_OK) {
             if (sim->rhs_failed) {
@@ -859,10 +1051,14 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             break;
         }
         t = tr;
+        if (cd) {
+            track_actuators(sim, y, rs.airborne, &r->control);
+        }
+        int phase_cycle = 0; /* [control]: the flap phase reached a whole cycle */
         if (sim->mode == LFI_FLIGHT_MODE_AIR) {
-            cycle_ground = 0;
+            ct.cycle_ground = 0;
         } else {
-            cycle_air = 0;
+            ct.cycle_air = 0;
         }
         r->max_z_m = fmax(r->max_z_m, y[LFI_FLIGHT_Z]);
         if (sim->mode == LFI_FLIGHT_MODE_AIR &&
@@ -883,6 +1079,7 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             }
             last_event_t = t;
             int handled = 0, fail = 0;
+            phase_cycle = cd && evs[3] != 0;
             if (sim->mode == LFI_FLIGHT_MODE_AIR) {
                 if (evs[0] < 0) {
                     fail = touchdown(&rs, t, y);
@@ -926,49 +1123,78 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
             }
             if (handled) {
                 if (sim->mode == LFI_FLIGHT_MODE_AIR) {
-                    cycle_ground = 0;
+                    ct.cycle_ground = 0;
                 } else {
-                    cycle_air = 0;
+                    ct.cycle_air = 0;
                 }
+            }
+            if (phase_cycle) {
+                ct.tb_next = t; /* close the cycle below, then the controller, then restart */
             }
             /* restart also after a crossing that changes nothing (e.g. the height rising
              * back through the ground after a lift-off at a force's zero): CVODE refuses to
              * go on from a root whose function stays at zero, and a restart masks it */
-            st = lfi_ode_reinit(ode, t, y, err);
+            st = phase_cycle ? LF_OK : lfi_ode_reinit(ode, t, y, err);
             if (st != LF_OK) {
                 break;
             }
-            if (brk_set == brk) {
-                lfi_ode_set_stop_time(ode, brk, NULL);
+            if (!phase_cycle) {
+                if (brk_set == brk) {
+                    lfi_ode_set_stop_time(ode, brk, NULL);
+                }
+                continue;
             }
-            continue;
         }
-        if (brk < INFINITY && t >= brk - 1e-12) {
+        if (cd && !phase_cycle && brk < INFINITY && t >= brk - 1e-12) {
+            if (t >= sim->pend_t - 1e-12) {
+                sim->pend_t = INFINITY;
+                lfi_flight_sim_command(sim, t, sim->pend_elev_rad, sim->pend_freq_hz,
+                                       sim->pend_flags & 1, (sim->pend_flags >> 1) & 1,
+                                       (sim->pend_flags >> 2) & 1);
+            }
+            if (t >= sim->ctl_timer_t - 1e-12) {
+                sim->ctl_timer_t = INFINITY;
+                if (s->hook.update &&
+                    s->hook.update(s->hook.ctx, sim, t, y, LFI_FLIGHT_CTRL_TIMER, 0.0)) {
+                    st = lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
+                                      "flight control at t = %.6g s: %s", t, sim->rhs_err.msg);
+                    break;
+                }
+            }
+        }
+        if (!phase_cycle && brk < INFINITY && t >= brk - 1e-12) {
             st = lfi_ode_reinit(ode, t, y, err); /* restart across the drive discontinuity */
             if (st != LF_OK) {
                 break;
             }
             brk_set = NAN;
         }
-        if (t >= tb_next - 1e-12) {
-            double T = t - tb_prev;
-            double Um = (y[LFI_FLIGHT_IU] - yb[LFI_FLIGHT_IU]) / T;
-            double Vm = (y[LFI_FLIGHT_Z] - yb[LFI_FLIGHT_Z]) / T;
-            double Xm = (y[LFI_FLIGHT_X] - yb[LFI_FLIGHT_X]) / T;
-            double Am = (y[LFI_FLIGHT_IAL] - yb[LFI_FLIGHT_IAL]) / T;
-            double carry = W > 0 ? (y[LFI_FLIGHT_IFZ] - yb[LFI_FLIGHT_IFZ]) / T / W : 0.0;
-            r->max_carry_fraction = ncycles++ ? fmax(r->max_carry_fraction, carry) : carry;
+        double cycle_T = 0.0;
+        if (t >= ct.tb_next - 1e-12) {
+            double T = t - ct.tb_prev;
+            cycle_T = T;
+            if (cd && T > 0) {
+                double pel = (y[sim->ic + LFI_FLIGHT_C_EEL] - eel_b) / T;
+                r->control.max_cycle_elec_power_W = fmax(r->control.max_cycle_elec_power_W, pel);
+                eel_b = y[sim->ic + LFI_FLIGHT_C_EEL];
+            }
+            double Um = (y[LFI_FLIGHT_IU] - ct.yb[LFI_FLIGHT_IU]) / T;
+            double Vm = (y[LFI_FLIGHT_Z] - ct.yb[LFI_FLIGHT_Z]) / T;
+            double Xm = (y[LFI_FLIGHT_X] - ct.yb[LFI_FLIGHT_X]) / T;
+            double Am = (y[LFI_FLIGHT_IAL] - ct.yb[LFI_FLIGHT_IAL]) / T;
+            double carry = W > 0 ? (y[LFI_FLIGHT_IFZ] - ct.yb[LFI_FLIGHT_IFZ]) / T / W : 0.0;
+            r->max_carry_fraction = ct.ncycles++ ? fmax(r->max_carry_fraction, carry) : carry;
             if (carry >= 1.0 && r->carry_time_s < 0) {
                 r->carry_time_s = t;
             }
             r->last_speed_m_s = Um;
             r->last_climb_m_s = Vm;
-            int whole_air = cycle_air && sim->mode == LFI_FLIGHT_MODE_AIR;
-            int whole_ground = cycle_ground && sim->mode != LFI_FLIGHT_MODE_AIR;
+            int whole_air = ct.cycle_air && sim->mode == LFI_FLIGHT_MODE_AIR;
+            int whole_ground = ct.cycle_ground && sim->mode != LFI_FLIGHT_MODE_AIR;
             if (whole_air || whole_ground) {
-                ring_push(&ring, Um, Vm, Xm);
+                ring_push(&ct.ring, Um, Vm, Xm);
             } else {
-                ring.n = ring.head = 0;
+                ct.ring.n = ct.ring.head = 0;
             }
             if (whole_air && rs.airborne) {
                 if (Um < fd->stall_speed_m_s) {
@@ -984,27 +1210,27 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                            Um, fd->speed_limit_m_s, t);
                     rs.done = 1;
                 }
-                alpha_count = fabs(Am) > fd->stall_alpha_rad ? alpha_count + 1 : 0;
-                if (!rs.done && alpha_count >= fd->steady_cycles) {
+                ct.alpha_count = fabs(Am) > fd->stall_alpha_rad ? ct.alpha_count + 1 : 0;
+                if (!rs.done && ct.alpha_count >= fd->steady_cycles) {
                     finish(r, LF_OUT_STALL, t,
                            "stalled: the cycle-mean body angle of attack stayed beyond %.0f deg "
                            "(%.1f deg) for %d cycles, until t = %.3f s",
                            fd->stall_alpha_rad * 180 / LFI_FLIGHT_PI, Am * 180 / LFI_FLIGHT_PI,
-                           alpha_count, t);
+                           ct.alpha_count, t);
                     rs.done = 1;
                 }
             }
-            if (!rs.done && ring.n >= ring.cap) {
-                int settled = spread(ring.U, ring.n) <= fd->steady_tol_m_s &&
-                              spread(ring.V, ring.n) <= fd->steady_tol_m_s;
+            if (!rs.done && ct.ring.n >= ct.ring.cap) {
+                int settled = spread(ct.ring.U, ct.ring.n) <= fd->steady_tol_m_s &&
+                              spread(ct.ring.V, ct.ring.n) <= fd->steady_tol_m_s;
                 if (settled && whole_air && rs.airborne && !rs.recorded) {
                     if (!r->steady.reached) {
                         r->steady.reached = 1;
                         r->steady.time_s = t;
                     }
-                    r->steady.speed_m_s = mean_of(ring.U, ring.n);
-                    r->steady.climb_rate_m_s = mean_of(ring.V, ring.n);
-                    r->steady.vx_m_s = mean_of(ring.X, ring.n);
+                    r->steady.speed_m_s = mean_of(ct.ring.U, ct.ring.n);
+                    r->steady.climb_rate_m_s = mean_of(ct.ring.V, ct.ring.n);
+                    r->steady.vx_m_s = mean_of(ct.ring.X, ct.ring.n);
                     r->steady.path_angle_rad = atan2(r->steady.climb_rate_m_s, r->steady.vx_m_s);
                     if (o->stop_at_steady) {
                         rs.done = 1;
@@ -1013,26 +1239,52 @@ lf_status lfi_flight_sim_run(lfi_flight_sim *sim, double *y, const lfi_flight_ru
                     finish(r, LF_OUT_NO_LIFTOFF, t,
                            "no lift-off: on the ground, steady over %d cycles until t = %.3f s; "
                            "the wings carry at most %.1f %% of the weight (cycle mean)",
-                           ring.n, t, 100.0 * r->max_carry_fraction);
+                           ct.ring.n, t, 100.0 * r->max_carry_fraction);
                     rs.done = 1;
                 } else if (settled && whole_ground && rs.recorded &&
                            sim->mode == LFI_FLIGHT_MODE_SIT) {
                     rs.done = 1; /* at rest after the touchdown */
                 }
             }
-            tb_prev = t;
-            memcpy(yb, y, sizeof yb);
-            cycle_air = sim->mode == LFI_FLIGHT_MODE_AIR;
-            cycle_ground = !cycle_air;
-            LFI_FLIGHT_NEXT_BOUNDARY();
+            ct.flapping = cd && y[sim->ic + LFI_FLIGHT_C_F] > 1e-3;
+            cyc_begin(&ct, t, y, sim->mode);
             if (rs.done && rs.last_sample_t < t) {
                 push_sample(&rs, t, y);
             }
         }
+        if (phase_cycle) {
+            sim->ph_next = floor(y[sim->ic + LFI_FLIGHT_C_PH] + 1e-9) + 1.0;
+            if (!rs.done) {
+                r->control.updates++;
+                if (s->hook.update &&
+                    s->hook.update(s->hook.ctx, sim, t, y, LFI_FLIGHT_CTRL_CYCLE, cycle_T)) {
+                    st = lf_error_set(err, sim->rhs_err.code ? sim->rhs_err.code : LF_ESOLVER,
+                                      "flight control at t = %.6g s: %s", t, sim->rhs_err.msg);
+                    break;
+                }
+            }
+            st = lfi_ode_reinit(ode, t, y, err);
+            if (st != LF_OK) {
+                break;
+            }
+            if (brk_set == brk) {
+                lfi_ode_set_stop_time(ode, brk, NULL);
+            }
+        }
     }
-#undef LFI_FLIGHT_NEXT_BOUNDARY
     lfi_ode_stats(ode, &r->nsteps, &r->nrhs);
     lfi_ode_free(ode);
+    if (cd) {
+        lfi_flight_sim_command(sim, t, sim->hold_elev_rad, sim->hold_freq_hz, sim->hold_at_travel,
+                               sim->hold_at_fmax, sim->hold_at_power); /* close the last hold */
+        r->control.time_elevator_rate_s = y[sim->ic + LFI_FLIGHT_C_TRE];
+        r->control.time_frequency_rate_s = y[sim->ic + LFI_FLIGHT_C_TRF];
+        r->control.elec_energy_J = y[sim->ic + LFI_FLIGHT_C_EEL];
+        if (!isfinite(r->control.frequency_min_hz)) {
+            r->control.frequency_min_hz = 0.0;
+        }
+        sim->cstats = NULL;
+    }
     if (st != LF_OK) {
         return st;
     }

@@ -12,13 +12,14 @@
 #member_, &(table_), offsetof(lf_model, member_), sizeof(((lf_model *)0)->member_)         \
     }
 static const lfi_model_section k_sections[] = {
-    SECTION(air, lf_air_table),   SECTION(wing, lf_wing_table),
-    SECTION(mst, lf_mst_table),   SECTION(aerocase, lf_aero_case_table),
-    SECTION(size, lf_size_table), SECTION(leg, lf_leg_table),
-    SECTION(body, lf_body_table), SECTION(spring, lf_spring_table),
-    SECTION(leap, lf_leap_table), SECTION(flight, lf_flight_table),
-    SECTION(tail, lf_tail_table), SECTION(drive, lf_drive_table),
-    SECTION(trim, lf_trim_table), SECTION(run, lf_run_table),
+    SECTION(air, lf_air_table),         SECTION(wing, lf_wing_table),
+    SECTION(mst, lf_mst_table),         SECTION(aerocase, lf_aero_case_table),
+    SECTION(size, lf_size_table),       SECTION(leg, lf_leg_table),
+    SECTION(body, lf_body_table),       SECTION(spring, lf_spring_table),
+    SECTION(leap, lf_leap_table),       SECTION(flight, lf_flight_table),
+    SECTION(tail, lf_tail_table),       SECTION(drive, lf_drive_table),
+    SECTION(trim, lf_trim_table),       SECTION(run, lf_run_table),
+    SECTION(control, lf_control_table),
 };
 #undef SECTION
 
