@@ -352,6 +352,29 @@ static int stance_hook(double t, const lf_leap_body_state *b, double *fx_N, doub
     return 0;
 }
 
+/* The loads of a stance row as the hook applied them: at the body CoM's state (position,
+ * velocity, pitch, rate), the state stance_hook was called with at this sample, not at the
+ * vehicle CoM's (the row's kinematic columns, continuous with the flight). The stance loads
+ * keep no state (quasi-static separation), so the same state gives the same loads. */
+static void applied_loads(lfi_flight_sim *sim, const lf_leap_sample *q, lf_flight_sample *fs)
+{
+    lfi_flight_loads L;
+    if (lfi_flight_sim_stance_loads(sim, q->t_s, q->x_m, q->z_m, q->vx_m_s, q->vz_m_s, q->pitch_rad,
+                                    q->q_rad_s, &L)) {
+        /* unreachable: the hook succeeded at this state when the leap took the sample */
+        memset(&L, 0, sizeof L);
+    }
+    fs->lift_N = L.wing.lift_N;
+    fs->thrust_N = L.wing.thrust_N;
+    fs->aero_fx_N = L.fwx_N;
+    fs->aero_fz_N = L.fwz_N;
+    fs->tail_lift_N = L.tail_lift_N;
+    fs->beta_rad = L.beta_rad;
+    fs->frequency_hz = L.f_hz;
+    fs->theta_a_rad = L.wing.theta_a_rad;
+    fs->power_W = L.wing.power_W;
+}
+
 /* The leap with the wings on the body through the hook; stance samples into
  * the caller's buffer. Fills the leap part of @p r and the lift-off state. */
 static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, lfi_flight_case *c,
@@ -405,9 +428,13 @@ static lf_status run_leap(const lf_model *m, const lf_pipeline_opts *o, lfi_flig
             }
             if (*used < o->samples_cap) {
                 /* the vehicle CoM (continuous with the flight), the body's pitch */
+                lf_flight_sample *fs = &o->samples[*used];
                 lfi_flight_sim_stance_sample(&hs, q->t_s, q->com_x_m, q->com_z_m, q->com_vx_m_s,
                                              q->com_vz_m_s, q->pitch_rad, q->q_rad_s, q->grf_t_N,
-                                             q->grf_n_N, &o->samples[*used]);
+                                             q->grf_n_N, fs);
+                if (m->flight.aero) {
+                    applied_loads(&hs, q, fs);
+                }
                 (*used)++;
             }
             r->nsamples_total++;
