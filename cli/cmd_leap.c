@@ -42,7 +42,8 @@ static void usage(FILE *out)
             "\n"
             "Files in --out: leap.csv (SI units, one row per sample: t_s, body x_m, z_m,\n"
             "pitch_rad and rates, crank and spring angles [rad], spring torque [N*m], ground\n"
-            "reaction [N] and [body weights], energies [J], transmission angle [rad]);\n"
+            "reaction [N] and [body weights], energies [J], transmission angle [rad]; with\n"
+            "[leap] slip = coulomb also slip_m, slip_speed_m_s, sliding);\n"
             "leap_fig10.svg, leap_trajectory.svg, leap_speed.svg, leap_energy.svg,\n"
             "leap_grf.svg, leap_stance.svg.\n"
             "JSON keys: liftoff_time_s, liftoff_speed_m_s, liftoff_angle_deg, stance_time_s,\n"
@@ -82,17 +83,24 @@ static const char *const k_cols[] = {"t_s",
                                      "mu_rad",
                                      "h_kg_m2_s"};
 
-static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n)
+/* with [leap] slip = coulomb only (so that slip = off keeps its bytes) */
+static const char *const k_slip_cols[] = {"slip_m", "slip_speed_m_s", "sliding"};
+
+static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n, int slip)
 {
     cli_outfile *f = cli_out_open(o->outdir, "leap.csv");
     if (!f) {
         return -1;
     }
     FILE *fp = cli_out_fp(f);
-    size_t nc = sizeof k_cols / sizeof k_cols[0];
+    size_t nc = sizeof k_cols / sizeof k_cols[0], ns = slip ? 3 : 0;
     for (size_t c = 0; c < nc; c++) {
-        fprintf(fp, "%s%s", k_cols[c], c + 1 < nc ? "," : "\n");
+        fprintf(fp, "%s%s", k_cols[c], c + 1 < nc ? "," : "");
     }
+    for (size_t c = 0; c < ns; c++) {
+        fprintf(fp, ",%s", k_slip_cols[c]);
+    }
+    fputc('\n', fp);
     for (size_t i = 0; i < n; i++) {
         const lf_leap_sample *p = &s[i];
         double v[] = {p->t_s,
@@ -128,9 +136,13 @@ static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n)
             if (c == 1) {
                 fprintf(fp, "%d,", p->phase);
             } else {
-                fprintf(fp, "%.10g%s", v[c] + 0.0, c + 1 < nc ? "," : "\n"); /* no -0 */
+                fprintf(fp, "%.10g%s", v[c] + 0.0, c + 1 < nc ? "," : ""); /* no -0 */
             }
         }
+        if (slip) {
+            fprintf(fp, ",%.10g,%.10g,%d", p->slip_m + 0.0, p->slip_speed_m_s + 0.0, p->sliding);
+        }
+        fputc('\n', fp);
     }
     return cli_out_commit(f);
 }
@@ -299,7 +311,7 @@ static void num_or_null(cli_json *j, const char *key, int ok, double v)
     }
 }
 
-static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_def *sp)
+static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_def *sp, int slip)
 {
     int ok = r->lifted_off;
     cli_json_bool(j, "lifted_off", r->lifted_off);
@@ -337,6 +349,12 @@ static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_de
     cli_json_bool(j, "slipped", r->slipped);
     num_or_null(j, "slip_time_s", r->slipped, r->slip_time_s);
     cli_json_num(j, "max_friction_ratio", r->max_friction_ratio);
+    cli_json_str(j, "slip_model", slip ? "coulomb" : "off");
+    cli_json_num(j, "slip_distance_m", r->slip_distance_m);
+    cli_json_num(j, "slip_duration_s", r->slip_duration_s);
+    cli_json_num(j, "slip_phases", r->slip_phases);
+    num_or_null(j, "slip_speed_liftoff_m_s", ok, r->slip_speed_liftoff_m_s);
+    cli_json_num(j, "friction_loss_J", r->friction_loss_J);
     cli_json_bool(j, "heel_lifted", r->heel_lifted);
     cli_json_num(j, "stiffness_Nm_per_radian", sp->stiffness_Nm_per_radian);
     cli_json *l = cli_json_child(j, "liftoff_state");
@@ -360,7 +378,7 @@ static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_de
     num_or_null(j, "liftoff_angular_momentum_kg_m2_s", ok, r->angular_momentum_kg_m2_s);
 }
 
-static void print_result(const lf_leap_result *r)
+static void print_result(const lf_leap_result *r, int slip)
 {
     printf("%s\n", r->reason);
     if (r->note[0]) {
@@ -387,7 +405,12 @@ static void print_result(const lf_leap_result *r)
     } else {
         printf("; no touchdown by t = %.6g s (range so far %.6g m)\n", r->end_time_s, r->range_m);
     }
-    if (r->slipped) {
+    if (slip) {
+        printf("sliding foot (Coulomb): slid %.6g mm along the ground in %d slide(s) lasting "
+               "%.6g ms; slip speed at lift-off %.6g m/s; %.6g J dissipated by friction\n",
+               1e3 * r->slip_distance_m, r->slip_phases, 1e3 * r->slip_duration_s,
+               r->slip_speed_liftoff_m_s, r->friction_loss_J);
+    } else if (r->slipped) {
         printf("slip: |F_t| > mu N from t = %.6g s (max |F_t|/N = %.4g)\n", r->slip_time_s,
                r->max_friction_ratio);
     }
@@ -503,7 +526,7 @@ int cli_cmd_leap(int argc, char **argv)
     rc = CLI_EXIT_OK;
     if (cli_make_outdir(&o) != 0) {
         rc = CLI_EXIT_USAGE;
-    } else if (write_csv(&o, samples, res.nsamples) != 0) {
+    } else if (write_csv(&o, samples, res.nsamples, m.leap.slip == LF_SLIP_COULOMB) != 0) {
         rc = CLI_EXIT_FAIL;
     }
     if (rc == CLI_EXIT_OK && !o.no_figures) {
@@ -513,11 +536,11 @@ int cli_cmd_leap(int argc, char **argv)
             rc = CLI_EXIT_FAIL;
         }
     }
-    json_result(j, &res, &m.spring);
+    json_result(j, &res, &m.spring, m.leap.slip == LF_SLIP_COULOMB);
     if (o.json) {
         cli_json_print(j, stdout);
     } else {
-        print_result(&res);
+        print_result(&res, m.leap.slip == LF_SLIP_COULOMB);
     }
     cli_json_free(j);
     free(samples);

@@ -101,6 +101,12 @@ typedef enum lf_size_param {
     LF_SIZE_WINDUP = 1     /**< windup / preload (stiffness kept) */
 } lf_size_param;
 
+/** Whether the foot may slide along the ground. */
+typedef enum lf_slip_model {
+    LF_SLIP_OFF = 0,    /**< the foot is held (any tangential force); slip is only reported */
+    LF_SLIP_COULOMB = 1 /**< Coulomb stick-slip: slides when |F_t| > mu_s N, kinetic mu_k N */
+} lf_slip_model;
+
 /** [leap]: stroke, foot, ground, run control. */
 typedef struct lf_leap_def {
     double crouch_rad;        /**< crank angle th2 at the crouch (start of the stance) */
@@ -123,6 +129,8 @@ typedef struct lf_leap_def {
     double atol;              /**< integrator absolute tolerance */
     int size_param;           /**< ::lf_size_param for --target-speed */
     double target_speed_m_s;  /**< > 0: size the spring for this lift-off speed */
+    int slip;                 /**< ::lf_slip_model of the foot */
+    double friction_kinetic_ratio; /**< mu_k / mu_s of the sliding foot, (0, 1] */
 } lf_leap_def;
 
 LF_API extern const lf_param_table lf_body_table;
@@ -185,6 +193,8 @@ typedef struct lf_leap_chain {
     int foot_mode;
     double g_m_s2; /**< gravity (0 allowed, for test vectors) */
     double friction;
+    int slip;                /**< ::lf_slip_model */
+    double friction_kinetic; /**< mu_k = friction x friction_kinetic_ratio */
 } lf_leap_chain;
 
 /** Build the chain of the configured vehicle (validates first). */
@@ -298,7 +308,10 @@ typedef struct lf_leap_sample {
     double kinetic_J, spring_J, gravity_J; /**< energies */
     double total_J;                        /**< their sum */
     double mu_rad;                         /**< transmission angle */
-    double h_kg_m2_s; /**< angular momentum of all bodies about the vehicle CoM (nose-up +) */
+    double h_kg_m2_s;      /**< angular momentum of all bodies about the vehicle CoM (nose-up +) */
+    double slip_m;         /**< foot displacement along the ground since the crouch (forward +) */
+    double slip_speed_m_s; /**< its rate (0 while the foot sticks) */
+    int sliding;           /**< 1 while the foot slides (slip = coulomb) */
 } lf_leap_sample;
 
 /** State of one body of the chain in the world (x forward, z up), for the
@@ -369,8 +382,15 @@ typedef struct lf_leap_result {
     int slipped;                    /**< 1: |F_t| exceeded mu N in the stance */
     double slip_time_s;             /**< first instant of slip (-1: none) */
     double max_friction_ratio;      /**< max |F_t| / N in the stance */
-    int heel_lifted;                /**< toe mode: the heel left the ground */
-    double heel_lift_time_s;        /**< -1: never */
+    /* the sliding foot (slip = coulomb; all 0 with slip = off) */
+    double slip_distance_m; /**< foot displacement along the ground at lift-off (forward +) */
+    double slip_duration_s; /**< time the foot spent sliding */
+    int slip_phases;        /**< number of slide intervals */
+    double slip_speed_liftoff_m_s; /**< foot slip velocity at lift-off */
+    double friction_loss_J;  /**< energy dissipated by the sliding friction, int mu_k N |s'| dt */
+    double ext_work_J;       /**< work of the external hook in the stance */
+    int heel_lifted;         /**< toe mode: the heel left the ground */
+    double heel_lift_time_s; /**< -1: never */
     /* flight */
     int apex_reached;
     double apex_time_s, apex_height_m; /**< vehicle CoM */

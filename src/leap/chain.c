@@ -397,6 +397,8 @@ lf_status lfi_leap_setup(const lf_leg_def *leg, const lf_body_def *body,
     c->foot_mode = leap->foot_mode;
     c->g_m_s2 = LF_G0;
     c->friction = leap->friction;
+    c->slip = leap->slip;
+    c->friction_kinetic = leap->friction * leap->friction_kinetic_ratio;
 
     /* the crouch pose must stand above the ground */
     lf_leap_pose p;

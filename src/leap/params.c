@@ -98,6 +98,7 @@ void lf_spring_default(lf_spring_def *d)
 
 static const char *const foot_names[] = {"flat", "toe", NULL};
 static const char *const size_names[] = {"stiffness", "windup", NULL};
+static const char *const slip_names[] = {"off", "coulomb", NULL};
 
 #define LEAP(key, unit, def, lo, hi, field, doc)                                                   \
     LF_P_DOUBLE("leap", key, unit, def, lo, hi, lf_leap_def, field, doc)
@@ -132,7 +133,16 @@ static const lf_param leap_rows[] = {
     LF_P_INT("leap", "legs", 1, 1, 8, lf_leap_def, legs,
              "legs acting together in the plane: leg masses and spring torque are multiplied"),
     LEAP("friction", "1", 0.8, 0.0, 1.0e6, friction,
-         "Coulomb friction coefficient of the foot for the slip check |F_t| <= mu N"),
+         "Coulomb friction coefficient of the foot for the slip check |F_t| <= mu N (with "
+         "slip = coulomb the static coefficient mu_s of the sliding foot)"),
+    LF_P_ENUM("leap", "slip", 0, slip_names, lf_leap_def, slip,
+              "off: the foot is held whatever the tangential force (slip only reported); "
+              "coulomb: Coulomb stick-slip, the foot slides along the ground when |F_t| > mu_s N, "
+              "kinetic friction mu_k N opposes the slip, it sticks again when the slip velocity "
+              "crosses zero with |F_t| <= mu_s N"),
+    LEAPX("friction_kinetic_ratio", "1", 1.0, 0.0, 1.0, friction_kinetic_ratio,
+          "kinetic over static friction coefficient mu_k / mu_s of the sliding foot (slip = "
+          "coulomb)"),
     LEAP("air_density_kg_m3", "kg/m^3", 1.25, 0.0, 10.0, air_density_kg_m3,
          "air density for the body drag (paper 5: 1.25)"),
     LEAPX("max_stance_time_s", "s", 0.5, 0.0, 100.0, max_stance_time_s,

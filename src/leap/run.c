@@ -16,8 +16,10 @@
 
 #define DEG (LFI_LEAP_PI / 180.0)
 
-/* stance states: th2, psi, w2, wpsi, damping work, external work */
-enum { S_TH2, S_PSI, S_W2, S_WPSI, S_WDAMP, S_WEXT, S_N };
+/* stance states: th2, psi, w2, wpsi, damping work, external work; with slip = coulomb also
+ * the foot's displacement along the ground, its rate and the friction work (S_NSLIP states;
+ * without slip the vector keeps its S_N states, so those runs are unchanged) */
+enum { S_TH2, S_PSI, S_W2, S_WPSI, S_WDAMP, S_WEXT, S_N, S_X = S_N, S_VX, S_WFRIC, S_NSLIP };
 /* flight states: x, z, vx, vz, pitch, q, external work */
 enum { F_X, F_Z, F_VX, F_VZ, F_TH, F_Q, F_WEXT, F_N };
 /* stance events */
@@ -30,6 +32,9 @@ typedef struct run_ctx {
     const lf_leap_def *leap;
     const lf_leap_opts *o;
     int toe_mode, free_foot, heel_dir;
+    int slip;        /* slip = coulomb: the foot may slide */
+    int sliding;     /* the foot slides now */
+    int slip_dir;    /* direction of the slip velocity while sliding (+1 forward, -1 back) */
     int hook_rc;     /* non-zero return of the external hook */
     double hook_t;   /* its time */
     int eval_failed; /* the last eval failed */
@@ -69,8 +74,9 @@ size_t lf_leap_samples_bound(const lf_leap_def *leap)
 typedef struct stance_pt {
     lfi_leap_ev e;
     double a2, apsi;
-    double complex F; /* ground reaction on the foot */
-    double lambda;    /* heel generalised force (foot held) */
+    double xs, vs, as; /* foot displacement along the ground, its rate and acceleration */
+    double complex F;  /* ground reaction on the foot */
+    double lambda;     /* heel generalised force (foot held) */
     lf_leap_body_state bs;
 } stance_pt;
 
@@ -86,6 +92,98 @@ static int call_hook(run_ctx *x, double t, const lf_leap_body_state *bs, double 
     return rc;
 }
 
+/* Accelerations with the foot sliding (slip = coulomb): the foot's displacement s along the
+ * ground is a third generalised coordinate, v_i += s' for every body. Kane's equations in
+ * (th2, [psi,] s), with the kinetic friction F_f = -dir mu_k N on s (the contact does not move
+ * with th2, and a horizontal force on the ground line has no moment about the toe, so it
+ * enters only the s row) and the normal force linear in the accelerations,
+ *     N = sum m Im(v0) th2'' + sum m Im(v1) psi'' + sum m Im(c) + M g - F_ext,z:
+ *     [ M00       M01       Ms0 ] [th2'']   [Q0 - b0                       ]
+ *     [ M10       M11       Ms1 ] [psi'' ] = [Q1 - b1                       ]
+ *     [ Ms0+k n0  Ms1+k n1  M   ] [s''   ]   [F_ext,x - k nc - sum m Re(c)   ]
+ * with Msj = sum m Re(vj), k = dir mu_k, nj = sum m Im(vj), nc = sum m Im(c) + M g - F_ext,z
+ * (the psi row and column only while the heel is up). */
+static int slide_accel(const run_ctx *x, stance_pt *p, lf_error *err)
+{
+    const lfi_leap_ev *e = &p->e;
+    double Mt = 0.0, Ms[2] = {0.0, 0.0}, bs = 0.0, nz[2] = {0.0, 0.0}, nc = 0.0;
+    for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
+        const lfi_leap_bk *b = &e->b[i];
+        Mt += b->m;
+        Ms[0] += b->m * creal(b->v0);
+        Ms[1] += b->m * creal(b->v1);
+        bs += b->m * creal(b->c);
+        nz[0] += b->m * cimag(b->v0);
+        nz[1] += b->m * cimag(b->v1);
+        nc += b->m * cimag(b->c);
+    }
+    nc += Mt * x->c->g_m_s2 - e->ext[1];
+    double k = x->slip_dir * x->c->friction_kinetic;
+    double A[3][3], r[3];
+    int n = x->free_foot ? 3 : 2;
+    if (x->free_foot) {
+        double m3[3][3] = {{e->M[0][0], e->M[0][1], Ms[0]},
+                           {e->M[1][0], e->M[1][1], Ms[1]},
+                           {Ms[0] + k * nz[0], Ms[1] + k * nz[1], Mt}};
+        memcpy(A, m3, sizeof A);
+        r[0] = e->Qg[0] + e->Qs + e->Qd + e->Qe[0] - e->bias[0];
+        r[1] = e->Qg[1] + e->Qe[1] - e->bias[1];
+        r[2] = e->ext[0] - k * nc - bs;
+    } else {
+        A[0][0] = e->M[0][0];
+        A[0][1] = Ms[0];
+        A[1][0] = Ms[0] + k * nz[0];
+        A[1][1] = Mt;
+        r[0] = e->Qg[0] + e->Qs + e->Qd + e->Qe[0] - e->bias[0];
+        r[1] = e->ext[0] - k * nc - bs;
+    }
+    /* Gaussian elimination with partial pivoting (2 or 3 unknowns) */
+    for (int col = 0; col < n; col++) {
+        int piv = col;
+        for (int row = col + 1; row < n; row++) {
+            if (fabs(A[row][col]) > fabs(A[piv][col])) {
+                piv = row;
+            }
+        }
+        if (!(fabs(A[piv][col]) > 1e-300)) {
+            lf_error_set(err, LF_ESINGULAR,
+                         "leap: singular equations of the sliding foot at crank angle %.4f deg "
+                         "(mu_k = %g: a friction that locks the slide?)",
+                         e->th2 / DEG, x->c->friction_kinetic);
+            return 1;
+        }
+        if (piv != col) {
+            for (int j = 0; j < n; j++) {
+                double tmp = A[col][j];
+                A[col][j] = A[piv][j];
+                A[piv][j] = tmp;
+            }
+            double tmp = r[col];
+            r[col] = r[piv];
+            r[piv] = tmp;
+        }
+        for (int row = col + 1; row < n; row++) {
+            double f = A[row][col] / A[col][col];
+            for (int j = col; j < n; j++) {
+                A[row][j] -= f * A[col][j];
+            }
+            r[row] -= f * r[col];
+        }
+    }
+    double q[3];
+    for (int row = n - 1; row >= 0; row--) {
+        double acc = r[row];
+        for (int j = row + 1; j < n; j++) {
+            acc -= A[row][j] * q[j];
+        }
+        q[row] = acc / A[row][row];
+    }
+    p->a2 = q[0];
+    p->apsi = x->free_foot ? q[1] : 0.0;
+    p->as = q[n - 1];
+    return 0;
+}
+
 static int stance_eval(run_ctx *x, double t, const double *y, stance_pt *p)
 {
     lf_error err;
@@ -96,7 +194,19 @@ static int stance_eval(run_ctx *x, double t, const double *y, stance_pt *p)
         snprintf(x->eval_msg, sizeof x->eval_msg, "%s", err.msg);
         return 1;
     }
+    p->xs = x->slip ? y[S_X] : 0.0;
+    p->vs = x->slip ? y[S_VX] : 0.0;
+    p->as = 0.0;
+    if (x->slip) {
+        /* the whole chain translated by the foot's slide */
+        for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
+            p->e.b[i].r += p->xs;
+        }
+    }
     lfi_leap_ev_body_state(&p->e, &p->bs);
+    if (x->slip) {
+        p->bs.vx_m_s += p->vs;
+    }
     p->bs.pitch_rad = p->e.b[LF_CHAIN_BODY].th + x->c->body_pitch_offset_rad;
     if (x->o->ext) {
         double ext[3];
@@ -105,13 +215,28 @@ static int stance_eval(run_ctx *x, double t, const double *y, stance_pt *p)
         }
         lfi_leap_ev_add_ext(&p->e, ext);
     }
-    if (lfi_leap_ev_accel(&p->e, x->free_foot, &p->a2, &p->apsi, &err) != LF_OK) {
+    if (x->sliding) {
+        if (slide_accel(x, p, &err) != 0) {
+            x->eval_failed = 1;
+            snprintf(x->eval_msg, sizeof x->eval_msg, "%s", err.msg);
+            return 1;
+        }
+    } else if (lfi_leap_ev_accel(&p->e, x->free_foot, &p->a2, &p->apsi, &err) != LF_OK) {
         x->eval_failed = 1;
         snprintf(x->eval_msg, sizeof x->eval_msg, "%s", err.msg);
         return 1;
     }
     p->F = lfi_leap_ev_grf(&p->e, x->c, p->a2, p->apsi);
     p->lambda = x->free_foot ? 0.0 : lfi_leap_ev_heel(&p->e, p->a2);
+    if (x->sliding) {
+        double Mt = 0.0, Ms1 = 0.0;
+        for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
+            Mt += p->e.b[i].m;
+            Ms1 += p->e.b[i].m * creal(p->e.b[i].v1);
+        }
+        p->F += Mt * p->as;
+        p->lambda += Ms1 * p->as;
+    }
     return 0;
 }
 
@@ -131,6 +256,13 @@ static int stance_rhs(double t, const double *y, double *yd, void *user)
     double wpsi = x->free_foot ? y[S_WPSI] : 0.0;
     yd[S_WDAMP] = -p.e.Qd * y[S_W2]; /* power dissipated, >= 0 */
     yd[S_WEXT] = p.e.Qe[0] * y[S_W2] + p.e.Qe[1] * wpsi;
+    if (x->slip) {
+        yd[S_X] = x->sliding ? y[S_VX] : 0.0;
+        yd[S_VX] = x->sliding ? p.as : 0.0;
+        yd[S_WEXT] += p.e.ext[0] * p.vs;
+        /* friction power dissipated: -F_t s' = mu_k N |s'| >= 0 while sliding */
+        yd[S_WFRIC] = x->sliding ? -creal(p.F) * p.vs : 0.0;
+    }
     return 0;
 }
 
@@ -163,7 +295,8 @@ static int stance_roots(double t, const double *y, double *g, void *user)
     g[E_NORMAL] = N;
     g[E_STOP] = c->stroke_dir * (y[S_TH2] - c->stop_rad);
     g[E_STALL] = c->stroke_dir * y[S_W2];
-    g[E_SLIP] = c->friction * N - fabs(Ft);
+    /* sticking (or slip = off): the slip onset; sliding: the slip velocity reaching zero */
+    g[E_SLIP] = x->sliding ? x->slip_dir * y[S_VX] : c->friction * N - fabs(Ft);
     g[E_GROUND] = min_ground(x, &p.e);
     if (!x->toe_mode) {
         g[E_HEEL] = 1.0;
@@ -173,6 +306,29 @@ static int stance_roots(double t, const double *y, double *g, void *user)
         g[E_HEEL] = x->heel_dir * y[S_PSI];
     }
     return 0;
+}
+
+/* Plastic heel strike while the foot slides: the impulse on psi with s free (the friction
+ * impulse of the strike is neglected): q'+ = q'- - z psi'- / z_psi, M z = e_psi, M the mass
+ * matrix in (th2, psi, s). Solved by Cramer's rule. */
+static void heel_strike_sliding(const stance_pt *p, double *y)
+{
+    const lfi_leap_ev *e = &p->e;
+    double Mt = 0.0, M0 = 0.0, M1 = 0.0;
+    for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
+        Mt += e->b[i].m;
+        M0 += e->b[i].m * creal(e->b[i].v0);
+        M1 += e->b[i].m * creal(e->b[i].v1);
+    }
+    const double a = e->M[0][0], b = e->M[0][1], d = e->M[1][1];
+    /* z = M^-1 e_psi: the second column of the inverse, by cofactors */
+    double det = a * (d * Mt - M1 * M1) - b * (b * Mt - M1 * M0) + M0 * (b * M1 - d * M0);
+    double z0 = -(b * Mt - M0 * M1) / det;
+    double z1 = (a * Mt - M0 * M0) / det;
+    double z2 = -(a * M1 - b * M0) / det;
+    double k = y[S_WPSI] / z1;
+    y[S_W2] -= z0 * k;
+    y[S_VX] -= z2 * k;
 }
 
 /* ---- samples -----------------------------------------------------------------------------------
@@ -195,6 +351,18 @@ static double vehicle_mass(const lf_leap_chain *c)
     return M;
 }
 
+/* Velocity of body i's CoM (the slide's rate added when the foot may slide). */
+static double complex vel(const run_ctx *x, const stance_pt *p, int i)
+{
+    const lfi_leap_bk *b = &p->e.b[i];
+    double wpsi = x->free_foot ? p->e.wpsi : 0.0;
+    double complex v = b->v0 * p->e.w2 + b->v1 * wpsi;
+    if (x->slip) {
+        v += p->vs;
+    }
+    return v;
+}
+
 static void stance_sample(const run_ctx *x, double t, const double *y, const stance_pt *p,
                           lf_leap_sample *s)
 {
@@ -202,16 +370,21 @@ static void stance_sample(const run_ctx *x, double t, const double *y, const sta
     double M = vehicle_mass(c), W = M * c->g_m_s2;
     double w2 = y[S_W2], wpsi = x->free_foot ? y[S_WPSI] : 0.0;
     double complex rg = 0.0, vg = 0.0;
+    double T = p->e.T; /* plus the slide's terms */
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
         rg += p->e.b[i].m * p->e.b[i].r;
-        vg += p->e.b[i].m * (p->e.b[i].v0 * w2 + p->e.b[i].v1 * wpsi);
+        vg += p->e.b[i].m * vel(x, p, i);
+        if (x->slip) {
+            T += p->e.b[i].m * p->vs *
+                 (creal(p->e.b[i].v0 * w2 + p->e.b[i].v1 * wpsi) + 0.5 * p->vs);
+        }
     }
     rg /= M;
     vg /= M;
     double h = 0.0;
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
         const lfi_leap_bk *b = &p->e.b[i];
-        double complex v = b->v0 * w2 + b->v1 * wpsi;
+        double complex v = vel(x, p, i);
         h += b->Iz * (b->h * w2 + wpsi) + b->m * cimag(conj(b->r - rg) * v);
     }
     memset(s, 0, sizeof *s);
@@ -238,12 +411,15 @@ static void stance_sample(const run_ctx *x, double t, const double *y, const sta
     s->grf_t_N = creal(p->F);
     s->grf_n_bw = W > 0.0 ? s->grf_n_N / W : 0.0;
     s->grf_t_bw = W > 0.0 ? s->grf_t_N / W : 0.0;
-    s->kinetic_J = p->e.T;
+    s->kinetic_J = T;
     s->spring_J = p->e.Vs;
     s->gravity_J = p->e.Vg;
-    s->total_J = p->e.T + p->e.Vs + p->e.Vg;
+    s->total_J = T + p->e.Vs + p->e.Vg;
     s->mu_rad = p->e.kin.mu_rad;
     s->h_kg_m2_s = h;
+    s->slip_m = p->xs;
+    s->slip_speed_m_s = p->vs;
+    s->sliding = x->sliding;
 }
 
 static void track_peaks(lf_leap_result *r, const lf_leap_sample *s)
@@ -273,14 +449,14 @@ static void lock_leg(run_ctx *x, const double *y, const stance_pt *p, lf_leap_re
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
         const lfi_leap_bk *b = &p->e.b[i];
         rg += b->m * b->r;
-        P += b->m * (b->v0 * w2 + b->v1 * wpsi);
+        P += b->m * vel(x, p, i);
     }
     rg /= M;
     double complex vg = P / M;
     double H = 0.0, IG = 0.0, ke0 = 0.0;
     for (int i = 0; i < LF_CHAIN_NBODIES; i++) {
         const lfi_leap_bk *b = &p->e.b[i];
-        double complex v = b->v0 * w2 + b->v1 * wpsi, d = b->r - rg;
+        double complex v = vel(x, p, i), d = b->r - rg;
         double om = b->h * w2 + wpsi;
         H += b->Iz * om + b->m * cimag(conj(d) * v);
         IG += b->Iz + b->m * creal(d * conj(d));
@@ -312,6 +488,9 @@ static void lock_leg(run_ctx *x, const double *y, const stance_pt *p, lf_leap_re
     pts[P_A] = lfi_leap_world(c, CMPLX(p->e.kin.ax_m, p->e.kin.ay_m), psi);
     pts[P_B] = lfi_leap_world(c, CMPLX(p->e.kin.bx_m, p->e.kin.by_m), psi);
     pts[P_O4] = lfi_leap_world(c, c->fb.ground_m, psi);
+    for (int i = 0; x->slip && i < P_BODY; i++) {
+        pts[i] += p->xs; /* the slid foot (the bodies' positions include it already) */
+    }
     pts[P_BODY] = p->e.b[LF_CHAIN_BODY].r;
     for (int i = 0; i < P_N; i++) {
         x->dp[i] = pts[i] - rg;
@@ -330,7 +509,7 @@ static void lock_leg(run_ctx *x, const double *y, const stance_pt *p, lf_leap_re
     r->foot_rad = psi;
     r->liftoff_speed_m_s = cabs(vg);
     r->liftoff_angle_rad = atan2(cimag(vg), creal(vg));
-    double complex vb = p->e.b[LF_CHAIN_BODY].v0 * w2 + p->e.b[LF_CHAIN_BODY].v1 * wpsi;
+    double complex vb = vel(x, p, LF_CHAIN_BODY);
     r->body_speed_m_s = cabs(vb);
     r->kinetic_liftoff_J = ke1;
     r->lock_loss_J = ke0 - ke1;
@@ -599,13 +778,18 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
     x.leap = leap;
     x.o = o;
     x.toe_mode = leap->foot_mode == LF_FOOT_TOE;
+    x.slip = c.slip == LF_SLIP_COULOMB;
+    x.slip_dir = 1;
     x.heel_dir = lfi_leap_heel_lift_dir(&c);
     x.drag_k = 0.5 * leap->air_density_kg_m3 * body->drag_area_m2;
     r->stop_rad = st.stop_rad;
     r->stop_moved = st.stop_moved;
     snprintf(r->note, sizeof r->note, "%s", st.note);
 
-    double y[S_N] = {leap->crouch_rad, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double y[S_NSLIP] = {leap->crouch_rad, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    const int ny = x.slip ? S_NSLIP : S_N;
+    double slide_t0 = 0.0; /* start of the current slide */
+    int slip_events = 0;
     double t = 0.0;
     stance_pt p;
     lf_leap_sample smp, last;
@@ -650,15 +834,25 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
             return x.hook_rc ? hook_fail(&x, err) : eval_fail(&x, t, err);
         }
     }
-    stance_sample(&x, t, y, &p, &smp);
-    push(r, o, &smp);
-    track_peaks(r, &smp);
-    last = smp;
     double N0 = cimag(p.F);
     if (c.friction * N0 < fabs(creal(p.F))) {
         r->slipped = 1;
         r->slip_time_s = 0.0;
+        if (x.slip && N0 > 0.0) {
+            /* the foot slides from the start, away from the force that would hold it */
+            x.sliding = 1;
+            x.slip_dir = creal(p.F) > 0.0 ? -1 : 1;
+            r->slip_phases = 1;
+            if (stance_eval(&x, t, y, &p) != 0) {
+                return x.hook_rc ? hook_fail(&x, err) : eval_fail(&x, t, err);
+            }
+            N0 = cimag(p.F);
+        }
     }
+    stance_sample(&x, t, y, &p, &smp);
+    push(r, o, &smp);
+    track_peaks(r, &smp);
+    last = smp;
     int lifted = 0;
     if (!(N0 > 0.0)) {
         lifted = LF_LIFTOFF_NORMAL;
@@ -684,7 +878,7 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
         static const int dirs[E_N] = {-1, +1, -1, -1, -1, -1};
         oo.root_dir = dirs;
         oo.max_steps = 200000;
-        ode = lfi_ode_create(S_N, stance_rhs, &x, &oo, t, y, err);
+        ode = lfi_ode_create(ny, stance_rhs, &x, &oo, t, y, err);
         if (!ode) {
             return LF_ESOLVER;
         }
@@ -745,11 +939,50 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
             no_liftoff(r, t, why);
             break;
         }
+        if (evs[E_SLIP] && x.slip && !lifted) {
+            if (++slip_events > 10000) {
+                lfi_ode_free(ode);
+                return lf_error_set(err, LF_ESOLVER,
+                                    "leap: the foot chattered between sticking and sliding "
+                                    "(more than 10000 switches by t = %.9g s)",
+                                    t);
+            }
+            int was = x.sliding;
+            if (was) {
+                /* the slip velocity reached zero: stick if the friction can hold the foot */
+                y[S_VX] = 0.0;
+                x.sliding = 0;
+                if (stance_eval(&x, t, y, &p) != 0) {
+                    lfi_ode_free(ode);
+                    return x.hook_rc ? hook_fail(&x, err) : eval_fail(&x, t, err);
+                }
+                if (fabs(creal(p.F)) > c.friction * cimag(p.F)) {
+                    x.sliding = 1; /* slides on, in the direction the unheld foot takes */
+                    x.slip_dir = creal(p.F) > 0.0 ? -1 : 1;
+                } else {
+                    r->slip_duration_s += t - slide_t0;
+                }
+            } else {
+                x.sliding = 1;
+                x.slip_dir = creal(p.F) > 0.0 ? -1 : 1;
+                slide_t0 = t;
+                r->slip_phases++;
+            }
+            s = lfi_ode_reinit(ode, t, y, err);
+            if (s != LF_OK) {
+                lfi_ode_free(ode);
+                return s;
+            }
+            if (stance_eval(&x, t, y, &p) != 0) {
+                lfi_ode_free(ode);
+                return x.hook_rc ? hook_fail(&x, err) : eval_fail(&x, t, err);
+            }
+        }
         if (evs[E_SLIP] && !r->slipped) {
             r->slipped = 1;
             r->slip_time_s = t;
         }
-        if (evs[E_HEEL] && x.toe_mode) {
+        if (evs[E_HEEL] && x.toe_mode && !lifted) {
             if (++heel_events > 1000) {
                 lfi_ode_free(ode);
                 return lf_error_set(err, LF_ESOLVER,
@@ -765,9 +998,16 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
                 }
             } else {
                 /* plastic heel strike: psi' -> 0 by an impulse on psi */
-                double det = p.e.M[0][0] * p.e.M[1][1] - p.e.M[0][1] * p.e.M[1][0];
-                double inv01 = -p.e.M[0][1] / det, inv11 = p.e.M[0][0] / det;
-                y[S_W2] -= inv01 / inv11 * y[S_WPSI];
+                if (x.sliding) {
+                    heel_strike_sliding(&p, y);
+                    if (y[S_VX] != 0.0) {
+                        x.slip_dir = y[S_VX] > 0.0 ? 1 : -1; /* the friction opposes it */
+                    }
+                } else {
+                    double det = p.e.M[0][0] * p.e.M[1][1] - p.e.M[0][1] * p.e.M[1][0];
+                    double inv01 = -p.e.M[0][1] / det, inv11 = p.e.M[0][0] / det;
+                    y[S_W2] -= inv01 / inv11 * y[S_WPSI];
+                }
                 y[S_WPSI] = 0.0;
                 y[S_PSI] = 0.0;
                 x.free_foot = 0;
@@ -787,6 +1027,15 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
         lfi_ode_free(ode);
     }
     r->damping_loss_J = y[S_WDAMP];
+    r->ext_work_J = y[S_WEXT];
+    if (x.slip) {
+        r->slip_distance_m = y[S_X];
+        r->slip_speed_liftoff_m_s = y[S_VX];
+        r->friction_loss_J = y[S_WFRIC];
+        if (x.sliding) {
+            r->slip_duration_s += t - slide_t0;
+        }
+    }
     if (!lifted) {
         return LF_OK;
     }
