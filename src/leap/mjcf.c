@@ -84,7 +84,10 @@ long lf_leap_export_mjcf(const lf_leg_def *leg, const lf_body_def *body,
     const double th2 = k.theta_rad[LF_CRANK], th3 = k.theta_rad[LF_COUPLER],
                  th4 = k.theta_rad[LF_ROCKER];
     const double r_toe = 5e-4; /* contact sphere radius; the vehicle is lifted by it */
-    const double gap = 2e-5;   /* spheres this far above the ground while the pins hold */
+    const int slide = c.slip == LF_SLIP_COULOMB;
+    /* spheres this far above the ground while the pins hold; on it when the foot may slide */
+    const double gap = slide ? 0.0 : 2e-5;
+    const double mu = c.friction > 0.0 ? c.friction : 1e-6;
     const double r_tube = 0.5 * leg->od_m[LF_CRANK];
     /* spring: linear law about the rest angle; joint angles measured from the crouch */
     double k_lin = c.spring_k_Nm_per_radian;
@@ -133,7 +136,7 @@ long lf_leap_export_mjcf(const lf_leg_def *leg, const lf_body_def *body,
     put(&w,
         "    <geom name=\"ground\" type=\"plane\" size=\"50 50 0.1\" friction=\"%.6g 0.005 "
         "0.0001\" contype=\"1\" conaffinity=\"1\"/>\n",
-        c.friction > 0.0 ? c.friction : 1e-6);
+        mu);
     /* the foot: root of the vehicle, a world-aligned frame at O2 (so that root_x and
      * root_z are the world's horizontal and vertical); the foot line is inclined */
     double cb = cos(c.foot_angle_rad), sb = sin(c.foot_angle_rad);
@@ -153,10 +156,19 @@ long lf_leap_export_mjcf(const lf_leg_def *leg, const lf_body_def *body,
     double px[2] = {c.toe_x_m - c.o2_x_m, c.heel_x_m - c.o2_x_m}, pz = -c.o2_z_m;
     const char *pn[2] = {"toe", "heel"};
     for (int i = 0; i < 2; i++) {
-        put(&w,
-            "      <geom name=\"%s\" type=\"sphere\" pos=\"%.9g 0 %.9g\" size=\"%.6g\" "
-            "contype=\"1\" conaffinity=\"1\" mass=\"0\" rgba=\"0.8 0.2 0.2 1\"/>\n",
-            pn[i], px[i], pz, r_toe);
+        if (slide) {
+            /* MuJoCo takes the larger of the two geoms' friction: the same mu on both */
+            put(&w,
+                "      <geom name=\"%s\" type=\"sphere\" pos=\"%.9g 0 %.9g\" size=\"%.6g\" "
+                "contype=\"1\" conaffinity=\"1\" mass=\"0\" friction=\"%.6g 0.005 0.0001\" "
+                "rgba=\"0.8 0.2 0.2 1\"/>\n",
+                pn[i], px[i], pz, r_toe, mu);
+        } else {
+            put(&w,
+                "      <geom name=\"%s\" type=\"sphere\" pos=\"%.9g 0 %.9g\" size=\"%.6g\" "
+                "contype=\"1\" conaffinity=\"1\" mass=\"0\" rgba=\"0.8 0.2 0.2 1\"/>\n",
+                pn[i], px[i], pz, r_toe);
+        }
     }
     /* crank */
     const lf_link_mass *m2 = &c.m[LF_CRANK], *m3 = &c.m[LF_COUPLER], *m4 = &c.m[LF_ROCKER],
@@ -197,20 +209,42 @@ long lf_leap_export_mjcf(const lf_leg_def *leg, const lf_body_def *body,
     put(&w, "    </body>\n");
     put(&w, "  </worldbody>\n");
     put(&w, "  <equality>\n");
-    put(&w,
-        "    <!-- the foot held on the ground as in leapflap's stance (%s): %s. MuJoCo does not "
-        "release\n"
-        "         it by itself: lift-off is when the vertical constraint force on root_z "
-        "(qfrc_constraint)\n"
-        "         reaches zero; then set eq_active of toe_hold%s to 0 and the toe and heel "
-        "spheres take over. -->\n",
-        c.foot_mode == LF_FOOT_TOE ? "toe mode" : "flat foot",
-        c.foot_mode == LF_FOOT_TOE ? "a pin at the toe (claws gripping), the heel on its sphere"
-                                   : "pins at the toe and the heel clamp it",
-        c.foot_mode == LF_FOOT_TOE ? "" : " and heel_hold");
-    for (int i = 0; i < (c.foot_mode == LF_FOOT_TOE ? 1 : 2); i++) {
-        put(&w, "    <connect name=\"%s_hold\" body1=\"foot\" anchor=\"%.9g 0 %.9g\"/>\n", pn[i],
-            px[i], pz);
+    if (slide) {
+        put(&w,
+            "    <!-- the foot may slide (slip = coulomb, mu = %.6g; MuJoCo's static and kinetic "
+            "friction\n"
+            "         are one coefficient): it stands on the toe and heel spheres, whose contacts "
+            "carry\n"
+            "         the normal force and the friction; lift-off is when the contacts' vertical "
+            "force on\n"
+            "         root_z (qfrc_constraint) reaches zero.%s -->\n",
+            c.friction,
+            c.foot_mode == LF_FOOT_TOE
+                ? ""
+                : " The flat foot is kept level by foot_level\n"
+                  "         (leapflap's flat foot takes any couple); disable it at lift-off");
+        if (c.foot_mode != LF_FOOT_TOE) {
+            put(&w, "    <joint name=\"foot_level\" joint1=\"root_pitch\" polycoef=\"0 0 0 0 "
+                    "0\"/>\n");
+        }
+    }
+    if (!slide) {
+        put(&w,
+            "    <!-- the foot held on the ground as in leapflap's stance (%s): %s. MuJoCo does "
+            "not "
+            "release\n"
+            "         it by itself: lift-off is when the vertical constraint force on root_z "
+            "(qfrc_constraint)\n"
+            "         reaches zero; then set eq_active of toe_hold%s to 0 and the toe and heel "
+            "spheres take over. -->\n",
+            c.foot_mode == LF_FOOT_TOE ? "toe mode" : "flat foot",
+            c.foot_mode == LF_FOOT_TOE ? "a pin at the toe (claws gripping), the heel on its sphere"
+                                       : "pins at the toe and the heel clamp it",
+            c.foot_mode == LF_FOOT_TOE ? "" : " and heel_hold");
+        for (int i = 0; i < (c.foot_mode == LF_FOOT_TOE ? 1 : 2); i++) {
+            put(&w, "    <connect name=\"%s_hold\" body1=\"foot\" anchor=\"%.9g 0 %.9g\"/>\n",
+                pn[i], px[i], pz);
+        }
     }
     put(&w, "    <!-- loop closure at joint B: the coupler's end meets the rocker's end -->\n");
     put(&w, "    <connect name=\"B\" body1=\"coupler\" body2=\"rocker\" anchor=\"%.9g 0 0\"/>\n",
