@@ -13,12 +13,15 @@
  *  - stick again: a push that drives the foot back, then stops: kinetic friction brings the
  *    slide to rest, the foot sticks (located at s' = 0 by root finding) and stays put while
  *    |F_t| <= mu_s N;
+ *  - no Painlevé paradox on the paper's slides: the sliding contact's normal compliance with
+ *    friction stays positive, so the contact solution is unique (and MuJoCo can agree);
  *  - slip = off is the old model: bit-identical to a run without the key (the CLI baseline
  *    checks the files; here the result struct). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "leap/leap_internal.h"
 #include "leapflap/leap.h"
 #include "lf_test.h"
 
@@ -242,6 +245,52 @@ static void test_stick_again(void)
     LF_CHECK(fabs(energy_residual(&r)) < 1e-8);
 }
 
+/* Painlevé: free the flat foot vertically too (coordinates s_x, s_z, th2) and apply the unit
+ * contact force (-d mu, 1): the foot's vertical acceleration per newton is
+ * A = (M^-1)_zz - d mu (M^-1)_zx = (M J - a^2 - d mu a b) / det, det = M (M J - a^2 - b^2),
+ * a = sum m Re v0, b = sum m Im v0 (the mass matrix [[M, 0, a], [0, M, b], [a, b, J]]).
+ * A > 0 at every sliding sample: pressing harder pushes the foot up, the sliding contact is
+ * consistent and its normal force unique. */
+static void test_no_painleve(void)
+{
+    const double mus[3] = {0.5, 1.0, 2.0};
+    for (int k = 0; k < 3; k++) {
+        vehicle v;
+        paper(&v, mus[k]);
+        lf_leap_result r;
+        LF_CHECK(run(&v, NULL, &r) == LF_OK);
+        lf_leap_chain c;
+        lf_error err;
+        LF_CHECK(lf_leap_chain_build(&v.leg, &v.body, &v.spring, &v.leap, &c, &err) == LF_OK);
+        double worst = INFINITY;
+        int n = 0;
+        for (size_t i = 0; i < r.nsamples; i++) {
+            const lf_leap_sample *s = &g_s[i];
+            if (!s->sliding) {
+                continue;
+            }
+            lfi_leap_ev e;
+            LF_CHECK(lfi_leap_eval(&c, s->crank_rad, 0.0, s->crank_rate_rad_s, 0.0, &e, &err) ==
+                     LF_OK);
+            double M = 0.0, a = 0.0, b = 0.0;
+            for (int j = 0; j < LF_CHAIN_NBODIES; j++) {
+                M += e.b[j].m;
+                a += e.b[j].m * creal(e.b[j].v0);
+                b += e.b[j].m * cimag(e.b[j].v0);
+            }
+            double J = e.M[0][0], d = s->slip_speed_m_s < 0.0 ? -1.0 : 1.0;
+            double num = M * J - a * a - d * mus[k] * a * b, det = M * (M * J - a * a - b * b);
+            worst = fmin(worst, num / (M * J - a * a));
+            LF_CHECK(det > 0.0 && num > 0.0);
+            n++;
+        }
+        printf("mu = %g: over %d sliding samples the normal compliance with friction is at least "
+               "%.3f of the frictionless one (> 0: no Painleve paradox)\n",
+               mus[k], n, worst);
+        LF_CHECK(n > 50);
+    }
+}
+
 static void test_off_is_old(void)
 {
     vehicle v;
@@ -280,6 +329,7 @@ int main(void)
     LF_RUN(test_coulomb_and_impulse);
     LF_RUN(test_energy_balance);
     LF_RUN(test_stick_again);
+    LF_RUN(test_no_painleve);
     LF_RUN(test_off_is_old);
     LF_RUN(test_bad_input);
     LF_TEST_MAIN_END();
