@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 #include "cli.h"
 
+#include "outfile.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -19,7 +21,8 @@ const char cli_common_help[] =
     "  --no-figures           do not write figures\n"
     "  --quiet, -q            no progress messages on stderr\n"
     "  -h, --help             this help\n"
-    "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error.\n";
+    "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error,\n"
+    "130 interrupted by SIGINT (Ctrl-C), 143 by SIGTERM (no temporary file is left).\n";
 
 void cli_opts_init(cli_opts *o, const char *cmd)
 {
@@ -28,14 +31,30 @@ void cli_opts_init(cli_opts *o, const char *cmd)
     o->outdir = "leapflap-out";
 }
 
+/* @p text on stderr with control characters (from a config file, an option,
+ * a file name) written as \xNN, so that a message never moves the cursor,
+ * clears the screen or hides part of itself. */
+static void put_escaped(const char *text)
+{
+    for (const unsigned char *p = (const unsigned char *)text; *p; p++) {
+        if (*p < 0x20 || *p == 0x7f) {
+            fprintf(stderr, "\\x%02x", *p);
+        } else {
+            fputc(*p, stderr);
+        }
+    }
+}
+
 void cli_error(const char *cmd, const char *fmt, ...)
 {
+    char buf[4096];
     va_list ap;
     va_start(ap, fmt);
-    fprintf(stderr, "leapflap %s: error: ", cmd ? cmd : "");
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
+    fprintf(stderr, "leapflap %s: error: ", cmd ? cmd : "");
+    put_escaped(buf);
+    fputc('\n', stderr);
 }
 
 void cli_info(const cli_opts *o, const char *fmt, ...)
@@ -221,6 +240,7 @@ int cli_make_outdir(const cli_opts *o)
         cli_error(o->cmd, "output path %s is not a directory", o->outdir);
         return -1;
     }
+    lf_out_clean_stale(o->outdir); /* temporaries of killed runs */
     return 0;
 }
 

@@ -538,6 +538,10 @@ int cli_cmd_run(int argc, char **argv)
              * report: null and words, never the zeros of an unfilled result */
             int up = l->lifted_off;
             int apex = up && l->apex_reached;
+            if (!up) { /* as `leap` for the same setting: a failure, in words */
+                failures++;
+                cli_error("run", "ballistic case: %s", l->reason);
+            }
             cli_json_str(c, "reason", l->reason);
             cli_json_bool(c, "lifted_off", up);
             json_num_or_null(c, "liftoff_speed_m_s", up ? l->liftoff_speed_m_s : NAN);
@@ -829,7 +833,7 @@ int cli_cmd_run(int argc, char **argv)
     }
     cli_json_push_str(files, "run_summary.json");
     cli_outfile *sf = cli_out_open(o.outdir, "run_summary.json");
-    if (!sf || cli_json_print(j, cli_out_fp(sf)) != 0 || cli_out_commit(sf) != 0) {
+    if (!sf || lf_out_finish(sf, cli_json_print(j, cli_out_fp(sf))) != 0) {
         failures++;
     }
     /* the table for people, on stderr */

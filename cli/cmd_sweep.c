@@ -16,6 +16,7 @@
 #include "json.h"
 #include "leapflap/model.h"
 #include "leapflap/sweep.h"
+#include "outfile.h"
 #include "plot.h"
 #include "sweep_mpi.h"
 #include "sweep_store.h"
@@ -160,7 +161,7 @@ static int parse_args(sweep_ctx *c, int argc, char **argv)
             }
             c->threads = (int)n;
         } else if ((r = cli_opt_value(argc, argv, &i, "--chunk", &v)) != 0) {
-            if (r < 0 || parse_long(cmd, "--chunk", v, 1, 1000000, &c->chunk)) {
+            if (r < 0 || parse_long(cmd, "--chunk", v, 1, CLI_STORE_MAX_CHUNK, &c->chunk)) {
                 return CLI_EXIT_USAGE;
             }
         } else if ((r = cli_opt_value(argc, argv, &i, "--stage", &v)) != 0) {
@@ -459,6 +460,10 @@ static inflight *next_case(sched *q, const cli_store *st, long *off)
     if (q->rc != CLI_EXIT_OK) {
         return NULL;
     }
+    if (lf_out_interrupted()) {
+        q->rc = CLI_EXIT_FAIL; /* SIGINT/SIGTERM: no new case; main() gives the exit code */
+        return NULL;
+    }
     if (q->cur < 0 || q->slot[q->cur].next == q->slot[q->cur].count) {
         q->cur = -1;
         int f = 0;
@@ -741,6 +746,7 @@ static int run_sweep(sweep_ctx *c)
     const char *cmd = c->o.cmd;
     cli_store st;
     memset(&st, 0, sizeof st);
+    st.lockfd = -1;
     /* rank 0 prepares the directory; the others wait for its verdict */
     long shared[3] = {CLI_EXIT_OK, 0, 0}; /* exit code, chunk, cases done before */
     int resumed = 0;
@@ -771,6 +777,7 @@ static int run_sweep(sweep_ctx *c)
     }
     cli_par_bcast_long(&c->par, shared, 3);
     if (shared[0] != CLI_EXIT_OK) {
+        cli_store_close(&st);
         return (int)shared[0];
     }
     if (c->par.rank != 0) {
@@ -804,6 +811,7 @@ static int run_sweep(sweep_ctx *c)
     }
     computed = cli_par_sum_long(&c->par, computed);
     if (rc != CLI_EXIT_OK) {
+        cli_store_close(&st);
         return rc;
     }
     double elapsed = now_s() - p.t0;
@@ -842,6 +850,7 @@ static int run_sweep(sweep_ctx *c)
     }
     cli_par_barrier(&c->par); /* the others wait asleep while rank 0 merges */
     cli_par_bcast_long(&c->par, result, 1);
+    cli_store_close(&st);
     return (int)result[0];
 }
 

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* leapflap: git-style command dispatcher. */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -7,6 +8,7 @@
 #include "commands.h"
 #include "leapflap/common.h"
 #include "numeric/linalg.h"
+#include "outfile.h"
 
 typedef struct command {
     const char *name;
@@ -47,7 +49,8 @@ static void usage(FILE *out)
         fprintf(out, "  %-9s %s\n", k_commands[i].name, k_commands[i].summary);
     }
     fprintf(out, "\nRun `leapflap help <command>` for the options of one command.\n"
-                 "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error.\n");
+                 "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error,\n"
+                 "130 interrupted by SIGINT (Ctrl-C), 143 by SIGTERM.\n");
 }
 
 static const command *find(const char *name)
@@ -65,6 +68,9 @@ int main(int argc, char **argv)
     /* the one process-wide setting the CLI makes: a GSL error that cannot be
      * checked beforehand returns its code instead of aborting (linalg.h) */
     lfi_num_linalg_cli_init();
+    /* SIGINT/SIGTERM set the CLI's one flag; the writers stop and remove their
+     * temporary files (outfile.h), and the exit code is 128 + the signal */
+    lf_out_catch_signals();
     if (argc < 2) {
         usage(stderr);
         return CLI_EXIT_USAGE;
@@ -102,5 +108,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "leapflap: error: unknown command '%s' (see leapflap --help)\n", a);
         return CLI_EXIT_USAGE;
     }
-    return c->fn(argc - 1, argv + 1);
+    int rc = c->fn(argc - 1, argv + 1);
+    int sig = lf_out_interrupted();
+    if (sig) {
+        fprintf(stderr, "leapflap %s: interrupted by %s: stopped without leaving temporary files\n",
+                a, sig == SIGINT ? "SIGINT" : "SIGTERM");
+        return 128 + sig;
+    }
+    return rc;
 }

@@ -8,20 +8,28 @@
  *   DIR/chunks/cNNNNNNNNN.csv the rows of chunk N, written atomically
  *                             (temporary file + rename) when all its cases
  *                             are done, closed by a trailer line naming the
- *                             chunk, its cases and the sweep's hash
+ *                             chunk, its cases, the sweep's hash and the
+ *                             CRC-32 of its rows (checksum.h)
  *   DIR/chunks/cNNNNNNNNN.claim  a process is computing chunk N (created
  *                             exclusively; stale ones are removed at start)
  *   DIR/sweep.csv             all rows in case order, merged from the chunks
  *                             when every chunk is complete, atomically
+ *   DIR/sweep.lock            held (flock) by the process that opened the
+ *                             directory, for the whole run: a second sweep on
+ *                             the same directory is refused
  *
- * A chunk file counts as done only if every row is there, in order, and the
- * trailer matches; anything else is removed and computed again. */
+ * A chunk file counts as done only if every row is there, in order, the
+ * trailer matches and the checksum of the rows is the trailer's; anything
+ * else is removed (with a note on stderr) and computed again. */
 #ifndef LF_SWEEP_STORE_H
 #define LF_SWEEP_STORE_H
 
 #include <stdint.h>
+#include <stdio.h>
 
 #include "leapflap/sweep.h"
+
+#define CLI_STORE_MAX_CHUNK 1000000L /* cases per chunk, at most (--chunk) */
 
 typedef struct cli_store {
     const char *cmd; /* for messages */
@@ -31,6 +39,7 @@ typedef struct cli_store {
     long ncases;
     long chunk; /* cases per chunk */
     long nchunks;
+    int lockfd; /* DIR/sweep.lock, held by the process that opened DIR; -1 otherwise */
 } cli_store;
 
 /* Cases per chunk when the user does not choose: enough chunks for an even
@@ -49,6 +58,9 @@ void cli_store_attach(cli_store *st, const char *cmd, const char *outdir, uint64
  * manifest's chunk size is used. Returns CLI_EXIT_OK or an exit code. */
 int cli_store_open(cli_store *st, const char *cmd, const char *outdir, uint64_t hash, long ncases,
                    long chunk, const char *definition, const char *header, int *resumed);
+
+/* Release the directory's lock (cli_store_open); a no-op for an attached store. */
+void cli_store_close(cli_store *st);
 
 /* Remove stale claim and temporary files of earlier, killed runs. */
 void cli_store_clean(const cli_store *st);
@@ -77,6 +89,15 @@ typedef void (*cli_store_row_fn)(long i, char **fields, int nfields, void *user)
  * damaged (*missing counts them) or the file cannot be written. */
 int cli_store_merge(const cli_store *st, const char *header, cli_store_row_fn fn, void *user,
                     long *missing);
+
+/* The readers under the two functions above, on any stream (for the fuzzer,
+ * fuzz/fuzz_sweep_store.c). cli_store_read_manifest: 0 if @p f is a sweep
+ * manifest (its hash, case count and chunk size set), -1 if not.
+ * cli_store_scan: chunk k's text checked as cli_store_chunk_done does, with
+ * @p line and @p work buffers of 65536 bytes; 0 if intact, -1 with *why. */
+int cli_store_read_manifest(FILE *f, unsigned long long *hash, long *ncases, long *chunk);
+int cli_store_scan(const cli_store *st, long k, FILE *f, FILE *out, cli_store_row_fn fn, void *user,
+                   char *line, char *work, const char **why);
 
 /* Remove the claim files once the sweep is complete. */
 void cli_store_release(const cli_store *st);

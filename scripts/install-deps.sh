@@ -7,7 +7,7 @@ set -euo pipefail
 
 pkgs=(
   build-essential cmake pkg-config git
-  libsundials-dev libgsl-dev libinih-dev libcjson-dev
+  libsundials-dev libgsl-dev libinih-dev libcjson-dev zlib1g-dev
   libplplot-dev plplot-driver-cairo
   libopenmpi-dev openmpi-bin
   libmujoco-dev

@@ -535,7 +535,16 @@ lf_status lf_config_apply(lf_config *cfg, const char *section, const char *key, 
 /* ---- INI reading --------------------------------------------------------- */
 
 /* Why the line reader stopped before the end of the input. */
-enum { READ_OK, READ_TOO_LONG, READ_NUL, READ_TOO_BIG, READ_ERROR };
+enum {
+    READ_OK,
+    READ_TOO_LONG,
+    READ_NUL,
+    READ_TOO_BIG,
+    READ_ERROR,
+    READ_CR,           /* a carriage return not followed by a line feed */
+    READ_HEADER_TAIL,  /* text after the ']' of a section header */
+    READ_EMPTY_UNKNOWN /* an unknown section without keys (with keys: the key's error) */
+};
 
 /* A parameter the input has set, to find one given twice. */
 typedef struct seen_key {
@@ -554,7 +563,11 @@ typedef struct ini_ctx {
     int err_line;       /* line of the first error found by the handler */
     int continued;      /* the current line starts with white space (a continuation) */
     char last_key[160]; /* "section\nkey" of the previous key = value line */
-    seen_key *seen;     /* the parameters set so far, each once */
+    char section[64];   /* the current [section] as the reader saw it, its line, */
+    int section_line;   /* and how many key lines the handler has had since */
+    int section_keys;
+    int stop_line;  /* line of the reader's error, if not the current one */
+    seen_key *seen; /* the parameters set so far, each once */
     size_t nseen, capseen;
     lf_status status;
     lf_error *err;
@@ -616,6 +629,7 @@ static lf_status note_key(ini_ctx *c, const lf_param *p, const char *section, co
 static int cfg_ini_handler(void *user, const char *section, const char *name, const char *value)
 {
     ini_ctx *c = user;
+    c->section_keys++;
     if (c->status != LF_OK) {
         return 0; /* report the first error only */
     }
@@ -666,6 +680,55 @@ static int cfg_ini_handler(void *user, const char *section, const char *name, co
     return 1;
 }
 
+/* At a new section header or the end of the input: the section before it
+ * must be a known one, or have keys (whose lines then say it is unknown). */
+static int close_section(ini_ctx *c)
+{
+    if (c->section_line > 0 && c->section_keys == 0 && !section_known(c->cfg, c->section)) {
+        c->stop = READ_EMPTY_UNKNOWN;
+        c->stop_line = c->section_line;
+        return -1;
+    }
+    return 0;
+}
+
+/* A section header "[name]" must end there, or with a comment; it opens a
+ * section for close_section. 0, or -1 with the reader stopped. */
+static int check_header(ini_ctx *c, const char *str)
+{
+    const char *close = strchr(str, ']');
+    if (!close) {
+        return 0; /* inih's syntax error */
+    }
+    const char *t = close + 1;
+    while (*t == ' ' || *t == '\t' || *t == '\r' || *t == '\n') {
+        t++;
+    }
+    if (*t != '\0' && !((*t == ';' || *t == '#') && isspace((unsigned char)t[-1]))) {
+        c->stop = READ_HEADER_TAIL;
+        return -1;
+    }
+    if (close_section(c) != 0) {
+        return -1;
+    }
+    const char *a = str + 1;
+    while (*a == ' ' || *a == '\t') {
+        a++;
+    }
+    size_t n = (size_t)(close - a);
+    while (n > 0 && isspace((unsigned char)a[n - 1])) {
+        n--;
+    }
+    if (n >= sizeof c->section) {
+        n = sizeof c->section - 1;
+    }
+    memcpy(c->section, a, n);
+    c->section[n] = '\0';
+    c->section_line = c->line;
+    c->section_keys = 0;
+    return 0;
+}
+
 static char *check_line(ini_ctx *c, char *str, int num)
 {
     if (!str) {
@@ -674,8 +737,18 @@ static char *check_line(ini_ctx *c, char *str, int num)
     c->line++;
     c->continued = str[0] == ' ' || str[0] == '\t';
     size_t n = strlen(str);
+    /* CR LF ends a line as LF does; a CR alone (old Mac line endings, or a
+     * stray one) would hide every key after it, so it is refused */
+    const char *cr = strchr(str, '\r');
+    if (cr && cr[1] != '\n' && !(cr[1] == '\0' && n + 1 >= (size_t)num)) {
+        c->stop = READ_CR;
+        return NULL;
+    }
     if (n + 1 >= (size_t)num && str[n - 1] != '\n') {
         c->stop = READ_TOO_LONG;
+        return NULL;
+    }
+    if (str[0] == '[' && check_header(c, str) != 0) {
         return NULL;
     }
     return str;
@@ -712,6 +785,7 @@ static char *file_reader(char *str, int num, void *stream)
         }
     }
     if (n == 0) {
+        close_section(c);
         return NULL;
     }
     str[n] = '\0';
@@ -721,7 +795,11 @@ static char *file_reader(char *str, int num, void *stream)
 static char *string_reader(char *str, int num, void *stream)
 {
     ini_ctx *c = stream;
-    if (*c->text == '\0' || c->status != LF_OK || c->stop != READ_OK) {
+    if (c->status != LF_OK || c->stop != READ_OK) {
+        return NULL;
+    }
+    if (*c->text == '\0') {
+        close_section(c);
         return NULL;
     }
     const char *nl = strchr(c->text, '\n');
@@ -769,6 +847,22 @@ static lf_status run_parse(ini_ctx *c, ini_reader reader)
     case READ_ERROR:
         return lf_error_set(c->err, LF_EIO, "%s:%d: read error: %s", c->name, c->line,
                             strerror(c->read_errno));
+    case READ_CR:
+        return lf_error_set(c->err, LF_EINVAL,
+                            "%s:%d: carriage return (CR) without a line feed: lines must end "
+                            "in LF or CR LF (a file with CR-only line endings, as saved by old "
+                            "Mac editors, is not read; convert it, e.g. tr '\\r' '\\n')",
+                            c->name, c->line);
+    case READ_HEADER_TAIL:
+        return lf_error_set(c->err, LF_EINVAL,
+                            "%s:%d: text after the ']' of a section header (a line holds one "
+                            "[section], then nothing or a comment starting with ';' or '#')",
+                            c->name, c->line);
+    case READ_EMPTY_UNKNOWN:
+        return lf_error_set(c->err, LF_ENOTFOUND,
+                            "%s:%d: unknown section [%s] (see `leapflap config dump` for the "
+                            "sections and keys)",
+                            c->name, c->stop_line, c->section);
     default: break;
     }
     if (rc < 0) {
