@@ -40,6 +40,7 @@ int lf_out_interrupted(void)
 struct cli_outfile {
     FILE *fp;
     int fd;
+    int werr; /* errno of the first failed write, or 0 */
     char path[4096];
     char tmp[4200];
 };
@@ -61,7 +62,11 @@ static ssize_t cookie_write(void *cookie, const char *buf, size_t n)
             continue;
         }
         if (w <= 0) {
-            return 0; /* errno says why (ENOSPC, EIO, ...) */
+            if (!f->werr) {
+                f->werr = w < 0 ? errno : EIO; /* ENOSPC, EIO, ... */
+            }
+            errno = f->werr;
+            return 0;
         }
         done += (size_t)w;
     }
@@ -133,10 +138,8 @@ int cli_out_commit(cli_outfile *f)
     /* the first failure's errno: a later successful call may change errno */
     int e = 0;
     errno = 0;
-    if (fflush(f->fp) != 0) {
-        e = errno ? errno : EIO;
-    } else if (ferror(f->fp)) {
-        e = EIO; /* an earlier write failed */
+    if (fflush(f->fp) != 0 || ferror(f->fp)) {
+        e = f->werr ? f->werr : (errno ? errno : EIO); /* the first write that failed */
     }
     if (fclose(f->fp) != 0 && !e) {
         e = errno ? errno : EIO;
@@ -174,8 +177,10 @@ int lf_out_finish(cli_outfile *f, int write_rc)
     if (write_rc == 0) {
         return cli_out_commit(f);
     }
-    fprintf(stderr, "leapflap: error: writing %s failed%s\n", f->path,
-            g_interrupted ? " (interrupted)" : "");
+    fflush(f->fp);
+    int e = g_interrupted ? EINTR : f->werr;
+    fprintf(stderr, "leapflap: error: writing %s failed%s%s\n", f->path, e ? ": " : "",
+            e ? strerror(e) : "");
     cli_out_abort(f);
     return -1;
 }
