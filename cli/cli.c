@@ -21,6 +21,8 @@ const char cli_common_help[] =
     "  --no-figures           do not write figures\n"
     "  --quiet, -q            no progress messages on stderr\n"
     "  -h, --help             this help\n"
+    "An option with a value other than --set, --config (and sweep's --vary, --map) is\n"
+    "refused when given twice.\n"
     "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error,\n"
     "130 interrupted by SIGINT (Ctrl-C), 143 by SIGTERM (no temporary file is left).\n";
 
@@ -70,12 +72,47 @@ void cli_info(const cli_opts *o, const char *fmt, ...)
     va_end(ap);
 }
 
+/* The options that may be given more than once; every other option with a
+ * value is refused the second time (a silent last-wins hides typos). */
+static int repeatable(const char *name)
+{
+    static const char *const k[] = {"--set", "--config", "--vary", "--map"};
+    for (size_t j = 0; j < sizeof k / sizeof k[0]; j++) {
+        if (strcmp(name, k[j]) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* 1 if argv[1 .. at-1] already holds option @p name (message printed). */
+static int given_before(char **argv, int at, const char *name)
+{
+    size_t n = strlen(name);
+    if (repeatable(name)) {
+        return 0;
+    }
+    for (int j = 1; j < at; j++) {
+        if (strncmp(argv[j], name, n) == 0 && (argv[j][n] == '\0' || argv[j][n] == '=')) {
+            fprintf(stderr,
+                    "leapflap: error: option %s is given twice (each option once; only --set, "
+                    "--config, --vary and --map repeat)\n",
+                    name);
+            return 1;
+        }
+    }
+    return 0;
+}
+
 int cli_opt_value(int argc, char **argv, int *i, const char *name, const char **value)
 {
     const char *a = argv[*i];
     size_t n = strlen(name);
     if (strncmp(a, name, n) != 0) {
         return 0;
+    }
+    if ((a[n] == '=' || a[n] == '\0') && given_before(argv, *i, name)) {
+        return -1;
     }
     if (a[n] == '=') {
         *value = a + n + 1;

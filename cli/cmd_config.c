@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "leapflap/model.h"
+#include "leapflap/sweep.h"
 
 static void usage(FILE *out)
 {
@@ -44,9 +45,12 @@ static void print_keys(const lf_config *cfg, int markdown)
                     used += (size_t)w;
                 }
             } else if (p->type != LF_PT_BOOL) {
-                snprintf(range, sizeof range, "%s%.6g, %.6g%s",
-                         (p->flags & LF_PF_MIN_EXCL) ? "(" : "[", p->min, p->max,
-                         (p->flags & LF_PF_MAX_EXCL) ? ")" : "]");
+                /* the bounds as the parser compares them: shortest round-trip text */
+                char lo[40], hi[40];
+                lf_format_double(p->min, lo, sizeof lo);
+                lf_format_double(p->max, hi, sizeof hi);
+                snprintf(range, sizeof range, "%s%s, %s%s", (p->flags & LF_PF_MIN_EXCL) ? "(" : "[",
+                         lo, hi, (p->flags & LF_PF_MAX_EXCL) ? ")" : "]");
             }
             if (markdown) {
                 printf("| %s | `%s` | %s | %s | %s | %s | %s |\n", p->section, p->key, tn[p->type],

@@ -62,6 +62,16 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
         return lf_error_set(err, LF_EINVAL, "sim.steps_per_cycle = %d must be in [8, 100000]",
                             c->steps_per_cycle);
     }
+    if (!(w->def.frequency_hz >= 1e-9)) {
+        /* in range for the parameter table ((0, 1000] Hz), but the integrator's step
+         * (one cycle / steps_per_cycle) and its error estimates overflow long before */
+        return lf_error_set(err, LF_EINVAL,
+                            "wing.frequency_hz = %g Hz: one flap cycle would last %g s; the "
+                            "aerodynamic run takes cycles of at most 1e9 s (wing.frequency_hz >= "
+                            "1e-09 Hz): far slower flapping overflows the integrator's time "
+                            "steps to infinity",
+                            w->def.frequency_hz, 1.0 / w->def.frequency_hz);
+    }
     if (!w->k.ext && !(c->speed_m_s > 0)) {
         return lf_error_set(err, LF_EINVAL,
                             "flight.speed_m_s = %g m/s: with mst.dynamic_stall = off (DeLaurier's "

@@ -95,10 +95,12 @@ jq_ok moved.json "j['failures'] == 0" \
 grep -q '^case1,"lift-off speed, 1 Hz case",m/s,8.8,99.9[0-9]*,inputs differ,' moved/run_summary.csv &&
     ok || bad "run_summary.csv case1 lift-off row: $(grep '^case1,"lift-off' moved/run_summary.csv)"
 
-# no lift-off (a 100 kg body): the ballistic results are null / n/a / words, never 0
+# no lift-off (a 100 kg body): the ballistic results are null / n/a / words, never 0;
+# the leap that never lifts off is a failure (exit 1, as `leap` says), with the JSON
 "$CLI" run --config "$INI" --set body.mass_kg=100 --no-figures --out heavy --json \
     >heavy.json 2>heavy.err
-[ $? -eq 0 ] && ok || bad "run with a 100 kg body: $(tail -c 300 heavy.err)"
+[ $? -eq 1 ] && grep -q "ballistic case: no lift-off" heavy.err && ok ||
+    bad "run with a 100 kg body: $(tail -c 300 heavy.err)"
 jq_ok heavy.json "j['cases'][0]['id'] == 'ballistic' and j['cases'][0]['lifted_off'] is False" \
     "all(j['cases'][0][k] is None for k in ('liftoff_speed_m_s', 'liftoff_angle_deg', 'peak_speed_m_s', 'stance_time_s', 'apex_height_m', 'peak_kinetic_J', 'range_m'))" \
     "len([r for r in j['comparison'] if r['case'] == 'ballistic']) == 5" \
