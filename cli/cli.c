@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 #include "cli.h"
 
+#include "json.h"
 #include "outfile.h"
 
 #include <errno.h>
@@ -301,6 +302,22 @@ int cli_exit_for(lf_status s)
     case LF_EMODEL: return CLI_EXIT_FAIL;
     }
     return CLI_EXIT_FAIL;
+}
+
+int cli_fail_json(const cli_opts *o, const lf_error *err)
+{
+    int rc = cli_fail(o->cmd, err);
+    if (o->json && rc == CLI_EXIT_FAIL) {
+        /* exit 1 with --json: one JSON object on stdout, here the failure (docs/cli.md) */
+        cli_json *j = cli_json_object();
+        cli_json_str(j, "command", o->cmd);
+        cli_json_int(j, "exit_code", rc);
+        cli_json_str(j, "status", lf_status_name(err->code));
+        cli_json_str(j, "error", err->msg[0] ? err->msg : lf_status_name(err->code));
+        cli_json_print(j, stdout);
+        cli_json_free(j);
+    }
+    return rc;
 }
 
 int cli_fail(const char *cmd, const lf_error *err)

@@ -70,6 +70,9 @@ int cli_exit_for(lf_status s);
 
 /* Print the error of a failed library call and return its exit code. */
 int cli_fail(const char *cmd, const lf_error *err);
+/* The same, and with --json on exit 1 a JSON object {command, exit_code, status, error}
+ * on stdout (the rule of docs/cli.md: exit 0 or 1 with --json prints one object). */
+int cli_fail_json(const cli_opts *o, const lf_error *err);
 
 /* The help text of the common options, for inclusion in usage messages. */
 extern const char cli_common_help[];

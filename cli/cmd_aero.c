@@ -218,7 +218,7 @@ int cli_cmd_aero(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return cli_fail("aero", &err);
+        return cli_fail_json(&o, &err);
     }
     int rc = cli_load_config(&cfg, &o);
     if (rc != CLI_EXIT_OK) {
@@ -226,7 +226,7 @@ int cli_cmd_aero(int argc, char **argv)
     }
     lf_wing *w = NULL;
     if (lf_wing_create(&m.wing, &m.air, &m.mst, &w, &err) != LF_OK) {
-        return cli_fail("aero", &err);
+        return cli_fail_json(&o, &err);
     }
     lf_wing_info info;
     lf_wing_get_info(w, &info);
@@ -268,7 +268,7 @@ int cli_cmd_aero(int argc, char **argv)
     if (st != LF_OK) {
         free(b.mem);
         lf_wing_free(w);
-        return cli_fail("aero", &err);
+        return cli_fail_json(&o, &err);
     }
     double y[LF_WING_MAX_STRIPS], ch[LF_WING_MAX_STRIPS];
     lf_wing_strip_geometry(w, y, ch);

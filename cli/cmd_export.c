@@ -90,7 +90,7 @@ int cli_cmd_export(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     int rc = cli_load_config(&cfg, &o);
     if (rc != CLI_EXIT_OK) {
@@ -98,7 +98,7 @@ int cli_cmd_export(int argc, char **argv)
     }
     long n = lf_leap_export_mjcf(&m.leg, &m.body, &m.spring, &m.leap, NULL, 0, &err);
     if (n < 0) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     char *xml = malloc((size_t)n + 1);
     if (!xml) {

@@ -117,7 +117,7 @@ int cli_cmd_fly(int argc, char **argv)
     lf_status st = lf_pipeline_run(&m, &po, &r, &err);
     if (st != LF_OK) {
         free(smp);
-        return cli_fail("fly", &err);
+        return cli_fail_json(&o, &err);
     }
     cli_info(&o, "%s", r.flight.reason);
     if (cli_make_outdir(&o) != 0) {

@@ -428,7 +428,7 @@ int cli_cmd_leap(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     int rc = cli_load_config(&cfg, &o);
     if (rc != CLI_EXIT_OK) {
@@ -441,7 +441,7 @@ int cli_cmd_leap(int argc, char **argv)
         m.leap.size_param = strcmp(size_what, "windup") == 0 ? LF_SIZE_WINDUP : LF_SIZE_STIFFNESS;
     }
     if (lf_leap_validate(&m.leg, &m.body, &m.spring, &m.leap, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     cli_json *j = cli_json_object();
     lf_leap_sizing sz;
@@ -464,7 +464,7 @@ int cli_cmd_leap(int argc, char **argv)
                 cli_json_print(j, stdout);
             }
             cli_json_free(j);
-            return cli_fail(o.cmd, &err);
+            return cli_fail(o.cmd, &err); /* its JSON is printed above */
         }
         cli_json_num(js, "stiffness_Nm_per_radian", sized.stiffness_Nm_per_radian);
         cli_json_num(js, "windup_rad", sized.windup_rad);
@@ -488,7 +488,7 @@ int cli_cmd_leap(int argc, char **argv)
     if (s != LF_OK) {
         free(samples);
         cli_json_free(j);
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     rc = CLI_EXIT_OK;
     if (cli_make_outdir(&o) != 0) {

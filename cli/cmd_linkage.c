@@ -338,7 +338,7 @@ static int write_csv(const cli_opts *o, const lf_fourbar *fb, int steps, double 
     lf_fourbar_range r;
     lf_error err;
     if (lf_fourbar_range_of(fb, &r, &err) != LF_OK) {
-        return cli_fail(o->cmd, &err);
+        return cli_fail_json(o, &err);
     }
     cli_outfile *f = cli_out_open(o->outdir, "linkage.csv");
     if (!f) {
@@ -523,7 +523,7 @@ int cli_cmd_linkage(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&model, &cfg, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     int rc = cli_load_config(&cfg, &o);
     if (rc != CLI_EXIT_OK) {
@@ -540,7 +540,7 @@ int cli_cmd_linkage(int argc, char **argv)
         fb = (lf_fourbar){len[0], len[1], len[2], len[3]};
     } else {
         if (lf_leg_validate(&model.leg, &err) != LF_OK) {
-            return cli_fail(o.cmd, &err);
+            return cli_fail_json(&o, &err);
         }
         lf_leg_fourbar(&model.leg, &fb);
     }
@@ -551,7 +551,7 @@ int cli_cmd_linkage(int argc, char **argv)
         branch = model.leg.branch;
     }
     if (lf_fourbar_check(&fb, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     double p = have_cp ? cp[0] : 0.5 * fb.coupler_m, delta = have_cp ? cp[1] * DEG : 0.0;
     if (!isfinite(p) || !isfinite(delta)) {
@@ -570,7 +570,7 @@ int cli_cmd_linkage(int argc, char **argv)
         /* lengths from [leg] (SI): the link masses of its tubes and point masses */
         if (lf_leg_masses(&model.leg, &lm, &err) != LF_OK) {
             cli_json_free(j);
-            return cli_fail(o.cmd, &err);
+            return cli_fail_json(&o, &err);
         }
         cli_json *jm = cli_json_child(j, "masses");
         cli_json_num(jm, "total_kg", lm.total_kg);
@@ -585,7 +585,7 @@ int cli_cmd_linkage(int argc, char **argv)
     lf_fourbar_range r;
     if (lf_fourbar_range_of(&fb, &r, &err) != LF_OK) {
         cli_json_free(j);
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     rc = check_movable(&o, &fb, &r, have_input);
     if (rc != CLI_EXIT_OK) {
@@ -651,7 +651,7 @@ int cli_cmd_linkage(int argc, char **argv)
             lf_fourbar_kin k;
             if (lf_fourbar_position(&fb, (lf_branch)b, t2, &k, &err) != LF_OK) {
                 cli_json_free(j);
-                return cli_fail(o.cmd, &err);
+                return cli_fail_json(&o, &err);
             }
             json_pose(cli_json_child(j, cli_link_branch_name(b)), &fb, &k, p, delta);
             if (!o.json) {

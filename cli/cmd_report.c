@@ -71,7 +71,7 @@ int cli_cmd_report(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     int rc = cli_load_config(&cfg, &o);
     if (rc != CLI_EXIT_OK) {

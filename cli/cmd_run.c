@@ -464,7 +464,7 @@ int cli_cmd_run(int argc, char **argv)
     }
     if (lf_flight_validate(&base, &err) != LF_OK ||
         lf_leap_validate(&base.leg, &base.body, &base.spring, &base.leap, &err) != LF_OK) {
-        return cli_fail("run", &err);
+        return cli_fail_json(&o, &err);
     }
     if (cli_make_outdir(&o) != 0) {
         return CLI_EXIT_USAGE;

@@ -110,7 +110,7 @@ int cli_cmd_size(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return cli_fail("size", &err);
+        return cli_fail_json(&o, &err);
     }
     int rc = cli_load_config(&cfg, &o);
     if (rc != CLI_EXIT_OK) {
@@ -144,7 +144,7 @@ int cli_cmd_size(int argc, char **argv)
     if (area < 0) {
         lf_wing *w = NULL;
         if (lf_wing_create(&m.wing, &m.air, &m.mst, &w, &err) != LF_OK) {
-            return cli_fail("size", &err);
+            return cli_fail_json(&o, &err);
         }
         lf_wing_info info;
         lf_wing_get_info(w, &info);
@@ -157,7 +157,7 @@ int cli_cmd_size(int argc, char **argv)
     lf_status st = solve_speed ? lf_size_speed(cl, rho, weight, area, &speed, &err)
                                : lf_size_weight(cl, rho, speed, area, &weight, &err);
     if (st != LF_OK) {
-        return cli_fail("size", &err);
+        return cli_fail_json(&o, &err);
     }
     if (o.json) {
         cli_json *j = cli_json_object();

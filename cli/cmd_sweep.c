@@ -23,6 +23,7 @@
 
 #define MAX_MAPS 8
 #define MAX_FIGURES 64
+#define MAX_MAP_CELLS 250000L      /* values of the two map axes, per map */
 #define NSTATUS (LF_ENOTFOUND + 1) /* lf_status values 0 .. LF_ENOTFOUND */
 #define MAX_RANKS_REPORTED 1024    /* per-rank counts in the JSON up to this many processes */
 
@@ -243,6 +244,10 @@ static int plan_maps(sweep_ctx *c)
         why = "a map needs numeric axes";
     } else if (slices * (explicit_maps ? c->nmaps : 1) > MAX_FIGURES) {
         why = "the further axes would give more than 64 maps";
+    } else if (lf_sweep_axis_count(c->s, c->xa) * lf_sweep_axis_count(c->s, c->ya) >
+               MAX_MAP_CELLS) {
+        /* the values are held in memory for every case: an honest maximum, not gigabytes */
+        why = "a map has at most 250000 cells (e.g. 500 x 500 values of its two axes)";
     }
     if (why) {
         if (explicit_maps) {
@@ -763,8 +768,10 @@ static int run_sweep(sweep_ctx *c)
         if (rc == CLI_EXIT_OK) {
             cli_store_clean(&st);
             long before = 0;
-            for (long k = 0; k < st.nchunks; k++) {
-                if (cli_store_chunk_done(&st, k)) {
+            /* a new sweep has no chunks yet; a resumed one checks those on disk (a stat for
+             * each absent one: millions of chunks take seconds, and an interrupt stops it) */
+            for (long k = 0; resumed && k < st.nchunks && !lf_out_interrupted(); k++) {
+                if (cli_store_chunk_exists(&st, k) && cli_store_chunk_done(&st, k)) {
                     long first, count;
                     cli_store_chunk_cases(&st, k, &first, &count);
                     before += count;
@@ -772,6 +779,9 @@ static int run_sweep(sweep_ctx *c)
             }
             shared[1] = st.chunk;
             shared[2] = before;
+            if (lf_out_interrupted()) {
+                rc = CLI_EXIT_FAIL; /* main() gives the exit code */
+            }
         }
         shared[0] = rc;
     }
@@ -822,6 +832,20 @@ static int run_sweep(sweep_ctx *c)
         long missing = 0;
         if (cli_store_merge(&st, c->header, on_row, c, &missing) != 0) {
             result[0] = CLI_EXIT_FAIL;
+            if (c->o.json) { /* exit 1 with --json: one object (docs/cli.md) */
+                cli_json *j = cli_json_object();
+                cli_json_str(j, "command", "sweep");
+                cli_json_int(j, "exit_code", CLI_EXIT_FAIL);
+                cli_json_int(j, "cases", st.ncases);
+                cli_json_int(j, "chunks", st.nchunks);
+                cli_json_int(j, "chunks_missing", missing);
+                cli_json_str(j, "error",
+                             missing ? "chunks are missing, incomplete or damaged: "
+                                       "run the same command again"
+                                     : "sweep.csv could not be written");
+                cli_json_print(j, stdout);
+                cli_json_free(j);
+            }
         } else {
             cli_store_release(&st);
             p.computed = computed;

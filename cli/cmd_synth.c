@@ -157,7 +157,7 @@ static int load_rtol(const cli_opts *o, double *rtol)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&model, &cfg, &err) != LF_OK) {
-        return cli_fail(o->cmd, &err);
+        return cli_fail_json(o, &err);
     }
     int rc = cli_load_config(&cfg, o);
     if (rc == CLI_EXIT_OK) {
@@ -260,7 +260,7 @@ static int synth_function(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_fgen_synth(t2, t4, nin, ground, form, &g, &err) != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     cli_json *j = cli_json_object();
     rc = cli_link_json_class(j, o.cmd, &g.fb, rtol);
@@ -440,7 +440,7 @@ static int synth_motion(int argc, char **argv)
         s = lf_mgen_dyads(P, f, &m, &err);
     }
     if (s != LF_OK) {
-        return cli_fail(o.cmd, &err);
+        return cli_fail_json(&o, &err);
     }
     cli_json *j = cli_json_object();
     rc = cli_link_json_class(j, o.cmd, &m.fb, rtol);

@@ -108,7 +108,7 @@ int cli_cmd_trim(int argc, char **argv)
              cn[m.trim.condition], m.trim.settle_periods, m.trim.max_iter, m.trim.verify_periods);
     lf_status st = lf_trim_run(&m, &t, &err);
     if (st != LF_OK && st != LF_EMODEL) {
-        return cli_fail("trim", &err);
+        return cli_fail_json(&o, &err);
     }
     cli_info(&o, "%s", t.reason);
     int figs = 0;
@@ -125,7 +125,7 @@ int cli_cmd_trim(int argc, char **argv)
         lf_status so = lf_trim_orbit(&m, &t, 2, smp, cap, &n, &err);
         if (so != LF_OK) {
             free(smp);
-            return cli_fail("trim", &err);
+            return cli_fail_json(&o, &err);
         }
         if (cli_fo_write_csv(&o, "trim_orbit.csv", smp, n) != 0 || write_floquet(&o, &t) != 0) {
             free(smp);

@@ -505,9 +505,22 @@ static lf_status check_axis(const lf_sweep *s, void *scratch, const axis *x, lf_
     return st;
 }
 
+#define LFI_SWEEP_LHS_MAX_CELLS (1L << 26) /* samples x axes of a Latin hypercube: 1 GiB */
+
 static lf_status build_lhs(lf_sweep *s, lf_error *err)
 {
     size_t n = (size_t)s->samples, total = n * (size_t)s->naxes;
+    /* the design is held in memory (a stratum and an offset per sample and axis):
+     * an honest maximum instead of gigabytes that grow before anything runs */
+    if (total > LFI_SWEEP_LHS_MAX_CELLS) {
+        return lf_error_set(err, LF_EINVAL,
+                            "--samples %ld with %d axes: the Latin hypercube would need %.3g GB "
+                            "of memory (%zu bytes per sample and axis); at most %ld samples x "
+                            "axes (1 GiB)",
+                            s->samples, s->naxes,
+                            (double)total * (double)(sizeof *s->perm + sizeof *s->offset) / 1e9,
+                            sizeof *s->perm + sizeof *s->offset, (long)LFI_SWEEP_LHS_MAX_CELLS);
+    }
     s->perm = malloc(total * sizeof *s->perm);
     s->offset = malloc(total * sizeof *s->offset);
     if (!s->perm || !s->offset) {

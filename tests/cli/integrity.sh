@@ -139,5 +139,47 @@ rc_is 1 "ballistic case: no lift-off" "$cli" run --config "$X/paper.ini" \
     --set spring.stiffness_Nm_per_radian=0.001 --no-figures -q --json --out weak
 jq_ok out.txt 'j["failures"] >= 1' 'j["cases"][0]["lifted_off"] is False'
 
+# ---- the smaller ones ---------------------------------------------------------
+# a 10^9-case grid starts at once in little memory (no map of 10^9 values); an
+# address-space limit keeps a regression from taking the machine's memory
+# (not under ASan, which reserves terabytes of address space)
+if ! ldd "$cli" 2>/dev/null | grep -q libasan; then
+    (
+        ulimit -v 2000000
+        exec timeout --preserve-status -s INT 6 "$cli" sweep --config "$X/wing.ini" --stage aero \
+            --vary wing.frequency_hz=1:10:1000 --vary flight.speed_m_s=1:10:1000 \
+            --vary air.density_kg_m3=1:1.2:1000 --chunk 2 --threads 1 -q --out big
+    ) >big.out 2>big.err
+    brc=$?
+    check "10^9 grid: interrupted (130), not failed (rc $brc: $(head -c 300 big.err))" \
+        [ "$brc" -eq 130 ]
+    check "10^9 grid: chunks written within seconds" [ -e big/chunks/c000000000.csv ]
+    (
+        ulimit -v 2000000
+        exec "$cli" sweep --samples 1000000000 --vary wing.frequency_hz=1:10 --stage aero \
+            --out biglhs -q
+    ) >big.out 2>big.err
+    brc=$?
+    check "10^9 LHS refused in words (rc $brc: $(head -c 300 big.err))" \
+        [ "$brc" -eq 2 ] && grep -q "would need 16 GB of memory" big.err
+fi
+rc_is 2 "at most 250000 cells" timeout 20 "$cli" sweep --stage aero \
+    --vary wing.frequency_hz=1:10:1000 --vary flight.speed_m_s=1:10:1000 --map mean_lift_N \
+    --out bigmap -q
+# config keys prints bounds that the parser takes back
+"$cli" config keys >keys.tsv
+hi=$(awk -F'\t' '$1 == "wing.amplitude_rad" { print $5 }' keys.tsv | sed 's/.*, //; s/[])]$//')
+rc_is 0 "" "$cli" config dump --set "wing.amplitude_rad=$hi"
+check "the bound is pi/2 in full ($hi)" [ "$hi" = 1.5707963267948966 ]
+# a degenerate frequency: what was set and why it cannot run, not an internal name
+rc_is 2 "wing.frequency_hz = 1e-300 Hz: one flap cycle would last 1e+300 s" \
+    "$cli" aero --config "$X/wing.ini" --set wing.frequency_hz=1e-300 --no-figures -q --out deg
+check "no internal function name" [ "$(grep -c lf_wing_eval err.txt)" -eq 0 ]
+# a single-valued option given twice is refused
+rc_is 2 "option --rocker is given twice" "$cli" linkage --ground 60 --crank 20 --coupler 50 \
+    --rocker 48 --rocker 49
+rc_is 2 "option --out is given twice" "$cli" leap --out a --out b
+rc_is 0 "" "$cli" config dump --set wing.span_m=0.3 --set wing.span_m=0.31 # --set repeats
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
