@@ -28,8 +28,16 @@ void lf_out_catch_signals(void)
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = SA_RESETHAND; /* a second signal: the default action, at once */
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    const int sigs[2] = {SIGINT, SIGTERM};
+    for (int k = 0; k < 2; k++) {
+        struct sigaction was;
+        /* a signal ignored when the process started (a background job of a script, nohup)
+         * stays ignored, as the one who started it asked */
+        if (sigaction(sigs[k], NULL, &was) == 0 && was.sa_handler == SIG_IGN) {
+            continue;
+        }
+        sigaction(sigs[k], &sa, NULL);
+    }
 }
 
 int lf_out_interrupted(void)

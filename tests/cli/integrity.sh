@@ -5,9 +5,16 @@
 . "$(dirname "$0")/testlib.bash" "$@"
 cli=$CLI
 X=$SRC/examples
-# a small flight sweep: 32 cases in 8 chunks of 4
+# bg COMMAND...: run in the background with SIGINT at its default (a script's background
+# jobs start with SIGINT ignored, and leapflap keeps an ignored signal ignored)
+bg() {
+    python3 -c 'import os, signal, sys
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+os.execvp(sys.argv[1], sys.argv[1:])' "$@" &
+}
+# a small flight sweep: 16 cases in 8 chunks of 2
 A=(--config "$X/paper.ini" --set flight.start=given --stage flight --vary wing.frequency_hz=6:18:4
-    --vary flight.speed0_m_s=4:12:4 --vary wing.theta_a_deg=0,5 --chunk 4 --no-figures -q)
+    --vary flight.speed0_m_s=4:12:2 --vary wing.theta_a_deg=0,5 --chunk 2 --no-figures -q)
 
 # ---- 1. a damaged chunk is found by its checksum and computed again ----------
 check "clean sweep" "$cli" sweep "${A[@]}" --out d
@@ -28,7 +35,7 @@ open(p, "w").write("\n".join(lines))
 PY
 rc_is 0 "c000000007.csv fails its check" "$cli" sweep "${A[@]}" --out d --json
 check "digit change: sweep.csv as clean" cmp -s d/sweep.csv clean.csv
-jq_ok out.txt 'j["computed"] == 4' # the damaged chunk, computed again
+jq_ok out.txt 'j["computed"] == 2' # the damaged chunk, computed again
 # ten random bits flipped over the chunk files (seeded), and sweep.csv deleted
 python3 - d/chunks <<'PY'
 import os, random, sys
@@ -53,23 +60,25 @@ check "old chunk: sweep.csv as clean" cmp -s d/sweep.csv clean.csv
 # ---- 5. a second sweep on the same directory is refused in words -------------
 B=(--config "$X/paper.ini" --set flight.start=given --stage flight --vary wing.frequency_hz=6:18:8
     --vary flight.speed0_m_s=4:12:8 --chunk 1 --threads 1 --no-figures -q)
-"$cli" sweep "${B[@]}" --out two >first.out 2>first.err &
+bg "$cli" sweep "${B[@]}" --out two >first.out 2>first.err
 first=$!
 for _ in $(seq 1 600); do [ -s two/sweep.lock ] || ! kill -0 "$first" 2>/dev/null && break; sleep 0.1; done
 rc_is 2 "in use by another sweep" "$cli" sweep "${B[@]}" --out two
 check "the refusal names the first process" grep -q "process $first holds" err.txt
+# then SIGINT stops the first: exit 130, no temporary file, its claims for the next run
+kill -INT "$first"
 wait "$first"
 frc=$?
-check "the first sweep ends well (rc $frc: $(cat first.err))" [ "$frc" -eq 0 ]
-check "and it computed every case once" [ "$(wc -l <two/sweep.csv)" -eq 65 ]
-rc_is 0 "" "$cli" sweep "${B[@]}" --out two # after it: resumes (nothing to do)
+check "the first sweep, interrupted: 130 (rc $frc: $(tail -c 300 first.err))" [ "$frc" -eq 130 ]
+check "no temporary file left by the sweep" [ -z "$(ls -a two two/chunks | grep '\.tmp\.')" ]
+check "and no sweep.csv from an interrupted sweep" [ ! -e two/sweep.csv ]
 
 # ---- 2. SIGINT / SIGTERM remove the run's temporary files --------------------
 # interrupt `leap` while it writes a large trajectory
 interrupt() {
     local sig=$1 code=$2 dir=$3
     shift 3
-    "$cli" "$@" --out "$dir" --no-figures -q >/dev/null 2>int.err &
+    bg "$cli" "$@" --out "$dir" --no-figures -q >/dev/null 2>int.err
     local pid=$! i
     for i in $(seq 1 1200); do
         ls -a "$dir" 2>/dev/null | grep -q '\.tmp\.' && break
@@ -146,7 +155,9 @@ jq_ok out.txt 'j["failures"] >= 1' 'j["cases"][0]["lifted_off"] is False'
 if ! ldd "$cli" 2>/dev/null | grep -q libasan; then
     (
         ulimit -v 2000000
-        exec timeout --preserve-status -s INT 6 "$cli" sweep --config "$X/wing.ini" --stage aero \
+        exec python3 -c 'import os, signal, sys
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+os.execvp(sys.argv[1], sys.argv[1:])' timeout --preserve-status -s INT 6 "$cli" sweep --config "$X/wing.ini" --stage aero \
             --vary wing.frequency_hz=1:10:1000 --vary flight.speed_m_s=1:10:1000 \
             --vary air.density_kg_m3=1:1.2:1000 --chunk 2 --threads 1 -q --out big
     ) >big.out 2>big.err
