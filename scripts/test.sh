@@ -43,7 +43,7 @@ if [ "${LEAPFLAP_SKIP_SANITIZE:-0}" != 1 ]; then
     ctest --test-dir build/sanitize --output-on-failure -j"$jobs" -LE nosanitize
 fi
 
-step "fuzz the configuration parser (libFuzzer, bounded)"
+step "fuzz the configuration parser and the sweep manifest and chunk readers (libFuzzer, bounded)"
 bash fuzz/run.sh "${LEAPFLAP_FUZZ_SECONDS:-60}"
 
 step "all test stages passed"

@@ -65,11 +65,12 @@ first=$!
 for _ in $(seq 1 600); do [ -s two/sweep.lock ] || ! kill -0 "$first" 2>/dev/null && break; sleep 0.1; done
 rc_is 2 "in use by another sweep" "$cli" sweep "${B[@]}" --out two
 check "the refusal names the first process" grep -q "process $first holds" err.txt
-# then SIGINT stops the first: exit 130, no temporary file, its claims for the next run
-kill -INT "$first"
+# then SIGTERM stops the first: exit 143, no temporary file, its claims for the next run
+kill -TERM "$first"
 wait "$first"
 frc=$?
-check "the first sweep, interrupted: 130 (rc $frc: $(tail -c 300 first.err))" [ "$frc" -eq 130 ]
+check "the first sweep, terminated: 143 (rc $frc: $(tail -c 300 first.err))" [ "$frc" -eq 143 ]
+check "it says so" grep -q "interrupted by SIGTERM" first.err
 check "no temporary file left by the sweep" [ -z "$(ls -a two two/chunks | grep '\.tmp\.')" ]
 check "and no sweep.csv from an interrupted sweep" [ ! -e two/sweep.csv ]
 
@@ -98,8 +99,7 @@ interrupt() {
         ok
     fi
 }
-interrupt INT 130 o leap --set leap.stance_dt_s=2e-8
-interrupt TERM 143 o2 leap --set leap.stance_dt_s=2e-8
+interrupt INT 130 o leap --set leap.stance_dt_s=3e-8
 # a later run into the same directory removes the temporaries of dead processes
 true &
 dead=$!
