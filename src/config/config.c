@@ -748,7 +748,13 @@ static char *check_line(ini_ctx *c, char *str, int num)
         c->stop = READ_TOO_LONG;
         return NULL;
     }
-    if (str[0] == '[' && check_header(c, str) != 0) {
+    /* a header may be indented where inih does not take the line as a continuation
+     * (no key yet in the current section) */
+    const char *h = str;
+    while (c->continued && c->section_keys == 0 && (*h == ' ' || *h == '\t')) {
+        h++;
+    }
+    if (*h == '[' && check_header(c, h) != 0) {
         return NULL;
     }
     return str;
