@@ -25,6 +25,8 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 # NLopt (Debian libnlopt-dev) for `leapflap optimize`; only src/optim/nlopt_iface.c includes it
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+# zlib: CRC-32 of the sweep's chunk files (CLI only, behind cli/checksum.h)
+find_package(ZLIB REQUIRED)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(M_LIB m)
@@ -134,6 +136,7 @@ target_compile_definitions(leapflap_cli PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_
 target_link_libraries(leapflap_cli PRIVATE leapflap_report leapflap_cliutil leapflap_static
   PkgConfig::CJSON PkgConfig::PLPLOT PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT
   SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
+target_link_libraries(leapflap_cli PRIVATE ZLIB::ZLIB)
 if(LEAPFLAP_MPI)
   find_package(MPI COMPONENTS C)
   if(MPI_C_FOUND)

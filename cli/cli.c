@@ -1,6 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 #include "cli.h"
 
+#include "json.h"
+#include "outfile.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -19,7 +22,10 @@ const char cli_common_help[] =
     "  --no-figures           do not write figures\n"
     "  --quiet, -q            no progress messages on stderr\n"
     "  -h, --help             this help\n"
-    "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error.\n";
+    "An option with a value other than --set, --config (and sweep's --vary, --map) is\n"
+    "refused when given twice.\n"
+    "Exit codes: 0 success, 1 the model or a run failed, 2 usage or input error,\n"
+    "130 interrupted by SIGINT (Ctrl-C), 143 by SIGTERM (no temporary file is left).\n";
 
 void cli_opts_init(cli_opts *o, const char *cmd)
 {
@@ -28,14 +34,30 @@ void cli_opts_init(cli_opts *o, const char *cmd)
     o->outdir = "leapflap-out";
 }
 
+/* @p text on stderr with control characters (from a config file, an option,
+ * a file name) written as \xNN, so that a message never moves the cursor,
+ * clears the screen or hides part of itself. */
+static void put_escaped(const char *text)
+{
+    for (const unsigned char *p = (const unsigned char *)text; *p; p++) {
+        if (*p < 0x20 || *p == 0x7f) {
+            fprintf(stderr, "\\x%02x", *p);
+        } else {
+            fputc(*p, stderr);
+        }
+    }
+}
+
 void cli_error(const char *cmd, const char *fmt, ...)
 {
+    char buf[4096];
     va_list ap;
     va_start(ap, fmt);
-    fprintf(stderr, "leapflap %s: error: ", cmd ? cmd : "");
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
+    fprintf(stderr, "leapflap %s: error: ", cmd ? cmd : "");
+    put_escaped(buf);
+    fputc('\n', stderr);
 }
 
 void cli_info(const cli_opts *o, const char *fmt, ...)
@@ -51,12 +73,47 @@ void cli_info(const cli_opts *o, const char *fmt, ...)
     va_end(ap);
 }
 
+/* The options that may be given more than once; every other option with a
+ * value is refused the second time (a silent last-wins hides typos). */
+static int repeatable(const char *name)
+{
+    static const char *const k[] = {"--set", "--config", "--vary", "--map", "--free", "--require"};
+    for (size_t j = 0; j < sizeof k / sizeof k[0]; j++) {
+        if (strcmp(name, k[j]) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* 1 if argv[1 .. at-1] already holds option @p name (message printed). */
+static int given_before(char **argv, int at, const char *name)
+{
+    size_t n = strlen(name);
+    if (repeatable(name)) {
+        return 0;
+    }
+    for (int j = 1; j < at; j++) {
+        if (strncmp(argv[j], name, n) == 0 && (argv[j][n] == '\0' || argv[j][n] == '=')) {
+            fprintf(stderr,
+                    "leapflap: error: option %s is given twice (each option once; only --set, "
+                    "--config, --vary, --map, --free and --require repeat)\n",
+                    name);
+            return 1;
+        }
+    }
+    return 0;
+}
+
 int cli_opt_value(int argc, char **argv, int *i, const char *name, const char **value)
 {
     const char *a = argv[*i];
     size_t n = strlen(name);
     if (strncmp(a, name, n) != 0) {
         return 0;
+    }
+    if ((a[n] == '=' || a[n] == '\0') && given_before(argv, *i, name)) {
+        return -1;
     }
     if (a[n] == '=') {
         *value = a + n + 1;
@@ -221,6 +278,7 @@ int cli_make_outdir(const cli_opts *o)
         cli_error(o->cmd, "output path %s is not a directory", o->outdir);
         return -1;
     }
+    cli_out_clean_stale(o->outdir); /* temporaries of killed runs */
     return 0;
 }
 
@@ -239,6 +297,22 @@ int cli_exit_for(lf_status s)
 #undef EXIT_
     }
     return CLI_EXIT_FAIL;
+}
+
+int cli_fail_json(const cli_opts *o, const lf_error *err)
+{
+    int rc = cli_fail(o->cmd, err);
+    if (o->json && rc == CLI_EXIT_FAIL) {
+        /* exit 1 with --json: one JSON object on stdout, here the failure (docs/cli.md) */
+        cli_json *j = cli_json_object();
+        cli_json_str(j, "command", o->cmd);
+        cli_json_int(j, "exit_code", rc);
+        cli_json_str(j, "status", lf_status_name(err->code));
+        cli_json_str(j, "error", err->msg[0] ? err->msg : lf_status_name(err->code));
+        cli_json_print(j, stdout);
+        cli_json_free(j);
+    }
+    return rc;
 }
 
 int cli_fail(const char *cmd, const lf_error *err)

@@ -238,7 +238,7 @@ static int aero_compute(const cli_opts *o, const lf_model *m, aero_run *a)
     lf_error_clear(&err);
     lf_wing *w = NULL;
     if (lf_wing_create(&m->wing, &m->air, &m->mst, &w, &err) != LF_OK) {
-        return cli_fail("aero", &err);
+        return cli_fail_json(o, &err);
     }
     lf_wing_info *info = &a->info;
     lf_wing_get_info(w, info);
@@ -278,7 +278,7 @@ static int aero_compute(const cli_opts *o, const lf_model *m, aero_run *a)
         free(b->mem);
         b->mem = NULL;
         lf_wing_free(w);
-        return cli_fail("aero", &err);
+        return cli_fail_json(o, &err);
     }
     lf_wing_strip_geometry(w, a->y, a->ch);
     lf_wing_free(w);
@@ -413,7 +413,7 @@ int cli_cmd_aero(int argc, char **argv)
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(&m, &cfg, &err) != LF_OK) {
-        return cli_fail("aero", &err);
+        return cli_fail_json(&o, &err);
     }
     rc = cli_load_config(&cfg, &o);
     if (rc != CLI_EXIT_OK) {

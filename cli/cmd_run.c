@@ -283,8 +283,7 @@ static void json_vehicle(run_ctx *x)
         lf_wing_free(w);
     }
     cli_json_num(v, "wing_amplitude_deg", b->wing.amplitude_rad * RAD2DEG);
-    cli_json_str(v, "liftoff_rotation",
-                 b->flight.liftoff_rotation == LF_ROTATION_NONE ? "none" : "leap");
+    cli_json_str(v, "liftoff_rotation", lf_liftoff_rotation_name(b->flight.liftoff_rotation));
 }
 
 /* ---- 1. the leap with the wings off --------------------------------------------------- */
@@ -323,6 +322,10 @@ static void case_ballistic(run_ctx *x)
         cli_json_str(c, "reason", bal->why);
         cli_error("run", "ballistic case: %s", bal->why);
         return;
+    }
+    if (!bal->leap.lifted_off) { /* as `leap` for the same setting: a failure, in words */
+        x->failures++;
+        cli_error("run", "ballistic case: %s", bal->leap.reason);
     }
     json_ballistic(c, bal);
     case_files(x, "run_ballistic", "wings off", bal->s, bal->n, bal->res.mass_kg * LF_G0);
@@ -418,7 +421,9 @@ static void json_case(cli_json *cj, const lf_model *base, int k, const lf_repro_
     if (cr->alt_ran) {
         cli_json *a = cli_json_child(cj, "other_liftoff_rotation");
         cli_json_str(a, "liftoff_rotation",
-                     base->flight.liftoff_rotation == LF_ROTATION_NONE ? "leap" : "none");
+                     lf_liftoff_rotation_name(base->flight.liftoff_rotation == LF_ROTATION_NONE
+                                                  ? LF_ROTATION_LEAP
+                                                  : LF_ROTATION_NONE));
         cli_json_str(a, "outcome", lf_flight_outcome_name(cr->alt.flight.outcome));
         cli_json_str(a, "reason", cr->alt.flight.reason);
     }
@@ -476,7 +481,7 @@ static int run_setup(run_ctx *x, int argc, char **argv)
     if (lf_flight_validate(&x->base, &err) != LF_OK ||
         lf_leap_validate(&x->base.leg, &x->base.body, &x->base.spring, &x->base.leap, &err) !=
             LF_OK) {
-        return cli_fail("run", &err);
+        return cli_fail_json(&x->o, &err);
     }
     if (cli_make_outdir(&x->o) != 0) {
         return CLI_EXIT_USAGE;
@@ -508,7 +513,7 @@ static void run_outputs(run_ctx *x)
     }
     cli_json_push_str(x->files, "run_summary.json");
     cli_outfile *sf = cli_out_open(x->o.outdir, "run_summary.json");
-    if (!sf || cli_json_print(x->root, cli_out_fp(sf)) != 0 || cli_out_commit(sf) != 0) {
+    if (!sf || cli_out_finish(sf, cli_json_print(x->root, cli_out_fp(sf))) != 0) {
         x->failures++;
     }
     if (!x->o.quiet) {

@@ -16,12 +16,14 @@
 #include "json.h"
 #include "leapflap/model.h"
 #include "leapflap/sweep.h"
+#include "outfile.h"
 #include "plot.h"
 #include "sweep_mpi.h"
 #include "sweep_store.h"
 
 #define MAX_MAPS 8
 #define MAX_FIGURES 64
+#define MAX_MAP_CELLS 250000L      /* values of the two map axes, per map */
 #define NSTATUS (LF_ENOTFOUND + 1) /* lf_status values 0 .. LF_ENOTFOUND */
 #define MAX_RANKS_REPORTED 1024    /* per-rank counts in the JSON up to this many processes */
 
@@ -60,7 +62,9 @@ static const char k_usage[] =
     "Output in --out DIR: sweep.csv (all rows), sweep.manifest (identity of the sweep),\n"
     "chunks/ (the rows as computed), map_METRIC.svg. A sweep killed at any moment and run\n"
     "again with the same --out continues where it stopped and ends with the same sweep.csv;\n"
-    "a --out holding a different sweep is refused. The file is byte-identical whatever the\n"
+    "a --out holding a different sweep is refused, and so is a --out another sweep is\n"
+    "working in (sweep.lock). Each chunk ends with the CRC-32 of its rows: a damaged chunk\n"
+    "is computed again, with a note. The file is byte-identical whatever the\n"
     "number of threads or MPI processes. Progress (cases done, rate, time left) on stderr.\n"
     "--json prints {cases, ok, failed, computed, resumed, csv, ...} on stdout.\n"
     "Under mpirun the processes share the chunks through claim files in --out (a directory\n"
@@ -160,7 +164,7 @@ static int parse_args(sweep_ctx *c, int argc, char **argv)
             }
             c->threads = (int)n;
         } else if ((r = cli_opt_value(argc, argv, &i, "--chunk", &v)) != 0) {
-            if (r < 0 || parse_long(cmd, "--chunk", v, 1, 1000000, &c->chunk)) {
+            if (r < 0 || parse_long(cmd, "--chunk", v, 1, CLI_STORE_MAX_CHUNK, &c->chunk)) {
                 return CLI_EXIT_USAGE;
             }
         } else if ((r = cli_opt_value(argc, argv, &i, "--stage", &v)) != 0) {
@@ -242,6 +246,10 @@ static int plan_maps(sweep_ctx *c)
         why = "a map needs numeric axes";
     } else if (slices * (explicit_maps ? c->nmaps : 1) > MAX_FIGURES) {
         why = "the further axes would give more than 64 maps";
+    } else if (lf_sweep_axis_count(c->s, c->xa) * lf_sweep_axis_count(c->s, c->ya) >
+               MAX_MAP_CELLS) {
+        /* the values are held in memory for every case: an honest maximum, not gigabytes */
+        why = "a map has at most 250000 cells (e.g. 500 x 500 values of its two axes)";
     }
     if (why) {
         if (explicit_maps) {
@@ -457,6 +465,10 @@ typedef struct sched {
 static inflight *next_case(sched *q, const cli_store *st, long *off)
 {
     if (q->rc != CLI_EXIT_OK) {
+        return NULL;
+    }
+    if (cli_out_interrupted()) {
+        q->rc = CLI_EXIT_FAIL; /* SIGINT/SIGTERM: no new case; main() gives the exit code */
         return NULL;
     }
     if (q->cur < 0 || q->slot[q->cur].next == q->slot[q->cur].count) {
@@ -741,6 +753,7 @@ static int run_sweep(sweep_ctx *c)
     const char *cmd = c->o.cmd;
     cli_store st;
     memset(&st, 0, sizeof st);
+    st.lockfd = -1;
     /* rank 0 prepares the directory; the others wait for its verdict */
     long shared[3] = {CLI_EXIT_OK, 0, 0}; /* exit code, chunk, cases done before */
     int resumed = 0;
@@ -757,8 +770,10 @@ static int run_sweep(sweep_ctx *c)
         if (rc == CLI_EXIT_OK) {
             cli_store_clean(&st);
             long before = 0;
-            for (long k = 0; k < st.nchunks; k++) {
-                if (cli_store_chunk_done(&st, k)) {
+            /* a new sweep has no chunks yet; a resumed one checks those on disk (a stat for
+             * each absent one: millions of chunks take seconds, and an interrupt stops it) */
+            for (long k = 0; resumed && k < st.nchunks && !cli_out_interrupted(); k++) {
+                if (cli_store_chunk_exists(&st, k) && cli_store_chunk_done(&st, k)) {
                     long first, count;
                     cli_store_chunk_cases(&st, k, &first, &count);
                     before += count;
@@ -766,11 +781,15 @@ static int run_sweep(sweep_ctx *c)
             }
             shared[1] = st.chunk;
             shared[2] = before;
+            if (cli_out_interrupted()) {
+                rc = CLI_EXIT_FAIL; /* main() gives the exit code */
+            }
         }
         shared[0] = rc;
     }
     cli_par_bcast_long(&c->par, shared, 3);
     if (shared[0] != CLI_EXIT_OK) {
+        cli_store_close(&st);
         return (int)shared[0];
     }
     if (c->par.rank != 0) {
@@ -804,6 +823,7 @@ static int run_sweep(sweep_ctx *c)
     }
     computed = cli_par_sum_long(&c->par, computed);
     if (rc != CLI_EXIT_OK) {
+        cli_store_close(&st);
         return rc;
     }
     double elapsed = now_s() - p.t0;
@@ -814,6 +834,20 @@ static int run_sweep(sweep_ctx *c)
         long missing = 0;
         if (cli_store_merge(&st, c->header, on_row, c, &missing) != 0) {
             result[0] = CLI_EXIT_FAIL;
+            if (c->o.json) { /* exit 1 with --json: one object (docs/cli.md) */
+                cli_json *j = cli_json_object();
+                cli_json_str(j, "command", "sweep");
+                cli_json_int(j, "exit_code", CLI_EXIT_FAIL);
+                cli_json_int(j, "cases", st.ncases);
+                cli_json_int(j, "chunks", st.nchunks);
+                cli_json_int(j, "chunks_missing", missing);
+                cli_json_str(j, "error",
+                             missing ? "chunks are missing, incomplete or damaged: "
+                                       "run the same command again"
+                                     : "sweep.csv could not be written");
+                cli_json_print(j, stdout);
+                cli_json_free(j);
+            }
         } else {
             cli_store_release(&st);
             p.computed = computed;
@@ -842,6 +876,7 @@ static int run_sweep(sweep_ctx *c)
     }
     cli_par_barrier(&c->par); /* the others wait asleep while rank 0 merges */
     cli_par_bcast_long(&c->par, result, 1);
+    cli_store_close(&st);
     return (int)result[0];
 }
 

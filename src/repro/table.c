@@ -137,7 +137,11 @@ static void noleap_row(const lf_repro_noleap *nl, lf_repro_table *t)
 
 static const char *rotation_name(int r)
 {
-    return r == LF_ROTATION_NONE ? "none (zero pitch rate at lift-off)" : "the leap's";
+    switch (r) {
+    case LF_ROTATION_NONE: return "none (zero pitch rate at lift-off)";
+    case LF_ROTATION_CONSERVE: return "conserved (the momenta of body and leg)";
+    default: return "the leap's";
+    }
 }
 
 /* A leap case's row: words where its value was not obtained (@p ours not
