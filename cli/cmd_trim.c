@@ -84,6 +84,52 @@ static int floquet_figure(const cli_opts *o, const lf_trim_result *t, char *err,
     return cli_plot_lines(path, &ax, s, 2, err, n);
 }
 
+static const char *trim_stop_name(int stop)
+{
+    static const char *const k[] = {"converged", "no_orbit", "local_minimum", "integration_failure",
+                                    "budget"};
+    return stop >= 0 && stop < 5 ? k[stop] : "unknown";
+}
+
+/* A number or null (margins not evaluated are NAN). */
+static void num_or_null(cli_json *j, const char *key, double v)
+{
+    if (isfinite(v)) {
+        cli_json_num(j, key, v);
+    } else {
+        cli_json_null(j, key);
+    }
+}
+
+static void avg_json(cli_json *tj, const lf_trim_avg *a)
+{
+    cli_json *aj = cli_json_child(tj, "averaged");
+    cli_json_bool(aj, "evaluated", a->evaluated);
+    cli_json_bool(aj, "found", a->found);
+    cli_json_bool(aj, "feasible", a->feasible);
+    cli_json_str(aj, "verdict", a->verdict);
+    if (a->found) {
+        cli_json_num(aj, "speed_m_s", a->speed_m_s);
+        cli_json_num(aj, "climb_m_s", a->climb_m_s);
+        cli_json_num(aj, "alpha_deg", a->alpha_rad * RAD2DEG);
+        cli_json_num(aj, "pitch_deg", a->pitch_rad * RAD2DEG);
+        cli_json_num(aj, "frequency_hz", a->frequency_hz);
+        cli_json_num(aj, "theta_a_deg", a->theta_a_rad * RAD2DEG);
+        cli_json_num(aj, "tail_incidence_deg", a->tail_incidence_rad * RAD2DEG);
+        cli_json_num(aj, "mean_power_W", a->mean_power_W);
+    }
+    num_or_null(aj, "cl_required", a->cl_required);
+    num_or_null(aj, "cl_max", a->cl_max);
+    num_or_null(aj, "cl_max_alpha_deg", a->cl_max_alpha_rad * RAD2DEG);
+    num_or_null(aj, "cl_max_frequency_hz", a->cl_max_frequency_hz);
+    cli_json *mj = cli_json_child(aj, "margins");
+    num_or_null(mj, "lift", a->margin_lift);
+    num_or_null(mj, "thrust", a->margin_thrust);
+    num_or_null(mj, "pitch", a->margin_pitch);
+    num_or_null(mj, "stall", a->margin_stall);
+    cli_json_null(mj, "power"); /* no motor power limit in the model yet */
+}
+
 int cli_cmd_trim(int argc, char **argv)
 {
     cli_opts o;
@@ -153,6 +199,8 @@ int cli_cmd_trim(int argc, char **argv)
         cli_json_bool(tj, "found", t.found);
         cli_json_str(tj, "reason", t.reason);
         cli_json_int(tj, "iterations", t.iterations);
+        cli_json_str(tj, "stop", trim_stop_name(t.stop));
+        avg_json(tj, &t.avg);
         if (t.found) {
             cli_json_num(tj, "frequency_hz", t.frequency_hz);
             cli_json_num(tj, "theta_a_deg", t.theta_a_rad * RAD2DEG);

@@ -161,17 +161,41 @@ typedef enum lf_trim_unknowns {
 
 /** [trim]: periodic trim by shooting over one flap period. */
 typedef struct lf_trim_def {
-    int condition;         /**< ::lf_trim_condition */
-    int unknowns;          /**< ::lf_trim_unknowns */
-    double speed_m_s;      /**< requested mean airspeed */
-    double climb_rate_m_s; /**< requested mean climb rate */
-    int max_iter;          /**< Newton iterations */
-    double tol;            /**< convergence: scaled residual max-norm */
-    double fd_step;        /**< relative finite-difference step of the Jacobian */
-    double rtol;           /**< integrator tolerance inside the shooting */
-    int settle_periods;    /**< periods simulated from the guess before Newton */
-    int verify_periods;    /**< periods re-simulated from the trim to check it */
+    int condition;           /**< ::lf_trim_condition */
+    int unknowns;            /**< ::lf_trim_unknowns */
+    double speed_m_s;        /**< requested mean airspeed */
+    double climb_rate_m_s;   /**< requested mean climb rate */
+    int max_iter;            /**< Newton iterations */
+    double tol;              /**< convergence: scaled residual max-norm */
+    double fd_step;          /**< relative finite-difference step of the Jacobian */
+    double rtol;             /**< integrator tolerance inside the shooting */
+    int settle_periods;      /**< periods simulated from the guess before Newton */
+    int verify_periods;      /**< periods re-simulated from the trim to check it */
+    int guess;               /**< ::lf_trim_guess */
+    int jacobian;            /**< ::lf_trim_jacobian */
+    double max_frequency_hz; /**< highest frequency the averaged model's margins consider */
+    double tail_travel_rad;  /**< tail incidence range +-travel of the pitch-trim margin */
+    double margin_tolerance; /**< epsilon of the verdict: a margin below -epsilon: no orbit */
+    int separation;          /**< ::lf_trim_separation */
 } lf_trim_def;
+
+/** How the shooting makes the wings' separation states periodic. */
+typedef enum lf_trim_separation {
+    LF_TRIM_SEP_NEWTON = 0,     /**< Newton unknowns beside u, w, q, pitch (a square system) */
+    LF_TRIM_SEP_FIXED_POINT = 1 /**< fixed-point iteration beside Newton (the earlier method) */
+} lf_trim_separation;
+
+/** Initial guess of the shooting. */
+typedef enum lf_trim_guess {
+    LF_TRIM_GUESS_AVERAGED = 0, /**< the cycle-averaged model's trim (settle if it fails) */
+    LF_TRIM_GUESS_SETTLE = 1    /**< settle_periods simulated from level flight at speed_m_s */
+} lf_trim_guess;
+
+/** Finite differences of the shooting Jacobian. */
+typedef enum lf_trim_jacobian {
+    LF_TRIM_JAC_FORWARD = 0, /**< one-sided, step fd_step * max(|z|, z_typ) */
+    LF_TRIM_JAC_CENTRAL = 1  /**< central, the same step (twice the integrations) */
+} lf_trim_jacobian;
 
 /** [run]: the paper's cases run by `leapflap run` (ERRATA, end). */
 typedef struct lf_run_def {
@@ -415,6 +439,36 @@ LF_API int lf_paper_case_outcome(const lf_paper_case_result *r, double *speed_m_
  *  the aero stage's LF_WING_MAX_STRIPS = 200). */
 #define LF_TRIM_MAX_STATES 204
 
+/** Why the trim's Newton iteration stopped. */
+typedef enum lf_trim_stop {
+    LF_TRIM_STOP_CONVERGED = 0,   /**< scaled residual and separation drift <= tol */
+    LF_TRIM_STOP_NO_ORBIT = 1,    /**< the averaged model's margins: no orbit can exist */
+    LF_TRIM_STOP_LOCAL_MIN = 2,   /**< a local minimum of 1/2 |r|^2 (no descent, |J^T r| small) */
+    LF_TRIM_STOP_INTEGRATION = 3, /**< a shooting integration failed */
+    LF_TRIM_STOP_BUDGET = 4       /**< max_iter used up */
+} lf_trim_stop;
+
+/** The cycle-averaged quasi-steady model's trim and margins (body state frozen,
+ *  loads averaged over a flap cycle; docs/flight.md). Margins are NAN when not
+ *  evaluated; a margin below -margin_tolerance means no periodic orbit can exist. */
+typedef struct lf_trim_avg {
+    int evaluated;                                        /**< 1: the averaged model ran */
+    int found;                                            /**< 1: its trim converged */
+    int feasible;                                         /**< 0: a margin says no orbit exists */
+    double speed_m_s, climb_m_s, alpha_rad, pitch_rad;    /**< its trimmed flight */
+    double frequency_hz, theta_a_rad, tail_incidence_rad; /**< its trimmed parameters */
+    double mean_power_W;                                  /**< mean wing power at its trim */
+    double cl_required;      /**< 2 m g cos(gamma) / (rho V^2 S), S = the wings' area */
+    double cl_max;           /**< largest cycle-mean C_L over the angle-of-attack scan */
+    double cl_max_alpha_rad; /**< the angle of attack of cl_max (the stall angle) */
+    double cl_max_frequency_hz;
+    double margin_lift;   /**< cl_max / cl_required - 1 */
+    double margin_thrust; /**< (N - m g sin gamma) / (m g) at the highest frequency considered */
+    double margin_pitch;  /**< tail: min(travel - i, i + travel) / (2 travel); NAN without */
+    double margin_stall;  /**< (alpha_s - alpha*) / alpha_s */
+    char verdict[LF_FLIGHT_REASON_SIZE]; /**< in words */
+} lf_trim_avg;
+
 /** Result of a periodic trim. */
 typedef struct lf_trim_result {
     int found;                          /**< 1: converged */
@@ -431,6 +485,9 @@ typedef struct lf_trim_result {
     double max_abs_multiplier;
     int stable;          /**< all |mu| < 1 */
     double verify_drift; /**< max deviation from x0 at period ends over verify_periods */
+    int stop;            /**< ::lf_trim_stop */
+    double mean_power_W; /**< mean wing (shaft) power over the orbit */
+    lf_trim_avg avg;     /**< the averaged model (guess and margins) */
 } lf_trim_result;
 
 /** Periodic trim of @p m's flight for [trim]'s condition; Floquet multipliers.
@@ -438,6 +495,12 @@ typedef struct lf_trim_result {
  *  LF_EINVAL for invalid input (lf_flight_validate's checks, except those about the
  *  flight's start and its samples). */
 LF_API lf_status lf_trim_run(const struct lf_model *m, lf_trim_result *r, lf_error *err);
+
+/** lf_trim_run starting from a found trim @p guess of a nearby model (continuation along a
+ *  trim curve): its state and parameters are the first guess, the averaged model gives the
+ *  margins and the fallback guess. @p guess may be NULL or not found (then lf_trim_run). */
+LF_API lf_status lf_trim_run_from(const struct lf_model *m, const lf_trim_result *guess,
+                                  lf_trim_result *r, lf_error *err);
 
 /** Fly the trimmed orbit of @p t (from lf_trim_run on the same @p m) for
  *  @p periods periods (1 to LF_FLIGHT_MAX_SAMPLES / 100: 100 samples a period)

@@ -20,6 +20,9 @@ static const char *const k_schedule[] = {"off", "constant", "ramp", NULL};
 static const char *const k_drive_start[] = {"liftoff", "stance", NULL};
 static const char *const k_theta_a_mode[] = {"body", "hold", NULL};
 static const char *const k_condition[] = {"level", "climb", "speed", "speed_climb", NULL};
+static const char *const k_trim_guess[] = {"averaged", "settle", NULL};
+static const char *const k_trim_jacobian[] = {"forward", "central", NULL};
+static const char *const k_trim_separation[] = {"newton", "fixed_point", NULL};
 static const char *const k_unknowns[] = {"frequency",
                                          "theta_a",
                                          "tail_incidence",
@@ -195,6 +198,29 @@ static const lf_param k_trim_rows[] = {
              "flap periods simulated from the initial guess before the Newton iteration"),
     LF_P_INT("trim", "verify_periods", 20, 0, 100000, R_, verify_periods,
              "flap periods re-simulated from the trimmed state to check it stays on the orbit"),
+    LF_P_ENUM("trim", "guess", 0, k_trim_guess, R_, guess,
+              "initial guess of the shooting: averaged (the cycle-averaged model's trim; "
+              "settle when it does not converge) or settle (settle_periods simulated from level "
+              "flight at speed_m_s)"),
+    LF_P_ENUM("trim", "jacobian", 0, k_trim_jacobian, R_, jacobian,
+              "finite differences of the shooting Jacobian: forward or central (twice the "
+              "integrations), step fd_step * max(|z|, z_typ)"),
+    LF_P_DOUBLE_F("trim", "max_frequency_hz", "Hz", 20.0, 0, 1000, R_, max_frequency_hz,
+                  LF_PF_MIN_EXCL,
+                  "highest flapping frequency the averaged model's lift and thrust margins "
+                  "consider"),
+    LF_P_DOUBLE_F("trim", "tail_travel_rad", "rad", 0.35, 0, 1.5, R_, tail_travel_rad,
+                  LF_PF_MIN_EXCL,
+                  "tail incidence range +-travel over which the pitch-trim margin looks for a "
+                  "zero cycle-mean pitching moment"),
+    LF_P_DOUBLE("trim", "margin_tolerance", "1", 0.1, 0, 1, R_, margin_tolerance,
+                "a margin of the averaged model below -margin_tolerance: no periodic orbit, "
+                "the shooting is not attempted (covers the averaging error)"),
+    LF_P_ENUM("trim", "separation", 0, k_trim_separation, R_, separation,
+              "the wings' separation states in the shooting: newton (unknowns of the Newton "
+              "system beside u, w, q, pitch) or fixed_point (made periodic by fixed-point "
+              "iteration beside Newton: fewer integrations per iteration, slow in deep "
+              "separation)"),
 };
 #undef R_
 

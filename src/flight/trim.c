@@ -1,13 +1,21 @@
 /* SPDX-License-Identifier: MIT */
-/* Periodic trim by single shooting over one flap period (spec aero-mst 5.3):
- * the reduced state x = (u, w, q, pitch, wing separation states) and one or
- * two parameters (frequency, theta_a, tail incidence) solve
- *   phi_T(x0; p) - x0 = 0  plus the requested cycle means (climb rate, airspeed)
- * by Newton's method with a finite-difference Jacobian and a backtracking
- * line search (LU, src/numeric/linalg.h). The monodromy matrix dphi_T/dx0 by
- * central differences gives the Floquet multipliers (nonsymmetric eigensolver);
- * the orbit is stable when all |mu| < 1. x and z are excluded: x is cyclic
- * and z neutral at constant density (each would add a multiplier 1). */
+/* Periodic trim by single shooting over one flap period (spec aero-mst 5.3,
+ * trim-control-optim 1): the reduced state x = (u, w, q, pitch, wing
+ * separation states) and one or two parameters (frequency, theta_a, tail
+ * incidence) solve
+ *   phi_T(x0; p) - x0 = 0  plus the requested cycle means (climb rate, airspeed).
+ * First the cycle-averaged model (trim_avg.c) gives the margins that say when
+ * no orbit can exist, and the initial guess. Then a globalised Newton in scaled
+ * variables and residuals: a finite-difference Jacobian (forward or central,
+ * step fd_step * max(|z|, z_typ)), an Armijo line search on 1/2 |r|^2 inside
+ * the step bound, Levenberg-Marquardt steps when the Newton direction fails or
+ * J is singular, and a stop reason (converged, local minimum of the merit,
+ * integration failure, budget). The separation states are made periodic by
+ * fixed-point iteration beside Newton. A natural-parameter continuation of the
+ * targets (step halving) starts from the guess's own cycle means. The
+ * monodromy matrix dphi_T/dx0 by central differences gives the Floquet
+ * multipliers; the orbit is stable when all |mu| < 1. x and z are excluded: x
+ * is cyclic and z neutral at constant density (each would add a multiplier 1). */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -15,33 +23,59 @@
 #include <string.h>
 
 #include "flight/fl_case.h"
+#include "flight/trim_internal.h"
 #include "numeric/linalg.h"
 #include "ode/ode.h"
 
 _Static_assert(LF_TRIM_MAX_STATES >= 4 + LF_WING_MAX_STRIPS, "trim state capacity");
 
-enum { P_FREQ = 0, P_THETA_A = 1, P_TAIL = 2 };
+enum {
+    P_FREQ = LFI_FLIGHT_TP_FREQ,
+    P_THETA_A = LFI_FLIGHT_TP_THETA_A,
+    P_TAIL = LFI_FLIGHT_TP_TAIL
+};
+
+#define ARMIJO_C1 1e-4  /* sufficient decrease */
+#define LAMBDA_MIN 1e-4 /* smallest line-search step */
+#define LM_ITERS 5      /* Levenberg-Marquardt iterations before Newton is tried again */
+#define LM_TRIES 10     /* damping increases per LM iteration */
+#define GRAD_REL 1e-6   /* |J^T r| <= GRAD_REL |r|: a local minimum of the merit */
+#define STEP_ITERS 10   /* Newton iterations per homotopy step after the direct attempt */
+#define MAX_HALVINGS 8  /* continuation step halvings before the trim gives up */
+#define SLOW_STEP 0.1   /* a step below this fraction of the Newton step is slow ... */
+#define SLOW_ITERS 3    /* ... and this many slow steps in a row end a continuation step */
+#define STOP_SLOW 5     /* newton()'s internal stop code: slow progress */
 
 typedef struct shoot {
     lfi_flight_case c;
     lfi_flight_sim sim;
     const lf_trim_def *td;
     int nr;      /* reduced states */
+    int nsep;    /* separation states among the Newton unknowns (0: fixed point beside) */
+    int ip;      /* index of the first parameter in z: 4 + nsep */
     int np;      /* unknown parameters */
     int pid[2];  /* which */
     double p[3]; /* all three parameter values (frequency, theta_a offset, tail incidence) */
     int flapping;
     double period_fixed_s;             /* period when the wings do not flap */
-    double *y;                         /* full state scratch */
     double target_U, target_V;         /* the conditions being solved (continuation) */
     double xw[LF_TRIM_MAX_STATES];     /* wing separation states at the period start */
     double xw_end[LF_TRIM_MAX_STATES]; /* ... at its end, from the last residual */
+    double f_typ;                      /* frequency scale of the unknowns */
+    double F0[LF_TRIM_MAX_STATES];     /* periodicity residual of the guess (the homotopy) */
+    double hom;                        /* 1 - lambda: the share of F0 still subtracted */
     lf_error err;
     long nint; /* integrations done */
-    /* Newton workspace */
-    int n;
-    double *zt, *Ft, *dz;
-    double *J, *rhs, *sol; /* n x n row-major, n, n */
+    double mass, inertia;
+    /* the workspace: one allocation (ws), carved into the arrays below */
+    double *ws;
+    int n; /* Newton unknowns */
+    double *z, *F, *zs, *zt, *Ft, *Fm, *dz, *rhs, *sol, *grad, *zsc, *rsc, *zp;
+    double *J, *A;   /* n x n row-major: scaled Jacobian, LM matrix */
+    double *y;       /* full state scratch, sim.n + 1 (the power integral) */
+    double *mono;    /* nr x nr monodromy matrix */
+    double *avgwork; /* the averaged model's */
+    lfi_flight_avg_problem ap;
 } shoot;
 
 static void apply_params(shoot *sh, const double *pv)
@@ -59,16 +93,32 @@ static double period_of(const shoot *sh)
     return sh->flapping ? 1.0 / sh->p[P_FREQ] : sh->period_fixed_s;
 }
 
+/* The simulator's right-hand side plus the wing power integral in state n. */
+static int rhs_power(double t, const double *y, double *ydot, void *user)
+{
+    lfi_flight_sim *sim = user;
+    if (lfi_flight_sim_rhs(t, y, ydot, user)) {
+        return -1;
+    }
+    lfi_flight_loads L;
+    if (lfi_flight_sim_loads(sim, t, y, &L, NULL)) {
+        return -1;
+    }
+    ydot[sim->n] = L.wing.power_W;
+    return 0;
+}
+
 /* Integrate nper periods from the reduced state xr at the current parameters.
- * xout (nr) receives the state after nper periods; means over the last period;
- * drift (may be NULL) the largest |x_k - xr| at the period ends. */
-static lf_status period_map(shoot *sh, const double *xr, int nper, double *xout, double *mU,
-                            double *mV, double *mA, double *drift)
+ * xout (nr) receives the state after nper periods; means over the last period
+ * (each may be NULL; mP integrates the wing power too); drift (may be NULL)
+ * the largest |x_k - xr| at the period ends. */
+static lf_status period_map_p(shoot *sh, const double *xr, int nper, double *xout, double *mU,
+                              double *mV, double *mA, double *mP, double *drift)
 {
     lfi_flight_sim *sim = &sh->sim;
     int n = sim->n, nw = sh->nr - 4;
     double *y = sh->y;
-    memset(y, 0, sizeof(double) * (size_t)n);
+    memset(y, 0, sizeof(double) * (size_t)(n + 1));
     y[LFI_FLIGHT_Z] = 1000.0; /* no ground in the trim */
     y[LFI_FLIGHT_U] = xr[0];
     y[LFI_FLIGHT_W] = xr[1];
@@ -86,16 +136,18 @@ static lf_status period_map(shoot *sh, const double *xr, int nper, double *xout,
     double T = period_of(sh);
     oo.max_step = T / 20.0;
     oo.max_steps = 500000;
-    lfi_ode *ode = lfi_ode_create(n, lfi_flight_sim_rhs, sim, &oo, 0.0, y, &sh->err);
+    lfi_ode *ode = mP ? lfi_ode_create(n + 1, rhs_power, sim, &oo, 0.0, y, &sh->err)
+                      : lfi_ode_create(n, lfi_flight_sim_rhs, sim, &oo, 0.0, y, &sh->err);
     if (!ode) {
         return sh->err.code ? sh->err.code : LF_ESOLVER;
     }
     sh->nint++;
     lf_status s = LF_OK;
-    double prev[LFI_FLIGHT_NBASE];
+    double prev[LFI_FLIGHT_NBASE], prevP = 0.0;
     double dmax = 0.0;
     for (int k = 1; k <= nper && s == LF_OK; k++) {
         memcpy(prev, y, sizeof prev);
+        prevP = y[n];
         double tk = k * T, t;
         lfi_ode_set_stop_time(ode, tk, NULL);
         s = lfi_ode_advance(ode, tk, &t, y, NULL, NULL, &sh->err);
@@ -124,6 +176,9 @@ static lf_status period_map(shoot *sh, const double *xr, int nper, double *xout,
             if (mA) {
                 *mA = (y[LFI_FLIGHT_IAL] - prev[LFI_FLIGHT_IAL]) / T;
             }
+            if (mP) {
+                *mP = (y[n] - prevP) / T;
+            }
         }
     }
     lfi_ode_free(ode);
@@ -149,17 +204,24 @@ static lf_status period_map(shoot *sh, const double *xr, int nper, double *xout,
     return LF_OK;
 }
 
+static lf_status period_map(shoot *sh, const double *xr, int nper, double *xout, double *mU,
+                            double *mV, double *mA, double *drift)
+{
+    return period_map_p(sh, xr, nper, xout, mU, mV, mA, NULL, drift);
+}
+
 /* Residual F(z) of the Newton unknowns z = (u, w, q, pitch, p_unknown): the
- * periodicity of the body states and the conditions. The wing's separation
- * states start from sh->xw and their end values go to sh->xw_end: they are
- * made periodic by fixed-point iteration beside Newton: the iteration
- * contracts by their own Floquet multipliers (about e^(-T/tau1), small while
- * the flow stays attached, ~0.3 per period in deep separation). */
+ * periodicity of the body states and the conditions, SI (scaled by rsc for
+ * the merit). The wing's separation states start from sh->xw and their end
+ * values go to sh->xw_end: they are made periodic by fixed-point iteration
+ * beside Newton: the iteration contracts by their own Floquet multipliers
+ * (about e^(-T/tau1), small while the flow stays attached, ~0.3 per period in
+ * deep separation). */
 static lf_status residual(shoot *sh, const double *z, double *F)
 {
     double pv[3] = {sh->p[0], sh->p[1], sh->p[2]};
     for (int i = 0; i < sh->np; i++) {
-        pv[sh->pid[i]] = z[4 + i];
+        pv[sh->pid[i]] = z[sh->ip + i];
     }
     if (sh->flapping && !(pv[P_FREQ] > 0.05)) {
         return lf_error_set(&sh->err, LF_EMODEL, "the frequency left the physical range (%.4g Hz)",
@@ -167,17 +229,20 @@ static lf_status residual(shoot *sh, const double *z, double *F)
     }
     apply_params(sh, pv);
     double xr[LF_TRIM_MAX_STATES], xout[LF_TRIM_MAX_STATES], mU, mV;
+    if (sh->nsep) { /* the separation states are unknowns */
+        memcpy(sh->xw, z + 4, sizeof(double) * (size_t)sh->nsep);
+    }
     memcpy(xr, z, 4 * sizeof(double));
     memcpy(xr + 4, sh->xw, sizeof(double) * (size_t)(sh->nr - 4));
     lf_status s = period_map(sh, xr, 1, xout, &mU, &mV, NULL, NULL);
     if (s != LF_OK) {
         return s;
     }
-    for (int i = 0; i < 4; i++) {
-        F[i] = xout[i] - z[i];
+    for (int i = 0; i < sh->ip; i++) {
+        F[i] = xout[i] - z[i] - sh->hom * sh->F0[i];
     }
     memcpy(sh->xw_end, xout + 4, sizeof(double) * (size_t)(sh->nr - 4));
-    int k = 4;
+    int k = sh->ip;
     switch (sh->td->condition) {
     case LF_TRIM_LEVEL:
     case LF_TRIM_SPEED_CLIMB:
@@ -200,28 +265,97 @@ static double wing_drift(const shoot *sh)
     return d;
 }
 
-static double norm_inf(const double *v, int n)
+static double dot(const double *a, const double *b, int n)
 {
-    double m = 0.0;
+    double s = 0.0;
     for (int i = 0; i < n; i++) {
-        m = fmax(m, fabs(v[i]));
+        s += a[i] * b[i];
     }
-    return m;
+    return s;
 }
 
-static double typ_scale(const shoot *sh, int j)
+/* Scales: unknowns z_typ = (V, V, 1 rad/s, 0.1 rad, f_guess or 0.05 rad) (spec 1.5) for the
+ * finite-difference steps, the step bound and the damping; the residuals stay in SI units
+ * (m/s, rad/s, rad; the cycle means in m/s), in which the tolerance is given: the spec's
+ * residual scales (V, 0.1 rad) made the merit's valleys harder to cross on the regression
+ * cases (tests/test_trim.c), so rsc = 1. */
+static void set_scales(shoot *sh)
 {
-    return j < 2 ? fmax(1.0, sh->td->speed_m_s) : 1.0;
+    double V = fmax(sh->td->speed_m_s, 1.0);
+    for (int j = 0; j < sh->n; j++) {
+        double zt;
+        if (j < 2) {
+            zt = V;
+        } else if (j == 2) {
+            zt = 1.0;
+        } else if (j == 3) {
+            zt = 0.1;
+        } else if (j < sh->ip) {
+            zt = 1.0; /* separation states */
+        } else {
+            zt = sh->pid[j - sh->ip] == P_FREQ ? sh->f_typ : 0.05;
+        }
+        sh->zsc[j] = zt;
+        sh->rsc[j] = 1.0;
+    }
+}
+
+/* Scaled merit 1/2 |F / rsc|^2 and the scaled max-norm. */
+static double merit(const shoot *sh, const double *F, double *ninf)
+{
+    double s = 0.0, m = 0.0;
+    for (int i = 0; i < sh->n; i++) {
+        double r = F[i] / sh->rsc[i];
+        s += r * r;
+        m = fmax(m, fabs(r));
+    }
+    if (ninf) {
+        *ninf = m;
+    }
+    return 0.5 * s;
+}
+
+/* Scaled Jacobian Jhat_ij = dF_i/dz_j * zsc_j / rsc_i at z (F given) by forward
+ * or central differences of step fd_step * max(|z_j|, zsc_j). */
+static lf_status jacobian(shoot *sh, const double *z, const double *F, int central)
+{
+    int n = sh->n;
+    for (int j = 0; j < n; j++) {
+        double h = sh->td->fd_step * fmax(fabs(z[j]), sh->zsc[j]);
+        memcpy(sh->zt, z, sizeof(double) * (size_t)n);
+        sh->zt[j] = z[j] + h;
+        lf_status s = residual(sh, sh->zt, sh->Ft);
+        if (s != LF_OK) {
+            return s;
+        }
+        const double *Fb = F;
+        double den = h;
+        if (central) {
+            sh->zt[j] = z[j] - h;
+            s = residual(sh, sh->zt, sh->Fm);
+            if (s != LF_OK) {
+                return s;
+            }
+            Fb = sh->Fm;
+            den = 2 * h;
+        }
+        for (int i = 0; i < n; i++) {
+            sh->J[(size_t)i * (size_t)n + (size_t)j] =
+                (sh->Ft[i] - Fb[i]) / den * sh->zsc[j] / sh->rsc[i];
+        }
+    }
+    return LF_OK;
 }
 
 static void floquet(shoot *sh, const double *x0, lf_trim_result *r)
 {
     int n = sh->nr;
-    double *M = malloc(sizeof(double) * (size_t)n * (size_t)n);
+    double *M = sh->mono;
     double xp[LF_TRIM_MAX_STATES], fp[LF_TRIM_MAX_STATES], fm[LF_TRIM_MAX_STATES];
-    int ok = M != NULL;
+    int ok = 1;
     for (int j = 0; ok && j < n; j++) {
-        double h = 1e-5 * fmax(fabs(x0[j]), typ_scale(sh, j));
+        double typ = j < 2 ? fmax(1.0, sh->td->speed_m_s) : 1.0;
+        double h = 1e-5 * fmax(fabs(x0[j]), typ);
         memcpy(xp, x0, sizeof(double) * (size_t)n);
         xp[j] = x0[j] + h;
         ok = period_map(sh, xp, 1, fp, NULL, NULL, NULL, NULL) == LF_OK;
@@ -257,7 +391,6 @@ static void floquet(shoot *sh, const double *x0, lf_trim_result *r)
         r->max_abs_multiplier = n > 0 ? hypot(r->mult_re[0], r->mult_im[0]) : 0.0;
         r->stable = r->max_abs_multiplier < 1.0;
     }
-    free(M);
 }
 
 static lf_status trim_fail(lf_trim_result *r, lf_error *err, const char *fmt, ...)
@@ -273,7 +406,7 @@ static lf_status trim_fail(lf_trim_result *r, lf_error *err, const char *fmt, ..
     return lf_error_set(err, LF_EMODEL, "trim not found: %s", r->reason);
 }
 
-/* Largest allowed change of unknown j in one Newton step (a trust region). */
+/* Largest allowed change of unknown j in one Newton step (SI; a trust region). */
 static double step_limit(const shoot *sh, const double *z, int j)
 {
     double V = fmax(sh->td->speed_m_s, 1.0);
@@ -286,19 +419,91 @@ static double step_limit(const shoot *sh, const double *z, int j)
     if (j == 3) {
         return 0.2; /* pitch, rad */
     }
-    switch (sh->pid[j - 4]) {
+    if (j < sh->ip) {
+        return 0.5; /* separation states */
+    }
+    switch (sh->pid[j - sh->ip]) {
     case P_FREQ: return 0.25 * fabs(z[j]);
     default: return 3.0 / LFI_FLIGHT_RAD2DEG; /* angles */
     }
 }
 
-/* Newton on z for the current targets, the wing states by fixed point beside
- * it. Returns LF_OK converged, LF_EMODEL with @p why on failure. */
-static lf_status newton(shoot *sh, double *z, double *F, int max_iter, int *iters, char *why,
-                        size_t whylen)
+/* Scale the scaled step d (in place) so that no unknown moves beyond its limit; the factor. */
+static double bound_step(shoot *sh, const double *z, double *d)
+{
+    double scale = 1.0;
+    for (int j = 0; j < sh->n; j++) {
+        double dj = fabs(d[j]) * sh->zsc[j], lim = step_limit(sh, z, j);
+        if (dj > lim) {
+            scale = fmin(scale, lim / dj);
+        }
+    }
+    for (int j = 0; j < sh->n; j++) {
+        d[j] *= scale;
+    }
+    return scale;
+}
+
+/* Trial point z + lam * d (d scaled) into zt, its residual into Ft, merit and max-norm. */
+static int trial(shoot *sh, const double *z, const double *d, double lam, double *phi, double *ninf)
+{
+    for (int j = 0; j < sh->n; j++) {
+        sh->zt[j] = z[j] + lam * d[j] * sh->zsc[j];
+    }
+    if (residual(sh, sh->zt, sh->Ft) != LF_OK) {
+        return 0;
+    }
+    *phi = merit(sh, sh->Ft, ninf);
+    return isfinite(*phi);
+}
+
+/* Largest diagonal element of J^T J (the scaled Jacobian in sh->J). */
+static double jtj_diag_max(const shoot *sh)
+{
+    int n = sh->n;
+    double dmax = 0.0;
+    for (int j = 0; j < n; j++) {
+        double djj = 0.0;
+        for (int i = 0; i < n; i++) {
+            double a = sh->J[(size_t)i * (size_t)n + (size_t)j];
+            djj += a * a;
+        }
+        dmax = fmax(dmax, djj);
+    }
+    return dmax;
+}
+
+/* The Levenberg-Marquardt step (J^T J + mu diag(J^T J)) d = -J^T r into d (scaled units;
+ * sh->grad holds J^T r; diagonal elements below 1e-12 dmax are raised to it). */
+static lf_status lm_solve(shoot *sh, double mu, double dmax, double *d)
+{
+    int n = sh->n;
+    for (int a = 0; a < n; a++) {
+        for (int b = 0; b < n; b++) {
+            double s = 0.0;
+            for (int i = 0; i < n; i++) {
+                s += sh->J[(size_t)i * (size_t)n + (size_t)a] *
+                     sh->J[(size_t)i * (size_t)n + (size_t)b];
+            }
+            if (a == b) {
+                s += mu * fmax(s, 1e-12 * dmax);
+            }
+            sh->A[(size_t)a * (size_t)n + (size_t)b] = s;
+        }
+        sh->rhs[a] = -sh->grad[a];
+    }
+    return lfi_num_linsolve(n, sh->A, sh->rhs, d, 1e-15, NULL, NULL);
+}
+
+/* The globalised Newton on z for the current targets, the wing states by fixed
+ * point beside it. Returns an lf_trim_stop; @p why says it in words. */
+static int newton(shoot *sh, double *z, double *F, int max_iter, int *iters, char *why,
+                  size_t whylen)
 {
     const lf_trim_def *td = sh->td;
     int n = sh->n;
+    int lm_left = 0, slow = 0;
+    double mu = 1e-3;
     double fn = INFINITY, fw = INFINITY;
     int it;
     for (it = 0; it < max_iter; it++) {
@@ -306,96 +511,137 @@ static lf_status newton(shoot *sh, double *z, double *F, int max_iter, int *iter
             snprintf(why, whylen, "a shooting integration failed in iteration %d: %.200s", it + 1,
                      sh->err.msg);
             *iters = it;
-            return LF_EMODEL;
+            return LF_TRIM_STOP_INTEGRATION;
         }
-        fn = norm_inf(F, n);
-        fw = wing_drift(sh);
+        double phi = merit(sh, F, &fn);
+        fw = sh->nsep ? 0.0 : wing_drift(sh); /* in F when they are unknowns */
         if (fn <= td->tol && fw <= td->tol) {
-            break;
+            *iters = it;
+            return LF_TRIM_STOP_CONVERGED;
         }
         if (fn <= td->tol) {
             memcpy(sh->xw, sh->xw_end, sizeof(double) * (size_t)(sh->nr - 4));
             continue; /* only the wing states still move */
         }
-        for (int j = 0; j < n; j++) {
-            memcpy(sh->zt, z, sizeof(double) * (size_t)n);
-            double h = td->fd_step * fmax(fabs(z[j]), typ_scale(sh, j));
-            sh->zt[j] += h;
-            if (residual(sh, sh->zt, sh->Ft) != LF_OK) {
-                snprintf(why, whylen, "a shooting integration failed in iteration %d: %.200s",
-                         it + 1, sh->err.msg);
-                *iters = it;
-                return LF_EMODEL;
-            }
-            for (int i = 0; i < n; i++) {
-                sh->J[(size_t)i * (size_t)n + (size_t)j] = (sh->Ft[i] - F[i]) / h;
-            }
-        }
-        for (int i = 0; i < n; i++) {
-            sh->rhs[i] = -F[i];
-        }
-        /* singular when a pivot of U is below 1e-13 of the largest (checked
-         * before the solve, linalg.h) */
-        if (lfi_num_linsolve(n, sh->J, sh->rhs, sh->sol, 1e-13, NULL, NULL) != LF_OK) {
-            snprintf(why, whylen,
-                     "the shooting Jacobian is singular in iteration %d: the unknowns do not "
-                     "control the conditions (residual %.3g)",
-                     it + 1, fn);
+        if (jacobian(sh, z, F, td->jacobian == LF_TRIM_JAC_CENTRAL) != LF_OK) {
+            snprintf(why, whylen, "a shooting integration failed in iteration %d: %.200s", it + 1,
+                     sh->err.msg);
             *iters = it;
-            return LF_EMODEL;
+            return LF_TRIM_STOP_INTEGRATION;
         }
-        /* trust region: scale the step so that no unknown moves too far */
-        double scale = 1.0;
-        for (int j = 0; j < n; j++) {
-            double dj = fabs(sh->sol[j]), lim = step_limit(sh, z, j);
-            if (dj > lim) {
-                scale = fmin(scale, lim / dj);
-            }
+        /* r = F / rsc (in rhs), gradient J^T r of the merit */
+        for (int i = 0; i < n; i++) {
+            sh->rhs[i] = -F[i] / sh->rsc[i];
         }
         for (int j = 0; j < n; j++) {
-            sh->dz[j] = scale * sh->sol[j];
-        }
-        /* backtracking line search on the max-norm (wing states held) */
-        double lam = 1.0, fnew = INFINITY;
-        for (int ls = 0; ls < 10; ls++) {
+            double g = 0.0;
             for (int i = 0; i < n; i++) {
-                sh->zt[i] = z[i] + lam * sh->dz[i];
+                g -= sh->J[(size_t)i * (size_t)n + (size_t)j] * sh->rhs[i];
             }
-            if (residual(sh, sh->zt, sh->Ft) == LF_OK) {
-                fnew = norm_inf(sh->Ft, n);
-                if (fnew < fn) {
+            sh->grad[j] = g;
+        }
+        double rn2 = sqrt(2.0 * phi), gn = sqrt(dot(sh->grad, sh->grad, n));
+        if (gn <= GRAD_REL * rn2 && fn > 1e3 * td->tol) {
+            snprintf(why, whylen, "a local minimum of the merit: residual %.3g with |J^T r| = %.3g",
+                     fn, gn);
+            *iters = it;
+            return LF_TRIM_STOP_LOCAL_MIN;
+        }
+        int accepted = 0;
+        double taken = 1.0; /* fraction of the Newton step taken (line search x bound) */
+        double dmax = jtj_diag_max(sh);
+        if (lm_left == 0 &&
+            lfi_num_linsolve(n, sh->J, sh->rhs, sh->sol, 1e-13, NULL, NULL) == LF_OK) {
+            memcpy(sh->dz, sh->sol, sizeof(double) * (size_t)n);
+            double sc = bound_step(sh, z, sh->dz), pl = INFINITY, nl = INFINITY;
+            /* Armijo on the merit along dz: phi(lam) <= phi + c1 lam (J^T r . dz) */
+            double g0 = dot(sh->grad, sh->dz, n), lam = 1.0;
+            if (!(g0 < 0)) {
+                g0 = -2.0 * sc * phi; /* the bounded Newton direction's own derivative */
+            }
+            while (lam >= LAMBDA_MIN) {
+                int ok = trial(sh, z, sh->dz, lam, &pl, &nl);
+                /* sufficient decrease of the merit (Armijo), or of the scaled max-norm: the
+                 * second lets Newton cross the curved valleys of the periodicity residual,
+                 * where a full step raises one small residual while it cuts the largest */
+                if (ok &&
+                    (pl <= phi + ARMIJO_C1 * lam * g0 || nl <= (1.0 - ARMIJO_C1 * lam * sc) * fn)) {
+                    accepted = 1;
+                    taken = lam * sc;
                     break;
                 }
+                double next = 0.5 * lam;
+                if (ok) { /* safeguarded quadratic fit of phi(lam) */
+                    double den = 2.0 * (pl - phi - g0 * lam);
+                    if (den > 0) {
+                        next = fmin(0.5 * lam, fmax(0.1 * lam, -g0 * lam * lam / den));
+                    }
+                } else {
+                    next = 0.1 * lam; /* the integration failed: step well back */
+                }
+                lam = next;
             }
-            lam *= 0.5;
+            if (!accepted) {
+                lm_left = LM_ITERS; /* the Newton direction failed: Levenberg-Marquardt */
+            }
+        } else if (lm_left == 0) {
+            lm_left = LM_ITERS; /* singular: Levenberg-Marquardt */
         }
-        if (!(fnew < fn)) {
-            snprintf(why, whylen,
-                     "Newton stalled in iteration %d: no step along the Newton direction "
-                     "reduces the residual %.3g (no periodic orbit near the guess, the orbit is "
-                     "not smooth in the unknowns, or the tolerance is below the integration "
-                     "noise)",
-                     it + 1, fn);
-            *iters = it;
-            return LF_EMODEL;
+        if (!accepted) {
+            /* (J^T J + mu diag(J^T J)) d = -J^T r, mu raised until the merit falls */
+            for (int tries = 0; tries < LM_TRIES && !accepted; tries++) {
+                double pl, nl;
+                if (lm_solve(sh, mu, dmax, sh->dz) == LF_OK) {
+                    taken = bound_step(sh, z, sh->dz);
+                    if (trial(sh, z, sh->dz, 1.0, &pl, &nl) && pl < phi) {
+                        accepted = 1;
+                        mu = fmax(mu / 10.0, 1e-10);
+                        break;
+                    }
+                }
+                mu *= 10.0;
+            }
+            lm_left = lm_left > 0 ? lm_left - 1 : 0;
+            if (!accepted) {
+                snprintf(why, whylen,
+                         "a local minimum of the merit: neither Newton nor Levenberg-Marquardt "
+                         "steps reduce the residual %.3g (|J^T r| = %.3g)",
+                         fn, gn);
+                *iters = it;
+                return LF_TRIM_STOP_LOCAL_MIN;
+            }
         }
         memcpy(z, sh->zt, sizeof(double) * (size_t)n);
         memcpy(sh->xw, sh->xw_end, sizeof(double) * (size_t)(sh->nr - 4));
+        /* a corrector that keeps taking small fractions of the Newton step is far from
+         * the orbit: give the step back to the continuation (a shorter step) */
+        slow = taken < SLOW_STEP ? slow + 1 : 0;
+        if (slow >= SLOW_ITERS) {
+            snprintf(why, whylen,
+                     "slow progress (%d steps below %.0f %% of Newton's, residual %.3g)",
+                     SLOW_ITERS, 100 * SLOW_STEP, fn);
+            *iters = it + 1;
+            return STOP_SLOW;
+        }
     }
     *iters = it;
-    if (fn > td->tol || fw > td->tol) {
-        snprintf(why, whylen,
-                 "Newton did not converge in %d iterations: residual %.3g, separation-state "
-                 "drift %.3g (tolerance %.3g)",
-                 it, fn, fw, td->tol);
-        return LF_EMODEL;
-    }
-    return LF_OK;
+    snprintf(why, whylen, "no convergence in %d iterations (residual %.3g, separation drift %.3g)",
+             it, fn, fw);
+    return LF_TRIM_STOP_BUDGET;
 }
 
-lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
+/* Release the shoot's resources. */
+static void shoot_free(shoot *sh)
 {
-    memset(r, 0, sizeof *r);
+    free(sh->ws);
+    lfi_flight_sim_free(&sh->sim);
+    lfi_flight_case_free(&sh->c);
+}
+
+/* Validate, prepare the simulator and the one workspace. */
+static lf_status shoot_setup(const lf_model *m, shoot *sh, lf_error *err)
+{
+    memset(sh, 0, sizeof *sh);
     lf_status s =
         lfi_flight_validate(m, 0, err); /* a trim has no start: [flight] start is not used */
     if (s != LF_OK) {
@@ -424,114 +670,210 @@ lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
                             "theta_a",
                             m->tail.enabled ? "on" : "off", m->tail.area_m2);
     }
-    double mass, inertia;
-    s = lfi_flight_vehicle_mass(m, &mass, &inertia, err);
+    s = lfi_flight_vehicle_mass(m, &sh->mass, &sh->inertia, err);
     if (s != LF_OK) {
         return s;
     }
-    shoot sh;
-    memset(&sh, 0, sizeof sh);
-    sh.td = td;
-    s = lfi_flight_case_init(&sh.c, m, mass, inertia, 0.0, err);
+    sh->td = td;
+    s = lfi_flight_case_init(&sh->c, m, sh->mass, sh->inertia, 0.0, err);
     if (s != LF_OK) {
-        lfi_flight_case_free(&sh.c);
+        lfi_flight_case_free(&sh->c);
         return s;
     }
     /* periodic orbit of the constant-frequency drive, phase 0 at t = 0, in the air */
-    sh.flapping = flapping;
+    sh->flapping = flapping;
     if (flapping) {
-        sh.c.s.drive.schedule = LF_DRIVE_CONSTANT;
+        sh->c.s.drive.schedule = LF_DRIVE_CONSTANT;
     }
-    sh.c.s.drive.t0_s = 0.0;
-    sh.c.s.airborne_at_start = 1;
-    sh.c.s.legs_out_in_air = 0;
-    sh.period_fixed_s = m->flight.steady_window_s;
-    s = lfi_flight_sim_init(&sh.sim, &sh.c.s, err);
+    sh->c.s.drive.t0_s = 0.0;
+    sh->c.s.airborne_at_start = 1;
+    sh->c.s.legs_out_in_air = 0;
+    sh->period_fixed_s = m->flight.steady_window_s;
+    s = lfi_flight_sim_init(&sh->sim, &sh->c.s, err);
     if (s != LF_OK) {
-        lfi_flight_case_free(&sh.c);
+        lfi_flight_case_free(&sh->c);
         return s;
     }
-    sh.nr = 4 + (sh.c.s.wing ? sh.c.s.wing->nstates : 0);
+    sh->nr = 4 + (sh->c.s.wing ? sh->c.s.wing->nstates : 0);
     switch (td->unknowns) {
-    case LF_TRIM_FREQ: sh.np = 1, sh.pid[0] = P_FREQ; break;
-    case LF_TRIM_THETA_A: sh.np = 1, sh.pid[0] = P_THETA_A; break;
-    case LF_TRIM_TAIL: sh.np = 1, sh.pid[0] = P_TAIL; break;
-    case LF_TRIM_FREQ_THETA_A: sh.np = 2, sh.pid[0] = P_FREQ, sh.pid[1] = P_THETA_A; break;
-    case LF_TRIM_FREQ_TAIL: sh.np = 2, sh.pid[0] = P_FREQ, sh.pid[1] = P_TAIL; break;
-    default: sh.np = 2, sh.pid[0] = P_THETA_A, sh.pid[1] = P_TAIL; break;
+    case LF_TRIM_FREQ: sh->np = 1, sh->pid[0] = P_FREQ; break;
+    case LF_TRIM_THETA_A: sh->np = 1, sh->pid[0] = P_THETA_A; break;
+    case LF_TRIM_TAIL: sh->np = 1, sh->pid[0] = P_TAIL; break;
+    case LF_TRIM_FREQ_THETA_A: sh->np = 2, sh->pid[0] = P_FREQ, sh->pid[1] = P_THETA_A; break;
+    case LF_TRIM_FREQ_TAIL: sh->np = 2, sh->pid[0] = P_FREQ, sh->pid[1] = P_TAIL; break;
+    default: sh->np = 2, sh->pid[0] = P_THETA_A, sh->pid[1] = P_TAIL; break;
     }
-    int n = sh.n = 4 + sh.np;
-    int nw = sh.nr - 4;
-    double *z = calloc((size_t)n, sizeof(double)), *F = calloc((size_t)n, sizeof(double));
-    double *zs = calloc((size_t)n, sizeof(double));
-    sh.y = calloc((size_t)sh.sim.n, sizeof(double));
-    sh.zt = calloc((size_t)n, sizeof(double));
-    sh.Ft = calloc((size_t)n, sizeof(double));
-    sh.dz = calloc((size_t)n, sizeof(double));
-    sh.J = calloc((size_t)n * (size_t)n, sizeof(double));
-    sh.rhs = calloc((size_t)n, sizeof(double));
-    sh.sol = calloc((size_t)n, sizeof(double));
-    char why[LF_FLIGHT_REASON_SIZE] = "";
-    if (!sh.y || !z || !F || !zs || !sh.zt || !sh.Ft || !sh.dz || !sh.J || !sh.rhs || !sh.sol) {
-        s = lf_error_set(err, LF_ENOMEM, "trim: out of memory");
-        goto done;
+    int nr = sh->nr, nw = nr - 4;
+    sh->nsep = td->separation == LF_TRIM_SEP_NEWTON ? nw : 0;
+    sh->ip = 4 + sh->nsep;
+    int n = sh->n = sh->ip + sh->np;
+    size_t nv = 13 * (size_t)n, nm = 2 * (size_t)n * (size_t)n;
+    size_t ny = (size_t)sh->sim.n + 1, nmono = (size_t)nr * (size_t)nr;
+    size_t navg = lfi_flight_avg_work_size(nw, sh->sim.n);
+    sh->ws = calloc(nv + nm + ny + nmono + navg, sizeof(double));
+    if (!sh->ws) {
+        shoot_free(sh);
+        return lf_error_set(err, LF_ENOMEM, "trim: out of memory");
     }
+    double *w = sh->ws;
+    double **vec[] = {&sh->z,   &sh->F,   &sh->zs,   &sh->zt,  &sh->Ft,  &sh->Fm, &sh->dz,
+                      &sh->rhs, &sh->sol, &sh->grad, &sh->zsc, &sh->rsc, &sh->zp};
+    for (size_t k = 0; k < sizeof vec / sizeof vec[0]; k++) {
+        *vec[k] = w;
+        w += n;
+    }
+    sh->J = w;
+    w += (size_t)n * (size_t)n;
+    sh->A = w;
+    w += (size_t)n * (size_t)n;
+    sh->y = w;
+    w += ny;
+    sh->mono = w;
+    w += nmono;
+    sh->avgwork = w;
     double pv[3] = {m->wing.frequency_hz, 0.0, m->tail.incidence_rad};
-    apply_params(&sh, pv);
-    /* initial guess: level flight at the requested speed and a small angle of
-     * attack, settled over settle_periods periods at the configured parameters */
-    double a0 = 0.05, V = td->speed_m_s;
-    double x0[LF_TRIM_MAX_STATES], xs[LF_TRIM_MAX_STATES];
-    memset(x0, 0, sizeof x0);
+    apply_params(sh, pv);
+    sh->f_typ = fmax(m->wing.frequency_hz, 0.5);
+    /* the averaged problem on the same simulator */
+    lfi_flight_avg_problem *ap = &sh->ap;
+    ap->sim = &sh->sim;
+    ap->td = td;
+    ap->flapping = flapping;
+    ap->period_fixed_s = sh->period_fixed_s;
+    memcpy(ap->p0, pv, sizeof pv);
+    ap->np = sh->np;
+    ap->pid[0] = sh->pid[0];
+    ap->pid[1] = sh->pid[1];
+    ap->mass_kg = sh->mass;
+    ap->g_m_s2 = sh->c.s.g_m_s2;
+    ap->rho_kg_m3 = sh->c.s.rho_kg_m3;
+    ap->area_m2 = sh->c.s.wing ? sh->c.s.wing->area_m2 : 0.0;
+    ap->theta_a_base_rad = m->wing.theta_a_rad;
+    ap->nw = nw;
+    ap->work = sh->avgwork;
+    return LF_OK;
+}
+
+/* The initial guesses, in the order they are tried. */
+enum { G_FROM = 0, G_AVERAGED = 1, G_SETTLE = 2 };
+static const char *const k_guess_name[] = {"the given trim", "the averaged model's trim",
+                                           "a settled simulation"};
+
+/* Fill x0 (nr) and the parameters pv[3] for guess kind g. 1 when usable. */
+static int make_guess(shoot *sh, int g, const lf_trim_result *from, const double *avg_x0,
+                      const double *avg_xw, const double *avg_p, int avg_ok, double *x0, double *pv)
+{
+    const lf_trim_def *td = sh->td;
+    int nw = sh->nr - 4;
+    double base[3] = {sh->ap.p0[0], sh->ap.p0[1], sh->ap.p0[2]};
+    memcpy(pv, base, sizeof base);
+    if (g == G_FROM) {
+        if (!from || !from->found || from->nstates != sh->nr) {
+            return 0;
+        }
+        memcpy(x0, from->x0, sizeof(double) * (size_t)sh->nr);
+        if (sh->flapping) {
+            pv[P_FREQ] = from->frequency_hz;
+        }
+        pv[P_THETA_A] = from->theta_a_rad - sh->ap.theta_a_base_rad;
+        pv[P_TAIL] = from->tail_incidence_rad;
+        return 1;
+    }
+    if (g == G_AVERAGED) {
+        if (!avg_ok) {
+            return 0;
+        }
+        memcpy(x0, avg_x0, 4 * sizeof(double));
+        memcpy(x0 + 4, avg_xw, sizeof(double) * (size_t)nw);
+        memcpy(pv, avg_p, 3 * sizeof(double));
+        return 1;
+    }
+    /* level flight at the requested speed and a small angle of attack, settled over
+     * settle_periods periods at the configured parameters */
+    apply_params(sh, pv);
+    double a0 = 0.05, V = td->speed_m_s, xs[LF_TRIM_MAX_STATES];
+    memset(x0, 0, sizeof(double) * (size_t)sh->nr);
     x0[0] = V * cos(a0);
     x0[1] = V * sin(a0);
     x0[3] = a0 + atan2(td->climb_rate_m_s, V);
-    if (sh.c.s.wing && sh.c.s.wing->nstates) {
-        sh.c.s.wing->init_states(sh.c.s.wing->ctx, x0 + 4);
+    if (sh->c.s.wing && sh->c.s.wing->nstates) {
+        sh->c.s.wing->init_states(sh->c.s.wing->ctx, x0 + 4);
     }
     if (td->settle_periods > 0 &&
-        period_map(&sh, x0, td->settle_periods, xs, NULL, NULL, NULL, NULL) == LF_OK &&
+        period_map(sh, x0, td->settle_periods, xs, NULL, NULL, NULL, NULL) == LF_OK &&
         fabs(xs[3]) < 1.2 && hypot(xs[0], xs[1]) > 0.2 * V) {
-        memcpy(x0, xs, sizeof(double) * (size_t)sh.nr); /* else start from the guess itself */
+        memcpy(x0, xs, sizeof(double) * (size_t)sh->nr); /* else start from the guess itself */
     }
-    memcpy(z, x0, 4 * sizeof(double));
-    memcpy(sh.xw, x0 + 4, sizeof(double) * (size_t)nw);
-    for (int i = 0; i < sh.np; i++) {
-        z[4 + i] = sh.p[sh.pid[i]];
+    return 1;
+}
+
+/* Continuation of the targets from the guess's own cycle means to the requested
+ * ones (step doubled on success, halved on failure), Newton at each step. 1 when
+ * converged; else why (words) and *stop. */
+static int continuation(shoot *sh, const double *x0, const double *pv, int budget, int *used,
+                        int *stop, char *why, size_t whylen)
+{
+    const lf_trim_def *td = sh->td;
+    int n = sh->n, nw = sh->nr - 4;
+    double *z = sh->z, *F = sh->F, *zs = sh->zs;
+    double xws[LF_TRIM_MAX_STATES], xo[LF_TRIM_MAX_STATES], U0, V0;
+    apply_params(sh, pv);
+    memcpy(z, x0, (size_t)sh->ip * sizeof(double));
+    memcpy(sh->xw, x0 + 4, sizeof(double) * (size_t)nw);
+    for (int i = 0; i < sh->np; i++) {
+        z[sh->ip + i] = sh->p[sh->pid[i]];
     }
-    /* the guess's own cycle means start a continuation towards the requested ones */
-    double U0, V0;
-    double xws[LF_TRIM_MAX_STATES];
-    {
-        double xo[LF_TRIM_MAX_STATES];
-        if (period_map(&sh, x0, 1, xo, &U0, &V0, NULL, NULL) != LF_OK) {
-            trim_fail(r, err, "the first shooting integration failed: %.200s", sh.err.msg);
-            s = LF_EMODEL;
-            goto done;
-        }
+    *used = 0;
+    if (period_map(sh, x0, 1, xo, &U0, &V0, NULL, NULL) != LF_OK) {
+        snprintf(why, whylen, "the first shooting integration failed: %.200s", sh->err.msg);
+        *stop = LF_TRIM_STOP_INTEGRATION;
+        return 0;
+    }
+    /* Newton homotopy: r(z) - (1 - lambda) r(z0) = 0 from lambda = 0 (the guess solves
+     * it) to 1; for the cycle means this moves the targets from the guess's own means */
+    for (int i = 0; i < sh->ip; i++) {
+        sh->F0[i] = xo[i] - x0[i];
     }
     double want_U = td->speed_m_s;
     double want_V = td->condition == LF_TRIM_LEVEL ? 0.0 : td->climb_rate_m_s;
-    double lam = 0.0, dlam = 1.0;
-    int total_it = 0, halvings = 0;
+    double lam = 0.0, dlam = 1.0, lam_prev = -1.0;
+    int halvings = 0;
+    /* the corrector of one continuation step converges fast from a good predictor */
+    int step_cap = budget; /* the first, direct attempt may use the whole budget */
+    double *zp = sh->zp;   /* the previous converged point, for the secant predictor */
+    char last[512] = "";
     while (lam < 1.0) {
         double next = fmin(1.0, lam + dlam);
-        sh.target_U = U0 + next * (want_U - U0);
-        sh.target_V = V0 + next * (want_V - V0);
+        sh->target_U = U0 + next * (want_U - U0);
+        sh->target_V = V0 + next * (want_V - V0);
+        sh->hom = 1.0 - next;
         memcpy(zs, z, sizeof(double) * (size_t)n);
-        memcpy(xws, sh.xw, sizeof(double) * (size_t)nw);
-        int iters = 0;
-        s = newton(&sh, z, F, td->max_iter - total_it, &iters, why, sizeof why);
-        total_it += iters;
-        if (s == LF_OK) {
+        memcpy(xws, sh->xw, sizeof(double) * (size_t)nw);
+        if (lam_prev >= 0.0) { /* secant predictor along the curve of converged points */
+            double r = (next - lam) / (lam - lam_prev);
+            for (int j = 0; j < n; j++) {
+                z[j] += r * (z[j] - zp[j]);
+            }
+        }
+        int iters = 0, left = budget - *used;
+        int st = newton(sh, z, F, left < step_cap ? left : step_cap, &iters, last, sizeof last);
+        *used += iters;
+        step_cap = STEP_ITERS;
+        if (st == LF_TRIM_STOP_CONVERGED) {
+            memcpy(zp, zs, sizeof(double) * (size_t)n);
+            lam_prev = lam;
             lam = next;
             dlam = fmin(2.0 * dlam, 1.0 - lam);
             continue;
         }
+        *stop = st == STOP_SLOW ? LF_TRIM_STOP_LOCAL_MIN : st;
         memcpy(z, zs, sizeof(double) * (size_t)n); /* back to the last converged orbit */
-        memcpy(sh.xw, xws, sizeof(double) * (size_t)nw);
+        memcpy(sh->xw, xws, sizeof(double) * (size_t)nw);
         dlam *= 0.5;
-        if (++halvings > 5 || total_it >= td->max_iter) {
+        if (++halvings > MAX_HALVINGS || *used >= budget) {
+            if (*used >= budget && st != LF_TRIM_STOP_BUDGET) {
+                *stop = LF_TRIM_STOP_BUDGET;
+            }
             char wanted[96]; /* only what the condition asks for */
             if (td->condition == LF_TRIM_CLIMB) {
                 snprintf(wanted, sizeof wanted, "climb %.3f m/s", want_V);
@@ -541,76 +883,197 @@ lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
                 snprintf(wanted, sizeof wanted, "mean airspeed %.3f m/s and climb %.3f m/s", want_U,
                          want_V);
             }
-            trim_fail(r, err,
-                      "%s; continuation from the guess (mean airspeed %.3f m/s, climb %.3f m/s) "
-                      "stopped at %.0f %% of the way to the requested %s",
-                      why, U0, V0, 100.0 * lam, wanted);
-            r->iterations = total_it;
-            s = LF_EMODEL;
-            goto done;
+            snprintf(why, whylen,
+                     "%.160s; the homotopy from the guess (airspeed %.2f m/s, climb %.2f m/s) "
+                     "stopped at %.0f %% of the way to the requested %s",
+                     last, U0, V0, 100.0 * lam, wanted);
+            sh->hom = 0.0;
+            return 0;
         }
     }
-    r->iterations = total_it;
-    {
-        double base[3] = {sh.p[0], sh.p[1], sh.p[2]};
-        for (int i = 0; i < sh.np; i++) {
-            base[sh.pid[i]] = z[4 + i];
+    *stop = LF_TRIM_STOP_CONVERGED;
+    return 1;
+}
+
+lf_status lf_trim_run_from(const lf_model *m, const lf_trim_result *from, lf_trim_result *r,
+                           lf_error *err)
+{
+    memset(r, 0, sizeof *r);
+    r->avg.margin_lift = r->avg.margin_thrust = r->avg.margin_pitch = r->avg.margin_stall = NAN;
+    shoot *sh =
+        malloc(sizeof *sh); /* on the heap: it holds two state vectors of the maximum size */
+    if (!sh) {
+        return lf_error_set(err, LF_ENOMEM, "trim: out of memory");
+    }
+    lf_status s = shoot_setup(m, sh, err);
+    if (s != LF_OK) {
+        free(sh);
+        return s;
+    }
+    const lf_trim_def *td = sh->td;
+    int nw = sh->nr - 4;
+    double *z = sh->z, *F = sh->F;
+    /* the averaged model: margins, verdict and a guess */
+    double ax0[4] = {0}, axw[LF_TRIM_MAX_STATES], ap3[3];
+    memset(axw, 0, sizeof axw);
+    s = lfi_flight_avg_trim(&sh->ap, &r->avg, ax0, axw, ap3);
+    if (s != LF_OK) {
+        snprintf(r->avg.verdict, sizeof r->avg.verdict, "averaged model: not evaluated (%.250s)",
+                 sh->ap.err.msg);
+        r->avg.evaluated = 0;
+        r->avg.feasible = 1;
+    }
+    if (r->avg.evaluated && !r->avg.feasible) {
+        r->stop = LF_TRIM_STOP_NO_ORBIT;
+        trim_fail(r, err, "%s", r->avg.verdict);
+        shoot_free(sh);
+        free(sh);
+        return LF_EMODEL;
+    }
+    int avg_ok = r->avg.evaluated && r->avg.found;
+    if (avg_ok && sh->flapping) {
+        sh->f_typ = fmax(ap3[P_FREQ], 0.5);
+    }
+    set_scales(sh);
+    int order[3] = {G_FROM, td->guess == LF_TRIM_GUESS_SETTLE ? G_SETTLE : G_AVERAGED,
+                    td->guess == LF_TRIM_GUESS_SETTLE ? G_AVERAGED : G_SETTLE};
+    char why[512] = "";
+    int total_it = 0, stop = LF_TRIM_STOP_BUDGET, ok = 0, tried = 0, used_guess = -1;
+    for (int k = 0; k < 3 && !ok; k++) {
+        double x0[LF_TRIM_MAX_STATES], pv[3];
+        if (!make_guess(sh, order[k], from, ax0, axw, ap3, avg_ok, x0, pv)) {
+            continue;
         }
-        apply_params(&sh, base);
+        tried++;
+        int used = 0;
+        ok = continuation(sh, x0, pv, td->max_iter, &used, &stop, why, sizeof why);
+        total_it += used;
+        used_guess = order[k];
+    }
+    r->iterations = total_it;
+    r->stop = stop;
+    if (!ok) {
+        trim_fail(r, err, "%.240s (%d iterations, %d guesses; margins: lift %.2f, thrust %.2f)",
+                  why, total_it, tried, r->avg.margin_lift, r->avg.margin_thrust);
+        shoot_free(sh);
+        free(sh);
+        return LF_EMODEL;
+    }
+    {
+        double base[3] = {sh->p[0], sh->p[1], sh->p[2]};
+        for (int i = 0; i < sh->np; i++) {
+            base[sh->pid[i]] = z[sh->ip + i];
+        }
+        apply_params(sh, base);
     }
     /* the full reduced state at the period start */
     double xf[LF_TRIM_MAX_STATES];
     memcpy(xf, z, 4 * sizeof(double));
-    memcpy(xf + 4, sh.xw, sizeof(double) * (size_t)nw);
-    r->residual = fmax(norm_inf(F, 4), wing_drift(&sh));
-    r->frequency_hz = sh.flapping ? sh.p[P_FREQ] : 0.0;
-    r->theta_a_rad = m->wing.theta_a_rad + sh.p[P_THETA_A];
-    r->tail_incidence_rad = sh.p[P_TAIL];
-    r->period_s = period_of(&sh);
-    r->nstates = sh.nr;
-    memcpy(r->x0, xf, sizeof(double) * (size_t)sh.nr);
+    memcpy(xf + 4, sh->xw, sizeof(double) * (size_t)nw);
     {
-        double xo[LF_TRIM_MAX_STATES], mU, mV, mA;
-        if (period_map(&sh, xf, 1, xo, &mU, &mV, &mA, NULL) != LF_OK) {
+        double fn;
+        merit(sh, F, &fn);
+        r->residual = fmax(fn, wing_drift(sh));
+    }
+    r->frequency_hz = sh->flapping ? sh->p[P_FREQ] : 0.0;
+    r->theta_a_rad = m->wing.theta_a_rad + sh->p[P_THETA_A];
+    r->tail_incidence_rad = sh->p[P_TAIL];
+    r->period_s = period_of(sh);
+    r->nstates = sh->nr;
+    memcpy(r->x0, xf, sizeof(double) * (size_t)sh->nr);
+    {
+        double xo[LF_TRIM_MAX_STATES], mU, mV, mA, mP;
+        if (period_map_p(sh, xf, 1, xo, &mU, &mV, &mA, &mP, NULL) != LF_OK) {
             trim_fail(r, err, "the trimmed orbit could not be integrated again: %.200s",
-                      sh.err.msg);
-            s = LF_EMODEL;
-            goto done;
+                      sh->err.msg);
+            r->stop = LF_TRIM_STOP_INTEGRATION;
+            shoot_free(sh);
+            free(sh);
+            return LF_EMODEL;
         }
         r->mean_speed_m_s = mU;
         r->mean_climb_m_s = mV;
         r->mean_alpha_rad = mA;
+        r->mean_power_W = mP;
         r->mean_pitch_rad = z[3];
     }
-    floquet(&sh, xf, r);
+    floquet(sh, xf, r);
     if (td->verify_periods > 0) {
         double xo[LF_TRIM_MAX_STATES];
-        if (period_map(&sh, xf, td->verify_periods, xo, NULL, NULL, NULL, &r->verify_drift) !=
+        if (period_map(sh, xf, td->verify_periods, xo, NULL, NULL, NULL, &r->verify_drift) !=
             LF_OK) {
             r->verify_drift = INFINITY;
         }
     }
     r->found = 1;
     snprintf(r->reason, sizeof r->reason,
-             "periodic orbit found in %d Newton iterations (periodicity residual %.2g): %.3f Hz, "
-             "theta_a %.3f deg, tail incidence %.3f deg; %s (largest |Floquet multiplier| %.4f)",
-             total_it, r->residual, r->frequency_hz, r->theta_a_rad * LFI_FLIGHT_RAD2DEG,
-             r->tail_incidence_rad * LFI_FLIGHT_RAD2DEG, r->stable ? "stable" : "unstable",
-             r->max_abs_multiplier);
-    s = LF_OK;
-done:
-    free(sh.sol);
-    free(sh.rhs);
-    free(sh.J);
-    free(sh.dz);
-    free(sh.Ft);
-    free(sh.zt);
-    free(sh.y);
-    free(z);
-    free(F);
-    free(zs);
-    lfi_flight_sim_free(&sh.sim);
-    lfi_flight_case_free(&sh.c);
+             "periodic orbit found in %d Newton iterations from %s (scaled residual %.2g): "
+             "%.3f Hz, theta_a %.3f deg, tail incidence %.3f deg, mean power %.3g W; %s "
+             "(largest |Floquet multiplier| %.4f)",
+             total_it, used_guess >= 0 ? k_guess_name[used_guess] : "?", r->residual,
+             r->frequency_hz, r->theta_a_rad * LFI_FLIGHT_RAD2DEG,
+             r->tail_incidence_rad * LFI_FLIGHT_RAD2DEG, r->mean_power_W,
+             r->stable ? "stable" : "unstable", r->max_abs_multiplier);
+    shoot_free(sh);
+    free(sh);
+    return LF_OK;
+}
+
+lf_status lf_trim_run(const lf_model *m, lf_trim_result *r, lf_error *err)
+{
+    return lf_trim_run_from(m, NULL, r, err);
+}
+
+lf_status lfi_flight_trim_probe_jacobian(const lf_model *m, int central, double *J, size_t cap,
+                                         int *n, lf_error *err)
+{
+    shoot *sh = malloc(sizeof *sh);
+    if (!sh) {
+        return lf_error_set(err, LF_ENOMEM, "trim: out of memory");
+    }
+    lf_status s = shoot_setup(m, sh, err);
+    if (s != LF_OK) {
+        free(sh);
+        return s;
+    }
+    lf_trim_avg a;
+    double ax0[4] = {0}, axw[LF_TRIM_MAX_STATES], ap3[3], x0[LF_TRIM_MAX_STATES], pv[3];
+    memset(axw, 0, sizeof axw);
+    s = lfi_flight_avg_trim(&sh->ap, &a, ax0, axw, ap3);
+    if (s == LF_OK && !a.found) {
+        s = lf_error_set(err, LF_EMODEL, "trim Jacobian probe: %s", a.verdict);
+    }
+    *n = sh->n;
+    if (s == LF_OK && cap < (size_t)sh->n * (size_t)sh->n) {
+        s = lf_error_set(err, LF_EINVAL, "trim Jacobian probe: capacity %zu below n^2 = %d", cap,
+                         sh->n * sh->n);
+    }
+    if (s == LF_OK) {
+        if (sh->flapping) {
+            sh->f_typ = fmax(ap3[P_FREQ], 0.5);
+        }
+        set_scales(sh);
+        make_guess(sh, G_AVERAGED, NULL, ax0, axw, ap3, 1, x0, pv);
+        apply_params(sh, pv);
+        memcpy(sh->z, x0, (size_t)sh->ip * sizeof(double));
+        memcpy(sh->xw, x0 + 4, sizeof(double) * (size_t)(sh->nr - 4));
+        for (int i = 0; i < sh->np; i++) {
+            sh->z[sh->ip + i] = sh->p[sh->pid[i]];
+        }
+        sh->target_U = sh->td->speed_m_s;
+        sh->target_V = sh->td->condition == LF_TRIM_LEVEL ? 0.0 : sh->td->climb_rate_m_s;
+        s = residual(sh, sh->z, sh->F);
+        if (s == LF_OK) {
+            s = jacobian(sh, sh->z, sh->F, central);
+        }
+        if (s != LF_OK) {
+            lf_error_set(err, s, "trim Jacobian probe: %s", sh->err.msg);
+        } else {
+            memcpy(J, sh->J, sizeof(double) * (size_t)sh->n * (size_t)sh->n);
+        }
+    }
+    shoot_free(sh);
+    free(sh);
     return s;
 }
 
