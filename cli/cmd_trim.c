@@ -23,7 +23,7 @@ static void usage(FILE *out)
     fprintf(
         out,
         "usage: leapflap trim [--config FILE] [--set SECTION.KEY=VAL ...] [--json] [--out DIR]\n"
-        "                     [--no-figures] [--quiet]\n\n"
+        "                     [--no-figures] [--quiet] [--map SECTION.KEY=LO:HI:N]\n\n"
         "Find the periodic flight over one flap period (single shooting, Newton with a\n"
         "finite-difference Jacobian, continuation from the vehicle's own orbit) for\n"
         "  [trim] condition = level        mean climb 0 at speed_m_s (two unknowns)\n"
@@ -44,7 +44,19 @@ static void usage(FILE *out)
         "period_s, iterations, residual, mean_speed_m_s, mean_climb_m_s, mean_alpha_deg,\n"
         "floquet_multipliers [{re, im, abs}], max_abs_multiplier, stable, verify_periods,\n"
         "verify_drift, x0 {u_m_s, w_m_s, q_rad_s, pitch_deg}}.\n"
-        "Exit status 1 when no trim is found (the reason in words).\n\n%s",
+        "Exit status 1 when no trim is found (the reason in words).\n\n"
+        "--map SECTION.KEY=LO:HI:N traces a trim curve over N >= 2 evenly spaced values of\n"
+        "a numeric key (e.g. trim.speed_m_s=6:14:9): each point starts from the previous\n"
+        "point's orbit (continuation; the averaged model's margins at every point), then\n"
+        "the points that failed are tried again from their found neighbour above. Files:\n"
+        "trim_map.csv (one row a point: value, found, stop, frequency_hz, theta_a_deg,\n"
+        "tail_incidence_deg, pitch_deg, mean_alpha_deg, mean_speed_m_s, mean_climb_m_s,\n"
+        "mean_power_W, max_abs_multiplier, stable, mu1_re, mu1_im, mu2_re, mu2_im,\n"
+        "iterations, verify_drift, margin_lift, margin_thrust, margin_pitch,\n"
+        "avg_frequency_hz, avg_tail_incidence_deg, reason; empty fields where not found),\n"
+        "trim_map.json (the same as {map: {key, points: [...]}}, also printed with --json)\n"
+        "and trim_map.svg (frequency, tail incidence, theta_a, mean power and max |mu|\n"
+        "against the value). Exit 0 when at least one point was found, else 1.\n\n%s",
         cli_common_help);
 }
 
@@ -130,11 +142,318 @@ static void avg_json(cli_json *tj, const lf_trim_avg *a)
     cli_json_null(mj, "power"); /* no motor power limit in the model yet */
 }
 
+/* ---- the trim curve (--map) ------------------------------------------------------ */
+
+typedef struct map_def {
+    char key[128]; /* section.key */
+    double lo, hi;
+    int n;
+} map_def;
+
+/* Parse "SECTION.KEY=LO:HI:N"; 0 or -1 with a message. */
+static int map_parse(const char *arg, map_def *d)
+{
+    const char *eq = strchr(arg, '=');
+    if (!eq || eq == arg || (size_t)(eq - arg) >= sizeof d->key ||
+        !memchr(arg, '.', (size_t)(eq - arg))) {
+        cli_error("trim", "--map '%s': expected SECTION.KEY=LO:HI:N (e.g. trim.speed_m_s=6:14:9)",
+                  arg);
+        return -1;
+    }
+    memcpy(d->key, arg, (size_t)(eq - arg));
+    d->key[eq - arg] = '\0';
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", eq + 1);
+    char *c1 = strchr(buf, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    if (!c1 || !c2) {
+        cli_error("trim", "--map '%s': expected LO:HI:N after '=' (e.g. 6:14:9)", arg);
+        return -1;
+    }
+    *c1 = *c2 = '\0';
+    const char *why = NULL;
+    double nn;
+    if (lf_parse_decimal(buf, &d->lo, &why) != LF_OK ||
+        lf_parse_decimal(c1 + 1, &d->hi, &why) != LF_OK ||
+        lf_parse_decimal(c2 + 1, &nn, &why) != LF_OK) {
+        cli_error("trim", "--map '%s': LO, HI and N must be numbers (%s)", arg, why);
+        return -1;
+    }
+    if (!(nn >= 2 && nn <= 1000 && nn == floor(nn)) || !(d->hi > d->lo)) {
+        cli_error("trim",
+                  "--map '%s': N = %g and LO = %g, HI = %g (allowed: an integer N in [2, 1000] "
+                  "and HI > LO)",
+                  arg, nn, d->lo, d->hi);
+        return -1;
+    }
+    d->n = (int)nn;
+    return 0;
+}
+
+static int map_set(lf_config *cfg, const map_def *d, double v, lf_error *err)
+{
+    char a[192];
+    snprintf(a, sizeof a, "%s=%.17g", d->key, v);
+    return lf_config_set(cfg, a, err) == LF_OK ? 0 : -1;
+}
+
+static void csv_num(FILE *fp, int have, double v)
+{
+    if (have && isfinite(v)) {
+        fprintf(fp, ",%.10g", v);
+    } else {
+        fputs(",", fp);
+    }
+}
+
+static int map_write_csv(const cli_opts *o, const map_def *d, const double *val,
+                         const lf_trim_result *t)
+{
+    cli_outfile *f = cli_out_open(o->outdir, "trim_map.csv");
+    if (!f) {
+        return -1;
+    }
+    FILE *fp = cli_out_fp(f);
+    fprintf(fp,
+            "%s,found,stop,frequency_hz,theta_a_deg,tail_incidence_deg,pitch_deg,"
+            "mean_alpha_deg,mean_speed_m_s,mean_climb_m_s,mean_power_W,max_abs_multiplier,"
+            "stable,mu1_re,mu1_im,mu2_re,mu2_im,iterations,verify_drift,margin_lift,"
+            "margin_thrust,margin_pitch,avg_frequency_hz,avg_tail_incidence_deg,reason\n",
+            d->key);
+    for (int i = 0; i < d->n; i++) {
+        const lf_trim_result *r = &t[i];
+        int h = r->found, h2 = h && r->nmult > 1;
+        fprintf(fp, "%.10g,%d,%s", val[i], r->found, trim_stop_name(r->stop));
+        csv_num(fp, h, r->frequency_hz);
+        csv_num(fp, h, r->theta_a_rad * RAD2DEG);
+        csv_num(fp, h, r->tail_incidence_rad * RAD2DEG);
+        csv_num(fp, h, r->mean_pitch_rad * RAD2DEG);
+        csv_num(fp, h, r->mean_alpha_rad * RAD2DEG);
+        csv_num(fp, h, r->mean_speed_m_s);
+        csv_num(fp, h, r->mean_climb_m_s);
+        csv_num(fp, h, r->mean_power_W);
+        csv_num(fp, h, r->max_abs_multiplier);
+        csv_num(fp, h, r->stable);
+        csv_num(fp, h, r->mult_re[0]);
+        csv_num(fp, h, r->mult_im[0]);
+        csv_num(fp, h2, r->mult_re[1]);
+        csv_num(fp, h2, r->mult_im[1]);
+        fprintf(fp, ",%d", r->iterations);
+        csv_num(fp, h, r->verify_drift);
+        csv_num(fp, 1, r->avg.margin_lift);
+        csv_num(fp, 1, r->avg.margin_thrust);
+        csv_num(fp, 1, r->avg.margin_pitch);
+        csv_num(fp, r->avg.found, r->avg.frequency_hz);
+        csv_num(fp, r->avg.found, r->avg.tail_incidence_rad * RAD2DEG);
+        fputs(",\"", fp);
+        for (const char *c = r->reason; *c; c++) { /* CSV quoting: double the quotes */
+            if (*c == '"') {
+                fputc('"', fp);
+            }
+            fputc(*c, fp);
+        }
+        fputs("\"\n", fp);
+    }
+    return cli_out_commit(f);
+}
+
+static void map_json_points(cli_json *mj, const map_def *d, const double *val,
+                            const lf_trim_result *t)
+{
+    cli_json_str(mj, "key", d->key);
+    cli_json *pa = cli_json_array(mj, "points");
+    for (int i = 0; i < d->n; i++) {
+        const lf_trim_result *r = &t[i];
+        cli_json *p = cli_json_push_object(pa);
+        cli_json_num(p, "value", val[i]);
+        cli_json_bool(p, "found", r->found);
+        cli_json_str(p, "stop", trim_stop_name(r->stop));
+        cli_json_str(p, "reason", r->reason);
+        cli_json_int(p, "iterations", r->iterations);
+        if (r->found) {
+            cli_json_num(p, "frequency_hz", r->frequency_hz);
+            cli_json_num(p, "theta_a_deg", r->theta_a_rad * RAD2DEG);
+            cli_json_num(p, "tail_incidence_deg", r->tail_incidence_rad * RAD2DEG);
+            cli_json_num(p, "pitch_deg", r->mean_pitch_rad * RAD2DEG);
+            cli_json_num(p, "mean_alpha_deg", r->mean_alpha_rad * RAD2DEG);
+            cli_json_num(p, "mean_speed_m_s", r->mean_speed_m_s);
+            cli_json_num(p, "mean_climb_m_s", r->mean_climb_m_s);
+            cli_json_num(p, "mean_power_W", r->mean_power_W);
+            cli_json_num(p, "max_abs_multiplier", r->max_abs_multiplier);
+            cli_json_bool(p, "stable", r->stable);
+            cli_json *fm = cli_json_array(p, "floquet_multipliers");
+            for (int k = 0; k < r->nmult && k < 4; k++) { /* the dominant four */
+                cli_json *e = cli_json_push_object(fm);
+                cli_json_num(e, "re", r->mult_re[k]);
+                cli_json_num(e, "im", r->mult_im[k]);
+                cli_json_num(e, "abs", hypot(r->mult_re[k], r->mult_im[k]));
+            }
+            cli_json_num(p, "verify_drift", r->verify_drift);
+        }
+        avg_json(p, &r->avg);
+    }
+}
+
+static int map_figure(const cli_opts *o, const map_def *d, const double *val,
+                      const lf_trim_result *t, char *err, size_t errlen)
+{
+    int n = d->n, m = 0;
+    double *buf = calloc((size_t)6 * (size_t)n, sizeof(double));
+    if (!buf) {
+        snprintf(err, errlen, "figure trim_map.svg: out of memory");
+        return -1;
+    }
+    double *x = buf, *f = x + n, *it = f + n, *ta = it + n, *pw = ta + n, *mu = pw + n;
+    for (int i = 0; i < n; i++) {
+        if (t[i].found) {
+            x[m] = val[i];
+            f[m] = t[i].frequency_hz;
+            it[m] = t[i].tail_incidence_rad * RAD2DEG;
+            ta[m] = t[i].theta_a_rad * RAD2DEG;
+            pw[m] = t[i].mean_power_W;
+            mu[m] = t[i].max_abs_multiplier;
+            m++;
+        }
+    }
+    cli_series sr[5] = {{x, f, m, NULL, 4},
+                        {x, it, m, NULL, 4},
+                        {x, ta, m, NULL, 4},
+                        {x, pw, m, NULL, 4},
+                        {x, mu, m, NULL, 4}};
+    const char *yl[5] = {"frequency [Hz]", "tail incidence [deg]", "theta_a [deg]",
+                         "mean power [W]", "max |mu| [1]"};
+    const int first[5] = {0, 1, 2, 3, 4}, count[5] = {1, 1, 1, 1, 1};
+    char path[4096], title[256], xl[192];
+    cli_path(o, "trim_map.svg", path, sizeof path);
+    snprintf(title, sizeof title, "trim curve: %d of %d points found", m, n);
+    snprintf(xl, sizeof xl, "%s", d->key);
+    int rc = cli_plot_panels(path, title, xl, 5, yl, sr, first, count, err, errlen);
+    free(buf);
+    return rc;
+}
+
+static int run_map(const cli_opts *o, lf_model *m, lf_config *cfg, const map_def *d)
+{
+    lf_error err;
+    lf_error_clear(&err);
+    if (map_set(cfg, d, d->lo, &err) != 0 || map_set(cfg, d, d->hi, &err) != 0) {
+        cli_error("trim", "--map %s: %s", d->key, err.msg);
+        return CLI_EXIT_USAGE;
+    }
+    double *val = calloc((size_t)d->n, sizeof *val);
+    lf_trim_result *t = calloc((size_t)d->n, sizeof *t);
+    if (!val || !t) {
+        free(val);
+        free(t);
+        cli_error("trim", "out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    int rc = CLI_EXIT_OK, nfound = 0;
+    /* ascending, each point from the last found one; then the failed points again,
+     * descending, from their found neighbour above (the other side of a fold) */
+    for (int pass = 0; pass < 2 && rc == CLI_EXIT_OK; pass++) {
+        const lf_trim_result *prev = NULL;
+        for (int k = 0; k < d->n && rc == CLI_EXIT_OK; k++) {
+            int i = pass == 0 ? k : d->n - 1 - k;
+            val[i] = d->lo + (d->hi - d->lo) * i / (d->n - 1);
+            if (pass == 1 && (t[i].found || !prev)) {
+                prev = t[i].found ? &t[i] : NULL;
+                continue;
+            }
+            map_set(cfg, d, val[i], &err);
+            cli_info(o, "trim map: %s = %.6g (%d of %d%s)", d->key, val[i], k + 1, d->n,
+                     pass ? ", again from the point above" : "");
+            static lf_trim_result tr;
+            lf_status st = lf_trim_run_from(m, prev, &tr, &err);
+            if (st != LF_OK && st != LF_EMODEL) {
+                rc = cli_fail("trim", &err);
+                break;
+            }
+            if (pass == 0 || tr.found) {
+                t[i] = tr;
+            }
+            cli_info(o, "  %s", tr.reason);
+            prev = t[i].found ? &t[i] : (pass == 0 ? prev : NULL);
+        }
+    }
+    for (int i = 0; i < d->n; i++) {
+        nfound += t[i].found;
+    }
+    if (rc == CLI_EXIT_OK && cli_make_outdir(o) != 0) {
+        rc = CLI_EXIT_USAGE;
+    }
+    if (rc == CLI_EXIT_OK && map_write_csv(o, d, val, t) != 0) {
+        rc = CLI_EXIT_FAIL;
+    }
+    cli_json *j = NULL;
+    if (rc == CLI_EXIT_OK) {
+        j = cli_json_object();
+        cli_json_str(j, "command", "trim");
+        map_json_points(cli_json_child(j, "map"), d, val, t);
+        cli_json *fl = cli_json_array(j, "files");
+        cli_json_push_str(fl, "trim_map.csv");
+        cli_json_push_str(fl, "trim_map.json");
+        if (!o->no_figures) {
+            cli_json_push_str(fl, "trim_map.svg");
+        }
+        cli_outfile *f = cli_out_open(o->outdir, "trim_map.json");
+        if (!f || cli_json_print(j, cli_out_fp(f)) != 0 || cli_out_commit(f) != 0) {
+            if (f) {
+                cli_out_abort(f);
+            }
+            rc = CLI_EXIT_FAIL;
+        }
+    }
+    if (rc == CLI_EXIT_OK && !o->no_figures) {
+        char perr[512] = "";
+        if (map_figure(o, d, val, t, perr, sizeof perr) != 0) {
+            cli_error("trim", "figure: %s", perr);
+            rc = CLI_EXIT_FAIL;
+        }
+    }
+    if (rc == CLI_EXIT_OK) {
+        cli_info(o, "trim map: %d of %d points found", nfound, d->n);
+        if (o->json) {
+            cli_json_print(j, stdout);
+        }
+        if (nfound == 0) {
+            rc = CLI_EXIT_FAIL;
+        }
+    }
+    cli_json_free(j);
+    free(val);
+    free(t);
+    return rc;
+}
+
 int cli_cmd_trim(int argc, char **argv)
 {
     cli_opts o;
     cli_opts_init(&o, "trim");
-    int rc = cli_fo_parse_common(argc, argv, &o, usage);
+    /* --map is this command's own option: take it out before the common ones */
+    map_def md;
+    int have_map = 0, nargc = 0;
+    char **nargv = calloc((size_t)argc + 1, sizeof *nargv);
+    if (!nargv) {
+        cli_error("trim", "out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--map") == 0) {
+            if (i + 1 >= argc || map_parse(argv[i + 1], &md) != 0) {
+                if (i + 1 >= argc) {
+                    cli_error("trim", "--map needs SECTION.KEY=LO:HI:N");
+                }
+                free(nargv);
+                return CLI_EXIT_USAGE;
+            }
+            have_map = 1;
+            i++;
+            continue;
+        }
+        nargv[nargc++] = argv[i];
+    }
+    int rc = cli_fo_parse_common(nargc, nargv, &o, usage);
+    free(nargv);
     if (rc >= 0) {
         return rc;
     }
@@ -145,6 +464,9 @@ int cli_cmd_trim(int argc, char **argv)
     rc = cli_fo_load_model(&o, &m, &cfg);
     if (rc != CLI_EXIT_OK) {
         return rc;
+    }
+    if (have_map) {
+        return run_map(&o, &m, &cfg, &md);
     }
     static lf_trim_result t;
     static const char *const cn[] = {"level", "climb", "speed", "speed_climb"};
