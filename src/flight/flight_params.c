@@ -216,11 +216,12 @@ static const lf_param k_trim_rows[] = {
     LF_P_DOUBLE("trim", "margin_tolerance", "1", 0.1, 0, 1, R_, margin_tolerance,
                 "a margin of the averaged model below -margin_tolerance: no periodic orbit, "
                 "the shooting is not attempted (covers the averaging error)"),
-    LF_P_ENUM("trim", "separation", 0, k_trim_separation, R_, separation,
-              "the wings' separation states in the shooting: newton (unknowns of the Newton "
-              "system beside u, w, q, pitch) or fixed_point (made periodic by fixed-point "
-              "iteration beside Newton: fewer integrations per iteration, slow in deep "
-              "separation)"),
+    LF_P_ENUM("trim", "separation", 1, k_trim_separation, R_, separation,
+              "the wings' separation states in the shooting: fixed_point (made periodic by "
+              "fixed-point iteration beside Newton, 4 + unknowns integrations per Jacobian) or "
+              "newton (unknowns of a square Newton system beside u, w, q, pitch: one more "
+              "integration per state, more robust in deep separation, harder from a settled "
+              "guess)"),
 };
 #undef R_
 

@@ -40,6 +40,7 @@ enum {
 #define LM_ITERS 5      /* Levenberg-Marquardt iterations before Newton is tried again */
 #define LM_TRIES 10     /* damping increases per LM iteration */
 #define GRAD_REL 1e-6   /* |J^T r| <= GRAD_REL |r|: a local minimum of the merit */
+#define STEP_TOL 1e-6   /* residual of the homotopy's intermediate points */
 #define STEP_ITERS 10   /* Newton iterations per homotopy step after the direct attempt */
 #define MAX_HALVINGS 8  /* continuation step halvings before the trim gives up */
 #define SLOW_STEP 0.1   /* a step below this fraction of the Newton step is slow ... */
@@ -497,10 +498,9 @@ static lf_status lm_solve(shoot *sh, double mu, double dmax, double *d)
 
 /* The globalised Newton on z for the current targets, the wing states by fixed
  * point beside it. Returns an lf_trim_stop; @p why says it in words. */
-static int newton(shoot *sh, double *z, double *F, int max_iter, int *iters, char *why,
+static int newton(shoot *sh, double *z, double *F, int max_iter, double tol, int *iters, char *why,
                   size_t whylen)
 {
-    const lf_trim_def *td = sh->td;
     int n = sh->n;
     int lm_left = 0, slow = 0;
     double mu = 1e-3;
@@ -515,15 +515,15 @@ static int newton(shoot *sh, double *z, double *F, int max_iter, int *iters, cha
         }
         double phi = merit(sh, F, &fn);
         fw = sh->nsep ? 0.0 : wing_drift(sh); /* in F when they are unknowns */
-        if (fn <= td->tol && fw <= td->tol) {
+        if (fn <= tol && fw <= tol) {
             *iters = it;
             return LF_TRIM_STOP_CONVERGED;
         }
-        if (fn <= td->tol) {
+        if (fn <= tol) {
             memcpy(sh->xw, sh->xw_end, sizeof(double) * (size_t)(sh->nr - 4));
             continue; /* only the wing states still move */
         }
-        if (jacobian(sh, z, F, td->jacobian == LF_TRIM_JAC_CENTRAL) != LF_OK) {
+        if (jacobian(sh, z, F, sh->td->jacobian == LF_TRIM_JAC_CENTRAL) != LF_OK) {
             snprintf(why, whylen, "a shooting integration failed in iteration %d: %.200s", it + 1,
                      sh->err.msg);
             *iters = it;
@@ -541,7 +541,7 @@ static int newton(shoot *sh, double *z, double *F, int max_iter, int *iters, cha
             sh->grad[j] = g;
         }
         double rn2 = sqrt(2.0 * phi), gn = sqrt(dot(sh->grad, sh->grad, n));
-        if (gn <= GRAD_REL * rn2 && fn > 1e3 * td->tol) {
+        if (gn <= GRAD_REL * rn2 && fn > 1e3 * tol) {
             snprintf(why, whylen, "a local minimum of the merit: residual %.3g with |J^T r| = %.3g",
                      fn, gn);
             *iters = it;
@@ -630,6 +630,14 @@ static int newton(shoot *sh, double *z, double *F, int max_iter, int *iters, cha
     return LF_TRIM_STOP_BUDGET;
 }
 
+/* Separation states among the Newton unknowns (on) or by fixed point beside (off). */
+static void set_mode(shoot *sh, int on)
+{
+    sh->nsep = on ? sh->nr - 4 : 0;
+    sh->ip = 4 + sh->nsep;
+    sh->n = sh->ip + sh->np;
+}
+
 /* Release the shoot's resources. */
 static void shoot_free(shoot *sh)
 {
@@ -704,9 +712,8 @@ static lf_status shoot_setup(const lf_model *m, shoot *sh, lf_error *err)
     default: sh->np = 2, sh->pid[0] = P_THETA_A, sh->pid[1] = P_TAIL; break;
     }
     int nr = sh->nr, nw = nr - 4;
-    sh->nsep = td->separation == LF_TRIM_SEP_NEWTON ? nw : 0;
-    sh->ip = 4 + sh->nsep;
-    int n = sh->n = sh->ip + sh->np;
+    set_mode(sh, td->separation == LF_TRIM_SEP_NEWTON);
+    int n = 4 + nw + sh->np; /* the workspace holds the larger of the two modes */
     size_t nv = 13 * (size_t)n, nm = 2 * (size_t)n * (size_t)n;
     size_t ny = (size_t)sh->sim.n + 1, nmono = (size_t)nr * (size_t)nr;
     size_t navg = lfi_flight_avg_work_size(nw, sh->sim.n);
@@ -856,7 +863,10 @@ static int continuation(shoot *sh, const double *x0, const double *pv, int budge
             }
         }
         int iters = 0, left = budget - *used;
-        int st = newton(sh, z, F, left < step_cap ? left : step_cap, &iters, last, sizeof last);
+        /* the points on the way are solved loosely, the requested one to tol */
+        double tol = next < 1.0 ? fmax(td->tol, STEP_TOL) : td->tol;
+        int st =
+            newton(sh, z, F, left < step_cap ? left : step_cap, tol, &iters, last, sizeof last);
         *used += iters;
         step_cap = STEP_ITERS;
         if (st == LF_TRIM_STOP_CONVERGED) {
@@ -934,19 +944,21 @@ lf_status lf_trim_run_from(const lf_model *m, const lf_trim_result *from, lf_tri
     if (avg_ok && sh->flapping) {
         sh->f_typ = fmax(ap3[P_FREQ], 0.5);
     }
-    set_scales(sh);
+    /* the guesses in order; each attempt has max_iter iterations, all together 2 max_iter */
     int order[3] = {G_FROM, td->guess == LF_TRIM_GUESS_SETTLE ? G_SETTLE : G_AVERAGED,
                     td->guess == LF_TRIM_GUESS_SETTLE ? G_AVERAGED : G_SETTLE};
     char why[512] = "";
     int total_it = 0, stop = LF_TRIM_STOP_BUDGET, ok = 0, tried = 0, used_guess = -1;
-    for (int k = 0; k < 3 && !ok; k++) {
+    set_scales(sh);
+    for (int k = 0; k < 3 && !ok && total_it < 2 * td->max_iter; k++) {
         double x0[LF_TRIM_MAX_STATES], pv[3];
         if (!make_guess(sh, order[k], from, ax0, axw, ap3, avg_ok, x0, pv)) {
             continue;
         }
         tried++;
-        int used = 0;
-        ok = continuation(sh, x0, pv, td->max_iter, &used, &stop, why, sizeof why);
+        int used = 0, left = 2 * td->max_iter - total_it;
+        ok = continuation(sh, x0, pv, left < td->max_iter ? left : td->max_iter, &used, &stop, why,
+                          sizeof why);
         total_it += used;
         used_guess = order[k];
     }
