@@ -186,16 +186,19 @@ static const lf_param k_trim_rows[] = {
     LF_P_DOUBLE("trim", "climb_rate_m_s", "m/s", 0, -50, 50, R_, climb_rate_m_s,
                 "requested cycle-mean climb rate"),
     LF_P_INT("trim", "max_iter", 40, 1, 1000, R_, max_iter,
-             "Newton iterations at most, all continuation steps together"),
+             "Newton iterations at most for each initial guess (the given trim, the averaged "
+             "model's, the settled one), 2 max_iter over all guesses"),
     LF_P_DOUBLE_F("trim", "tol", "1", 1e-9, 0, 1e-2, R_, tol, LF_PF_MIN_EXCL,
-                  "convergence: max-norm of the residual (periodicity of u, w, q, pitch in SI "
-                  "units; mean climb and speed errors in m/s)"),
+                  "convergence: max-norm of the residual (periodicity of u, w, q, pitch and of "
+                  "the separation states in SI units; mean climb and speed errors in m/s)"),
     LF_P_DOUBLE_F("trim", "fd_step", "1", 1e-6, 0, 1e-1, R_, fd_step, LF_PF_MIN_EXCL,
-                  "relative finite-difference step of the shooting Jacobian"),
+                  "relative finite-difference step of the shooting Jacobian: h = fd_step * "
+                  "max(|z|, z_typ), z_typ = V (u, w), 1 rad/s, 0.1 rad (pitch), the guess's "
+                  "frequency, 0.05 rad (angles), 1 (separation states)"),
     LF_P_DOUBLE_F("trim", "rtol", "1", 1e-11, 1e-14, 1e-4, R_, rtol, 0u,
                   "relative tolerance of the integrator inside the shooting"),
     LF_P_INT("trim", "settle_periods", 30, 0, 100000, R_, settle_periods,
-             "flap periods simulated from the initial guess before the Newton iteration"),
+             "flap periods simulated from level flight at speed_m_s for the settled guess"),
     LF_P_INT("trim", "verify_periods", 20, 0, 100000, R_, verify_periods,
              "flap periods re-simulated from the trimmed state to check it stays on the orbit"),
     LF_P_ENUM("trim", "guess", 0, k_trim_guess, R_, guess,
