@@ -187,7 +187,8 @@ static const lf_param k_trim_rows[] = {
                 "requested cycle-mean climb rate"),
     LF_P_INT("trim", "max_iter", 40, 1, 1000, R_, max_iter,
              "Newton iterations at most for each initial guess (the given trim, the averaged "
-             "model's, the settled one), 2 max_iter over all guesses"),
+             "model's, the settled one; half as many while another guess remains), 2 "
+             "max_iter over all guesses"),
     LF_P_DOUBLE_F("trim", "tol", "1", 1e-9, 0, 1e-2, R_, tol, LF_PF_MIN_EXCL,
                   "convergence: max-norm of the residual (periodicity of u, w, q, pitch and of "
                   "the separation states in SI units; mean climb and speed errors in m/s)"),

@@ -950,15 +950,29 @@ lf_status lf_trim_run_from(const lf_model *m, const lf_trim_result *from, lf_tri
     char why[512] = "";
     int total_it = 0, stop = LF_TRIM_STOP_BUDGET, ok = 0, tried = 0, used_guess = -1;
     set_scales(sh);
+    /* each attempt has max_iter iterations, half of them (at least 10) while another
+     * guess remains: a poor first guess must not starve a good second one */
     for (int k = 0; k < 3 && !ok && total_it < 2 * td->max_iter; k++) {
         double x0[LF_TRIM_MAX_STATES], pv[3];
         if (!make_guess(sh, order[k], from, ax0, axw, ap3, avg_ok, x0, pv)) {
             continue;
         }
         tried++;
+        int later = 0;
+        for (int q = k + 1; q < 3; q++) {
+            later += order[q] == G_FROM       ? (from && from->found)
+                     : order[q] == G_AVERAGED ? avg_ok
+                                              : 1;
+        }
+        int cap = later ? (td->max_iter / 2 > 10 ? td->max_iter / 2 : 10) : td->max_iter;
         int used = 0, left = 2 * td->max_iter - total_it;
-        ok = continuation(sh, x0, pv, left < td->max_iter ? left : td->max_iter, &used, &stop, why,
-                          sizeof why);
+        if (cap > left) {
+            cap = left;
+        }
+        if (cap > td->max_iter) {
+            cap = td->max_iter;
+        }
+        ok = continuation(sh, x0, pv, cap, &used, &stop, why, sizeof why);
         total_it += used;
         used_guess = order[k];
     }
