@@ -24,24 +24,34 @@ static void usage(FILE *out)
         out,
         "usage: leapflap trim [--config FILE] [--set SECTION.KEY=VAL ...] [--json] [--out DIR]\n"
         "                     [--no-figures] [--quiet] [--map SECTION.KEY=LO:HI:N]\n\n"
-        "Find the periodic flight over one flap period (single shooting, Newton with a\n"
-        "finite-difference Jacobian, continuation from the vehicle's own orbit) for\n"
+        "Find the periodic flight over one flap period for\n"
         "  [trim] condition = level        mean climb 0 at speed_m_s (two unknowns)\n"
         "                     climb        mean climb rate = climb_rate_m_s (one unknown)\n"
         "                     speed        mean airspeed = speed_m_s (one unknown)\n"
         "                     speed_climb  both (two unknowns)\n"
         "  [trim] unknowns  = frequency | theta_a | tail_incidence | frequency_theta_a |\n"
         "                     frequency_tail_incidence | theta_a_tail_incidence\n"
+        "First the cycle-averaged model (body state frozen, loads averaged over a cycle):\n"
+        "the required and the largest mean C_L, thrust and pitch-trim margins; when one\n"
+        "says no orbit can exist (below -margin_tolerance) the trim says so and stops.\n"
+        "Then single shooting: Newton with a finite-difference Jacobian (jacobian =\n"
+        "forward|central, fd_step), an Armijo line search, Levenberg-Marquardt steps, a\n"
+        "homotopy from the guess (guess = averaged|settle; the averaged model's trim, a\n"
+        "settled simulation), separation = fixed_point|newton; the stop reason in words.\n"
         "  speed_m_s (m/s), climb_rate_m_s (m/s), tol (1), fd_step (1), rtol (1),\n"
-        "  max_iter, settle_periods, verify_periods\n"
+        "  max_iter, settle_periods, verify_periods, max_frequency_hz (Hz),\n"
+        "  tail_travel_rad (rad), margin_tolerance (1)\n"
         "then the Floquet multipliers of the monodromy matrix of (u, w, q, pitch and the\n"
         "wings' separation states): stable when all |mu| < 1. The starting values are\n"
         "[wing] frequency_hz (Hz), theta_a_rad (rad) and [tail] incidence_rad (rad).\n\n"
         "Files in DIR: trim_orbit.csv (two periods, columns as fly.csv),\n"
         "trim_floquet.csv (re, im, abs), trim_orbit_displacement.svg, trim_orbit_speed.svg,\n"
         "trim_floquet.svg.\n"
-        "JSON key trim {found, reason, frequency_hz, theta_a_deg, tail_incidence_deg,\n"
-        "period_s, iterations, residual, mean_speed_m_s, mean_climb_m_s, mean_alpha_deg,\n"
+        "JSON key trim {found, reason, iterations, stop (converged | no_orbit |\n"
+        "local_minimum | integration_failure | budget), averaged {evaluated, found,\n"
+        "feasible, verdict, its trim, cl_required, cl_max, margins {lift, thrust, pitch,\n"
+        "stall, power}}, frequency_hz, theta_a_deg, tail_incidence_deg,\n"
+        "period_s, residual, mean_speed_m_s, mean_climb_m_s, mean_alpha_deg, mean_power_W,\n"
         "floquet_multipliers [{re, im, abs}], max_abs_multiplier, stable, verify_periods,\n"
         "verify_drift, x0 {u_m_s, w_m_s, q_rad_s, pitch_deg}}.\n"
         "Exit status 1 when no trim is found (the reason in words).\n\n"
@@ -532,6 +542,7 @@ int cli_cmd_trim(int argc, char **argv)
             cli_json_num(tj, "mean_speed_m_s", t.mean_speed_m_s);
             cli_json_num(tj, "mean_climb_m_s", t.mean_climb_m_s);
             cli_json_num(tj, "mean_alpha_deg", t.mean_alpha_rad * RAD2DEG);
+            cli_json_num(tj, "mean_power_W", t.mean_power_W);
             cli_json *fm = cli_json_array(tj, "floquet_multipliers");
             for (int i = 0; i < t.nmult; i++) {
                 cli_json *e = cli_json_push_object(fm);

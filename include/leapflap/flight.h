@@ -474,7 +474,7 @@ typedef struct lf_trim_result {
     int found;                          /**< 1: converged */
     char reason[LF_FLIGHT_REASON_SIZE]; /**< why not, or a summary */
     int iterations;
-    double residual; /**< max |phi_T(x0) - x0| over the reduced state, scaled */
+    double residual; /**< max-norm of the shooting residual (SI units) and the separation drift */
     double frequency_hz, theta_a_rad, tail_incidence_rad; /**< the trimmed parameters */
     double period_s;
     int nstates;                   /**< size of x0 */
@@ -490,7 +490,9 @@ typedef struct lf_trim_result {
     lf_trim_avg avg;     /**< the averaged model (guess and margins) */
 } lf_trim_result;
 
-/** Periodic trim of @p m's flight for [trim]'s condition; Floquet multipliers.
+/** Periodic trim of @p m's flight for [trim]'s condition; Floquet multipliers. The
+ *  cycle-averaged model runs first (r->avg: margins, verdict, guess): when a margin says no
+ *  orbit can exist, r->stop = LF_TRIM_STOP_NO_ORBIT and nothing is shot.
  *  Returns LF_OK when the trim was found, LF_EMODEL with the reason when not,
  *  LF_EINVAL for invalid input (lf_flight_validate's checks, except those about the
  *  flight's start and its samples). */

@@ -59,7 +59,8 @@ lf_status lfi_flight_avg_trim(lfi_flight_avg_problem *ap, lf_trim_avg *a, double
 
 /* For the tests: the scaled shooting Jacobian at the averaged guess of @p m,
  * by forward (central = 0) or central differences; J is n x n row-major
- * (capacity cap doubles), n = 4 + number of unknown parameters. */
+ * (capacity cap doubles), n = 4 + the unknown parameters (+ the separation
+ * states with [trim] separation = newton). */
 lf_status lfi_flight_trim_probe_jacobian(const struct lf_model *m, int central, double *J,
                                          size_t cap, int *n, lf_error *err);
 
