@@ -69,6 +69,7 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
 endif()
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/strip_block.c
   ${PROJECT_SOURCE_DIR}/src/aero/wing.c ${PROJECT_SOURCE_DIR}/src/ode/nvec_ops.c
+  ${PROJECT_SOURCE_DIR}/src/aero/uvlm.c
   PROPERTIES COMPILE_OPTIONS "${LF_KERNEL_FLAGS}")
 include(CheckCCompilerFlag)
 check_c_compiler_flag(-mavx2 LF_HAVE_MAVX2)

@@ -35,6 +35,10 @@ static void usage(FILE *out)
         "           theta_a_rad (rad), mean_pitch_rad (rad), twist_rad_per_m (rad/m)\n"
         "  [mst]    dynamic_stall (on|off), eta_s, alpha0_rad (rad), stall_max_rad (rad),\n"
         "           stall_min_rad (rad), cd_cf, cmac, tau1 and tau2 (chords c/V), ...\n"
+        "  [wing]   model (mst|uvlm): uvlm is the unsteady vortex lattice, [uvlm]\n"
+        "  [uvlm]   chordwise_panels, spanwise_panels, spacing (cosine|uniform),\n"
+        "           wake (prescribed|free), wake_length_chords, max_wake_rows, te_offset,\n"
+        "           wake_core_chords, threads; one vortex-lattice step per [sim] sample\n"
         "  [flight] speed_m_s (m/s)     [sim] cycles, steps_per_cycle\n"
         "(`leapflap config keys` lists every key with unit, default and range.)\n\n"
         "Files in DIR: aero.csv (t_s, lift_N, thrust_N, power_W, CL, CT), aero_strips.csv\n"
@@ -239,6 +243,12 @@ int cli_cmd_aero(int argc, char **argv)
              info.root_chord_m, info.tip_chord_m, info.mean_chord_m, info.mac_m, info.strips,
              info.strip_width_m);
     const lf_aero_case_def *c = &m.aerocase;
+    if (m.wing.model == LF_WING_MODEL_UVLM) {
+        cli_info(
+            &o, "wing model uvlm: %d x %d panels per wing (%s), %s wake, the [mst] keys unused",
+            m.wing.uvlm.chordwise_panels, m.wing.uvlm.spanwise_panels,
+            m.wing.uvlm.spacing ? "uniform" : "cosine", m.wing.uvlm.wake ? "free" : "prescribed");
+    }
     cli_info(&o,
              "U = %g m/s, f = %g Hz, amplitude %.4g deg, theta_a %.4g deg, dynamic_stall %s, "
              "%d cycles x %d steps",

@@ -95,6 +95,25 @@ typedef enum lf_flap_mode {
         1 /**< beta at equally spaced phases of one period, trigonometric interpolation */
 } lf_flap_mode;
 
+/** Wing models (`[wing] model`). */
+typedef enum lf_wing_model {
+    LF_WING_MODEL_MST = 0, /**< DeLaurier's modified strip theory (and its extension, [mst]) */
+    LF_WING_MODEL_UVLM = 1 /**< unsteady vortex lattice ([uvlm]); a time-stepping model: `aero` */
+} lf_wing_model;
+
+/** [uvlm]: the unsteady vortex-lattice wing (docs/aero.md "Vortex-lattice wing"). */
+typedef struct lf_uvlm_def {
+    int chordwise_panels;      /**< panels along the chord N_c */
+    int spanwise_panels;       /**< panels along one wing's span N_s */
+    int spacing;               /**< 0: cosine (dense at the tip), 1: uniform */
+    int wake;                  /**< 0: prescribed (free stream), 1: free (explicit Euler) */
+    double wake_length_chords; /**< wake kept, in mean chords travelled at U (0: all) */
+    int max_wake_rows;         /**< wake rows kept (0: all); the smaller limit applies */
+    double te_offset;          /**< f_w: newest shed leg f_w |V_rel| dt behind the trailing edge */
+    double wake_core_chords;   /**< wake vortex core radius, in mean chords */
+    int threads;               /**< OpenMP threads (the results do not depend on it) */
+} lf_uvlm_def;
+
 /** [wing]: planform, strips and drive. Area and aspect ratio are independent
  *  inputs beside the span: give one of them (the other 0) or both consistent. */
 typedef struct lf_wing_def {
@@ -117,6 +136,8 @@ typedef struct lf_wing_def {
     double theta_a_rad; /**< flapping-axis pitch: relative to U stand-alone, to body x in flight */
     double mean_pitch_rad;  /**< mean chord pitch relative to the flapping axis (theta_bar_w) */
     double twist_rad_per_m; /**< linear dynamic twist theta_w = -tau_w y sin(2 pi f t) */
+    int model;              /**< ::lf_wing_model */
+    lf_uvlm_def uvlm;       /**< [uvlm] keys (model = uvlm) */
 } lf_wing_def;
 
 /** [mst]: DeLaurier's constants (each with its source in docs/aero.md) and the extension's. */

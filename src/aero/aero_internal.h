@@ -184,6 +184,14 @@ lf_status lfi_aero_wing_prepare(const lf_wing *w, const lf_aero_input *in, const
 void lfi_aero_wing_finish(const lf_wing *w, const lfi_aero_wing_cache *cache, double qdot_rad_s2,
                           double *xdot, lf_aero_loads *out, double *strips, double *attached);
 
+/* The summary of lf_aero_run from its samples: L holds 4 n values (lift, thrust, power and
+ * the flapping rate, n = lf_aero_run_samples(c)); minX the smallest attached fraction. */
+void lfi_aero_run_summary(const lf_wing *w, const lf_aero_case_def *c, const double *L, double minX,
+                          lf_aero_summary *sum);
+
+/* wing.model = uvlm: its keys checked (uvlm_wing.c). */
+lf_status lfi_aero_uvlm_validate(const lf_wing_def *wd, lf_error *err);
+
 /* x wrapped into (-pi, pi]. */
 double lfi_aero_wrap_pi(double x);
 

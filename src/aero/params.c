@@ -24,6 +24,9 @@ static const lf_param k_air_rows[] = {
 static const char *const k_planforms[] = {"elliptical", "rectangular", "tapered",
                                           "table",      "strips",      NULL};
 static const char *const k_flaps[] = {"sine", "table", NULL};
+static const char *const k_models[] = {"mst", "uvlm", NULL};
+static const char *const k_spacings[] = {"cosine", "uniform", NULL};
+static const char *const k_wakes[] = {"prescribed", "free", NULL};
 
 #define W_ lf_wing_def
 static const lf_param k_wing_rows[] = {
@@ -65,6 +68,32 @@ static const lf_param k_wing_rows[] = {
     LF_P_DOUBLE("wing", "twist_rad_per_m", "rad/m", 0, -100, 100, W_, twist_rad_per_m,
                 "linear dynamic twist tau_w: theta_w = -tau_w y sin(2 pi f t) (0: rigid wing, as "
                 "in the paper)"),
+    LF_P_ENUM("wing", "model", 0, k_models, W_, model,
+              "wing model: mst (DeLaurier's strip theory, [mst]) or uvlm (unsteady vortex "
+              "lattice, [uvlm]; `aero` only)"),
+    LF_P_INT("uvlm", "chordwise_panels", 6, 1, 64, W_, uvlm.chordwise_panels,
+             "panels along the chord N_c (uniform; 4-8 is usual, spec 7.3)"),
+    LF_P_INT("uvlm", "spanwise_panels", 12, 1, LF_WING_MAX_STRIPS, W_, uvlm.spanwise_panels,
+             "panels along one wing's span N_s (12-18 usual, spec 7.3)"),
+    LF_P_ENUM("uvlm", "spacing", 0, k_spacings, W_, uvlm.spacing,
+              "spanwise panel spacing: cosine (dense at the tip) or uniform"),
+    LF_P_ENUM("uvlm", "wake", 0, k_wakes, W_, uvlm.wake,
+              "wake convection: prescribed (with the free stream) or free (free stream plus every "
+              "induced velocity, explicit Euler)"),
+    LF_P_DOUBLE("uvlm", "wake_length_chords", "1", 0, 0, 1e6, W_, uvlm.wake_length_chords,
+                "wake kept behind the wing in mean chords travelled at U (older rows dropped; 0: "
+                "the whole wake; >= 5 keeps C_L, C_T within about 1 %, spec 4.5)"),
+    LF_P_INT("uvlm", "max_wake_rows", 0, 0, 10000000, W_, uvlm.max_wake_rows,
+             "largest number of wake rows kept (0: no limit); with wake_length_chords the "
+             "smaller limit applies"),
+    LF_P_DOUBLE("uvlm", "te_offset", "1", 0.25, 0, 1, W_, uvlm.te_offset,
+                "f_w: the newest shed vortex leg lies f_w |V_rel| dt behind the trailing edge "
+                "(0.25: PteraSoftware; 0.3: Katz & Plotkin's program)"),
+    LF_P_DOUBLE("uvlm", "wake_core_chords", "1", 0.03, 0, 1, W_, uvlm.wake_core_chords,
+                "core radius of the wake vortices in mean chords (0.03: PteraSoftware after "
+                "Ramasamy & Leishman 2007)"),
+    LF_P_INT("uvlm", "threads", 1, 1, 256, W_, uvlm.threads,
+             "OpenMP threads of the vortex-lattice kernel (results bit-identical for any count)"),
 };
 #undef W_
 

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "aero/aero_internal.h"
+#include "aero/uvlm_internal.h"
 #include "ode/ode.h"
 
 typedef struct run_ctx {
@@ -61,6 +62,9 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
     if (c->steps_per_cycle < 8 || c->steps_per_cycle > 100000) {
         return lf_error_set(err, LF_EINVAL, "sim.steps_per_cycle = %d must be in [8, 100000]",
                             c->steps_per_cycle);
+    }
+    if (w->def.model == LF_WING_MODEL_UVLM) {
+        return lfi_aero_uvlm_run(w, c, sum, ser, err);
     }
     if (!w->k.ext && !(c->speed_m_s > 0)) {
         return lf_error_set(err, LF_EINVAL,
@@ -167,6 +171,17 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
         free(L);
         return st;
     }
+    lfi_aero_run_summary(w, c, L, minX, sum);
+    free(L);
+    return LF_OK;
+}
+
+void lfi_aero_run_summary(const lf_wing *w, const lf_aero_case_def *c, const double *L, double minX,
+                          lf_aero_summary *sum)
+{
+    const int n = lf_aero_run_samples(c), spc = c->steps_per_cycle;
+    const double f = w->def.frequency_hz, U = c->speed_m_s;
+    const double *T = L + n, *P = T + n, *BD = P + n;
     /* means over the last cycle (end point excluded: periodic rectangle rule) */
     const int j0 = (c->cycles - 1) * spc, j1 = j0 + spc;
     double ml = 0, mt = 0, mp = 0;
@@ -216,6 +231,4 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
         mprev /= spc;
         sum->cycle_change = lmax > 0 ? fabs(ml - mprev) / lmax : 0;
     }
-    free(L);
-    return LF_OK;
 }

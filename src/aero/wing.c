@@ -17,6 +17,9 @@ lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_
     }
     *out = NULL;
     lf_status s = lf_wing_validate(wd, air, mst, err);
+    if (s == LF_OK && wd->model != LF_WING_MODEL_MST) {
+        s = lfi_aero_uvlm_validate(wd, err);
+    }
     if (s != LF_OK) {
         return s;
     }
@@ -327,6 +330,12 @@ lf_status lf_wing_eval(const lf_wing *w, const lf_aero_input *in, const double *
 static lf_status wing_begin(const lf_wing *w, const lf_aero_input *in, const double *x,
                             lfi_aero_wing_level *lv, lf_error *err)
 {
+    if (w->def.model == LF_WING_MODEL_UVLM) {
+        return lf_error_set(err, LF_EINVAL,
+                            "wing.model = uvlm is a time-stepping model with a wake history: it "
+                            "runs in `leapflap aero` (prescribed body motion) only; fly, trim, "
+                            "sweep and optimize need wing.model = mst");
+    }
     lf_status st = wing_level(w, in, lv, err);
     return st == LF_OK ? check_states(w, x, err) : st;
 }

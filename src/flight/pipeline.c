@@ -167,6 +167,13 @@ lf_status lfi_flight_case_init(lfi_flight_case *c, const lf_model *m, double mas
     s->drive.f_a_hz = m->drive.ramp_start_hz;
     s->drive.ramp_s = m->drive.ramp_time_s;
     if (fd->aero) {
+        /* wing.model = uvlm (issue 15): a time-stepping model, not a right-hand side */
+        if (m->wing.model == LF_WING_MODEL_UVLM) {
+            return lf_error_set(err, LF_EINVAL,
+                                "wing.model = uvlm: the vortex-lattice wing has a wake history "
+                                "and runs in `leapflap aero` only (prescribed body motion); fly, "
+                                "leap, trim, sweep and optimize flights need wing.model = mst");
+        }
         lf_status st = lf_wing_create(&m->wing, &m->air, &m->mst, &c->wing, err);
         if (st != LF_OK) {
             return st;
