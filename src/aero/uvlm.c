@@ -96,9 +96,15 @@ static void segs_free(segs *s)
 }
 
 /* Segment a -> b of strength g and core rc, and its mirror image (strength -g). Segments of
- * zero net strength are kept: they cost time, not accuracy, and keep the layout fixed. */
+ * zero net strength are kept: they cost time, not accuracy, and keep the layout fixed. A
+ * segment in the symmetry plane y = 0 coincides with its image: the two cancel (no vorticity
+ * trails from the root of a symmetric wing), so both get strength 0 (its force is then 0 too,
+ * and the kernel's rounding noise on the line is not multiplied by a strength). */
 static void seg_add(segs *s, const double *a, const double *b, double g, double rc)
 {
+    if (a[1] == 0 && b[1] == 0) {
+        g = 0;
+    }
     const double r0x = b[0] - a[0], r0y = b[1] - a[1], r0z = b[2] - a[2];
     const double r0sq = r0x * r0x + r0y * r0y + r0z * r0z;
     for (int m = 0; m < 2; m++) {
