@@ -211,8 +211,8 @@ static int compare_numpy(const char *py, int nc, int ns, int steps, int spc)
 static void steps_table(int quick, int threads)
 {
     static const int pan[3][2] = {{4, 8}, {6, 12}, {8, 16}};
-    static const int rows[4] = {25, 100, 400, 1600};
-    const int nr = quick ? 2 : 4, np = quick ? 2 : 3, K = quick ? 3 : 10;
+    static const int rows[3] = {25, 100, 400};
+    const int nr = quick ? 2 : 3, np = quick ? 2 : 3, K = quick ? 3 : 10;
     printf("steps per second (C, %d thread%s; paper wing, prescribed wake of R rows, the "
            "mirror half included in every sum):\n",
            threads, threads > 1 ? "s" : "");
