@@ -107,16 +107,17 @@ class UVLM:
         self.te = te
         x0 = np.arange(nc) / nc
         x1 = (np.arange(nc) + 1) / nc
-        fl, _ = self.w.surface(t, x0[:, None], eta[None, :-1])
-        fr, _ = self.w.surface(t, x0[:, None], eta[None, 1:])
-        br, _ = self.w.surface(t, x1[:, None], eta[None, 1:])
-        bl, _ = self.w.surface(t, x1[:, None], eta[None, :-1])
+        fl, vfl = self.w.surface(t, x0[:, None], eta[None, :-1])
+        fr, vfr = self.w.surface(t, x0[:, None], eta[None, 1:])
+        br, vbr = self.w.surface(t, x1[:, None], eta[None, 1:])
+        bl, vbl = self.w.surface(t, x1[:, None], eta[None, :-1])
         n = np.cross(br - fl, fr - bl).reshape(-1, 3)
         nn = np.linalg.norm(n, axis=1)
         self.area = 0.5 * nn
         self.nrm = n / nn[:, None]
-        em = 0.5 * (eta[:-1] + eta[1:])
-        cp, cv = self.w.surface(t, ((np.arange(nc) + 0.75) / nc)[:, None], em[None, :])
+        # 3/4 chord, mid-span of the panel's bilinear surface
+        cp = 0.5 * ((0.25 * fl + 0.75 * bl) + (0.25 * fr + 0.75 * br))
+        cv = 0.5 * ((0.25 * vfl + 0.75 * vbl) + (0.25 * vfr + 0.75 * vbr))
         self.cp, self.cv = cp.reshape(-1, 3), cv.reshape(-1, 3)
 
     def aic(self):

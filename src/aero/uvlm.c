@@ -122,10 +122,20 @@ static void seg_add(segs *s, const double *a, const double *b, double g, double 
     }
 }
 
+/* The kernel is compiled for AVX-512, AVX2 and the baseline, chosen at load time (GCC's
+ * function multi-versioning): the same operations in wider vectors, no fused multiply-add
+ * (-ffp-contract=off), so every variant gives the same bits. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define LFI_UVLM_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define LFI_UVLM_CLONES
+#endif
+
 /* v[p] += induced velocity of segments s at points p, for points [p0, p1). */
-static void induce_range(const segs *s, int p0, int p1, const double *restrict px,
-                         const double *restrict py, const double *restrict pz, double *restrict vx,
-                         double *restrict vy, double *restrict vz)
+LFI_UVLM_CLONES static void induce_range(const segs *s, int p0, int p1, const double *restrict px,
+                                         const double *restrict py, const double *restrict pz,
+                                         double *restrict vx, double *restrict vy,
+                                         double *restrict vz)
 {
     for (int k = 0; k < s->n; k++) {
         const double Ax = s->ax[k], Ay = s->ay[k], Az = s->az[k];
@@ -349,11 +359,11 @@ static lf_status geometry(lfi_aero_uvlm *u, lfi_aero_uvlm_surf_fn f, void *ctx, 
     for (int i = 0; i < nc; i++) {
         for (int j = 0; j < ns; j++) {
             const int k = i * ns + j;
-            double fl[3], fr[3], br[3], bl[3], v[3], d1[3], d2[3], n[3];
-            f(ctx, t, (double)i / nc, u->eta[j], fl, v);
-            f(ctx, t, (double)i / nc, u->eta[j + 1], fr, v);
-            f(ctx, t, (double)(i + 1) / nc, u->eta[j + 1], br, v);
-            f(ctx, t, (double)(i + 1) / nc, u->eta[j], bl, v);
+            double fl[3], fr[3], br[3], bl[3], vfl[3], vfr[3], vbr[3], vbl[3], d1[3], d2[3], n[3];
+            f(ctx, t, (double)i / nc, u->eta[j], fl, vfl);
+            f(ctx, t, (double)i / nc, u->eta[j + 1], fr, vfr);
+            f(ctx, t, (double)(i + 1) / nc, u->eta[j + 1], br, vbr);
+            f(ctx, t, (double)(i + 1) / nc, u->eta[j], bl, vbl);
             for (int d = 0; d < 3; d++) {
                 d1[d] = br[d] - fl[d];
                 d2[d] = fr[d] - bl[d];
@@ -370,8 +380,14 @@ static lf_status geometry(lfi_aero_uvlm *u, lfi_aero_uvlm_surf_fn f, void *ctx, 
             for (int d = 0; d < 3; d++) {
                 u->cn[3 * k + d] = n[d] / nn;
             }
-            f(ctx, t, (i + 0.75) / nc, 0.5 * (u->eta[j] + u->eta[j + 1]), u->cp + 3 * k,
-              u->cv + 3 * k);
+            /* 3/4 chord, mid-span of the panel's bilinear surface (on the ring's plane even
+             * where the chord changes fast, as at an elliptical tip) */
+            for (int d = 0; d < 3; d++) {
+                u->cp[3 * k + d] =
+                    0.5 * ((0.25 * fl[d] + 0.75 * bl[d]) + (0.25 * fr[d] + 0.75 * br[d]));
+                u->cv[3 * k + d] =
+                    0.5 * ((0.25 * vfl[d] + 0.75 * vbl[d]) + (0.25 * vfr[d] + 0.75 * vbr[d]));
+            }
         }
     }
     return LF_OK;
