@@ -48,9 +48,11 @@ class Wing:
 
 
 def mirrored(A, B, g, rc):
-    """Segments and their mirror images (y -> -y, strength negated), interleaved as in C."""
+    """Segments and their mirror images (y -> -y, strength negated), interleaved as in C.
+    rc: one core radius or one per segment."""
     m = np.array([1.0, -1.0, 1.0])
     n = len(g)
+    rc = np.broadcast_to(np.asarray(rc, float), (n,))
     AA = np.empty((2 * n, 3))
     BB = np.empty((2 * n, 3))
     gg = np.empty(2 * n)
@@ -58,7 +60,8 @@ def mirrored(A, B, g, rc):
     BB[0::2], BB[1::2] = B, B * m
     g = np.where((A[:, 1] == 0) & (B[:, 1] == 0), 0.0, g)  # in the symmetry plane: cancels
     gg[0::2], gg[1::2] = g, -g
-    rcs = np.full(2 * n, rc)
+    rcs = np.empty(2 * n)
+    rcs[0::2], rcs[1::2] = rc, rc
     return AA, BB, gg, rcs
 
 
@@ -144,22 +147,25 @@ class UVLM:
         W, gw = self.wake_rows()
         R = gw.shape[0]
         ns = self.ns
-        A, B, g = [], [], []
+        A, B, g, rc = [], [], [], []
         if R == 0:
             return None
+        # the newest ring keeps the bound core (its front legs lie on the shed legs)
         for r in range(1 if te_minus else 0, R + 1):
             gf = gw[r] if r < R else np.zeros(ns)
             gb = gw[r - 1] if r > 0 else np.zeros(ns)
             A.append(W[r, :-1])
             B.append(W[r, 1:])
             g.append(gf - gb)
+            rc.append(np.full(ns, self.rcb if r <= 1 else self.rcw))
         for r in range(R):
             gl = np.concatenate([[0.0], gw[r]])
             gr = np.concatenate([gw[r], [0.0]])
             A.append(W[r])
             B.append(W[r + 1])
             g.append(gl - gr)
-        return np.concatenate(A), np.concatenate(B), np.concatenate(g)
+            rc.append(np.full(ns + 1, self.rcb if r == 0 else self.rcw))
+        return np.concatenate(A), np.concatenate(B), np.concatenate(g), np.concatenate(rc)
 
     def bound_segs(self, gte):
         nc, ns = self.nc, self.ns
@@ -187,7 +193,7 @@ class UVLM:
         ws = self.wake_segs(False)
         vw = np.zeros_like(self.cp)
         if ws is not None:
-            vw = induce(self.cp, mirrored(ws[0], ws[1], ws[2], self.rcw))
+            vw = induce(self.cp, mirrored(ws[0], ws[1], ws[2], ws[3]))
         rhs = -np.sum((vinf - self.cv + vw) * self.nrm, 1)
         Gold = self.G.copy()
         self.G = np.linalg.solve(A, rhs)
@@ -198,7 +204,7 @@ class UVLM:
         segs = mirrored(ba, bb, bg, self.rcb)
         ws = self.wake_segs(True)
         if ws is not None and len(ws[2]) > 0:
-            w = mirrored(ws[0], ws[1], ws[2], self.rcw)
+            w = mirrored(ws[0], ws[1], ws[2], ws[3])
             segs = tuple(np.concatenate([x, y]) for x, y in zip(segs, w))
         bg = segs[2][0::2][: len(bg)]  # the strengths as stored (0 in the symmetry plane)
         mid = 0.5 * (ba + bb)

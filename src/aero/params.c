@@ -86,9 +86,11 @@ static const lf_param k_wing_rows[] = {
     LF_P_INT("uvlm", "max_wake_rows", 0, 0, 10000000, W_, uvlm.max_wake_rows,
              "largest number of wake rows kept (0: no limit); with wake_length_chords the "
              "smaller limit applies"),
-    LF_P_DOUBLE("uvlm", "te_offset", "1", 0.25, 0, 1, W_, uvlm.te_offset,
-                "f_w: the newest shed vortex leg lies f_w |V_rel| dt behind the trailing edge "
-                "(0.25: PteraSoftware; 0.3: Katz & Plotkin's program)"),
+    LF_P_DOUBLE(
+        "uvlm", "te_offset", "1", 0.25, 0, 1, W_, uvlm.te_offset,
+        "f_w: the newest shed vortex leg lies f_w V_rel dt behind the trailing edge (V_rel the "
+        "relative speed there) "
+        "(0.25: PteraSoftware; 0.3: Katz & Plotkin's program)"),
     LF_P_DOUBLE("uvlm", "wake_core_chords", "1", 0.03, 0, 1, W_, uvlm.wake_core_chords,
                 "core radius of the wake vortices in mean chords (0.03: PteraSoftware after "
                 "Ramasamy & Leishman 2007)"),

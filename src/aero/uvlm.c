@@ -521,7 +521,7 @@ static lf_status build_aic(lfi_aero_uvlm *u, const double *far, lf_error *err)
                     fa[d] = a[d] + far[d];
                     fb[d] = b[d] + far[d];
                 }
-                add_ring_column(u, &tmp, a, b, fb, fa, u->o.wake_core_m, l, buf, buf + N,
+                add_ring_column(u, &tmp, a, b, fb, fa, u->o.bound_core_m, l, buf, buf + N,
                                 buf + 2 * N);
             }
         }
@@ -542,20 +542,23 @@ static lf_status build_aic(lfi_aero_uvlm *u, const double *far, lf_error *err)
 static void wake_segs(const lfi_aero_uvlm *u, segs *s, const double *te_minus)
 {
     const int ns = u->ns, R = u->R;
-    const double rc = u->o.wake_core_m;
+    /* the newest ring keeps the bound core: its front legs lie on the trailing-edge back legs
+     * and must cancel them exactly where the strengths are equal (a core there would leave a
+     * fraction 2 rc^2 / h^2 of the shed legs' velocity at distance h, spec P-U2) */
+    const double rw = u->o.wake_core_m, rb = u->o.bound_core_m;
     if (R == 0) {
         return;
     }
     for (int r = te_minus ? 1 : 0; r <= R; r++) {
         for (int j = 0; j < ns; j++) {
             const double g = (r < R ? GW(u, r, j) : 0) - (r > 0 ? GW(u, r - 1, j) : 0);
-            seg_add(s, WV(u, r, j), WV(u, r, j + 1), g, rc);
+            seg_add(s, WV(u, r, j), WV(u, r, j + 1), g, r <= 1 ? rb : rw);
         }
     }
     for (int r = 0; r < R; r++) {
         for (int j = 0; j <= ns; j++) {
             const double g = (j > 0 ? GW(u, r, j - 1) : 0) - (j < ns ? GW(u, r, j) : 0);
-            seg_add(s, WV(u, r, j), WV(u, r + 1, j), g, rc);
+            seg_add(s, WV(u, r, j), WV(u, r + 1, j), g, r == 0 ? rb : rw);
         }
     }
 }
