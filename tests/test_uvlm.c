@@ -305,8 +305,39 @@ static void test_free_wake_limit(void)
     LF_CHECK(cl[1] != cl[0]);
 }
 
+/* the unsteady lattice on a fixed wing converges to the steady lattice (spec 8.7: 0.9997 at
+ * s = 100 for AR 8, N_c 4) */
+static void test_steady_limit(void)
+{
+    enum { NS = 200 };
+    flat f = {4, 1, 0};
+    const double a = 4.5 * DEG, vinf[3] = {cos(a), 0, sin(a)};
+    lfi_aero_uvlm_opts o = opts(4, 10, 1);
+    o.wake_core_m = 0.03;
+    lfi_aero_uvlm_loads ss, ld;
+    lf_error e;
+    LF_CHECK(lfi_aero_uvlm_steady(&o, flat_surface, &f, 0, vinf, &ss, NULL, &e) == LF_OK);
+    lfi_aero_uvlm *u = NULL;
+    LF_CHECK(lfi_aero_uvlm_create(&o, NS, &u, &e) == LF_OK);
+    double r40 = 0;
+    for (int j = 0; u && j < NS; j++) {
+        LF_CHECK(lfi_aero_uvlm_step(u, flat_surface, &f, j * 0.25, 0.25, vinf, &ld, NULL, NULL,
+                                    &e) == LF_OK);
+        if (j == 79) {
+            r40 = ld.F[2] / ss.F[2];
+        }
+    }
+    lfi_aero_uvlm_free(u);
+    const double r100 = ld.F[2] / ss.F[2];
+    fprintf(stderr, "impulsive start, AR 8: L/L_steady = %.5f at s = 40, %.5f at s = 100\n", r40,
+            r100);
+    LF_CHECK(r40 > 0.99 && r40 < r100);
+    LF_CHECK(r100 > 0.999 && r100 < 1.0);
+}
+
 int main(void)
 {
+    LF_RUN(test_steady_limit);
     LF_RUN(test_invariances);
     LF_RUN(test_free_wake_limit);
     LF_RUN(test_lift_slope_rectangular);
