@@ -50,35 +50,16 @@ static lfi_aero_uvlm_opts opts(int nc, int ns, int cosine)
     return o;
 }
 
-/* steady C_L / alpha (per rad) and C_Di pi AR / C_L^2 at alpha = 1 deg, c_ref = 1 */
+/* steady C_L / alpha (per rad) and C_Di pi AR / C_L^2 (library case, NaN on failure) */
 static double lift_slope(double ar, int elliptic, int nc, int ns, double *ind)
 {
-    flat f = {0, 0, elliptic};
-    double S;
-    if (elliptic) {
-        f.s = 2.0; /* b = 4 */
-        f.cr = 8 * f.s / (LFI_AERO_PI * ar);
-        S = LFI_AERO_PI * f.s * f.cr / 2;
-    } else {
-        f.cr = 1;
-        f.s = ar / 2;
-        S = 2 * f.s;
-    }
-    const double a = 1 * DEG, vinf[3] = {cos(a), 0, sin(a)};
-    lfi_aero_uvlm_opts o = opts(nc, ns, 1);
-    lfi_aero_uvlm_loads ld;
+    double cla = NAN;
     lf_error e;
-    if (lfi_aero_uvlm_steady(&o, flat_surface, &f, 0, vinf, &ld, NULL, &e) != LF_OK) {
+    if (lfi_aero_uvlm_lift_slope(ar, elliptic, nc, ns, &cla, ind, &e) != LF_OK) {
         fprintf(stderr, "%s\n", e.msg);
         return NAN;
     }
-    const double L = 2 * (-ld.F[0] * sin(a) + ld.F[2] * cos(a));
-    const double D = 2 * (ld.F[0] * cos(a) + ld.F[2] * sin(a));
-    const double CL = L / (0.5 * S), CD = D / (0.5 * S);
-    if (ind) {
-        *ind = CD * LFI_AERO_PI * ar / (CL * CL);
-    }
-    return CL / a;
+    return cla;
 }
 
 static void test_lift_slope_rectangular(void)
@@ -129,61 +110,25 @@ static void test_lift_slope_elliptic(void)
     }
 }
 
-/* heave z = h cos wt (up +) of a rigid flat wing */
-typedef struct plunge {
-    double c, s, h, om;
-} plunge;
-
-static void plunge_surface(void *ctx, double t, double xi, double eta, double p[3], double v[3])
-{
-    const plunge *x = ctx;
-    p[0] = xi * x->c;
-    p[1] = eta * x->s;
-    p[2] = x->h * cos(x->om * t);
-    v[0] = v[1] = 0;
-    v[2] = -x->h * x->om * sin(x->om * t);
-}
-
-/* Garrick (G1) with Theodorsen's exact C(k): k = 0.5, h/c = 0.1 -> C_T 0.011946, C_P 0.018785 */
+/* Garrick (G1) with Theodorsen's exact C(k): k = 0.5, h/c = 0.1 -> C_T 0.011946, C_P 0.018785
+ * (spec 8.4); N_c 12, 75 steps per cycle, the midspan strip of an AR 200 wing */
 static void test_garrick_plunge(void)
 {
-    const double k = 0.5, hc = 0.1, U = 1, c = 1, om = 2 * k * U / c;
-    plunge x = {c, 100, hc * c, om};
-    const int nc = 12, ns = 6, cycles = 4;
-    const int spc = (int)lround(2 * LFI_AERO_PI / om * U / (c / nc));
-    const double dt = 2 * LFI_AERO_PI / om / spc;
-    lfi_aero_uvlm_opts o = opts(nc, ns, 0);
-    o.max_rows = 2 * spc; /* two cycles (25 chords) of wake */
-    lfi_aero_uvlm *u = NULL;
+    double CT = NAN, CP = NAN, CL = NAN;
     lf_error e;
-    LF_CHECK(lfi_aero_uvlm_create(&o, cycles * spc, &u, &e) == LF_OK);
-    if (!u) {
-        return;
-    }
-    const double vinf[3] = {U, 0, 0};
-    double colJ[3 * 6], colU[3 * 6], T = 0, P = 0, L = 0;
-    for (int j = 0; j < cycles * spc; j++) {
-        lfi_aero_uvlm_loads ld;
-        const double t = j * dt;
-        LF_CHECK(lfi_aero_uvlm_step(u, plunge_surface, &x, t, dt, vinf, &ld, colJ, colU, &e) ==
-                 LF_OK);
-        if (j >= (cycles - 1) * spc) {
-            const double fx = colJ[0] + colU[0], fz = colJ[2] + colU[2];
-            T += -fx / spc;
-            L += fz / spc;
-            P += -fz * (-x.h * om * sin(om * t)) / spc;
-        }
-    }
-    lfi_aero_uvlm_free(u);
-    const double qc = 0.5 * 1 * U * U * c * (x.s / ns);
-    const double CT = T / qc, CP = P / (qc * U), CL = L / qc;
+    LF_CHECK(lfi_aero_uvlm_garrick(0.5, 0.1, 12, &CT, &CP, &CL, &e) == LF_OK);
     fprintf(stderr,
-            "Garrick plunge k 0.5 h/c 0.1, AR 200, N_c %d, %d steps/cycle: root strip C_T %.5f "
-            "(Garrick 0.011946), C_P %.5f (0.018785), eta %.3f (0.636), C_L mean %.2e\n",
-            nc, spc, CT, CP, CT / CP, CL);
+            "Garrick plunge k 0.5 h/c 0.1, AR 200, N_c 12: midspan strip C_T %.5f (Garrick "
+            "0.011946), C_P %.5f (0.018785), eta %.3f (0.636), C_L mean %.2e\n",
+            CT, CP, CT / CP, CL);
     LF_CHECK_REL(CT, 0.011946, 0.05);
     LF_CHECK_REL(CP, 0.018785, 0.05);
     LF_CHECK(fabs(CL) < 1e-3);
+    /* thrust converges from below as 1/N_c (spec 8.4): N_c 6 gives less */
+    double CT6 = NAN, CP6, CL6;
+    LF_CHECK(lfi_aero_uvlm_garrick(0.5, 0.1, 6, &CT6, &CP6, &CL6, &e) == LF_OK);
+    fprintf(stderr, "  N_c 6: C_T %.5f, C_P %.5f\n", CT6, CP6);
+    LF_CHECK(CT6 < CT && CT < 0.011946);
 }
 
 /* rigid rectangular AR 6 wing flapping beta = G cos wt about the x axis, optionally moving

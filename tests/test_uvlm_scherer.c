@@ -61,15 +61,7 @@ static void test_scherer_uvlm(void)
     LF_CHECK_NEAR(ps[9], 45, 0);
     LF_CHECK_NEAR(ps[13], 105, 0);
     lfi_aero_uvlm_opts o;
-    memset(&o, 0, sizeof o);
-    o.nc = 8;
-    o.ns = 12;
-    o.cosine = 1;
-    o.fw = 0.25;
-    o.rho = 1000;
-    o.bound_core_m = 1e-6 * 0.1016;
-    o.wake_core_m = 1e-6 * 0.1016;
-    o.threads = 1;
+    lfi_aero_uvlm_scherer_opts(&o);
     lf_error e;
     LF_CHECK(lfi_aero_uvlm_scherer_ct(&o, 4, 48, 4, tmr, psr, ci, &e) == LF_OK);
     double mae = 0;

@@ -84,6 +84,23 @@ lf_status lfi_aero_uvlm_scherer_ct(const lfi_aero_uvlm_opts *o, int cycles, int 
 double lfi_aero_uvlm_scherer_mae(int n, const double *ct_inv, const double *ct_measured,
                                  double cd0);
 
+/* The settings of the spec's section 8.6 for lfi_aero_uvlm_scherer_ct: N_c 8, N_s 12 per
+ * half-wing (cosine), f_w 0.25, water, cores 1e-6 c, 1 thread; use 4 cycles of 48 steps. */
+void lfi_aero_uvlm_scherer_opts(lfi_aero_uvlm_opts *o);
+
+/* Steady lift slope (per rad, at alpha = 1 deg) of a flat wing of aspect ratio @p ar, rectangular
+ * or elliptical (straight quarter-chord line), N_c x N_s panels per half-wing (cosine), and its
+ * induced-drag factor C_Di pi AR / C_L^2 (@p ind may be NULL). */
+lf_status lfi_aero_uvlm_lift_slope(double ar, int elliptic, int nc, int ns, double *cla,
+                                   double *ind, lf_error *err);
+
+/* Garrick's case: a rigid rectangular wing of aspect ratio 200 in pure heave z = h cos wt at
+ * reduced frequency k = w c / (2U), N_c chordwise panels, steps of dc / U, 4 cycles, 2 cycles
+ * of wake kept; the mean thrust and power coefficients of the midspan strip over the last
+ * cycle (C_T = T / (q c dy), C_P = P / (q U c dy)) and its mean lift coefficient. */
+lf_status lfi_aero_uvlm_garrick(double k, double h_over_c, int nc, double *ct, double *cp,
+                                double *cl, lf_error *err);
+
 /* The solver options of the wing's [uvlm] keys. */
 void lfi_aero_uvlm_opts_from_def(const lf_wing *w, lfi_aero_uvlm_opts *o);
 

@@ -359,3 +359,142 @@ double lfi_aero_uvlm_scherer_mae(int n, const double *ct_inv, const double *ct_m
     }
     return n > 0 ? s / n : 0;
 }
+
+void lfi_aero_uvlm_scherer_opts(lfi_aero_uvlm_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->nc = 8;
+    o->ns = 12;
+    o->cosine = 1;
+    o->fw = 0.25;
+    o->rho = 1000;
+    o->bound_core_m = 1e-6 * 0.1016;
+    o->wake_core_m = 1e-6 * 0.1016;
+    o->threads = 1;
+}
+
+/* ---- analytic cases --------------------------------------------------------------- */
+
+/* flat wing at rest, chord c(eta), quarter-chord line straight at x = c_r / 4 */
+typedef struct flat_surf {
+    double s, cr;
+    int elliptic;
+} flat_surf;
+
+static void flat_surface(void *ctx, double t, double xi, double eta, double p[3], double v[3])
+{
+    const flat_surf *f = ctx;
+    (void)t;
+    const double c = f->elliptic ? f->cr * sqrt(fmax(0.0, 1 - eta * eta)) : f->cr;
+    p[0] = 0.25 * (f->cr - c) + xi * c;
+    p[1] = eta * f->s;
+    p[2] = 0;
+    v[0] = v[1] = v[2] = 0;
+}
+
+static lfi_aero_uvlm_opts unit_opts(int nc, int ns, int cosine)
+{
+    lfi_aero_uvlm_opts o;
+    memset(&o, 0, sizeof o);
+    o.nc = nc;
+    o.ns = ns;
+    o.cosine = cosine;
+    o.fw = 0.25;
+    o.rho = 1;
+    o.bound_core_m = 1e-6;
+    o.threads = 1;
+    return o;
+}
+
+lf_status lfi_aero_uvlm_lift_slope(double ar, int elliptic, int nc, int ns, double *cla,
+                                   double *ind, lf_error *err)
+{
+    if (!(ar > 0 && ar <= 1000)) {
+        return lf_error_set(err, LF_EINVAL, "lift slope: aspect ratio %g must be in (0, 1000]", ar);
+    }
+    flat_surf f = {0, 0, elliptic};
+    double S;
+    if (elliptic) {
+        f.s = 2.0; /* b = 4 */
+        f.cr = 8 * f.s / (LFI_AERO_PI * ar);
+        S = LFI_AERO_PI * f.s * f.cr / 2;
+    } else {
+        f.cr = 1;
+        f.s = ar / 2;
+        S = 2 * f.s;
+    }
+    const double a = LFI_AERO_PI / 180, vinf[3] = {cos(a), 0, sin(a)};
+    lfi_aero_uvlm_opts o = unit_opts(nc, ns, 1);
+    lfi_aero_uvlm_loads ld;
+    lf_status st = lfi_aero_uvlm_steady(&o, flat_surface, &f, 0, vinf, &ld, NULL, err);
+    if (st != LF_OK) {
+        return st;
+    }
+    const double L = 2 * (-ld.F[0] * sin(a) + ld.F[2] * cos(a));
+    const double D = 2 * (ld.F[0] * cos(a) + ld.F[2] * sin(a));
+    const double CL = L / (0.5 * S), CD = D / (0.5 * S);
+    *cla = CL / a;
+    if (ind) {
+        *ind = CD * LFI_AERO_PI * ar / (CL * CL);
+    }
+    return LF_OK;
+}
+
+typedef struct plunge_surf {
+    double c, s, h, om;
+} plunge_surf;
+
+static void plunge_surface(void *ctx, double t, double xi, double eta, double p[3], double v[3])
+{
+    const plunge_surf *x = ctx;
+    p[0] = xi * x->c;
+    p[1] = eta * x->s;
+    p[2] = x->h * cos(x->om * t);
+    v[0] = v[1] = 0;
+    v[2] = -x->h * x->om * sin(x->om * t);
+}
+
+lf_status lfi_aero_uvlm_garrick(double k, double h_over_c, int nc, double *ct, double *cp,
+                                double *cl, lf_error *err)
+{
+    if (!(k > 0.01 && k <= 10) || !(h_over_c > 0 && h_over_c <= 1) || nc < 1 || nc > 64) {
+        return lf_error_set(err, LF_EINVAL,
+                            "Garrick case: k = %g in (0.01, 10], h/c = %g in (0, 1], N_c = %d in "
+                            "[1, 64]",
+                            k, h_over_c, nc);
+    }
+    const double U = 1, c = 1, om = 2 * k * U / c;
+    enum { NS = 6, CYCLES = 4 };
+    plunge_surf x = {c, 100, h_over_c * c, om};
+    const int spc = (int)lround(2 * LFI_AERO_PI / om * U / (c / nc));
+    const double dt = 2 * LFI_AERO_PI / om / spc;
+    lfi_aero_uvlm_opts o = unit_opts(nc, NS, 0);
+    o.max_rows = 2 * spc;
+    lfi_aero_uvlm *u = NULL;
+    lf_status st = lfi_aero_uvlm_create(&o, CYCLES * spc, &u, err);
+    if (st != LF_OK) {
+        return st;
+    }
+    const double vinf[3] = {U, 0, 0};
+    double colJ[3 * NS], colU[3 * NS], T = 0, P = 0, L = 0;
+    for (int j = 0; j < CYCLES * spc && st == LF_OK; j++) {
+        lfi_aero_uvlm_loads ld;
+        const double t = j * dt;
+        st = lfi_aero_uvlm_step(u, plunge_surface, &x, t, dt, vinf, &ld, colJ, colU, err);
+        if (j >= (CYCLES - 1) * spc) {
+            const double fx = colJ[0] + colU[0], fz = colJ[2] + colU[2];
+            T += -fx / spc;
+            L += fz / spc;
+            P += -fz * (-x.h * om * sin(om * t)) / spc;
+        }
+    }
+    lfi_aero_uvlm_free(u);
+    if (st != LF_OK) {
+        return st;
+    }
+    const double qc = 0.5 * 1 * U * U * c * (x.s / NS);
+    *ct = T / qc;
+    *cp = P / (qc * U);
+    *cl = L / qc;
+    return LF_OK;
+}
