@@ -5,7 +5,8 @@
  *   lifting-surface fit, and of elliptical wings against lifting-line theory and the spec's
  *   independent prototype lattice (8.2);
  * - induced drag of the steady lattice against the elliptic-loading minimum (8.2, T-U3);
- * - a plunging AR 200 wing against Garrick's thrust and power (8.4);
+ * - an impulsive start against Wagner's function (8.3), a plunging AR 200 wing against
+ *   Garrick's thrust and power (8.4), the unsteady lattice's steady limit (8.7);
  * - invariances: mirror symmetry of the loads, the power identity P = -2 beta' M_hinge of a
  *   rigid flapping wing, the same bits for 1 and 2 threads, Kelvin's theorem for the wake. */
 #include <math.h>
@@ -280,8 +281,39 @@ static void test_steady_limit(void)
     LF_CHECK(r100 > 0.999 && r100 < 1.0);
 }
 
+/* impulsive start of an AR 200 wing at alpha = 1 deg (spec 8.3, T-U4): the midspan strip's
+ * c_l / (2 pi alpha) against Jones' approximation of Wagner's function
+ * phi(s) = 1 - 0.165 exp(-0.0455 s) - 0.335 exp(-0.3 s), s = 2 U t / c */
+static void test_wagner(void)
+{
+    enum { NC = 8, NS = 6, STEPS = 41 };
+    flat f = {100, 1, 0};
+    const double a = 1 * DEG, vinf[3] = {cos(a), 0, sin(a)}, dt = 1.0 / NC;
+    lfi_aero_uvlm_opts o = opts(NC, NS, 0);
+    lfi_aero_uvlm *u = NULL;
+    lf_error e;
+    LF_CHECK(lfi_aero_uvlm_create(&o, STEPS, &u, &e) == LF_OK);
+    double colJ[3 * NS], colU[3 * NS], worst = 0;
+    for (int n = 0; u && n < STEPS; n++) {
+        lfi_aero_uvlm_loads ld;
+        LF_CHECK(lfi_aero_uvlm_step(u, flat_surface, &f, n * dt, dt, vinf, &ld, colJ, colU, &e) ==
+                 LF_OK);
+        const double s = 2 * n * dt;
+        const double L = (colJ[2] + colU[2]) * cos(a) - (colJ[0] + colU[0]) * sin(a);
+        const double r = L / (0.5 * (f.s / NS)) / (2 * LFI_AERO_PI * a);
+        const double phi = 1 - 0.165 * exp(-0.0455 * s) - 0.335 * exp(-0.3 * s);
+        if (n == 1 || n == 4 || n == 8 || n == 20 || n == 40) {
+            fprintf(stderr, "Wagner: s = %5.2f  c_l/(2 pi alpha) %.4f  Jones %.4f\n", s, r, phi);
+            worst = fmax(worst, fabs(r - phi));
+        }
+    }
+    lfi_aero_uvlm_free(u);
+    LF_CHECK(worst <= 0.01);
+}
+
 int main(void)
 {
+    LF_RUN(test_wagner);
     LF_RUN(test_steady_limit);
     LF_RUN(test_invariances);
     LF_RUN(test_free_wake_limit);
