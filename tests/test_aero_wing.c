@@ -266,7 +266,7 @@ static void test_eval_validation(void)
     lf_wing_default(&d);
     lf_mst_default(&m);
     m.dynamic_stall = 9;
-    expect_error(&d, &m, "mst.dynamic_stall = 9", "not a boolean");
+    expect_error(&d, &m, "mst.dynamic_stall = 9", "not a choice");
     lf_mst_default(&m);
     m.finite_ar_cd90 = -1;
     expect_error(&d, &m, "mst.finite_ar_cd90 = -1", "not a boolean");

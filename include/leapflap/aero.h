@@ -121,7 +121,8 @@ typedef struct lf_wing_def {
 
 /** [mst]: DeLaurier's constants (each with its source in docs/aero.md) and the extension's. */
 typedef struct lf_mst_def {
-    int dynamic_stall;    /**< 0: exactly DeLaurier (spec section 1); 1: the extension */
+    int dynamic_stall;    /**< 0: exactly DeLaurier (spec section 1); 1: the extension;
+                               2: Beddoes-Leishman (LF_DYNSTALL_BL) */
     double eta_s;         /**< leading-edge suction efficiency */
     double alpha0_rad;    /**< section zero-lift angle (Cn = 2 pi (alpha' + alpha0 + theta_bar)) */
     double stall_max_rad; /**< upper stall limit of alpha_LE */
@@ -145,7 +146,28 @@ typedef struct lf_mst_def {
     double cd90_ar_scale;
     double deep_stall_a; /**< CN = CD90 sin(a) / (deep_a + deep_b |sin a|) (Lindenburg) */
     double deep_stall_b;
+    /* Beddoes-Leishman (dynamic_stall = 2), docs/aero.md "Beddoes-Leishman" */
+    double bl_tp;          /**< lag of the leading-edge pressure, semichords */
+    double bl_tf;          /**< lag of the trailing-edge separation point, semichords */
+    double bl_tv;          /**< decay of the leading-edge vortex lift, semichords */
+    double bl_tvl;         /**< travel time of the vortex over the chord, semichords */
+    double bl_cn1;         /**< vortex onset: lagged normal force above cn1 (positive stall) */
+    double bl_cn2;         /**< vortex onset: lagged normal force below -cn2 (negative stall) */
+    double bl_alpha1_rad;  /**< break angle of the static separation curve (f = 0.7) */
+    double bl_s1_rad;      /**< width of f's fall below alpha1 */
+    double bl_s2_rad;      /**< width of f's fall above alpha1 */
+    double bl_xcp;         /**< centre-of-pressure travel of the vortex lift, chords */
+    double bl_onset_width; /**< width of the smoothed vortex on/off switch in C_n */
 } lf_mst_def;
+
+/** Values of lf_mst_def.dynamic_stall. */
+#define LF_DYNSTALL_OFF 0
+#define LF_DYNSTALL_EXT 1
+#define LF_DYNSTALL_BL 2
+/** Beddoes-Leishman: states per strip (x4 = f'' first, then x1, x3, x5, tau_v). */
+#define LF_BL_STATES_PER_STRIP 5
+/** Beddoes-Leishman: most strips per wing (the wing's states fit the trim's capacity). */
+#define LF_BL_MAX_STRIPS 40
 
 /** [flight] speed_m_s and [sim] cycles, steps_per_cycle: the stand-alone
  *  flapping condition of `leapflap aero`. */

@@ -23,6 +23,9 @@ typedef struct lfi_aero_consts {
     double tau1, tau2, width;
     int finite_ar;
     double cd90, ds_a, ds_b;
+    /* Beddoes-Leishman (bl.c): on/off, and its constants as lf_mst_def's bl_* */
+    int bl;
+    double bl_tp, bl_tf, bl_tv, bl_tvl, bl_cn1, bl_cn2, bl_alpha1, bl_s1, bl_s2, bl_xcp, bl_w;
 } lfi_aero_consts;
 
 /* Kinematics of one strip at one instant, in DeLaurier's frame (spec 1.1). */
@@ -84,6 +87,9 @@ typedef struct lfi_aero_blk {
     double adyn[LFI_AERO_BLOCK], Fp[LFI_AERO_BLOCK], KG[LFI_AERO_BLOCK];
     double dDf[LFI_AERO_BLOCK], dNc_s[LFI_AERO_BLOCK];
     double X[LFI_AERO_BLOCK], Xraw[LFI_AERO_BLOCK], rate[LFI_AERO_BLOCK];
+    /* Beddoes-Leishman only (bl.c): the strips' other states x1, x3, x5, tau_v (the first,
+     * f'', is X above) */
+    double bl_x[LF_BL_STATES_PER_STRIP - 1][LFI_AERO_BLOCK];
 } lfi_aero_blk;
 
 /* A block's results: lfi_aero_strip by field, and (lfi_aero_blk_wing) each strip's contributions
@@ -96,6 +102,8 @@ typedef struct lfi_aero_blk_out {
     /* lfi_aero_blk_wing: moment about the hinge, hinge moment, force in the flapping-axis
      * frame (one wing) */
     double m[LFI_AERO_BLOCK], mr[LFI_AERO_BLOCK], fxs[LFI_AERO_BLOCK], fzs[LFI_AERO_BLOCK];
+    /* Beddoes-Leishman only: rates of x1, x3, x5, tau_v (f'' as (X0 - X) rate) */
+    double bl_xd[LF_BL_STATES_PER_STRIP - 1][LFI_AERO_BLOCK];
 } lfi_aero_blk_out;
 
 /* What lfi_aero_blk_wing needs of the wing at the instant. */
@@ -151,6 +159,29 @@ void lfi_aero_strip_eval(const lfi_aero_consts *k, double c, double dy, const lf
 void lfi_aero_strips_eval(const lfi_aero_consts *k, int n, const double *c, double dy,
                           const lfi_aero_kin *s, const lfi_aero_trig *tr, const double *X,
                           lfi_aero_strip *o);
+
+/* ---- Beddoes-Leishman (bl.c) ---- */
+/* The checks of dynamic_stall = beddoes_leishman beyond the table's ranges. */
+lf_status lfi_aero_bl_validate(const lf_wing_def *wd, const lf_mst_def *mst, lf_error *err);
+/* Its constants into @p k (called by lfi_aero_consts_init). */
+void lfi_aero_bl_consts(lfi_aero_consts *k, const lf_mst_def *mst);
+/* The second part of the kernel for BL (after the extension's lfi_aero_blk_pre), scalar. */
+void lfi_aero_bl_post(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot,
+                      lfi_aero_blk_out *o);
+/* The wing's states of strips b .. b + blk->n - 1 into the block (x: all 5 n states or NULL,
+ * laid out as 5 arrays of n: f'', x1, x3, x5, tau_v). */
+void lfi_aero_bl_load(lfi_aero_blk *blk, const double *x, int n, int b);
+/* Their rates out of the block's results into xdot (5 n values). */
+void lfi_aero_bl_store(const lfi_aero_blk *blk, const lfi_aero_blk_out *o, double *xdot, int n,
+                       int b);
+/* The initial states of n strips (attached flow at rest). */
+void lfi_aero_bl_init(int n, double *x);
+/* One strip with its 5 states x (NULL: the quasi-static solution); rates into xdot (5 values,
+ * may be NULL). */
+void lfi_aero_bl_strip_eval(const lfi_aero_consts *k, double c, double dy, const lfi_aero_kin *s,
+                            const double *x, lfi_aero_strip *o, double *xdot);
+/* The static separation curve f_st of the flow angle a (from zero lift), rad. */
+double lfi_aero_bl_fst(const lfi_aero_consts *k, double a);
 
 /* Derived planform: strip centres and chords. Returns LF_OK or LF_EINVAL with a message. */
 lf_status lfi_aero_planform(const lf_wing_def *wd, lf_wing_info *info, double *y, double *c,

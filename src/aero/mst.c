@@ -81,6 +81,7 @@ void lfi_aero_consts_init(lfi_aero_consts *k, const lf_air_def *air, const lf_ms
 {
     k->ext = mst->dynamic_stall ? 1 : 0;
     k->nstate = k->ext && mst->tau1 > 0;
+    lfi_aero_bl_consts(k, mst); /* k->bl = 0 unless beddoes_leishman */
     k->rho = air->density_kg_m3;
     k->nu = air->kinematic_viscosity_m2_s;
     k->ar = ar;
@@ -137,6 +138,10 @@ void lfi_aero_blk_pre(const lfi_aero_consts *k, lfi_aero_blk *b, const double *X
 void lfi_aero_blk_post(const lfi_aero_consts *k, const lfi_aero_blk *b, const double *thetaddot,
                        lfi_aero_blk_out *o)
 {
+    if (k->bl) {
+        lfi_aero_bl_post(k, b, thetaddot, o); /* scalar (bl.c) */
+        return;
+    }
     LFI_AERO_BLK_DISPATCH(lfi_aero_blk_post, k, b, thetaddot, o);
 }
 

@@ -69,11 +69,15 @@ static const lf_param k_wing_rows[] = {
 #undef W_
 
 /* ---- [mst] ---- */
+static const char *const k_dynstall[] = {"off", "on", "beddoes_leishman", NULL};
+
 #define M_ lf_mst_def
 static const lf_param k_mst_rows[] = {
-    LF_P_BOOL("mst", "dynamic_stall", 1, M_, dynamic_stall,
+    LF_P_ENUM("mst", "dynamic_stall", 1, k_dynstall, M_, dynamic_stall,
               "on: the extension (exact flow angles, separation state, finite-AR post-stall, "
-              "valid at U = 0); off: exactly DeLaurier's MST (small angles, static switch)"),
+              "valid at U = 0); off: exactly DeLaurier's MST (small angles, static switch); "
+              "beddoes_leishman: the extension's flow with a Beddoes-Leishman state-space "
+              "dynamic-stall model per strip (5 states, docs/aero.md)"),
     LF_P_DOUBLE("mst", "eta_s", "1", 0.98, 0, 1, M_, eta_s,
                 "leading-edge suction efficiency (0.98: code default of public MST codes, no "
                 "first-hand source)"),
@@ -124,6 +128,35 @@ static const lf_param k_mst_rows[] = {
                   "deep-stall saturation CN = CD90 sin a / (a_ + b_ abs(sin a)) (Lindenburg)"),
     LF_P_DOUBLE("mst", "deep_stall_b", "1", 0.44, 0, 10, M_, deep_stall_b,
                 "deep-stall saturation coefficient b_"),
+    /* Beddoes-Leishman (dynamic_stall = beddoes_leishman); sources in docs/aero.md */
+    LF_P_DOUBLE_F("mst", "bl_tp", "semichords", 1.7, 0, 100, M_, bl_tp, LF_PF_MIN_EXCL,
+                  "BL lag T_p of the leading-edge pressure (1.7: OpenFAST UnsteadyAero default)"),
+    LF_P_DOUBLE_F("mst", "bl_tf", "semichords", 3.0, 0, 100, M_, bl_tf, LF_PF_MIN_EXCL,
+                  "BL lag T_f of the separation point f (3.0: OpenFAST UnsteadyAero default)"),
+    LF_P_DOUBLE_F("mst", "bl_tv", "semichords", 6.0, 0, 100, M_, bl_tv, LF_PF_MIN_EXCL,
+                  "BL decay T_v of the vortex lift (6.0: OpenFAST UnsteadyAero default)"),
+    LF_P_DOUBLE_F("mst", "bl_tvl", "semichords", 11.0, 0, 100, M_, bl_tvl, LF_PF_MIN_EXCL,
+                  "BL vortex travel time T_VL over the chord (11.0: OpenFAST default, range "
+                  "6-13)"),
+    LF_P_DOUBLE_F("mst", "bl_cn1", "1", 0.87, 0, 10, M_, bl_cn1, LF_PF_MIN_EXCL,
+                  "BL vortex onset C_n1: lagged normal force x3 > cn1 (0.87 = 2 pi sin 8 deg, "
+                  "the attached C_n at the default alpha1; no flat-plate value published)"),
+    LF_P_DOUBLE_F("mst", "bl_cn2", "1", 0.87, 0, 10, M_, bl_cn2, LF_PF_MIN_EXCL,
+                  "BL negative-stall onset: x3 < -cn2 (a magnitude; symmetric section: cn1)"),
+    LF_P_DOUBLE_F("mst", "bl_alpha1_rad", "rad", 8 * DEG, 0, LFI_AERO_PI / 2, M_, bl_alpha1_rad,
+                  LF_PF_MIN_EXCL,
+                  "BL break angle alpha1 of f_st (f_st = 0.7 there; 8 deg: thin-plate suggestion "
+                  "of the spec, not verified; NACA 0012 at M 0.035: 15 deg)"),
+    LF_P_DOUBLE_F("mst", "bl_s1_rad", "rad", 2 * DEG, 0, 1, M_, bl_s1_rad, LF_PF_MIN_EXCL,
+                  "BL width S1 of f_st's fall below alpha1 (2 deg: spec suggestion; NACA 0012 "
+                  "3-3.5 deg)"),
+    LF_P_DOUBLE_F("mst", "bl_s2_rad", "rad", 3 * DEG, 0, 1, M_, bl_s2_rad, LF_PF_MIN_EXCL,
+                  "BL width S2 of f_st's fall above alpha1 (3 deg: spec suggestion; NACA 0012 "
+                  "0.7-2.3 deg)"),
+    LF_P_DOUBLE("mst", "bl_xcp", "1", 0.2, 0, 1, M_, bl_xcp,
+                "BL centre-of-pressure travel of the vortex lift, chords (0.2: OpenFAST)"),
+    LF_P_DOUBLE_F("mst", "bl_onset_width", "1", 0.02, 0, 1, M_, bl_onset_width, LF_PF_MIN_EXCL,
+                  "BL width in C_n of the smoothed (logistic) vortex switch (0.02: spec P-B11)"),
 };
 #undef M_
 

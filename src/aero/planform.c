@@ -301,8 +301,16 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
     const struct {
         const char *name;
         int v;
-    } flags[] = {{"mst.dynamic_stall", mst->dynamic_stall},
-                 {"mst.finite_ar_cd90", mst->finite_ar_cd90}};
+    } flags[] = {{"mst.finite_ar_cd90", mst->finite_ar_cd90}};
+    if (mst->dynamic_stall < LF_DYNSTALL_OFF || mst->dynamic_stall > LF_DYNSTALL_BL) {
+        return lf_error_set(err, LF_EINVAL,
+                            "mst.dynamic_stall = %d is not a choice (allowed: 0 (off), 1 (on), 2 "
+                            "(beddoes_leishman))",
+                            mst->dynamic_stall);
+    }
+    if (mst->dynamic_stall == LF_DYNSTALL_BL) {
+        CHECK(lfi_aero_bl_validate(wd, mst, err));
+    }
     for (size_t j = 0; j < sizeof flags / sizeof flags[0]; j++) {
         if (flags[j].v != 0 && flags[j].v != 1) {
             return lf_error_set(err, LF_EINVAL,

@@ -39,7 +39,7 @@ lf_status lf_wing_create(const lf_wing_def *wd, const lf_air_def *air, const lf_
     w->smp = sin(wd->mean_pitch_rad);
     w->cinc = cos(wd->theta_a_rad);
     w->sinc = sin(wd->theta_a_rad);
-    w->info.nstates = w->k.nstate ? w->n : 0;
+    w->info.nstates = w->k.bl ? LF_BL_STATES_PER_STRIP * w->n : w->k.nstate ? w->n : 0;
     w->info.cd90 = w->k.ext ? w->k.cd90 : mst->cd_cf;
     if (wd->flap == LF_FLAP_TABLE) {
         /* real trigonometric interpolant of the n samples beta_j at phases 2 pi j / n */
@@ -73,6 +73,10 @@ int lf_wing_nstates(const lf_wing *w)
 
 void lf_wing_init_states(const lf_wing *w, double *x)
 {
+    if (w->k.bl) {
+        lfi_aero_bl_init(w->n, x);
+        return;
+    }
     for (int i = 0; i < w->info.nstates; i++) {
         x[i] = 1.0;
     }
@@ -285,6 +289,9 @@ static void block_sums(const lf_wing *w, int b, const lfi_aero_blk *blk, const l
             const double d = (o->X0[j] - blk->Xraw[j]) * o->rate[j];
             xdot[b + j] = blk->has_state ? d : 0;
         }
+        if (w->k.bl) {
+            lfi_aero_bl_store(blk, o, xdot, n, b); /* Beddoes-Leishman: the other 4 n states */
+        }
     }
 }
 
@@ -381,6 +388,9 @@ static void prepare_block(const lf_wing *w, const lfi_aero_wing_level *lv, const
         blk->sd[j] = sp;
     }
     lfi_aero_blk_pre(&w->k, blk, x ? x + b : NULL);
+    if (w->k.bl) {
+        lfi_aero_bl_load(blk, x, w->n, b); /* Beddoes-Leishman: the other 4 n states */
+    }
 }
 
 /* The same strips finished at body pitch acceleration qdot and added to the sums. */
