@@ -12,7 +12,8 @@
  *   x1        the finite-span C'(k) lag (B4): alpha_E = AR/(AR+2) ((1 - C1) a + x1)
  *   x3 = Cn'  the lagged ("leading-edge pressure") normal force, lag T_p
  *   x5 = Cnv  the leading-edge vortex lift, fed while the vortex is on, decaying with T_v
- *   tau_v     the vortex clock in semichords (runs while on, relaxes to 0 when off)
+ *   tau_v     the vortex clock in semichords (runs while on and settles at T_VL + 1,
+ *             relaxes to 0 when off)
  *
  * Scalar code (not vectorised): the option costs about twice the extension. */
 #include <math.h>
@@ -169,7 +170,12 @@ void lfi_aero_bl_post(const lfi_aero_consts *k, const lfi_aero_blk *restrict b,
             logistic((x3 - k->bl_cn1) / k->bl_w) + logistic((-x3 - k->bl_cn2) / k->bl_w);
         const double Sv = on * (1 - lfi_aero_smoothstep(tv - k->bl_tvl));
         const double x5d = Sv * Cvd - lam * x5 / k->bl_tv;
-        const double tvd = lam * (on - (1 - on) * tv / k->bl_tv);
+        /* the clock runs at one semichord per semichord until T_VL, then settles at T_VL + 1
+         * (so that a vortex that stays on gives a periodic state), and relaxes to 0 with T_v
+         * when off (re-arming) */
+        const double run = k->bl_tvl + 1 - tv;
+        const double tvd =
+            lam * (on * (run < 0 ? 0 : (run > 1 ? 1 : run)) - (1 - on) * tv / k->bl_tv);
         const double tc = tv < 0 ? 0 : (tv > k->bl_tvl ? k->bl_tvl : tv);
         const double Cmv = -k->bl_xcp * (1 - cos(LFI_AERO_PI * tc / k->bl_tvl)) * x5;
         /* dynamic pressure from the lagged flow, as the extension */
