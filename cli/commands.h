@@ -16,5 +16,6 @@ int cli_cmd_run(int argc, char **argv);
 int cli_cmd_sweep(int argc, char **argv);
 int cli_cmd_optimize(int argc, char **argv);
 int cli_cmd_report(int argc, char **argv);
+int cli_cmd_validate(int argc, char **argv);
 
 #endif

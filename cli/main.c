@@ -32,6 +32,8 @@ static const command k_commands[] = {
      "design optimisation on NLopt: free keys, objective, constraints"},
     {"report", cli_cmd_report,
      "self-contained HTML report with every figure and the paper beside ours"},
+    {"validate", cli_cmd_validate,
+     "published and analytic benchmarks: reference, ours, error, bound, verdict"},
     {"config", cli_cmd_config,
      "print the effective configuration (config dump) or all keys (config keys)"},
 };

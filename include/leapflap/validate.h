@@ -63,6 +63,8 @@ typedef struct lf_wing_model_row {
     lf_status (*scherer_ct)(const struct lf_wing_model_row *row, double theta_max_rad,
                             double psi_rad, double *ct, lf_error *err);
     int dynamic_stall; /**< for the MST rows: lf_mst_def.dynamic_stall */
+    double bound_057;  /**< MAE with C_d0 = 0.057 this model achieves, rounded up */
+    double bound_027;  /**< ... with C_d0 = 0.027 */
 } lf_wing_model_row;
 
 /** The table of wing models scored on Scherer (n rows). */
@@ -77,6 +79,15 @@ LF_API lf_status lf_scherer_mae(const lf_wing_model_row *row, double cd0, double
  *  other constant at the project default): the harness of tests/test_aero_scherer.c. */
 LF_API lf_status lf_scherer_ct_mst(const lf_wing_model_row *row, double theta_max_rad,
                                    double psi_rad, double *ct, lf_error *err);
+
+/** Mean thrust and input-power coefficients (per unit span, ref. 1/2 rho U^2 c and
+ *  1/2 rho U^3 c) of MST's 2-D strip (AR -> infinity, attached, no friction, eta_s = 1)
+ *  plunging h = h0 cos(wt) at reduced frequency k (dynamic_stall 0 or 1). */
+LF_API lf_status lf_validate_garrick_mst(int dynamic_stall, double k, double h0_over_c, double *ct,
+                                         double *cp, lf_error *err);
+
+/** Theodorsen's exact C(k) = F + iG = H1(k) / (H1(k) + i H0(k)), H = Hankel of the 2nd kind. */
+LF_API void lf_theodorsen(double k, double *F, double *G);
 
 #ifdef __cplusplus
 }

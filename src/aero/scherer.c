@@ -163,3 +163,48 @@ lf_status lf_scherer_mae(const lf_wing_model_row *row, double cd0, double *mae, 
     *mae = sum / LF_SCHERER_NPOINTS;
     return LF_OK;
 }
+
+lf_status lf_validate_garrick_mst(int dynamic_stall, double kred, double h0c, double *ct,
+                                  double *cp, lf_error *err)
+{
+    if (!(kred > 0 && kred <= 10) || !(h0c > 0 && h0c <= 1) ||
+        (dynamic_stall != LF_DYNSTALL_OFF && dynamic_stall != LF_DYNSTALL_EXT)) {
+        return lf_error_set(err, LF_EINVAL,
+                            "Garrick plunge: k = %g must be in (0, 10], h0/c = %g in (0, 1], "
+                            "dynamic_stall = %d 0 (off) or 1 (on)",
+                            kred, h0c, dynamic_stall);
+    }
+    /* a plate of chord c plunging h = h0 cos(wt) (down +), attached (stall limits opened), no
+     * friction, eta_s = 1, AR -> infinity (tests/test_aero.c test_garrick) */
+    const lf_air_def a = {1.225, 1.5e-5};
+    lf_mst_def m;
+    lf_mst_default(&m);
+    m.dynamic_stall = dynamic_stall;
+    m.alpha0_rad = 0;
+    m.eta_s = 1;
+    m.cdf_coef = 0;
+    m.cmac = 0;
+    m.stall_max_rad = 1.5;
+    m.stall_min_rad = -1.5;
+    lfi_aero_consts k;
+    lfi_aero_consts_init(&k, &a, &m, 1e9);
+    const double U = 10, c = 0.1, dy = 1, om = 2 * kred * U / c, h0 = h0c * c;
+    const int M = 256;
+    double T = 0, P = 0;
+    for (int j = 0; j < M; j++) {
+        const double t = 2 * LFI_AERO_PI / om * j / M;
+        lfi_aero_kin s = {0};
+        s.U = U;
+        s.omega = om;
+        s.hdot = -h0 * om * sin(om * t);
+        s.hddot = -h0 * om * om * cos(om * t);
+        lfi_aero_strip o;
+        lfi_aero_strip_eval(&k, c, dy, &s, NULL, &o);
+        T += o.dfx / M; /* theta = 0: thrust is the chordwise force */
+        P += o.power / M;
+    }
+    const double q = 0.5 * 1.225 * U * U * c * dy;
+    *ct = T / q;
+    *cp = P / (q * U);
+    return LF_OK;
+}
