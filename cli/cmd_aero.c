@@ -33,7 +33,8 @@ static void usage(FILE *out)
         "           chord_table_m (m), strips (1), flap (sine|table), amplitude_rad (rad),\n"
         "           frequency_hz (Hz), mean_dihedral_rad (rad), flap_table_rad (rad),\n"
         "           theta_a_rad (rad), mean_pitch_rad (rad), twist_rad_per_m (rad/m)\n"
-        "  [mst]    dynamic_stall (on|off), eta_s, alpha0_rad (rad), stall_max_rad (rad),\n"
+        "  [mst]    dynamic_stall (on|off|beddoes_leishman), eta_s, alpha0_rad (rad), "
+        "stall_max_rad (rad),\n"
         "           stall_min_rad (rad), cd_cf, cmac, tau1 and tau2 (chords c/V), ...\n"
         "  [flight] speed_m_s (m/s)     [sim] cycles, steps_per_cycle\n"
         "(`leapflap config keys` lists every key with unit, default and range.)\n\n"
@@ -243,8 +244,11 @@ int cli_cmd_aero(int argc, char **argv)
              "U = %g m/s, f = %g Hz, amplitude %.4g deg, theta_a %.4g deg, dynamic_stall %s, "
              "%d cycles x %d steps",
              c->speed_m_s, m.wing.frequency_hz, m.wing.amplitude_rad * DEG,
-             m.wing.theta_a_rad * DEG, m.mst.dynamic_stall ? "on" : "off", c->cycles,
-             c->steps_per_cycle);
+             m.wing.theta_a_rad * DEG,
+             m.mst.dynamic_stall == LF_DYNSTALL_BL ? "beddoes_leishman"
+             : m.mst.dynamic_stall                 ? "on"
+                                                   : "off",
+             c->cycles, c->steps_per_cycle);
     const int n = lf_aero_run_samples(c), N = info.strips;
     /* the series is held in memory: refuse one that would not fit in 1 GiB */
     const double bytes = (double)n * (7.0 + 2.0 * N * LF_STRIP_NCOMP + N) * sizeof(double);
