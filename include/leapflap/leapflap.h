@@ -13,5 +13,6 @@
 #include "leapflap/optim.h"
 #include "leapflap/repro.h"
 #include "leapflap/sweep.h"
+#include "leapflap/validate.h"
 #include "leapflap/version.h"
 #endif

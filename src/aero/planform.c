@@ -222,6 +222,9 @@ lf_status lf_wing_validate(const lf_wing_def *wd, const lf_air_def *air, const l
     lf_wing_info info;
     double y[LF_WING_MAX_STRIPS], c[LF_WING_MAX_STRIPS];
     CHECK(lfi_aero_planform(wd, &info, y, c, err));
+    if (mst->dynamic_stall == LF_DYNSTALL_BL) {
+        CHECK(lfi_aero_bl_validate(wd, mst, err));
+    }
     if (wd->flap == LF_FLAP_TABLE && wd->nflap < 2) {
         return lf_error_set(err, LF_EINVAL,
                             "wing.flap_table_rad has %d entries: flap = table needs 2 to %d "
