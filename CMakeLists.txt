@@ -87,7 +87,7 @@ target_include_directories(leapflap_obj PUBLIC
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(leapflap_obj PRIVATE LEAPFLAP_BUILD)
 target_compile_options(leapflap_obj PRIVATE ${LF_WARN} -fvisibility=hidden)
-target_link_libraries(leapflap_obj PUBLIC PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT
+target_link_libraries(leapflap_obj PUBLIC PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT PkgConfig::CJSON
   SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
 
 add_library(leapflap SHARED $<TARGET_OBJECTS:leapflap_obj>)
@@ -97,7 +97,7 @@ foreach(t leapflap leapflap_static)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(${t} PRIVATE PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT
+  target_link_libraries(${t} PRIVATE PkgConfig::GSL PkgConfig::INIH PkgConfig::NLOPT PkgConfig::CJSON
     SUNDIALS::cvode SUNDIALS::nvecserial OpenMP::OpenMP_C ${M_LIB})
 endforeach()
 set_target_properties(leapflap PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME leapflap)
@@ -170,6 +170,9 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+# ---- front ends: Python (python/, docs/python.md), Octave/MATLAB (octave/, docs/octave.md)
+add_subdirectory(python)
+add_subdirectory(octave)
 add_subdirectory(bench)
 if(LEAPFLAP_FUZZ)
   add_subdirectory(fuzz)

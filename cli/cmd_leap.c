@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "json.h"
+#include "leapflap/embed.h"
 #include "leapflap/leap.h"
 #include "leapflap/model.h"
 #include "outfile.h"
@@ -290,74 +291,16 @@ static int figures(const cli_opts *o, const lf_leap_chain *c, const lf_leap_samp
 
 /* ---- JSON and text -------------------------------------------------------------------------- */
 
-static void num_or_null(cli_json *j, const char *key, int ok, double v)
+/* The result's members come from the library (lf_leap_result_json), so that the Python and
+ * Octave front ends print the same keys and numbers. 0 on success. */
+static int json_result(cli_json *j, const lf_leap_result *r, const lf_spring_def *sp)
 {
-    if (ok) {
-        cli_json_num(j, key, v);
-    } else {
-        cli_json_null(j, key);
-    }
-}
-
-static void json_result(cli_json *j, const lf_leap_result *r, const lf_spring_def *sp)
-{
-    int ok = r->lifted_off;
-    cli_json_bool(j, "lifted_off", r->lifted_off);
-    cli_json_str(j, "reason", r->reason);
-    cli_json_str(j, "liftoff_cause",
-                 r->cause == LF_LIFTOFF_NORMAL ? "normal_force_zero"
-                 : r->cause == LF_LIFTOFF_STOP ? "stop"
-                                               : "none");
-    num_or_null(j, "liftoff_time_s", ok, r->t_s);
-    num_or_null(j, "liftoff_speed_m_s", ok, r->liftoff_speed_m_s);
-    num_or_null(j, "liftoff_angle_deg", ok, r->liftoff_angle_rad / DEG);
-    cli_json_num(j, "stance_time_s", r->stance_time_s);
-    cli_json_num(j, "peak_grf_N", r->peak_grf_N);
-    cli_json_num(j, "peak_grf_bw", r->peak_grf_bw);
-    double bw = r->mass_kg * LF_G0; /* one vehicle weight, N */
-    cli_json_num(j, "peak_grf_tangential_bw", bw > 0.0 ? r->peak_tangential_N / bw : 0.0);
-    cli_json_num(j, "peak_grf_resultant_bw", bw > 0.0 ? r->peak_resultant_N / bw : 0.0);
-    cli_json_num(j, "spring_energy_J", ok ? r->spring_energy_J : 0.0);
-    cli_json_num(j, "spring_energy_stored_J", r->spring_initial_J);
-    num_or_null(j, "kinetic_energy_liftoff_J", ok, r->kinetic_liftoff_J);
-    num_or_null(j, "energy_efficiency", ok, r->energy_efficiency);
-    num_or_null(j, "lock_loss_J", ok, r->lock_loss_J);
-    cli_json_num(j, "damping_loss_J", r->damping_loss_J);
-    cli_json_num(j, "peak_speed_m_s", r->peak_speed_m_s);
-    cli_json_num(j, "peak_kinetic_energy_J", r->peak_kinetic_J);
-    num_or_null(j, "body_speed_liftoff_m_s", ok, r->body_speed_m_s);
-    num_or_null(j, "apex_height_m", ok && r->apex_reached, r->apex_height_m);
-    num_or_null(j, "apex_time_s", ok && r->apex_reached, r->apex_time_s);
-    num_or_null(j, "range_m", ok, r->range_m);
-    cli_json_bool(j, "touched_down", r->touched_down);
-    num_or_null(j, "touchdown_time_s", r->touched_down, r->touchdown_time_s);
-    cli_json_num(j, "stop_deg", r->stop_rad / DEG);
-    cli_json_bool(j, "stop_moved", r->stop_moved);
-    cli_json_str(j, "note", r->note);
-    cli_json_bool(j, "slipped", r->slipped);
-    num_or_null(j, "slip_time_s", r->slipped, r->slip_time_s);
-    cli_json_num(j, "max_friction_ratio", r->max_friction_ratio);
-    cli_json_bool(j, "heel_lifted", r->heel_lifted);
-    cli_json_num(j, "stiffness_Nm_per_radian", sp->stiffness_Nm_per_radian);
-    cli_json *l = cli_json_child(j, "liftoff_state");
-    num_or_null(l, "t_s", ok, r->t_s);
-    num_or_null(l, "x_m", ok, r->x_m);
-    num_or_null(l, "z_m", ok, r->z_m);
-    num_or_null(l, "vx_m_s", ok, r->vx_m_s);
-    num_or_null(l, "vz_m_s", ok, r->vz_m_s);
-    num_or_null(l, "pitch_deg", ok, r->pitch_rad / DEG);
-    num_or_null(l, "pitch_rate_rad_s", ok, r->q_rad_s);
-    cli_json_num(l, "mass_kg", r->mass_kg);
-    cli_json_num(l, "inertia_kg_m2", r->inertia_kg_m2);
-    num_or_null(l, "crank_deg", ok, r->crank_rad / DEG);
-    /* the moving chain just before the lock; the lock keeps these momenta */
-    num_or_null(l, "body_pitch_rate_before_lock_rad_s", ok, r->body_q_rad_s);
-    num_or_null(l, "momentum_x_N_s", ok, r->momentum_x_N_s);
-    num_or_null(l, "momentum_z_N_s", ok, r->momentum_z_N_s);
-    num_or_null(l, "angular_momentum_kg_m2_s", ok, r->angular_momentum_kg_m2_s);
-    num_or_null(l, "kinetic_before_lock_J", ok, r->kinetic_prelock_J);
-    num_or_null(j, "liftoff_pitch_rate_rad_s", ok, r->q_rad_s);
-    num_or_null(j, "liftoff_angular_momentum_kg_m2_s", ok, r->angular_momentum_kg_m2_s);
+    char *text = NULL;
+    lf_error err;
+    lf_error_clear(&err);
+    int rc = lf_leap_result_json(r, sp, &text, &err) == LF_OK ? cli_json_merge_text(j, text) : -1;
+    lf_free(text);
+    return rc;
 }
 
 static void print_result(const lf_leap_result *r)
@@ -513,7 +456,10 @@ int cli_cmd_leap(int argc, char **argv)
             rc = CLI_EXIT_FAIL;
         }
     }
-    json_result(j, &res, &m.spring);
+    if (json_result(j, &res, &m.spring) != 0) {
+        cli_error(o.cmd, "out of memory for the JSON result");
+        rc = CLI_EXIT_FAIL;
+    }
     if (o.json) {
         cli_json_print(j, stdout);
     } else {

@@ -222,3 +222,21 @@ void cli_json_leaves(const cli_json *j,
         leaves((const cJSON *)j, path, 0, sizeof path, fn, user);
     }
 }
+
+int cli_json_merge_text(cli_json *obj, const char *text)
+{
+    cJSON *src = text ? cJSON_Parse(text) : NULL;
+    if (!cJSON_IsObject(src)) {
+        cJSON_Delete(src);
+        return -1;
+    }
+    while (src->child) {
+        cJSON *item = cJSON_DetachItemViaPointer(src, src->child);
+        char *key = item->string;
+        item->string = NULL;
+        cJSON_AddItemToObject(C(obj), key, item);
+        cJSON_free(key);
+    }
+    cJSON_Delete(src);
+    return 0;
+}

@@ -22,6 +22,9 @@ void cli_json_push_num(cli_json *arr, double v); /* append to an array */
 void cli_json_push_str(cli_json *arr, const char *s);
 cli_json *cli_json_push_object(cli_json *arr); /* append a new object */
 cli_json *cli_json_push_array(cli_json *arr);  /* append a new array */
+/* Append every member of the JSON object @p text (a library builder's output, e.g.
+ * lf_leap_result_json) to @p obj, in order. 0 on success, -1 if @p text is not an object. */
+int cli_json_merge_text(cli_json *obj, const char *text);
 /* Print formatted JSON plus a newline. 0 on success. */
 int cli_json_print(const cli_json *j, FILE *out);
 /* Malloc'd compact text (caller frees with free()). */

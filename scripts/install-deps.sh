@@ -12,7 +12,8 @@ pkgs=(
   libopenmpi-dev openmpi-bin
   libmujoco-dev
   clang libclang-rt-14-dev libomp-dev clang-format
-  python3 python3-numpy
+  python3 python3-numpy python3-cffi python3-pytest python3-matplotlib
+  octave liboctave-dev
 )
 if [ "${1:-}" = "--with-browser" ] || [ "${LEAPFLAP_WITH_BROWSER:-0}" = 1 ]; then
   pkgs+=(chromium)

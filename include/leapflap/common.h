@@ -16,9 +16,9 @@
  * pointer arguments. Unless a function's comment says that a pointer may be
  * NULL (the ::lf_error record always may), passing NULL, or a pointer to too
  * little storage, is a programming error, as in the C library. GSL's error
- * handler is the embedding program's: call gsl_set_error_handler_off() once
+ * handler is the embedding program's: call lf_init() (embed.h) once
  * for the two unpredictable GSL failures to come back as LF_ESOLVER
- * (docs/numerics.md).
+ * (docs/numerics.md); the host program need not include GSL.
  */
 #ifndef LEAPFLAP_COMMON_H
 #define LEAPFLAP_COMMON_H
@@ -101,7 +101,8 @@ LF_API const char *lf_version(void);
  *  beforehand (an allocation failure inside the nonsymmetric eigensolver, a
  *  QR iteration that does not converge) come back as LF_ENOMEM / LF_ESOLVER
  *  instead of calling abort(). Not thread-safe (it changes a global of GSL);
- *  the library itself never calls it. Cannot fail. */
+ *  the library itself never calls it. Cannot fail. The same as lf_init()
+ *  (include/leapflap/embed.h), which a host program calls; kept for the CLI. */
 LF_API void lf_linalg_cli_init(void);
 
 /** Standard gravity used throughout unless a stage says otherwise, m/s^2. */

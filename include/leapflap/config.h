@@ -139,6 +139,12 @@ LF_API lf_status lf_config_get(const lf_config *cfg, const char *section, const 
  */
 LF_API lf_status lf_config_dump(const lf_config *cfg, FILE *out);
 
+/** ::lf_config_dump into memory: the same bytes, NUL-terminated, in *text (the caller's,
+ *  freed with ::lf_free; NULL on error) and their count in *len (@p len may be NULL).
+ *  The statuses of ::lf_config_dump, or LF_ENOMEM; @p err says which. Thread-safe on
+ *  distinct or unmodified configurations. */
+LF_API lf_status lf_config_dump_buf(const lf_config *cfg, char **text, size_t *len, lf_error *err);
+
 /**
  * Format the value of one row into @p buf (as it would appear in INI), truncated to
  * @p n - 1 characters and NUL-terminated. With @p buf NULL or @p n 0 nothing is written.

@@ -6,6 +6,7 @@
 #include "leapflap/aero.h"
 #include "leapflap/common.h"
 #include "leapflap/config.h"
+#include "leapflap/embed.h"
 #include "leapflap/flight.h"
 #include "leapflap/leap.h"
 #include "leapflap/linkage.h"

@@ -189,6 +189,16 @@ LF_API lf_status lf_sweep_write_header(const lf_sweep *s, const lf_case_eval *ev
 LF_API lf_status lf_sweep_write_row(const lf_sweep *s, const lf_case_eval *ev, long i,
                                     const lf_case_result *res, const double *metrics, FILE *out);
 
+/** ::lf_sweep_write_header and ::lf_sweep_write_row into memory: the same bytes,
+ *  NUL-terminated, in *text (the caller's, freed with ::lf_free; NULL on error), their
+ *  count in *len (may be NULL). Their statuses, or LF_ENOMEM. Thread-safe (the sweep
+ *  is only read). */
+LF_API lf_status lf_sweep_write_header_buf(const lf_sweep *s, const lf_case_eval *ev, char **text,
+                                           size_t *len, lf_error *err);
+LF_API lf_status lf_sweep_write_row_buf(const lf_sweep *s, const lf_case_eval *ev, long i,
+                                        const lf_case_result *res, const double *metrics,
+                                        char **text, size_t *len, lf_error *err);
+
 /** Shortest "%.Ng" text of @p v that reads back to the same double, truncated to @p n - 1
  *  characters and NUL-terminated; with @p buf NULL or @p n 0 nothing is written. */
 LF_API void lf_format_double(double v, char *buf, size_t n);

@@ -5,6 +5,8 @@
  * checked first and returned as an lf_status. */
 #include "numeric/linalg.h"
 
+#include "leapflap/embed.h"
+
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
@@ -229,5 +231,5 @@ lf_status lfi_num_eig_nonsym(int n, const double *A_rowmajor, double *re, double
 
 void lf_linalg_cli_init(void)
 {
-    gsl_set_error_handler_off();
+    lf_init(); /* the one mechanism (include/leapflap/embed.h) */
 }

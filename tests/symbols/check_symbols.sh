@@ -9,7 +9,7 @@
 set -u
 nm=$1 cc=$2 inc=$3 geninc=$4 static=$5 shared=$6
 shift 6
-stages='aero|cfg|ctrl|flight|leap|link|model|num|ode|optim|repro|sweep'
+stages='aero|cfg|ctrl|flight|leap|link|api|model|num|ode|optim|repro|sweep'
 fail=0
 bad() { echo "symbol policy: $*" >&2; fail=1; }
 
