@@ -23,6 +23,11 @@
  * Thread safety: an lf_wing is read-only after lf_wing_create; any number of
  * threads may call lf_wing_eval on the same wing. Nothing here prints, exits
  * or keeps global state.
+ *
+ * Ownership: an lf_wing is the caller's from lf_wing_create to lf_wing_free;
+ * lf_wing_get_def and lf_wing_get_mst point into it; lf_strip_comp_name returns a
+ * static string; every other output is the caller's storage. Functions other than
+ * lf_wing_create/lf_wing_free are thread-safe on distinct outputs.
  */
 #ifndef LEAPFLAP_AERO_H
 #define LEAPFLAP_AERO_H

@@ -19,6 +19,10 @@
  * handler is the embedding program's: call lf_init() (embed.h) once
  * for the two unpredictable GSL failures to come back as LF_ESOLVER
  * (docs/numerics.md); the host program need not include GSL.
+ *
+ * Ownership and thread safety: lf_error_set and lf_error_clear write only the
+ * record they are given; lf_status_name and lf_version return static strings
+ * (never freed). All are thread-safe, except lf_linalg_cli_init (see there).
  */
 #ifndef LEAPFLAP_COMMON_H
 #define LEAPFLAP_COMMON_H

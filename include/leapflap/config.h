@@ -13,6 +13,14 @@
  * in other units the parser also accepts converted spellings, converted once
  * at the boundary: `_deg` for `_rad`, `_mm` for `_m`, `_deg_per_m` for
  * `_rad_per_m`, `_deg_s` for `_rad_s`, `_g` for `_kg`.
+ *
+ * Ownership and thread safety: an lf_config owns nothing (it points at the
+ * caller's structs and the static tables; nothing to free); lf_config_find returns
+ * a pointer into a static table. Functions that change a configuration or its bound
+ * structs (bind, load, set, apply, lf_param_defaults) need that configuration to
+ * themselves; the readers (find, get, dump, dump_buf, lf_param_format,
+ * lf_parse_decimal) are thread-safe on a configuration no thread is changing.
+ * Only lf_config_dump_buf allocates: its text is the caller's (lf_free).
  */
 #ifndef LEAPFLAP_CONFIG_H
 #define LEAPFLAP_CONFIG_H

@@ -11,6 +11,10 @@
  *
  * With enabled = off (the default) nothing of this runs and every flight is the one without
  * a controller, bit for bit. Nothing here prints, exits or keeps global state.
+ *
+ * Ownership and thread safety: every function works in the caller's structs and
+ * allocates nothing that outlives the call; calls are thread-safe on distinct
+ * output arguments (inputs are read only).
  */
 #ifndef LEAPFLAP_CONTROL_H
 #define LEAPFLAP_CONTROL_H

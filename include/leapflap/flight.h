@@ -14,6 +14,10 @@
  *
  * Nothing here prints, exits or keeps global state; every call owns its
  * integrators and wing objects, so cases may run in parallel threads.
+ *
+ * Ownership and thread safety: results and sample arrays are the caller's
+ * storage (nothing returned needs freeing; the name functions return static
+ * strings); calls are thread-safe on distinct output arguments.
  */
 #ifndef LEAPFLAP_FLIGHT_H
 #define LEAPFLAP_FLIGHT_H

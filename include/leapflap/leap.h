@@ -27,6 +27,10 @@
  *
  * Nothing here prints, exits or keeps global state: every call owns its
  * integrator, so leaps may run in parallel threads.
+ *
+ * Ownership and thread safety: results, chains and sample arrays are the
+ * caller's storage (nothing returned needs freeing; lf_spring_joint_name returns
+ * a static string); calls are thread-safe on distinct output arguments.
  */
 #ifndef LEAPFLAP_LEAP_H
 #define LEAPFLAP_LEAP_H

@@ -26,6 +26,9 @@
  * Nothing here prints or keeps global state. Only lf_fgen_synth allocates:
  * working storage for its pairs, freed before it returns (LF_ENOMEM if that
  * fails); everything else works in the caller's structs.
+ *
+ * Ownership and thread safety: nothing returned needs freeing; every function
+ * is thread-safe on distinct output arguments (inputs are read only).
  */
 #ifndef LEAPFLAP_LINKAGE_H
 #define LEAPFLAP_LINKAGE_H

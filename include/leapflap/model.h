@@ -10,6 +10,11 @@
  *
  * Each stage adds its member below and one row to the section table in
  * src/model/model.c.
+ *
+ * Ownership and thread safety: @p m and @p cfg are the caller's (no allocation;
+ * cfg points into m, so m must not move while cfg is used); thread-safe on
+ * distinct models. An embedding program may prefer the opaque lf_session
+ * (embed.h), which keeps the pair on the heap.
  */
 #ifndef LEAPFLAP_MODEL_H
 #define LEAPFLAP_MODEL_H

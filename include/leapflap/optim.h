@@ -37,6 +37,10 @@
  * evaluator the result, every start's evaluations and their count are the same
  * bits whatever the number of threads. Stopping is by evaluation count and
  * tolerances only, never by time.
+ *
+ * Ownership and thread safety: results are the caller's storage (nothing
+ * returned needs freeing; lf_opt_algorithm_name returns a static string); the
+ * drivers start their own threads and are thread-safe on distinct results.
  */
 #ifndef LEAPFLAP_OPTIM_H
 #define LEAPFLAP_OPTIM_H

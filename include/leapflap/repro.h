@@ -9,6 +9,11 @@
  *
  * Nothing here prints, exits or keeps global state; the functions are
  * thread-safe on distinct arguments (the model is read only).
+ *
+ * Ownership: what a function fills (ballistic, case, table, wing records) owns
+ * heap memory released by its own _free function (lf_repro_ballistic_free,
+ * lf_repro_case_free, lf_repro_table_free, lf_repro_wing_free), whatever the
+ * status; the name and number-format functions return static or caller storage.
  */
 #ifndef LEAPFLAP_REPRO_H
 #define LEAPFLAP_REPRO_H

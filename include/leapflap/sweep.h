@@ -23,7 +23,15 @@
  * the number of threads or processes that compute it. The CLI
  * (`leapflap sweep`) adds resumable chunk files, MPI and maps on top.
  *
- * The library never prints: rows are written to a caller's FILE.
+ * The library never prints: rows are written to a caller's FILE, or with the
+ * _buf variants into memory.
+ *
+ * Ownership and thread safety: an lf_sweep is the caller's from lf_sweep_create
+ * to lf_sweep_free; lf_sweep_axis_name points into it; lf_sweep_definition's text
+ * and the _buf writers' text are the caller's (lf_free). Building a sweep (add_vary,
+ * set_lhs, prepare) needs it to one thread; after lf_sweep_prepare it is read only
+ * and every other function is thread-safe on it (lf_sweep_run starts its own
+ * OpenMP threads).
  */
 #ifndef LEAPFLAP_SWEEP_H
 #define LEAPFLAP_SWEEP_H
@@ -148,8 +156,8 @@ LF_API lf_status lf_sweep_case_model(const lf_sweep *s, long i, lf_model *m, lf_
 LF_API uint64_t lf_sweep_hash(const lf_sweep *s, const lf_case_eval *ev);
 
 /**
- * The canonical definition text the hash is computed from, malloc'd (caller
- * frees); NULL if out of memory.
+ * The canonical definition text the hash is computed from, malloc'd (the
+ * caller's: lf_free or free); NULL if out of memory.
  */
 LF_API char *lf_sweep_definition(const lf_sweep *s, const lf_case_eval *ev);
 
