@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
-/* The only file that includes cJSON. cli_json is a cJSON node. */
+/* The only file of the CLI that includes cJSON (the library's JSON producers are in src/api).
+ * cli_json is a cJSON node. */
 #include "json.h"
 
 #include <cjson/cJSON.h>

@@ -4,6 +4,11 @@
 # and cJSON; the .m wrappers are copied beside it.
 find_program(LEAPFLAP_MKOCTFILE mkoctfile)
 find_program(LEAPFLAP_OCTAVE_CLI octave-cli)
+if(LEAPFLAP_SANITIZE)
+  # an ASan libleapflap cannot be loaded into an Octave built without ASan
+  message(STATUS "leapflap: Octave MEX gateway skipped in the sanitizer build")
+  return()
+endif()
 if(NOT LEAPFLAP_MKOCTFILE OR NOT LEAPFLAP_OCTAVE_CLI)
   message(STATUS "leapflap: Octave MEX gateway skipped (no mkoctfile / octave-cli)")
   return()

@@ -10,9 +10,9 @@
  * Two GSL error paths cannot be checked beforehand: an allocation failure
  * inside gsl_eigen_nonsymm_alloc and a QR iteration that does not converge on
  * a finite matrix (eigenvalues, SVD). The CLI turns GSL's handler off once at
- * start-up (lf_linalg_cli_init, include/leapflap/common.h), so there those come back as LF_ENOMEM /
- * LF_ESOLVER too. All functions are thread-safe and leave their inputs
- * untouched. Matrices are row-major, n x n (or m x n) doubles. */
+ * start-up (lf_linalg_cli_init / lf_init, include/leapflap/embed.h), so there those come back as
+ * LF_ENOMEM / LF_ESOLVER too. All functions are thread-safe and leave their inputs untouched.
+ * Matrices are row-major, n x n (or m x n) doubles. */
 #ifndef LF_NUMERIC_LINALG_H
 #define LF_NUMERIC_LINALG_H
 
