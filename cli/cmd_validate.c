@@ -28,9 +28,9 @@ static void usage(FILE *out)
             "Exit codes: 0 every case passed or was skipped, 1 a case failed, 2 usage error.\n");
 }
 
-static const char *verdict_name(lf_verdict v)
+static const char *verdict_name(lf_validate_verdict v)
 {
-    return v == LF_VERDICT_PASS ? "PASS" : v == LF_VERDICT_FAIL ? "FAIL" : "SKIP";
+    return v == LF_VALIDATE_PASS ? "PASS" : v == LF_VALIDATE_FAIL ? "FAIL" : "SKIP";
 }
 
 static void print_table(const lf_validate_report *r)

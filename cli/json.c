@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
-/* The only file that includes cJSON. cli_json is a cJSON node. */
+/* The only file of the CLI that includes cJSON (the library's JSON producers are in src/api).
+ * cli_json is a cJSON node. */
 #include "json.h"
 
 #include <cjson/cJSON.h>
@@ -221,4 +222,22 @@ void cli_json_leaves(const cli_json *j,
     if (cJSON_IsObject((const cJSON *)j)) {
         leaves((const cJSON *)j, path, 0, sizeof path, fn, user);
     }
+}
+
+int cli_json_merge_text(cli_json *obj, const char *text)
+{
+    cJSON *src = text ? cJSON_Parse(text) : NULL;
+    if (!cJSON_IsObject(src)) {
+        cJSON_Delete(src);
+        return -1;
+    }
+    while (src->child) {
+        cJSON *item = cJSON_DetachItemViaPointer(src, src->child);
+        char *key = item->string;
+        item->string = NULL;
+        cJSON_AddItemToObject(C(obj), key, item);
+        cJSON_free(key);
+    }
+    cJSON_Delete(src);
+    return 0;
 }

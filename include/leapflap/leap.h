@@ -27,6 +27,10 @@
  *
  * Nothing here prints, exits or keeps global state: every call owns its
  * integrator, so leaps may run in parallel threads.
+ *
+ * Ownership and thread safety: results, chains and sample arrays are the
+ * caller's storage (nothing returned needs freeing; lf_spring_joint_name returns
+ * a static string); calls are thread-safe on distinct output arguments.
  */
 #ifndef LEAPFLAP_LEAP_H
 #define LEAPFLAP_LEAP_H
@@ -383,6 +387,7 @@ typedef struct lf_leap_result {
     double slip_time_s;             /**< first instant of slip (-1: none) */
     double max_friction_ratio;      /**< max |F_t| / N in the stance */
     /* the sliding foot (slip = coulomb; all 0 with slip = off) */
+    int slip_model;         /**< ::lf_slip_model the leap ran with */
     double slip_distance_m; /**< foot displacement along the ground at lift-off (forward +) */
     double slip_duration_s; /**< time the foot spent sliding */
     int slip_phases;        /**< number of slide intervals */

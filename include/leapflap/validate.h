@@ -15,11 +15,11 @@ extern "C" {
 #endif
 
 /** Verdict of one case. */
-typedef enum lf_verdict {
-    LF_VERDICT_PASS = 0, /**< error <= bound */
-    LF_VERDICT_FAIL = 1, /**< error > bound, or the computation failed */
-    LF_VERDICT_SKIP = 2  /**< not run here (e.g. the needed library is not built in) */
-} lf_verdict;
+typedef enum lf_validate_verdict {
+    LF_VALIDATE_PASS = 0, /**< error <= bound */
+    LF_VALIDATE_FAIL = 1, /**< error > bound, or the computation failed */
+    LF_VALIDATE_SKIP = 2  /**< not run here (e.g. the needed library is not built in) */
+} lf_validate_verdict;
 
 /** One benchmark. error = |ours - reference| (relative: divided by |reference|). */
 typedef struct lf_validate_case {
@@ -32,7 +32,7 @@ typedef struct lf_validate_case {
     double error;     /**< |ours - reference|, relative if relative */
     double bound;     /**< what the model achieves, rounded up: a regression bound */
     int relative;     /**< 1: error and bound relative to |reference| */
-    lf_verdict verdict;
+    lf_validate_verdict verdict;
     char note[200]; /**< why skipped or failed, or a remark; may be empty */
 } lf_validate_case;
 

@@ -779,6 +779,7 @@ lf_status lf_leap_run(const lf_leg_def *leg, const lf_body_def *body, const lf_s
     x.o = o;
     x.toe_mode = leap->foot_mode == LF_FOOT_TOE;
     x.slip = c.slip == LF_SLIP_COULOMB;
+    r->slip_model = c.slip;
     x.slip_dir = 1;
     x.heel_dir = lfi_leap_heel_lift_dir(&c);
     x.drag_k = 0.5 * leap->air_density_kg_m3 * body->drag_area_m2;

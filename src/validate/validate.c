@@ -71,7 +71,7 @@ static lf_validate_case *add(lf_validate_report *r, const char *id, const char *
     c->relative = relative;
     c->bound = bound;
     c->error = relative ? fabs(ours - ref) / fabs(ref) : fabs(ours - ref);
-    c->verdict = c->error <= bound ? LF_VERDICT_PASS : LF_VERDICT_FAIL;
+    c->verdict = c->error <= bound ? LF_VALIDATE_PASS : LF_VALIDATE_FAIL;
     return c;
 }
 
@@ -80,7 +80,7 @@ static void add_failed(lf_validate_report *r, const char *id, const char *group,
 {
     lf_validate_case *c = add(r, id, group, "1", NAN, NAN, 0, 0, what, e->msg);
     if (c) {
-        c->verdict = LF_VERDICT_FAIL;
+        c->verdict = LF_VALIDATE_FAIL;
     }
 }
 
@@ -297,12 +297,12 @@ lf_status lf_validate_run(lf_validate_report *rep, lf_error *err)
             "not in the library (MuJoCo is linked only into tests/test_mjcf): run ctest -R "
             "test_mjcf where libmujoco-dev is installed");
     if (c) {
-        c->verdict = LF_VERDICT_SKIP;
+        c->verdict = LF_VALIDATE_SKIP;
     }
     for (int i = 0; i < rep->n; i++) {
-        rep->npass += rep->c[i].verdict == LF_VERDICT_PASS;
-        rep->nfail += rep->c[i].verdict == LF_VERDICT_FAIL;
-        rep->nskip += rep->c[i].verdict == LF_VERDICT_SKIP;
+        rep->npass += rep->c[i].verdict == LF_VALIDATE_PASS;
+        rep->nfail += rep->c[i].verdict == LF_VALIDATE_FAIL;
+        rep->nskip += rep->c[i].verdict == LF_VALIDATE_SKIP;
     }
     return LF_OK;
 }
