@@ -75,6 +75,12 @@ typedef struct lf_control_def {
     double launch_frequency_hz; /**< motor command from the drive's start to engagement; 0: trim */
     double launch_elevator_rad; /**< elevator deflection held until engagement, from the trim's */
     double engage_delay_s;      /**< loops engage this long after the flight's start */
+    /* capture mode between the launch and the loops (capture = on) */
+    int capture;                  /**< 1: hold a pitch attitude at full frequency first */
+    double capture_pitch_rad;     /**< pitch held, relative to the trimmed orbit's */
+    double capture_frequency_hz;  /**< motor command in the capture; 0: frequency_max_hz */
+    double capture_speed_tol_m_s; /**< the loops engage when |V - V*| is within this ... */
+    double capture_climb_tol_m_s; /**< ... and the climb rate within this of 0 */
     /* start on the trimmed orbit ([flight] start = given) */
     int start_on_trim;        /**< 1: body, wing and actuator states of the [trim] orbit */
     double perturb_speed_m_s; /**< ... with the airspeed raised by this */

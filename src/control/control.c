@@ -773,6 +773,37 @@ static void bumpless(lfi_ctrl *k, const double ym[5], const double u_act[2])
     }
 }
 
+/* One step of the capture mode (capture = on): returns 1 when the airspeed is within
+ * capture_speed_tol_m_s of the orbit's and the climb rate within capture_climb_tol_m_s of 0
+ * (the loops engage now); otherwise the commands: the elevator holds the pitch
+ * theta* + capture_pitch_rad with the law's own pitch and rate gains,
+ *     de = de* - K_e,theta (theta - theta* - capture_pitch) - K_e,q (q - q*),
+ * and the motor runs at capture_frequency_hz (0: frequency_max_hz) under the power cap. */
+static int capture_step(lfi_ctrl *k, const double *y, const double ym[5], double fcap_hz,
+                        double cmd[2], int *flags)
+{
+    const lf_control_def *cd = k->cd;
+    const lf_control_design *d = &k->d;
+    double V = hypot(ym[0], ym[1]);
+    double th = y[LFI_FLIGHT_TH];
+    double climb = y[LFI_FLIGHT_U] * sin(th) - y[LFI_FLIGHT_W] * cos(th);
+    if (fabs(V - d->speed_ref_m_s) <= cd->capture_speed_tol_m_s &&
+        fabs(climb) <= cd->capture_climb_tol_m_s) {
+        return 1;
+    }
+    double v = d->elevator_trim_rad -
+               d->K[0 * NX + 3] * (ym[3] - d->x0[3] - cd->capture_pitch_rad) -
+               d->K[0 * NX + 2] * (ym[2] - d->x0[2]);
+    double e = fmin(fmax(v, cd->elevator_min_rad), cd->elevator_max_rad);
+    double fwant = cd->capture_frequency_hz > 0 ? cd->capture_frequency_hz : cd->frequency_max_hz;
+    double cap = fmin(cd->frequency_max_hz, fcap_hz);
+    double f = fmin(fwant, cap);
+    *flags = (e != v ? 1 : 0) | (fwant >= cap ? (cd->frequency_max_hz <= fcap_hz ? 2 : 4) : 0);
+    cmd[0] = e;
+    cmd[1] = f;
+    return 0;
+}
+
 static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y, int event,
                        double cycle_s)
 {
@@ -801,8 +832,28 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
     int law_now = k->engaged && (event == LFI_FLIGHT_CTRL_CYCLE ||
                                  (event == LFI_FLIGHT_CTRL_TIMER && t >= k->watchdog_t_s - 1e-12));
     double ym[5];
-    if (!k->engaged && t >= k->engage_t_s - 1e-12) {
+    int engage_now = !k->engaged && t >= k->engage_t_s - 1e-12;
+    if (engage_now && cd->capture) {
+        /* capture: the loops engage only once airspeed and climb are near the orbit's */
+        int first = !k->capturing;
+        k->capturing = 1;
+        engage_now = 0;
+        if (first || event == LFI_FLIGHT_CTRL_CYCLE ||
+            (event == LFI_FLIGHT_CTRL_TIMER && t >= k->watchdog_t_s - 1e-12)) {
+            measure(k, y, ym);
+            double cmd[2];
+            int flags;
+            if (capture_step(k, y, ym, fcap, cmd, &flags)) {
+                engage_now = 1;
+            } else {
+                issue(k, sim, t, cmd, flags);
+                k->watchdog_t_s = t + 2.0 * d->period_s;
+            }
+        }
+    }
+    if (engage_now) {
         k->engaged = 1;
+        k->capturing = 0;
         measure(k, y, ym);
         k->z_ref_m = ym[4];
         k->xi[0] = k->xi[1] = 0.0;
@@ -825,7 +876,7 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
         k->xi[0] = xin[0];
         k->xi[1] = xin[1];
         issue(k, sim, t, cmd, flags);
-    } else if (!k->engaged) {
+    } else if (!k->engaged && !k->capturing) {
         double f = k->motor_on ? k->f_launch_hz : 0.0;
         lfi_flight_sim_command(sim, t, k->elev_launch_rad, f, 0, f >= cd->frequency_max_hz, 0);
     }
@@ -839,11 +890,11 @@ static int hook_update(void *ctx, lfi_flight_sim *sim, double t, const double *y
     if (k->engaged && law_now) {
         k->watchdog_t_s = t + 2.0 * d->period_s;
     }
-    if (k->engaged && k->watchdog_t_s < next) {
+    if ((k->engaged || k->capturing) && k->watchdog_t_s < next) {
         next = k->watchdog_t_s;
     }
     sim->ctl_timer_t = next;
-    sim->ctl_mode = k->engaged;
+    sim->ctl_mode = k->engaged ? 1 : (k->capturing ? 2 : 0);
     return 0;
 }
 

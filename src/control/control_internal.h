@@ -22,6 +22,7 @@ typedef struct lfi_ctrl {
     double engage_t_s;      /* the loops engage */
     double watchdog_t_s;    /* the loop runs by then even without a flap-cycle end */
     int motor_on, engaged;
+    int capturing;     /* capture mode (capture = on): from engage_t_s until the loops engage */
     int bumpless;      /* engage with the integrators set to hold the actuators */
     double xi[2];      /* integrators: airspeed error (m), height error (m*s) */
     double z_ref_m;    /* height held */

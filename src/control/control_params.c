@@ -96,6 +96,18 @@ static const lf_param k_control_rows[] = {
                 "deflection"),
     LF_R_DOUBLE("control", "s", 0, 0, 100, C_, engage_delay_s,
                 "the loops engage this long after the flight's start (lift-off for a leap)"),
+    LF_R_BOOL("control", 0, C_, capture,
+              "capture mode from engage_delay_s: the elevator holds a pitch attitude (the "
+              "law's pitch and rate gains) at capture_frequency_hz until airspeed and climb "
+              "are near the orbit's, then the loops engage"),
+    LF_R_DOUBLE("control", "rad", 0, -1, 1, C_, capture_pitch_rad,
+                "capture: pitch attitude held, relative to the trimmed orbit's pitch"),
+    LF_R_DOUBLE("control", "Hz", 0, 0, 100, C_, capture_frequency_hz,
+                "capture: motor command (0: frequency_max_hz), under the power limit"),
+    LF_R_DOUBLE_F("control", "m/s", 1.0, 0, 10, C_, capture_speed_tol_m_s, LF_PF_MIN_EXCL,
+                  "capture ends when the airspeed is within this of the orbit's ..."),
+    LF_R_DOUBLE_F("control", "m/s", 1.0, 0, 10, C_, capture_climb_tol_m_s, LF_PF_MIN_EXCL,
+                  "... and the climb rate within this of zero"),
     LF_R_BOOL("control", 0, C_, start_on_trim,
               "[flight] start = given: start on the [trim] orbit at its phase 0 (body, wing "
               "and actuator states; [flight] x0_m, z0_m give the position) instead of "
