@@ -98,6 +98,11 @@ typedef struct lf_flight_def {
     double stall_speed_m_s; /**< cycle-mean airspeed below which an airborne vehicle stalls */
     double stall_alpha_rad; /**< cycle-mean body angle of attack beyond which it stalls */
     double pitch_limit_rad; /**< |pitch| beyond this: divergence (tumbling) */
+    /* a vertical gust (docs/flies.md): off by default */
+    int gust_shape;         /**< 0 off, 1 one_minus_cosine, 2 step */
+    double gust_speed_m_s;  /**< upward air speed at the gust's peak */
+    double gust_start_s;    /**< time the gust begins (the simulation's clock) */
+    double gust_duration_s; /**< its length */
     double speed_limit_m_s; /**< airspeed beyond this: divergence */
 } lf_flight_def;
 

@@ -184,6 +184,30 @@ static double body_cda(const lfi_flight_sim *sim)
     return legs ? fd->body_cda_legs_m2 : fd->body_cda_m2;
 }
 
+/* The vertical gust's upward air speed at t ([flight] gust_*; 0 when off). */
+static double gust_w(const lf_flight_def *fd, double t)
+{
+    double tau = t - fd->gust_start_s;
+    if (fd->gust_shape == 0 || tau < 0.0 || tau > fd->gust_duration_s) {
+        return 0.0;
+    }
+    if (fd->gust_shape == 2) {
+        return fd->gust_speed_m_s;
+    }
+    return 0.5 * fd->gust_speed_m_s * (1.0 - cos(2.0 * LFI_FLIGHT_PI * tau / fd->gust_duration_s));
+}
+
+/* The body's velocity relative to the air in body axes: (u, w) less the gust's upward air
+ * speed wg, i.e. u - wg sin(pitch), w + wg cos(pitch) (only when a gust is configured). */
+static void air_relative(const lf_flight_def *fd, double t, const double *y, double *u, double *w)
+{
+    if (fd->gust_shape != 0) {
+        double wg = gust_w(fd, t), th = y[LFI_FLIGHT_TH];
+        *u -= wg * sin(th);
+        *w += wg * cos(th);
+    }
+}
+
 /* The wings' input at (t, y): the drive, the hinge velocity rotated into the
  * flapping-axis frame (everything but the pitch acceleration). */
 static void wing_frame(const lfi_flight_sim *sim, double t, const double *y,
@@ -192,6 +216,7 @@ static void wing_frame(const lfi_flight_sim *sim, double t, const double *y,
     const lfi_flight_setup *s = &sim->s;
     const lf_flight_def *fd = s->fd;
     double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], q = y[LFI_FLIGHT_Q];
+    air_relative(fd, t, y, &u, &w);
     double b, bd, bdd, fr, tph;
     if (s->ctl) {
         /* the motor's frequency and the continuous flap phase: beta = B(phase) */
@@ -241,6 +266,7 @@ static int loads_at(lfi_flight_sim *sim, double t, const double *y, double qd, l
         return 0;
     }
     double u = y[LFI_FLIGHT_U], w = y[LFI_FLIGHT_W], q = y[LFI_FLIGHT_Q], th = y[LFI_FLIGHT_TH];
+    air_relative(fd, t, y, &u, &w);
     double U = hypot(u, w);
     double fx = 0.0, fz = 0.0, my = 0.0, P = 0.0;
     /* wings: hinge at (xh, zh) from the CG in body axes */

@@ -16,6 +16,7 @@
 
 static const char *const k_start[] = {"leap", "given", "ground", NULL};
 static const char *const k_touchdown[] = {"stop", "continue", NULL};
+static const char *const k_gust[] = {"off", "one_minus_cosine", "step", NULL};
 static const char *const k_rotation[] = {"leap", "none", "conserve", NULL};
 static const char *const k_schedule[] = {"off", "constant", "ramp", NULL};
 static const char *const k_drive_start[] = {"liftoff", "stance", NULL};
@@ -110,6 +111,16 @@ static const lf_param k_flight_rows[] = {
                   "this over steady_cycles cycles"),
     LF_R_DOUBLE_F("flight", "s", 0.5, 0, 100, F_, steady_window_s, LF_PF_MIN_EXCL,
                   "averaging window used as a 'cycle' while the wings do not flap"),
+    LF_R_ENUM("flight", 0, k_gust, F_, gust_shape,
+              "vertical gust: off, one_minus_cosine (w = gust_speed (1 - cos(2 pi (t - "
+              "gust_start) / gust_duration)) / 2 over gust_duration) or step (gust_speed from "
+              "gust_start for gust_duration)"),
+    LF_R_DOUBLE("flight", "m/s", 1.0, -100, 100, F_, gust_speed_m_s,
+                "gust: upward air speed at its peak"),
+    LF_R_DOUBLE("flight", "s", 0, 0, 1e6, F_, gust_start_s,
+                "gust: time it begins (the simulation's clock: 0 at the leap's start)"),
+    LF_R_DOUBLE_F("flight", "s", 0.5, 0, 1e6, F_, gust_duration_s, LF_PF_MIN_EXCL,
+                  "gust: its length"),
     LF_R_DOUBLE("flight", "m/s", 1.0, 0, 100, F_, stall_speed_m_s,
                 "an airborne vehicle whose cycle-mean airspeed falls below this has stalled"),
     LF_R_DOUBLE_F("flight", "rad", 50 * DEG, 0, PI_, F_, stall_alpha_rad, LF_PF_MIN_EXCL,
