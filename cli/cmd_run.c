@@ -209,7 +209,8 @@ static void print_table(const cli_opts *o, const lf_repro_table *tab)
 
 typedef struct run_ctx {
     cli_opts o;
-    lf_model base;
+    lf_model base;        /* the paper's cases are flown open loop: [control] off */
+    lf_model full;        /* the model as configured (the report's "What it takes to fly") */
     lf_repro_results res; /* the paper's cases, run once (repro.h) */
     lf_repro_table tab;   /* their comparison rows */
     cli_json *root, *files, *cases;
@@ -481,6 +482,10 @@ static int run_setup(run_ctx *x, int argc, char **argv)
     if (cli_make_outdir(&x->o) != 0) {
         return CLI_EXIT_USAGE;
     }
+    /* the paper's cases are the paper's open-loop flights; a controlled design is flown by
+     * the report's section "What it takes to fly" (cli/report_fly.c) */
+    x->full = x->base;
+    x->base.control.enabled = 0;
     return -1;
 }
 
@@ -488,7 +493,7 @@ static int run_setup(run_ctx *x, int argc, char **argv)
 static void run_outputs(run_ctx *x)
 {
     /* the report: every figure and the reproduction table on one page (cli/report.h) */
-    if (cli_report_write_cases(&x->o, &x->base, NULL, NULL, &x->res) == CLI_EXIT_OK) {
+    if (cli_report_write_cases(&x->o, &x->full, NULL, NULL, &x->res) == CLI_EXIT_OK) {
         cli_json_push_str(x->files, "index.html");
     } else {
         x->failures++;

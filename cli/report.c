@@ -235,6 +235,10 @@ int cli_report_write_cases(const cli_opts *o, const lf_model *m, const char *swe
     cli_rep_section_wing(&r);
     cli_info(o, "report section: flights");
     cli_rep_section_flight(&r);
+    if (m->control.enabled) {
+        cli_info(o, "report section: what it takes to fly (the flight from rest, a Monte Carlo)");
+        cli_rep_section_fly(&r);
+    }
     if (sweep_path) {
         cli_info(o, "report section: sweep maps from %s", sweep_path);
         if (cli_rep_section_sweep(&r, sweep_path) != 0) {

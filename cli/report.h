@@ -126,6 +126,8 @@ void cli_rep_section_linkage(cli_report *r);
 void cli_rep_section_leap(cli_report *r);
 void cli_rep_section_wing(cli_report *r);
 void cli_rep_section_flight(cli_report *r);
+/* "What it takes to fly" ([control] on only; cli/report_fly.c) */
+void cli_rep_section_fly(cli_report *r);
 /* -1 on unreadable input; with r == NULL it only reads and checks the sweep (report.c does
  * this before anything is computed or written) */
 int cli_rep_section_sweep(cli_report *r, const char *sweep_path);
