@@ -274,7 +274,7 @@ static void actuator_figures(cli_report *r, const lf_model *m, const lf_flight_s
     free(buf);
 }
 
-static void trim_table(cli_report *r)
+static double trim_table(cli_report *r)
 {
     lf_control_design d;
     lf_error err;
@@ -282,7 +282,7 @@ static void trim_table(cli_report *r)
     if (lf_control_design_run(r->m, &d, &err) != LF_OK) {
         cli_rep_notice(r, "fail", "The design orbit could not be trimmed: %s", err.msg);
         r->stage_failed++;
-        return;
+        return NAN;
     }
     cli_rep_printf(&r->body,
                    "<p>The design orbit ([trim], the controller's reference): level flight at "
@@ -292,9 +292,10 @@ static void trim_table(cli_report *r)
                    "traces the curve where it exists.)</p>\n",
                    d.speed_ref_m_s, d.frequency_hz, d.elevator_trim_rad * DEG, d.theta_a_rad * DEG,
                    d.period_s);
+    return d.speed_ref_m_s;
 }
 
-static void monte_carlo(cli_report *r, double vehicle_kg)
+static void monte_carlo(cli_report *r, double vehicle_kg, double vref_m_s)
 {
     const lf_model *m = r->m;
     lf_error err;
@@ -335,8 +336,9 @@ static void monte_carlo(cli_report *r, double vehicle_kg)
                    "&plusmn;10 %% of the vehicle's, the spring stiffness &plusmn;10 %%, both body "
                    "drag areas &plusmn;20 %% and a 1 m/s upward 1-cosine gust of %.2f s at a "
                    "random instant in [0, %.0f] s; each flown from rest for %.0f s. Success: "
-                   "steady at the end with the mean climb within the steady tolerance %.2f "
-                   "m/s of level or above.</p>\n<table><tr><th>case</th><th>mass "
+                   "steady at the end on the design orbit (the loops engaged, the airspeed within "
+                   "capture_speed_tol_m_s of the orbit's) with the mean climb within the steady "
+                   "tolerance %.2f m/s of level or above.</p>\n<table><tr><th>case</th><th>mass "
                    "[g]</th><th>k [N m/rad]</th><th>CdA [cm&sup2;]</th><th>gust at "
                    "[s]</th><th>outcome</th><th>steady V [m/s]</th><th>climb "
                    "[m/s]</th></tr>\n",
@@ -352,8 +354,12 @@ static void monte_carlo(cli_report *r, double vehicle_kg)
             continue;
         }
         lf_status fs = fly(&c, &res, NULL, &err);
-        int good = fs == LF_OK && res.flight.steady.reached &&
-                   res.flight.steady.climb_rate_m_s >= -m->flight.steady_tol_m_s;
+        /* steady on the design orbit: the loops engaged, the airspeed within the capture's
+         * tolerance of the orbit's, level or climbing within the steady tolerance */
+        int good =
+            fs == LF_OK && res.flight.steady.reached && res.flight.control.engage_time_s >= 0 &&
+            fabs(res.flight.steady.speed_m_s - vref_m_s) <= m->control.capture_speed_tol_m_s &&
+            res.flight.steady.climb_rate_m_s >= -m->flight.steady_tol_m_s;
         ok += good;
         strict += good && res.flight.steady.climb_rate_m_s >= 0;
         cli_rep_printf(&r->body,
@@ -440,7 +446,7 @@ void cli_rep_section_fly(cli_report *r)
         c->max_cycle_elec_power_W, cd->power_max_W, c->time_power_limit_s);
     actuator_figures(r, m, s, res.nsamples);
     free(s);
-    trim_table(r);
-    monte_carlo(r, res.mass_kg);
+    double vref = trim_table(r);
+    monte_carlo(r, res.mass_kg, vref);
     cli_rep_section_end(r);
 }
