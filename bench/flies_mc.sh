@@ -47,7 +47,8 @@ for c in cases:
         print("case %s: no result (%s)" % (c[0], e)); continue
     s = j["steady"]
     good = (j["outcome"] == "steady" and s["reached"] and s["climb_rate_m_s"] >= -0.02 and
-            j["control"]["engage_time_s"] >= 0 and abs(s["speed_m_s"] - 10) <= 1)
+            (j["control"].get("engage_time_s") is not None and
+             j["control"]["engage_time_s"] >= 0) and abs(s["speed_m_s"] - 10) <= 1)
     ok += good; strict += good and s["climb_rate_m_s"] >= 0
     print("case %s mass %.1f g k %.3f cda %.2e/%.2e gust %.1f s: %s%s" % (
         c[0], float(c[1]), float(c[2]), float(c[3]), float(c[4]), float(c[5]), j["outcome"],
