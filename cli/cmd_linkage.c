@@ -337,7 +337,7 @@ static int write_csv(const cli_opts *o, const lf_fourbar *fb, int steps, double 
     lf_fourbar_range r;
     lf_error err;
     if (lf_fourbar_range_of(fb, &r, &err) != LF_OK) {
-        return cli_fail(o->cmd, &err);
+        return cli_fail_json(o, &err);
     }
     cli_outfile *f = cli_out_open(o->outdir, "linkage.csv");
     if (!f) {
@@ -542,7 +542,7 @@ static int linkage_setup(const cli_opts *o, linkage_args *a, lf_model *model, lf
     lf_error err;
     lf_error_clear(&err);
     if (lf_model_init(model, &cfg, &err) != LF_OK) {
-        return cli_fail(o->cmd, &err);
+        return cli_fail_json(o, &err);
     }
     int rc = cli_load_config(&cfg, o);
     if (rc != CLI_EXIT_OK) {
@@ -558,7 +558,7 @@ static int linkage_setup(const cli_opts *o, linkage_args *a, lf_model *model, lf
         *fb = (lf_fourbar){a->len[0], a->len[1], a->len[2], a->len[3]};
     } else {
         if (lf_leg_validate(&model->leg, &err) != LF_OK) {
-            return cli_fail(o->cmd, &err);
+            return cli_fail_json(o, &err);
         }
         lf_leg_fourbar(&model->leg, fb);
     }
@@ -569,7 +569,7 @@ static int linkage_setup(const cli_opts *o, linkage_args *a, lf_model *model, lf
         a->branch = model->leg.branch;
     }
     if (lf_fourbar_check(fb, &err) != LF_OK) {
-        return cli_fail(o->cmd, &err);
+        return cli_fail_json(o, &err);
     }
     *p = a->have_cp ? a->cp[0] : 0.5 * fb->coupler_m;
     *delta = a->have_cp ? a->cp[1] * DEG : 0.0;
@@ -668,7 +668,7 @@ static int linkage_pose(const cli_opts *o, const linkage_args *a, const lf_fourb
     for (int b = 0; b < 2; b++) {
         lf_fourbar_kin k;
         if (lf_fourbar_position(fb, (lf_branch)b, t2, &k, &err) != LF_OK) {
-            return cli_fail(o->cmd, &err);
+            return cli_fail_json(o, &err);
         }
         json_pose(cli_json_child(j, cli_link_branch_name(b)), fb, &k, p, delta);
         if (!o->json) {
@@ -764,13 +764,13 @@ static int linkage_body(const cli_opts *o, const linkage_args *a, const lf_model
     if (a->nlen == 0) {
         /* lengths from [leg] (SI): the link masses of its tubes and point masses */
         if (lf_leg_masses(&model->leg, &lm, &err) != LF_OK) {
-            return cli_fail(o->cmd, &err);
+            return cli_fail_json(o, &err);
         }
         json_masses(j, &lm);
     }
     lf_fourbar_range r;
     if (lf_fourbar_range_of(fb, &r, &err) != LF_OK) {
-        return cli_fail(o->cmd, &err);
+        return cli_fail_json(o, &err);
     }
     rc = check_movable(o, fb, &r, a->have_input);
     if (rc != CLI_EXIT_OK) {

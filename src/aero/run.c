@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "aero/aero_internal.h"
+#include "aero/uvlm_internal.h"
 #include "config/config_internal.h"
 #include "ode/ode.h"
 
@@ -55,6 +56,19 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
     lf_status cs = lfi_cfg_check_struct(&lf_aero_case_table, c, err);
     if (cs != LF_OK) {
         return cs;
+    }
+    if (!(w->def.frequency_hz >= 1e-9)) {
+        /* in range for the parameter table ((0, 1000] Hz), but the integrator's step
+         * (one cycle / steps_per_cycle) and its error estimates overflow long before */
+        return lf_error_set(err, LF_EINVAL,
+                            "wing.frequency_hz = %g Hz: one flap cycle would last %g s; the "
+                            "aerodynamic run takes cycles of at most 1e9 s (wing.frequency_hz >= "
+                            "1e-09 Hz): far slower flapping overflows the integrator's time "
+                            "steps to infinity",
+                            w->def.frequency_hz, 1.0 / w->def.frequency_hz);
+    }
+    if (w->def.model == LF_WING_MODEL_UVLM) {
+        return lfi_aero_uvlm_run(w, c, sum, ser, err);
     }
     if (!w->k.ext && !(c->speed_m_s > 0)) {
         return lf_error_set(err, LF_EINVAL,
@@ -161,6 +175,17 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
         free(L);
         return st;
     }
+    lfi_aero_run_summary(w, c, L, minX, sum);
+    free(L);
+    return LF_OK;
+}
+
+void lfi_aero_run_summary(const lf_wing *w, const lf_aero_case_def *c, const double *L, double minX,
+                          lf_aero_summary *sum)
+{
+    const int n = lf_aero_run_samples(c), spc = c->steps_per_cycle;
+    const double f = w->def.frequency_hz, U = c->speed_m_s;
+    const double *T = L + n, *P = T + n, *BD = P + n;
     /* means over the last cycle (end point excluded: periodic rectangle rule) */
     const int j0 = (c->cycles - 1) * spc, j1 = j0 + spc;
     double ml = 0, mt = 0, mp = 0;
@@ -210,6 +235,4 @@ lf_status lf_aero_run(const lf_wing *w, const lf_aero_case_def *c, lf_aero_summa
         mprev /= spc;
         sum->cycle_change = lmax > 0 ? fabs(ml - mprev) / lmax : 0;
     }
-    free(L);
-    return LF_OK;
 }

@@ -22,6 +22,9 @@ static const char *const k_schedule[] = {"off", "constant", "ramp", NULL};
 static const char *const k_drive_start[] = {"liftoff", "stance", NULL};
 static const char *const k_theta_a_mode[] = {"body", "hold", NULL};
 static const char *const k_condition[] = {"level", "climb", "speed", "speed_climb", NULL};
+static const char *const k_trim_guess[] = {"averaged", "settle", NULL};
+static const char *const k_trim_jacobian[] = {"forward", "central", NULL};
+static const char *const k_trim_separation[] = {"newton", "fixed_point", NULL};
 static const char *const k_unknowns[] = {"frequency",
                                          "theta_a",
                                          "tail_incidence",
@@ -190,18 +193,44 @@ static const lf_param k_trim_rows[] = {
                   "requested cycle-mean airspeed"),
     LF_R_DOUBLE("trim", "m/s", 0, -50, 50, R_, climb_rate_m_s, "requested cycle-mean climb rate"),
     LF_R_INT("trim", 40, 1, 1000, R_, max_iter,
-             "Newton iterations at most, all continuation steps together"),
+             "Newton iterations at most for each initial guess (the given trim, the averaged "
+             "model's, the settled one; half as many while another guess remains), 2 "
+             "max_iter over all guesses"),
     LF_R_DOUBLE_F("trim", "1", 1e-9, 0, 1e-2, R_, tol, LF_PF_MIN_EXCL,
-                  "convergence: max-norm of the residual (periodicity of u, w, q, pitch in SI "
-                  "units; mean climb and speed errors in m/s)"),
+                  "convergence: max-norm of the residual (periodicity of u, w, q, pitch and of "
+                  "the separation states in SI units; mean climb and speed errors in m/s)"),
     LF_R_DOUBLE_F("trim", "1", 1e-6, 0, 1e-1, R_, fd_step, LF_PF_MIN_EXCL,
-                  "relative finite-difference step of the shooting Jacobian"),
+                  "relative finite-difference step of the shooting Jacobian: h = fd_step * "
+                  "max(|z|, z_typ), z_typ = V (u, w), 1 rad/s, 0.1 rad (pitch), the guess's "
+                  "frequency, 0.05 rad (angles), 1 (separation states)"),
     LF_R_DOUBLE_F("trim", "1", 1e-11, 1e-14, 1e-4, R_, rtol, 0u,
                   "relative tolerance of the integrator inside the shooting"),
     LF_R_INT("trim", 30, 0, 100000, R_, settle_periods,
-             "flap periods simulated from the initial guess before the Newton iteration"),
+             "flap periods simulated from level flight at speed_m_s for the settled guess"),
     LF_R_INT("trim", 20, 0, 100000, R_, verify_periods,
              "flap periods re-simulated from the trimmed state to check it stays on the orbit"),
+    LF_R_ENUM("trim", 0, k_trim_guess, R_, guess,
+              "initial guess of the shooting: averaged (the cycle-averaged model's trim; "
+              "settle when it does not converge) or settle (settle_periods simulated from level "
+              "flight at speed_m_s)"),
+    LF_R_ENUM("trim", 0, k_trim_jacobian, R_, jacobian,
+              "finite differences of the shooting Jacobian: forward or central (twice the "
+              "integrations), step fd_step * max(|z|, z_typ)"),
+    LF_R_DOUBLE_F("trim", "Hz", 20.0, 0, 1000, R_, max_frequency_hz, LF_PF_MIN_EXCL,
+                  "highest flapping frequency the averaged model's lift and thrust margins "
+                  "consider"),
+    LF_R_DOUBLE_F("trim", "rad", 0.35, 0, 1.5, R_, tail_travel_rad, LF_PF_MIN_EXCL,
+                  "tail incidence range +-travel over which the pitch-trim margin looks for a "
+                  "zero cycle-mean pitching moment"),
+    LF_R_DOUBLE("trim", "1", 0.1, 0, 1, R_, margin_tolerance,
+                "a margin of the averaged model below -margin_tolerance: no periodic orbit, "
+                "the shooting is not attempted (covers the averaging error)"),
+    LF_R_ENUM("trim", 1, k_trim_separation, R_, separation,
+              "the wings' separation states in the shooting: fixed_point (made periodic by "
+              "fixed-point iteration beside Newton, 4 + unknowns integrations per Jacobian) or "
+              "newton (unknowns of a square Newton system beside u, w, q, pitch: one more "
+              "integration per state, more robust in deep separation, harder from a settled "
+              "guess)"),
 };
 #undef R_
 

@@ -89,6 +89,7 @@ LFI_CFG_DEFAULT_FN(lf_spring_default, lf_spring_def, lf_spring_table)
 
 static const char *const foot_names[] = {"flat", "toe", NULL};
 static const char *const size_names[] = {"stiffness", "windup", NULL};
+static const char *const slip_names[] = {"off", "coulomb", NULL};
 
 #define LEAP(unit, def, lo, hi, field, doc)                                                        \
     LF_R_DOUBLE("leap", unit, def, lo, hi, lf_leap_def, field, doc)
@@ -123,7 +124,16 @@ static const lf_param leap_rows[] = {
     LF_R_INT("leap", 1, 1, 8, lf_leap_def, legs,
              "legs acting together in the plane: leg masses and spring torque are multiplied"),
     LEAP("1", 0.8, 0.0, 1.0e6, friction,
-         "Coulomb friction coefficient of the foot for the slip check |F_t| <= mu N"),
+         "Coulomb friction coefficient of the foot for the slip check |F_t| <= mu N (with "
+         "slip = coulomb the static coefficient mu_s of the sliding foot)"),
+    LF_R_ENUM("leap", 0, slip_names, lf_leap_def, slip,
+              "off: the foot is held whatever the tangential force (slip only reported); "
+              "coulomb: Coulomb stick-slip, the foot slides along the ground when |F_t| > mu_s N, "
+              "kinetic friction mu_k N opposes the slip, it sticks again when the slip velocity "
+              "crosses zero with |F_t| <= mu_s N"),
+    LEAPX("1", 1.0, 0.0, 1.0, friction_kinetic_ratio,
+          "kinetic over static friction coefficient mu_k / mu_s of the sliding foot (slip = "
+          "coulomb)"),
     LEAP("kg/m^3", 1.25, 0.0, 10.0, air_density_kg_m3,
          "air density for the body drag (paper 5: 1.25)"),
     LEAPX("s", 0.5, 0.0, 100.0, max_stance_time_s, "a stance longer than this ends as no lift-off"),
