@@ -292,6 +292,44 @@ static double trim_table(cli_report *r)
                    "traces the curve where it exists.)</p>\n",
                    d.speed_ref_m_s, d.frequency_hz, d.elevator_trim_rad * DEG, d.theta_a_rad * DEG,
                    d.period_s);
+    /* the trim curve about the design speed: continuation from the design orbit's trim */
+    cli_rep_puts(&r->body,
+                 "<p>The trim curve of this vehicle ([trim] at each speed, continued "
+                 "from the neighbouring speed; as <code>leapflap trim --map</code>):</p>\n"
+                 "<table><tr><th>speed [m/s]</th><th>frequency [Hz]</th><th>tail "
+                 "incidence [deg]</th><th>mean wing power [W]</th><th>largest "
+                 "|&mu;|</th><th></th></tr>\n");
+    lf_model tm = *r->m;
+    lf_trim_result prev, cur;
+    memset(&prev, 0, sizeof prev);
+    lf_error_clear(&err);
+    tm.trim.speed_m_s = r->m->trim.speed_m_s;
+    int have = lf_trim_run(&tm, &prev, &err) == LF_OK && prev.found;
+    const lf_trim_result center = prev;
+    for (int dir = -1; dir <= 1; dir += 2) {
+        lf_trim_result g = center;
+        int ok = have;
+        for (int k = dir < 0 ? 0 : 1; k <= 2; k++) {
+            tm.trim.speed_m_s = r->m->trim.speed_m_s + dir * (double)k;
+            lf_error_clear(&err);
+            int found = ok && lf_trim_run_from(&tm, &g, &cur, &err) == LF_OK && cur.found;
+            cli_rep_printf(&r->body, "<tr><td>%.1f</td>", tm.trim.speed_m_s);
+            if (found) {
+                cli_rep_printf(
+                    &r->body,
+                    "<td>%.3f</td><td>%.2f</td><td>%.3f</td><td>%.4f</td><td>%s</td></tr>\n",
+                    cur.frequency_hz, cur.tail_incidence_rad * DEG, cur.mean_power_W,
+                    cur.max_abs_multiplier, cur.stable ? "stable" : "unstable");
+                g = cur;
+            } else {
+                cli_rep_puts(&r->body, "<td colspan=5>no trim: ");
+                cli_rep_esc(&r->body, err.msg[0] ? err.msg : cur.reason);
+                cli_rep_puts(&r->body, "</td></tr>\n");
+                ok = 0;
+            }
+        }
+    }
+    cli_rep_puts(&r->body, "</table>\n");
     return d.speed_ref_m_s;
 }
 
