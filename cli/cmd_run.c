@@ -48,7 +48,9 @@ static void usage(FILE *out)
             "                8.2 m/s, climb 4.5 m/s)\n"
             "For each leap case the spring is sized for the lift-off speed (leap stage), the\n"
             "flight lasts [run] t_end_s (s); each is also flown with the other [flight]\n"
-            "liftoff_rotation (the leap's pitch rate, or none) to show what the spin does.\n\n"
+            "liftoff_rotation (the leap's pitch rate, or none) to show what the spin does.\n"
+            "With [control] enabled (examples/flies.ini) the cases are flown open loop and the\n"
+            "report adds \"What it takes to fly\": the design flown from rest (docs/flies.md).\n\n"
             "Files in DIR: run_summary.json (the --json object), run_summary.csv (case,\n"
             "quantity, unit, paper, ours, verdict, note), run_<case>.csv (time series as\n"
             "fly.csv), run_<case>_displacement.svg / _speed.svg / _handover.svg (paper\n"
@@ -209,7 +211,8 @@ static void print_table(const cli_opts *o, const lf_repro_table *tab)
 
 typedef struct run_ctx {
     cli_opts o;
-    lf_model base;
+    lf_model base;        /* the paper's cases are flown open loop: [control] off */
+    lf_model full;        /* the model as configured (the report's "What it takes to fly") */
     lf_repro_results res; /* the paper's cases, run once (repro.h) */
     lf_repro_table tab;   /* their comparison rows */
     cli_json *root, *files, *cases;
@@ -486,6 +489,10 @@ static int run_setup(run_ctx *x, int argc, char **argv)
     if (cli_make_outdir(&x->o) != 0) {
         return CLI_EXIT_USAGE;
     }
+    /* the paper's cases are the paper's open-loop flights; a controlled design is flown by
+     * the report's section "What it takes to fly" (cli/report_fly.c) */
+    x->full = x->base;
+    x->base.control.enabled = 0;
     return -1;
 }
 
@@ -493,7 +500,7 @@ static int run_setup(run_ctx *x, int argc, char **argv)
 static void run_outputs(run_ctx *x)
 {
     /* the report: every figure and the reproduction table on one page (cli/report.h) */
-    if (cli_report_write_cases(&x->o, &x->base, NULL, NULL, &x->res) == CLI_EXIT_OK) {
+    if (cli_report_write_cases(&x->o, &x->full, NULL, NULL, &x->res) == CLI_EXIT_OK) {
         cli_json_push_str(x->files, "index.html");
     } else {
         x->failures++;
