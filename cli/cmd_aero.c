@@ -268,7 +268,7 @@ static int aero_compute(const cli_opts *o, const lf_model *m, aero_run *a)
              m->wing.theta_a_rad * DEG,
              m->mst.dynamic_stall == LF_DYNSTALL_BL ? "beddoes_leishman"
              : m->mst.dynamic_stall                 ? "on"
-                                                   : "off",
+                                                    : "off",
              c->cycles, c->steps_per_cycle);
     const int n = lf_aero_run_samples(c), N = info->strips;
     /* the series is held in memory: refuse one that would not fit in 1 GiB */
