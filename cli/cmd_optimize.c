@@ -531,6 +531,10 @@ static int build_schema(const opt_ctx *q, schema *s)
     r->leap_run = q->base->flight.start == LF_START_LEAP;
     r->lifted_off = 1;
     r->flight.steady.reached = 1;
+    /* with [control] on, fly's JSON also has the actuators' histories (control.*), so a
+     * constraint can keep an actuator off its limits */
+    r->flight.control.enabled = q->base->control.enabled;
+    r->flight.control.engage_time_s = 0.0;
     cli_fo_json_flight(j, r);
     cli_json_leaves(j, collect, s);
     cli_json_free(j);

@@ -152,6 +152,16 @@ rc_is 2 "a boolean is not an objective" "$CLI" optimize --free "$k=1.6:3.5" \
 rc_is 2 "unknown metric 'leap.nope'" "$CLI" optimize "${prob[@]}" --require 'leap.nope>=1' \
     --out bad
 check "metric list with booleans" grep -q "steady.reached" err.txt
+# the actuators' histories are metrics when [control] is on (constraints on actuator limits),
+# and unknown names when it is off
+rc_is 2 "unknown metric 'control.elevator_max_deg'" "$CLI" optimize "${prob[@]}" \
+    --require 'control.elevator_max_deg<=19' --out bad
+rc_is 0 "best steady.time_s" "$CLI" optimize --config "$SRC/examples/flies.ini" \
+    --free control.capture_pitch_rad=0.15:0.25 --minimize steady.time_s --require steady.reached \
+    --require 'control.elevator_max_deg<=19' --require 'control.time_at_limit_s.elevator_travel<=0' \
+    --max-evals 3 --out ctl --json
+cp out.txt ctl.json
+jq_ok ctl.json "j['feasible']" "j['evaluations'] == 3"
 rc_is 2 "--free spring.stifness: unknown key" "$CLI" optimize --free spring.stifness=1:2 \
     --maximize max_height_m --out bad
 check "key list" grep -q "stiffness_Nm_per_radian" err.txt
