@@ -54,36 +54,6 @@ static void usage(FILE *out)
     fputs(cli_common_help, out);
 }
 
-static const char *const k_cols[] = {"t_s",
-                                     "phase",
-                                     "x_m",
-                                     "z_m",
-                                     "pitch_rad",
-                                     "vx_m_s",
-                                     "vz_m_s",
-                                     "q_rad_s",
-                                     "com_x_m",
-                                     "com_z_m",
-                                     "com_vx_m_s",
-                                     "com_vz_m_s",
-                                     "speed_m_s",
-                                     "crank_rad",
-                                     "crank_rate_rad_s",
-                                     "foot_rad",
-                                     "spring_angle_rad",
-                                     "twist_rad",
-                                     "spring_torque_Nm",
-                                     "grf_n_N",
-                                     "grf_t_N",
-                                     "grf_n_bw",
-                                     "grf_t_bw",
-                                     "kinetic_J",
-                                     "spring_J",
-                                     "gravity_J",
-                                     "total_J",
-                                     "mu_rad",
-                                     "h_kg_m2_s"};
-
 /* with [leap] slip = coulomb only (so that slip = off keeps its bytes) */
 static const char *const k_slip_cols[] = {"slip_m", "slip_speed_m_s", "sliding"};
 
@@ -94,9 +64,11 @@ static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n, int s
         return -1;
     }
     FILE *fp = cli_out_fp(f);
-    size_t nc = sizeof k_cols / sizeof k_cols[0], ns = slip ? 3 : 0;
+    /* the columns of the library's leap series (embed.h), named once for the CLI and the
+     * front ends */
+    size_t nc = (size_t)lf_leap_series_ncols(), ns = slip ? 3 : 0;
     for (size_t c = 0; c < nc; c++) {
-        fprintf(fp, "%s%s", k_cols[c], c + 1 < nc ? "," : "");
+        fprintf(fp, "%s%s", lf_leap_series_name((int)c), c + 1 < nc ? "," : "");
     }
     for (size_t c = 0; c < ns; c++) {
         fprintf(fp, ",%s", k_slip_cols[c]);
