@@ -76,35 +76,8 @@ static int write_csv(const cli_opts *o, const lf_leap_sample *s, size_t n, int s
     fputc('\n', fp);
     for (size_t i = 0; i < n; i++) {
         const lf_leap_sample *p = &s[i];
-        double v[] = {p->t_s,
-                      p->phase,
-                      p->x_m,
-                      p->z_m,
-                      p->pitch_rad,
-                      p->vx_m_s,
-                      p->vz_m_s,
-                      p->q_rad_s,
-                      p->com_x_m,
-                      p->com_z_m,
-                      p->com_vx_m_s,
-                      p->com_vz_m_s,
-                      p->speed_m_s,
-                      p->crank_rad,
-                      p->crank_rate_rad_s,
-                      p->foot_rad,
-                      p->spring_angle_rad,
-                      p->twist_rad,
-                      p->spring_torque_Nm,
-                      p->grf_n_N,
-                      p->grf_t_N,
-                      p->grf_n_bw,
-                      p->grf_t_bw,
-                      p->kinetic_J,
-                      p->spring_J,
-                      p->gravity_J,
-                      p->total_J,
-                      p->mu_rad,
-                      p->h_kg_m2_s};
+        double v[LF_LEAP_SERIES_NCOLS]; /* the library's row of the series (embed.h) */
+        lf_leap_series_row(p, v);
         for (size_t c = 0; c < nc; c++) {
             if (c == 1) {
                 fprintf(fp, "%d,", p->phase);

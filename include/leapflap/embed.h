@@ -99,11 +99,18 @@ LF_API lf_status lf_leap_result_json(const lf_leap_result *r, const lf_spring_de
 LF_API lf_status lf_session_sweep(const lf_session *s, const char *stage, const char *const *vary,
                                   int nvary, int nthreads, char **csv, lf_error *err);
 
+/** The number of columns of the leap time series (= ::lf_leap_series_ncols). */
+#define LF_LEAP_SERIES_NCOLS 29
+
 /** The number of columns of the leap time series. */
 LF_API int lf_leap_series_ncols(void);
 
 /** The name of column @p c of the leap time series ("t_s", "phase", ...), or NULL. */
 LF_API const char *lf_leap_series_name(int c);
+
+/** Sample @p p as one row of the leap time series: ::lf_leap_series_ncols values into @p v,
+ *  in the order of ::lf_leap_series_name (phase as a double). Thread-safe, allocates nothing. */
+LF_API void lf_leap_series_row(const lf_leap_sample *p, double *v);
 
 #ifdef __cplusplus
 }

@@ -152,6 +152,7 @@ static const char *const k_cols[] = {"t_s",
                                      "mu_rad",
                                      "h_kg_m2_s"};
 #define NCOLS ((int)(sizeof k_cols / sizeof k_cols[0]))
+_Static_assert(NCOLS == LF_LEAP_SERIES_NCOLS, "embed.h's LF_LEAP_SERIES_NCOLS counts k_cols");
 
 int lf_leap_series_ncols(void)
 {
@@ -163,7 +164,7 @@ const char *lf_leap_series_name(int c)
     return c >= 0 && c < NCOLS ? k_cols[c] : NULL;
 }
 
-static void sample_row(const lf_leap_sample *p, double *v)
+void lf_leap_series_row(const lf_leap_sample *p, double *v)
 {
     double row[NCOLS] = {p->t_s,
                          p->phase,
@@ -264,7 +265,7 @@ lf_status lf_session_leap(const lf_session *sess, char **json, double **series, 
         tab = malloc(res.nsamples * NCOLS * sizeof *tab);
         if (tab) {
             for (size_t i = 0; i < res.nsamples; i++) {
-                sample_row(&samples[i], tab + i * NCOLS);
+                lf_leap_series_row(&samples[i], tab + i * NCOLS);
             }
         }
     }
